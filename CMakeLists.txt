@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(tptdg VERSION 0.1.0 DESCRIPTION "Two-player target-defense game: solver, figures, animations"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TPTDG_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(TPTDG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TPTDG_BUILD_TESTS "Build the doctest suites and register them with CTest" ON)
+
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(TptdgWarnings)
+include(TptdgDependencies)
+
+if(TPTDG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(renderer)
+add_subdirectory(src/cli)
+add_subdirectory(bench)
+
+if(TPTDG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(TptdgInstall)

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages tptdg builds, tests and renders with. Run as root; safe to run
+# twice (apt-get only installs what is missing, and the index is refreshed only when needed).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev coinor-libipopt-dev libginac-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcxxopts-dev libmstch-dev
+  libcairo2-dev libpango1.0-dev libosmesa6-dev libgif-dev
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
+  fonts-texgyre fonts-stix fonts-dejavu-core
+  doctest-dev libbenchmark-dev
+)
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps.sh: run as root (it calls apt-get); e.g. sudo bash scripts/install-deps.sh" >&2
+  exit 2
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps.sh: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+export DEBIAN_FRONTEND=noninteractive
+echo "install-deps.sh: installing ${missing[*]}"
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,15 @@
+add_library(tptdg_solver SHARED
+  version.cpp
+  yaml_reader.cpp
+)
+add_library(tptdg::solver ALIAS tptdg_solver)
+set_target_properties(tptdg_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tptdg_solver
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(tptdg_solver PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(tptdg_solver PRIVATE TPTDG_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tptdg_solver
+  PUBLIC Eigen3::Eigen
+  PUBLIC yaml-cpp
+  PRIVATE PkgConfig::IPOPT PkgConfig::GINAC Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)

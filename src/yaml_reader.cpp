@@ -1,0 +1,186 @@
+#include "tptdg/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "tptdg/error.hpp"
+
+namespace tptdg {
+namespace {
+
+std::string location(const std::string& source, const YAML::Mark& mark) {
+  if (mark.is_null()) return source;
+  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+const char* type_name(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "a scalar";
+    case YAML::NodeType::Null: return "empty";
+    default: return "undefined";
+  }
+}
+
+YAML::Node parse(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(location(source, e.mark) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+}  // namespace
+
+YAML::Node load_yaml_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open file; check the path");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse(buffer.str(), path);
+}
+
+YAML::Node load_yaml_text(const std::string& text, const std::string& source) {
+  return parse(text, source);
+}
+
+YamlMap::YamlMap(YAML::Node node, std::string source, std::string path)
+    : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)) {
+  if (!node_.IsMap()) {
+    throw Error(location(source_, node_.Mark()) + ": " + (path_.empty() ? "document" : path_) +
+                " must be a mapping of keys to values, found " + type_name(node_));
+  }
+}
+
+std::string YamlMap::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::string YamlMap::where() const { return location(source_, node_.Mark()); }
+std::string YamlMap::where(const YAML::Node& n) const { return location(source_, n.Mark()); }
+
+void YamlMap::fail(const std::string& key, const std::string& message) const {
+  const YAML::Node n = node_[key];
+  throw Error((n ? where(n) : where()) + ": " + key_path(key) + ": " + message);
+}
+
+bool YamlMap::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+std::vector<std::string> YamlMap::keys() const {
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+YAML::Node YamlMap::required(const std::string& key) {
+  if (!has(key)) throw Error(where() + ": " + (path_.empty() ? "document" : path_) +
+                             ": missing key '" + key + "'; add it");
+  return node(key);
+}
+
+YAML::Node YamlMap::node(const std::string& key) {
+  read_.push_back(key);
+  return node_[key];
+}
+
+double YamlMap::number(const std::string& key) {
+  const YAML::Node n = required(key);
+  double v = 0.0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
+    fail(key, std::string("expected a number, found ") +
+                  (n.IsScalar() ? "'" + n.Scalar() + "'" : type_name(n)));
+  }
+  if (!std::isfinite(v)) fail(key, "expected a finite number, found '" + n.Scalar() + "'");
+  return v;
+}
+
+std::optional<double> YamlMap::optional_number(const std::string& key) {
+  read_.push_back(key);  // an optional key is still an expected one
+  if (!has(key)) return std::nullopt;
+  return number(key);
+}
+
+std::vector<double> YamlMap::numbers(const std::string& key) {
+  const YAML::Node n = required(key);
+  if (!n.IsSequence()) fail(key, std::string("expected a list of numbers, found ") + type_name(n));
+  std::vector<double> out;
+  for (const auto& item : n) {
+    double v = 0.0;
+    if (!item.IsScalar() || !YAML::convert<double>::decode(item, v) || !std::isfinite(v)) {
+      throw Error(where(item) + ": " + key_path(key) + ": expected a finite number, found " +
+                  (item.IsScalar() ? "'" + item.Scalar() + "'" : type_name(item)));
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+Vec2 YamlMap::point(const std::string& key) {
+  const std::vector<double> v = numbers(key);
+  if (v.size() != 2) {
+    fail(key, "expected a point [x, y], found a list of " + std::to_string(v.size()) + " numbers");
+  }
+  return {v[0], v[1]};
+}
+
+std::optional<Vec2> YamlMap::optional_point(const std::string& key) {
+  read_.push_back(key);  // an optional key is still an expected one
+  if (!has(key)) return std::nullopt;
+  return point(key);
+}
+
+std::string YamlMap::string(const std::string& key) {
+  const YAML::Node n = required(key);
+  if (!n.IsScalar()) fail(key, std::string("expected a string, found ") + type_name(n));
+  return n.Scalar();
+}
+
+std::optional<std::string> YamlMap::optional_string(const std::string& key) {
+  read_.push_back(key);  // an optional key is still an expected one
+  if (!has(key)) return std::nullopt;
+  return string(key);
+}
+
+bool YamlMap::boolean(const std::string& key) {
+  const YAML::Node n = required(key);
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
+    fail(key, std::string("expected true or false, found ") +
+                  (n.IsScalar() ? "'" + n.Scalar() + "'" : type_name(n)));
+  }
+  return v;
+}
+
+std::optional<bool> YamlMap::optional_boolean(const std::string& key) {
+  read_.push_back(key);  // an optional key is still an expected one
+  if (!has(key)) return std::nullopt;
+  return boolean(key);
+}
+
+YamlMap YamlMap::map(const std::string& key) { return YamlMap(required(key), source_, key_path(key)); }
+
+std::optional<YamlMap> YamlMap::optional_map(const std::string& key) {
+  read_.push_back(key);  // an optional key is still an expected one
+  if (!has(key)) return std::nullopt;
+  return map(key);
+}
+
+void YamlMap::finish() const {
+  std::vector<std::string> expected = read_;
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(read_.begin(), read_.end(), key) != read_.end()) continue;
+    std::string list;
+    for (const auto& e : expected) list += (list.empty() ? "" : ", ") + e;
+    throw Error(where(kv.first) + ": unknown key '" + key + "' in " +
+                (path_.empty() ? "the document" : "'" + path_ + "'") +
+                (list.empty() ? "; remove it" : " (expected one of: " + list + ")"));
+  }
+}
+
+}  // namespace tptdg
