@@ -1,0 +1,60 @@
+#pragma once
+/// \file
+/// Output files appear complete or not at all: write to a temporary sibling, rename when done.
+
+#include <string>
+
+namespace tptdg::render {
+
+/// A temporary path next to `final_path` that becomes `final_path` on commit(). If the object is
+/// destroyed uncommitted (an exception, an early return), the temporary is removed. While it is
+/// alive, SIGINT and SIGTERM remove the temporary too before the process dies, so an interrupted
+/// run leaves no half-written file. The temporary may be a file or a directory.
+class AtomicOutput {
+ public:
+  /// Checks that the directory of `final_path` exists and is writable; throws tptdg::Error
+  /// ("cannot write 'DIR': ...; create it or choose another -o") if not.
+  explicit AtomicOutput(std::string final_path);
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+  /// Where to write; in the same directory as the final path, so rename() is atomic.
+  const std::string& temp_path() const { return temp_path_; }
+  const std::string& final_path() const { return final_path_; }
+
+  /// Renames the temporary onto the final path (replacing an existing file or directory).
+  void commit();
+
+ private:
+  std::string final_path_;
+  std::string temp_path_;
+  bool committed_ = false;
+};
+
+/// Makes SIGINT and SIGTERM print "interrupted: <what> not written" after cleanup; idempotent.
+void set_interrupt_message(const std::string& what);
+
+}  // namespace tptdg::render
+
+namespace tptdg::render {
+
+/// While one of these is alive, the first SIGINT or SIGTERM only sets a flag that the owner polls
+/// with interrupt_requested() (between frames, say) to stop cleanly and let AtomicOutput remove
+/// its temporary; a second signal, or a signal with no guard alive, removes the registered
+/// temporary files at once and ends the process with status 128 + signal.
+class CooperativeInterrupts {
+ public:
+  CooperativeInterrupts();
+  ~CooperativeInterrupts();
+  CooperativeInterrupts(const CooperativeInterrupts&) = delete;
+  CooperativeInterrupts& operator=(const CooperativeInterrupts&) = delete;
+};
+
+/// True once SIGINT or SIGTERM arrived under a CooperativeInterrupts guard.
+bool interrupt_requested();
+
+/// The signal number that set interrupt_requested(), or 0.
+int interrupt_signal();
+
+}  // namespace tptdg::render
