@@ -1,6 +1,19 @@
 add_library(tptdg_solver SHARED
   version.cpp
   yaml_reader.cpp
+  expression.cpp
+  expression_parser.cpp
+  tape.cpp
+  format.cpp
+  boundary.cpp
+  radial_curve.cpp
+  curve_projection.cpp
+  target.cpp
+  ellipse_target.cpp
+  expression_target.cpp
+  attack_point.cpp
+  attack_point_ipopt.cpp
+  game.cpp
 )
 add_library(tptdg::solver ALIAS tptdg_solver)
 set_target_properties(tptdg_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tptdg_solver

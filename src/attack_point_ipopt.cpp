@@ -1,0 +1,188 @@
+#include "attack_point_ipopt.hpp"
+
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpSolveStatistics.hpp>
+#include <coin/IpTNLP.hpp>
+
+#include <mutex>
+#include <sstream>
+
+namespace tptdg {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// One problem object is reused for every solve (its data change, its structure does not), so
+// Ipopt can re-solve with ReOptimizeTNLP and skip its set-up.
+class AttackProblem final : public Ipopt::TNLP {
+ public:
+  void set(const Target& target, const AttackObjective& f, const Vec2& start) {
+    target_ = &target;
+    f_ = f;
+    start_ = start;
+    have_solution = false;
+  }
+
+  Vec2 solution = Vec2::Zero();
+  bool have_solution = false;
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = 2;
+    m = 2;
+    nnz_jac_g = 4;
+    nnz_h_lag = 3;
+    index_style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
+    x_l[0] = x_l[1] = -1e20;
+    x_u[0] = x_u[1] = 1e20;
+    g_l[0] = g_u[0] = 0.0;  // h(z) = 0
+    g_l[1] = -1e20;         // |z - xE|^2 - gamma^2 |z - xP|^2 <= 0
+    g_u[1] = 0.0;
+    return true;
+  }
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
+                          Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    x[0] = start_.x();
+    x[1] = start_.y();
+    return true;
+  }
+  bool eval_f(Index, const Number* x, bool, Number& obj_value) override {
+    obj_value = f_.value({x[0], x[1]});
+    return std::isfinite(obj_value);
+  }
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad_f) override {
+    const Jet j = f_.jet({x[0], x[1]});
+    grad_f[0] = j.gradient.x();
+    grad_f[1] = j.gradient.y();
+    return is_finite(j.gradient);
+  }
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    const Vec2 z(x[0], x[1]);
+    g[0] = target_->h(z);
+    g[1] = (z - f_.evader).squaredNorm() - f_.gamma * f_.gamma * (z - f_.pursuer).squaredNorm();
+    return std::isfinite(g[0]);
+  }
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* i_row, Index* j_col,
+                  Number* values) override {
+    if (values == nullptr) {
+      const Index rows[4] = {0, 0, 1, 1}, cols[4] = {0, 1, 0, 1};
+      for (int k = 0; k < 4; ++k) {
+        i_row[k] = rows[k];
+        j_col[k] = cols[k];
+      }
+      return true;
+    }
+    const Vec2 z(x[0], x[1]);
+    const Vec2 gh = target_->jet(z).gradient;
+    const Vec2 gc = 2.0 * (z - f_.evader) - 2.0 * f_.gamma * f_.gamma * (z - f_.pursuer);
+    values[0] = gh.x();
+    values[1] = gh.y();
+    values[2] = gc.x();
+    values[3] = gc.y();
+    return is_finite(gh);
+  }
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index, Index* i_row, Index* j_col, Number* values) override {
+    if (values == nullptr) {  // lower triangle: (0,0), (1,0), (1,1)
+      i_row[0] = 0; j_col[0] = 0;
+      i_row[1] = 1; j_col[1] = 0;
+      i_row[2] = 1; j_col[2] = 1;
+      return true;
+    }
+    const Vec2 z(x[0], x[1]);
+    const Mat2 H = obj_factor * f_.jet(z).hessian + lambda[0] * target_->jet(z).hessian +
+                   lambda[1] * 2.0 * (1.0 - f_.gamma * f_.gamma) * Mat2::Identity();
+    values[0] = H(0, 0);
+    values[1] = H(1, 0);
+    values[2] = H(1, 1);
+    return std::isfinite(H.sum());
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    solution = {x[0], x[1]};
+    have_solution = true;
+  }
+
+ private:
+  const Target* target_ = nullptr;
+  AttackObjective f_{};
+  Vec2 start_ = Vec2::Zero();
+};
+
+std::mutex g_ipopt_mutex;
+
+struct Solver {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<AttackProblem> problem = new AttackProblem;
+  bool solved_once = false;
+};
+
+Solver& solver() {
+  static Solver s{[] {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> a = IpoptApplicationFactory();
+    a->Options()->SetIntegerValue("print_level", 0);
+    a->Options()->SetStringValue("sb", "yes");
+    a->Options()->SetNumericValue("tol", 1e-13);
+    a->Options()->SetNumericValue("constr_viol_tol", 1e-13);
+    a->Options()->SetIntegerValue("max_iter", 200);
+    // The start is the best of a dense boundary scan, already close to the optimum: a small
+    // fixed barrier parameter converges in 2-3 iterations where the defaults take 6. Ipopt 3.11
+    // calls getrusage() hundreds of times per iteration, so iterations are what cost here.
+    a->Options()->SetStringValue("mu_strategy", "monotone");
+    a->Options()->SetNumericValue("mu_init", 1e-6);
+    a->Options()->SetIntegerValue("mumps_mem_percent", 5);
+    std::istringstream no_options_file;  // ignore any ./ipopt.opt in the working directory
+    a->Initialize(no_options_file);
+    return a;
+  }()};
+  return s;
+}
+
+const char* describe(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "optimal";
+    case Ipopt::Solved_To_Acceptable_Level: return "acceptable";
+    case Ipopt::Infeasible_Problem_Detected: return "Ipopt: infeasible problem";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Ipopt: maximum iterations exceeded";
+    case Ipopt::Restoration_Failed: return "Ipopt: restoration failed";
+    case Ipopt::Error_In_Step_Computation: return "Ipopt: error in step computation";
+    case Ipopt::Invalid_Number_Detected: return "Ipopt: invalid number (NaN or Inf) in a function";
+    default: return "Ipopt: failed";
+  }
+}
+
+}  // namespace
+
+IpoptOutcome solve_attack_with_ipopt(const Target& target, const AttackObjective& f, const Vec2& start) {
+  std::lock_guard lock(g_ipopt_mutex);
+  Solver& s = solver();
+  s.problem->set(target, f, start);
+  const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = Ipopt::GetRawPtr(s.problem);
+  Ipopt::ApplicationReturnStatus status =
+      s.solved_once ? s.app->ReOptimizeTNLP(tnlp) : s.app->OptimizeTNLP(tnlp);
+  s.solved_once = true;
+  if (status != Ipopt::Solve_Succeeded) {
+    // Rare: retry with Ipopt's own adaptive barrier strategy from the same start.
+    s.app->Options()->SetStringValue("mu_strategy", "adaptive");
+    s.app->Options()->SetNumericValue("mu_init", 0.1);
+    s.problem->set(target, f, start);
+    status = s.app->OptimizeTNLP(tnlp);
+    s.app->Options()->SetStringValue("mu_strategy", "monotone");
+    s.app->Options()->SetNumericValue("mu_init", 1e-6);
+  }
+  Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = s.app;
+  IpoptOutcome out;
+  out.point = s.problem->have_solution ? s.problem->solution : start;
+  out.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  out.status = describe(status);
+  if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
+  return out;
+}
+
+}  // namespace tptdg

@@ -1,0 +1,61 @@
+#include "tptdg/boundary.hpp"
+
+#include <algorithm>
+
+namespace tptdg {
+
+void BoundaryCurve::build(std::vector<Corner> corners) {
+  corners_ = std::move(corners);
+  constexpr int m = k_reference_samples;
+  reference_.resize(m);
+  for (int j = 0; j < m; ++j) {
+    const double s = static_cast<double>(j) / m;
+    const BoundaryPoint b = at(s);
+    reference_[j] = {s, b.point, b.normal};
+  }
+  arc_.assign(m + 1, 0.0);
+  double max_chord = 0.0;
+  for (int j = 0; j < m; ++j) {
+    const double chord = (reference_[(j + 1) % m].point - reference_[j].point).norm();
+    max_chord = std::max(max_chord, chord);
+    arc_[j + 1] = arc_[j] + chord;
+  }
+  length_ = arc_[m];
+
+  Vec2 lo = reference_[0].point, hi = lo;
+  for (const auto& r : reference_) {
+    lo = lo.cwiseMin(r.point);
+    hi = hi.cwiseMax(r.point);
+  }
+  const Vec2 centre = 0.5 * (lo + hi);
+  double radius = 0.0;
+  for (const auto& r : reference_) radius = std::max(radius, (r.point - centre).norm());
+  // Between reference points the curve strays at most about a chord from them.
+  disk_ = {centre, radius + max_chord};
+
+  samples_ = sample(k_seed_samples);
+}
+
+double BoundaryCurve::parameter_at_length(double length) const {
+  constexpr int m = k_reference_samples;
+  length -= std::floor(length / length_) * length_;
+  const auto it = std::upper_bound(arc_.begin(), arc_.end(), length);
+  const int j = std::clamp(static_cast<int>(it - arc_.begin()) - 1, 0, m - 1);
+  const double span = arc_[j + 1] - arc_[j];
+  const double f = span > 0.0 ? (length - arc_[j]) / span : 0.0;
+  return (j + f) / m;
+}
+
+std::vector<BoundarySample> BoundaryCurve::sample(int count) const {
+  count = std::max(count, 3);
+  std::vector<BoundarySample> out;
+  out.reserve(count);
+  for (int i = 0; i < count; ++i) {
+    const double s = parameter_at_length(length_ * i / count);
+    const BoundaryPoint b = at(s);
+    out.push_back({s, b.point, b.normal});
+  }
+  return out;
+}
+
+}  // namespace tptdg

@@ -1,0 +1,90 @@
+#include "curve_projection.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "boundary_newton.hpp"
+
+namespace tptdg {
+namespace {
+
+// Newton's method for the nearest point: a stationary point of |z - c|^2 / 2 on the boundary
+// whose outward normal points at c.
+std::optional<Vec2> newton_projection(const Target& target, const Vec2& c, const Vec2& z,
+                                      double max_step, double tolerance) {
+  const auto phi = [&c](const Vec2& p) { return Jet{0.5 * (p - c).squaredNorm(), p - c, Mat2::Identity()}; };
+  const auto result = boundary_newton(target, phi, z, max_step, tolerance);
+  // The step was tiny, so the last gradient still tells the side of the normal.
+  if (!result || result->target_gradient.dot(c - result->point) <= 0.0) return std::nullopt;
+  return result->point;
+}
+
+// Golden section on the curve parameter: slow, but needs no derivatives, so it also finds a
+// nearest point at a corner.
+double golden_projection(const BoundaryCurve& curve, const Vec2& c, double a, double b) {
+  const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
+  auto f = [&](double s) { return (curve.at(s).point - c).squaredNorm(); };
+  double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
+  double f1 = f(x1), f2 = f(x2);
+  for (int k = 0; k < 100 && b - a > 1e-16; ++k) {
+    if (f1 < f2) { b = x2; x2 = x1; f2 = f1; x1 = b - phi * (b - a); f1 = f(x1); }
+    else { a = x1; x1 = x2; f1 = f2; x2 = a + phi * (b - a); f2 = f(x2); }
+  }
+  return 0.5 * (a + b);
+}
+
+}  // namespace
+
+CurveProjection project_onto_curve(const Target& target, const BoundaryCurve& curve, const Vec2& c) {
+  const auto& samples = curve.samples();
+  constexpr int n = BoundaryCurve::k_seed_samples;
+  std::array<double, n> d2;
+  for (int i = 0; i < n; ++i) d2[i] = (samples[i].point - c).squaredNorm();
+  const double spacing = curve.length() / n;
+  const double scale = curve.bounding_disk().second + (c - curve.bounding_disk().first).norm();
+  const double tolerance = 1e-15 * scale;
+  const double d_min = std::sqrt(*std::min_element(d2.begin(), d2.end()));
+
+  // Every sampled local minimum that could hide the nearest point is refined (one for a convex
+  // part, more for a curve that bends inward).
+  CurveProjection best{samples[0].point, std::numeric_limits<double>::infinity()};
+  for (int i = 0; i < n; ++i) {
+    const double prev = d2[(i + n - 1) % n], next = d2[(i + 1) % n];
+    if (!(d2[i] <= prev && d2[i] <= next)) continue;
+    const double di = std::sqrt(d2[i]);
+    if (di > d_min + 2.0 * spacing) continue;
+    // Start from the vertex of the parabola through the three squared distances around the
+    // sampled minimum, interpolating the points the same way: much closer than the sample.
+    const Vec2& pa = samples[(i + n - 1) % n].point;
+    const Vec2& pb = samples[i].point;
+    const Vec2& pc = samples[(i + 1) % n].point;
+    const double curvature = prev - 2.0 * d2[i] + next;
+    const double tau = curvature > 0.0 ? std::clamp(0.5 * (prev - next) / curvature, -1.0, 1.0) : 0.0;
+    const Vec2 z = pb + 0.5 * tau * (pc - pa) + 0.5 * tau * tau * (pa - 2.0 * pb + pc);
+    std::optional<Vec2> refined = newton_projection(target, c, z, 2.0 * spacing, tolerance);
+    if (!refined || (*refined - c).norm() > di + tolerance) {
+      const double s0 = samples[(i + n - 1) % n].s, s1 = samples[(i + 1) % n].s;
+      const double s = golden_projection(curve, c, s0, s1 < s0 ? s1 + 1.0 : s1);
+      refined = curve.at(s).point;
+    }
+    const double d = (*refined - c).norm();
+    if (d < best.distance) best = {*refined, d};
+  }
+  return best;
+}
+
+Projection project_onto_boundary(const Target& target, const Vec2& c) {
+  if (target.h(c) <= 0.0) return {c, 0.0, true};
+  Projection best{c, std::numeric_limits<double>::infinity(), false};
+  for (const auto& curve : target.boundary()) {
+    const auto& [centre, radius] = curve->bounding_disk();
+    if ((c - centre).norm() - radius >= best.distance) continue;  // this part cannot be nearer
+    const CurveProjection p = project_onto_curve(target, *curve, c);
+    if (p.distance < best.distance) best = {p.point, p.distance, false};
+  }
+  return best;
+}
+
+}  // namespace tptdg

@@ -1,0 +1,23 @@
+#pragma once
+// Nearest point of a boundary curve of a smooth target to a point outside it.
+
+#include "tptdg/boundary.hpp"
+#include "tptdg/target.hpp"
+
+namespace tptdg {
+
+/// The nearest point of `curve` (a boundary curve of `target`) to c, seeded from the curve's
+/// samples, refined by Newton's method on the optimality system
+///   h(z) = 0,  grad h(z) x (c - z) = 0
+/// and, where Newton cannot certify its answer (near a singular boundary point), by golden
+/// section on the curve parameter.
+struct CurveProjection {
+  Vec2 point;
+  double distance = 0.0;
+};
+CurveProjection project_onto_curve(const Target& target, const BoundaryCurve& curve, const Vec2& c);
+
+/// The global nearest point of Omega to c, over all boundary curves of `target`.
+Projection project_onto_boundary(const Target& target, const Vec2& c);
+
+}  // namespace tptdg

@@ -1,0 +1,45 @@
+#include "tptdg/expression.hpp"
+
+#include <sstream>
+
+#include "expression_parser.hpp"
+#include "tape.hpp"
+
+namespace tptdg {
+
+Expression Expression::parse(const std::string& text) {
+  const detail::Coordinates c;
+  const GiNaC::ex h = detail::parse_expression(text, c);
+  const GiNaC::ex hx = h.diff(c.x), hy = h.diff(c.y);
+  const GiNaC::ex hxx = hx.diff(c.x), hxy = hx.diff(c.y), hyy = hy.diff(c.y);
+
+  Expression e;
+  e.text_ = text;
+  std::ostringstream d;
+  d << "dh/dx = " << hx << "; dh/dy = " << hy << "; d2h/dx2 = " << hxx << "; d2h/dxdy = " << hxy
+    << "; d2h/dy2 = " << hyy;
+  e.derivatives_ = d.str();
+  e.value_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h}, c);
+  e.jet_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h, hx, hy, hxx, hxy, hyy}, c);
+  return e;
+}
+
+double Expression::value(const Vec2& z) const {
+  double v = 0.0;
+  value_tape_->evaluate(z.x(), z.y(), &v);
+  return v;
+}
+
+Jet Expression::jet(const Vec2& z) const {
+  double v[6];
+  jet_tape_->evaluate(z.x(), z.y(), v);
+  Jet j;
+  j.value = v[0];
+  j.gradient = {v[1], v[2]};
+  j.hessian << v[3], v[4], v[4], v[5];
+  return j;
+}
+
+std::string Expression::derivatives_text() const { return derivatives_; }
+
+}  // namespace tptdg

@@ -1,0 +1,20 @@
+#pragma once
+// Text -> GiNaC expression in the symbols x and y, with column-accurate errors.
+
+#include <ginac/ginac.h>
+
+#include <string>
+
+namespace tptdg::detail {
+
+/// The two coordinates as GiNaC real symbols, shared by the parser and the tape compiler.
+struct Coordinates {
+  GiNaC::realsymbol x{"x"};
+  GiNaC::realsymbol y{"y"};
+};
+
+/// Parses `text` (numbers, x, y, pi, + - * / ^, parentheses, sqrt exp log sin cos tan abs).
+/// Decimal literals become exact rationals. Throws tptdg::Error naming the column.
+GiNaC::ex parse_expression(const std::string& text, const Coordinates& coordinates);
+
+}  // namespace tptdg::detail

@@ -1,0 +1,298 @@
+// A target given by h(x, y) as text, with the load-time checks: non-empty, bounded (errors),
+// convex with a smooth boundary (warnings), and the extra parts of a non-convex set.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "radial_curve.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/expression.hpp"
+#include "tptdg/format.hpp"
+#include <Eigen/LU>
+
+#include "tptdg/target.hpp"
+
+namespace tptdg {
+namespace {
+
+// Moves from a point with h < 0 towards a minimum of h (damped Newton, gradient steps where the
+// Hessian is not positive definite), so that the interior point sits well inside. h only falls.
+Vec2 deepen(const Expression& e, Vec2 z, double max_step) {
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    const Jet j = e.jet(z);
+    Vec2 step = -j.gradient;
+    if (j.hessian.determinant() > 0.0 && j.hessian(0, 0) > 0.0) step = -j.hessian.inverse() * j.gradient;
+    if (!is_finite(step) || step.norm() == 0.0) break;
+    if (step.norm() > max_step) step *= max_step / step.norm();
+    bool moved = false;
+    for (int k = 0; k < 30 && !moved; ++k, step *= 0.5) {
+      const double v = e.value(z + step);
+      if (v < j.value) {
+        z += step;
+        moved = true;
+      }
+    }
+    if (!moved || step.norm() < 1e-12 * max_step) break;
+  }
+  return z;
+}
+
+struct InteriorSearch {
+  Vec2 point;
+  double scale;  // half-width of the search box where it was found
+};
+
+// A point with h < 0: the best of nested grids around the origin, then deepened.
+InteriorSearch find_interior_point(const Expression& e) {
+  constexpr int k_grid = 40;
+  double best_value = std::numeric_limits<double>::infinity();
+  Vec2 best = Vec2::Zero();
+  double half_width = 1.0;
+  for (; half_width <= 1024.0; half_width *= 4.0) {
+    for (int i = 0; i <= k_grid; ++i) {
+      for (int j = 0; j <= k_grid; ++j) {
+        const Vec2 z(half_width * (2.0 * i / k_grid - 1.0), half_width * (2.0 * j / k_grid - 1.0));
+        const double v = e.value(z);
+        if (v < best_value) {
+          best_value = v;
+          best = z;
+        }
+      }
+    }
+    if (best_value < 0.0) break;
+  }
+  half_width = std::min(half_width, 1024.0);
+  const Vec2 deepest = deepen(e, best, half_width / 4.0);
+  const double v = e.value(deepest);
+  if (!(v < 0.0)) {
+    throw Error("target is empty: h(x, y) = " + e.text() + " is >= 0 at every point searched " +
+                "(|x|, |y| <= 1024); its smallest value found is " + format_number(std::min(v, best_value)) +
+                " at " + format_point(v <= best_value ? deepest : best, 4) +
+                "; h must be negative inside the target");
+  }
+  return {deepest, half_width};
+}
+
+// Area centroid of a closed polygon.
+Vec2 centroid(const std::vector<BoundarySample>& ring) {
+  double area = 0.0;
+  Vec2 c = Vec2::Zero();
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2& a = ring[i].point;
+    const Vec2& b = ring[(i + 1) % ring.size()].point;
+    const double w = cross(a, b);
+    area += w;
+    c += w * (a + b);
+  }
+  return std::abs(area) > 0.0 ? Vec2(c / (3.0 * area)) : ring.front().point;
+}
+
+class ExpressionTarget final : public Target {
+ public:
+  ExpressionTarget(Expression e, const TargetOptions& options) : e_(std::move(e)) {
+    Vec2 origin;
+    double scale = 1.0;
+    if (options.interior_point) {
+      origin = *options.interior_point;
+      const double v = e_.value(origin);
+      if (!(v < 0.0)) {
+        throw Error("target.interior_point " + format_point(origin) + " is not inside the target (h = " +
+                    format_number(v) + "); give a point where h < 0, or leave it out to search");
+      }
+      scale = std::max(1.0, origin.norm());
+    } else {
+      const InteriorSearch found = find_interior_point(e_);
+      origin = found.point;
+      scale = found.scale;
+    }
+    auto main = std::make_unique<RadialCurve>(*this, origin, scale);
+    // Rays from the centroid sample the part more evenly than rays from wherever h is smallest.
+    const Vec2 c = centroid(main->reference());
+    if (!options.interior_point && e_.value(c) < 0.0 && main->contains(c, -1e-3)) {
+      main = std::make_unique<RadialCurve>(*this, c, main->length() / 6.0);
+    }
+    interior_ = main->origin();
+    boundary_.push_back(std::move(main));
+    find_other_parts();
+    check_curvature();
+    finish_construction();
+    if (options.strict && !warnings_.empty()) {
+      throw Error(warnings_.front() + " (an error under --strict; drop --strict to solve anyway)");
+    }
+  }
+
+  double h(const Vec2& z) const override { return e_.value(z); }
+  Jet jet(const Vec2& z) const override { return e_.jet(z); }
+  std::string description() const override { return "h(x, y) = " + e_.text(); }
+
+ private:
+  const RadialCurve& curve(std::size_t i) const { return static_cast<const RadialCurve&>(*boundary_[i]); }
+
+  // Parts of {h <= 0} outside the main one, from a grid over the main part's neighbourhood;
+  // each becomes one more boundary curve and a warning.
+  void find_other_parts() {
+    const RadialCurve& main = curve(0);
+    Vec2 lo = main.reference().front().point, hi = lo;
+    for (const auto& r : main.reference()) {
+      lo = lo.cwiseMin(r.point);
+      hi = hi.cwiseMax(r.point);
+    }
+    const double extent = (hi - lo).maxCoeff();
+    lo -= Vec2::Constant(extent);
+    hi += Vec2::Constant(extent);
+    constexpr int n = 384;
+    const Vec2 step = (hi - lo) / n;
+    auto point = [&](int i, int j) { return Vec2(lo.x() + i * step.x(), lo.y() + j * step.y()); };
+
+    // 1 = h < 0 outside every part found so far.
+    std::vector<char> outside((n + 1) * (n + 1), 0);
+    Vec2 hole(0, 0);
+    bool has_hole = false;
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; j <= n; ++j) {
+        const Vec2 q = point(i, j);
+        const double v = e_.value(q);
+        if (v < 0.0 && !main.contains(q, 1e-4)) outside[i * (n + 1) + j] = 1;
+        if (v > 0.0 && !has_hole && main.contains(q, -1e-3)) {
+          hole = q;
+          has_hole = true;
+        }
+      }
+    }
+    if (has_hole) {
+      warnings_.push_back("target is not convex: h > 0 at " + format_point(hole, 3) +
+                          ", inside the main part of {h <= 0} (a hole or a dent)");
+    }
+    // Flood fill each cluster of outside points; the cluster's lowest point seeds a new part.
+    std::vector<char> seen(outside.size(), 0);
+    for (int start = 0; start < static_cast<int>(outside.size()); ++start) {
+      if (!outside[start] || seen[start]) continue;
+      std::queue<int> queue;
+      queue.push(start);
+      seen[start] = 1;
+      Vec2 lowest = point(start / (n + 1), start % (n + 1));
+      double lowest_value = e_.value(lowest);
+      while (!queue.empty()) {
+        const int k = queue.front();
+        queue.pop();
+        const int i = k / (n + 1), j = k % (n + 1);
+        const double v = e_.value(point(i, j));
+        if (v < lowest_value) {
+          lowest_value = v;
+          lowest = point(i, j);
+        }
+        for (int di = -1; di <= 1; ++di) {
+          for (int dj = -1; dj <= 1; ++dj) {
+            const int a = i + di, b = j + dj;
+            if (a < 0 || b < 0 || a > n || b > n) continue;
+            const int m = a * (n + 1) + b;
+            if (outside[m] && !seen[m]) {
+              seen[m] = 1;
+              queue.push(m);
+            }
+          }
+        }
+      }
+      if (std::any_of(boundary_.begin(), boundary_.end(),
+                      [&](const auto& c) { return static_cast<const RadialCurve&>(*c).contains(lowest, 1e-4); })) {
+        continue;
+      }
+      add_part(deepen(e_, lowest, step.norm()), step.norm());
+    }
+  }
+
+  void add_part(const Vec2& seed, double grid_step) {
+    auto part = std::make_unique<RadialCurve>(*this, seed, grid_step);
+    const Vec2 c = centroid(part->reference());
+    if (e_.value(c) < 0.0 && part->contains(c, -1e-3)) {
+      part = std::make_unique<RadialCurve>(*this, c, part->length() / 6.0);
+    }
+    // Where the two parts come closest: a shared point means they touch.
+    double gap = std::numeric_limits<double>::infinity();
+    Vec2 touch = Vec2::Zero();
+    for (const auto& a : part->reference()) {
+      for (const auto& b : boundary_.front()->reference()) {
+        const double d = (a.point - b.point).norm();
+        if (d < gap) {
+          gap = d;
+          touch = 0.5 * (a.point + b.point);
+        }
+      }
+    }
+    const Vec2 where = centroid(part->reference());
+    std::string message = "target is not convex: a second lobe of {h <= 0} near " + format_point(where, 2);
+    const double size = boundary_.front()->length() / std::numbers::pi;
+    if (gap < 1e-2 * size) {
+      // Snap to the singular point where the parts meet, if one was found.
+      for (const auto& corner : boundary_.front()->corners()) {
+        if ((corner.point - touch).norm() < 2e-2 * size) touch = corner.point;
+      }
+      message += " touches the main one at " + format_point(touch, 2, 1e-9 * size);
+      if (e_.jet(touch).gradient.norm() < 1e-6 * mean_gradient(*boundary_.front())) {
+        message += ", where grad h = 0";
+      }
+    } else {
+      message += ", apart from the main one";
+    }
+    warnings_.push_back(message);
+    touching_points_.push_back(touch);
+    boundary_.push_back(std::move(part));
+  }
+
+  double mean_gradient(const BoundaryCurve& c) const {
+    double sum = 0.0;
+    for (const auto& r : c.reference()) sum += e_.jet(r.point).gradient.norm();
+    return sum / static_cast<double>(c.reference().size());
+  }
+
+  // Curvature of the level set, (hy^2 hxx - 2 hx hy hxy + hx^2 hyy) / |grad h|^3, must not be
+  // negative; singular points (corners) are reported unless a touching lobe explained them.
+  void check_curvature() {
+    const double size = boundary_.front()->length() / std::numbers::pi;
+    for (std::size_t k = 0; k < boundary_.size(); ++k) {
+      const BoundaryCurve& c = *boundary_[k];
+      double worst = 0.0;
+      Vec2 worst_at = Vec2::Zero();
+      for (const auto& r : c.reference()) {
+        bool near_corner = false;
+        for (const auto& corner : c.corners()) near_corner |= (corner.point - r.point).norm() < 0.02 * size;
+        if (near_corner) continue;
+        const Jet j = e_.jet(r.point);
+        const double hx = j.gradient.x(), hy = j.gradient.y();
+        const double g = j.gradient.norm();
+        const double kappa = (hy * hy * j.hessian(0, 0) - 2.0 * hx * hy * j.hessian(0, 1) +
+                              hx * hx * j.hessian(1, 1)) / (g * g * g);
+        if (kappa * size < worst) {
+          worst = kappa * size;
+          worst_at = r.point;
+        }
+      }
+      if (worst < -1e-6) {
+        warnings_.push_back("target is not convex: its boundary curves inward near " +
+                            format_point(worst_at, 3));
+      }
+      for (const auto& corner : c.corners()) {
+        const bool explained = std::any_of(touching_points_.begin(), touching_points_.end(),
+                                           [&](const Vec2& t) { return (t - corner.point).norm() < 1e-6 * size; });
+        if (!explained) {
+          warnings_.push_back("target boundary is not smooth at " + format_point(corner.point, 3, 1e-9 * size) +
+                              ": grad h = 0 there");
+        }
+      }
+    }
+  }
+
+  Expression e_;
+  std::vector<Vec2> touching_points_;
+};
+
+}  // namespace
+
+std::shared_ptr<const Target> make_expression_target(const std::string& expression,
+                                                     const TargetOptions& options) {
+  return std::make_shared<ExpressionTarget>(Expression::parse(expression), options);
+}
+
+}  // namespace tptdg

@@ -1,0 +1,46 @@
+#pragma once
+/// \file
+/// The optimal attack point x+ (MATH.md, "Attack game of degree"): the global minimiser of
+///   f(z) = -|z - xP| + |z - xE| / gamma   subject to   h(z) = 0,  |z - xE| <= gamma |z - xP|.
+
+#include <string>
+
+#include "tptdg/target.hpp"
+
+namespace tptdg {
+
+/// Which local solver refines the minimiser found by the boundary scan.
+enum class AttackSolver {
+  ipopt,   ///< Ipopt (interior point, exact Hessian): the solver of record; ~ms per call
+  newton,  ///< Newton's method on the optimality system on the boundary; ~us per call
+};
+
+/// Parses "ipopt" or "newton" (also "fast"); throws tptdg::Error naming the choices otherwise.
+AttackSolver parse_attack_solver(const std::string& name);
+/// "ipopt" or "newton".
+const char* to_string(AttackSolver solver);
+
+/// The attack point and how it was found.
+struct AttackPoint {
+  Vec2 point;                 ///< x+
+  double objective = 0.0;     ///< f(x+), <= 0
+  AttackSolver solver = AttackSolver::ipopt;
+  bool converged = false;     ///< the local solver met its tolerance at a feasible point
+  int local_minima = 0;       ///< local minima of f seen in the boundary scan (each refined)
+  int iterations = 0;         ///< iterations of the local solver on the winning seed
+  std::string status;         ///< "optimal", or what went wrong
+};
+
+/// Solves for x+ globally: scans every boundary curve (k_scan_points per curve, plus corners),
+/// refines every sampled local minimum of f with Newton's method, and, for AttackSolver::ipopt,
+/// solves again with Ipopt from the best scan point and returns Ipopt's answer. Needs a state in
+/// the attack set (some boundary point with f <= 0); otherwise status says so and converged is
+/// false. Ipopt calls are serialised internally (Ipopt is not thread-safe); the newton solver is
+/// safe to call from several threads.
+AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const Vec2& evader,
+                               double gamma, AttackSolver solver);
+
+/// Points per boundary curve in the scan that seeds the local solvers.
+inline constexpr int k_attack_scan_points = 512;
+
+}  // namespace tptdg

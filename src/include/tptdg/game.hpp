@@ -1,0 +1,74 @@
+#pragma once
+/// \file
+/// The game of kind (barrier B, winner) and the games of degree (capture and attack: value,
+/// terminal point, optimal strategies), MATH.md "Game of kind" to "Attack game of degree".
+
+#include <string>
+#include <vector>
+
+#include "tptdg/apollonius.hpp"
+#include "tptdg/attack_point.hpp"
+#include "tptdg/target.hpp"
+
+namespace tptdg {
+
+enum class Winner { pursuer, evader };
+enum class GameKind { capture, attack };
+const char* to_string(Winner w);
+const char* to_string(GameKind g);
+
+/// Positions of both players, in length units.
+struct GameState {
+  Vec2 pursuer;
+  Vec2 evader;
+};
+
+/// Maximum speeds in length units per time unit; the evader must be slower.
+struct Speeds {
+  double pursuer = 1.0;
+  double evader = 0.5;
+  double gamma() const { return evader / pursuer; }
+};
+
+/// Throws tptdg::Error unless both speeds are finite and positive and the evader is slower.
+void validate_speeds(const Speeds& speeds);
+/// Throws tptdg::Error unless both positions are finite and distinct.
+void validate_state(const GameState& state);
+
+/// B(x) = dist(C, Omega) - R (MATH.md): > 0 in the capture set, <= 0 in the attack set.
+double barrier(const Target& target, const GameState& state, double gamma);
+
+/// The solution of the game at one state.
+struct GameSolution {
+  double gamma = 0.0;
+  ApolloniusCircle apollonius;
+  Projection projection;            ///< of the Apollonius centre onto the target
+  double barrier = 0.0;             ///< B
+  Winner winner = Winner::pursuer;  ///< pursuer iff B > 0
+  GameKind game = GameKind::capture;
+  /// Capture game: Vc = dist(x*, Omega) = B. Attack game: Va = |x+ - xP| - |x+ - xE| / gamma,
+  /// the pursuer's distance to x+ when the evader arrives there.
+  double value = 0.0;
+  Vec2 point;                       ///< x* (capture game) or x+ (attack game)
+  Vec2 u_pursuer, u_evader;         ///< optimal headings (unit vectors; zero where undefined)
+  double terminal_time = 0.0;       ///< time to reach `point` under optimal play
+  AttackPoint attack;               ///< how x+ was found (attack game only)
+  std::vector<std::string> warnings;
+};
+
+/// How solve_game works.
+struct SolveOptions {
+  AttackSolver attack_solver = AttackSolver::ipopt;
+};
+
+/// Solves the game at `state`. Validates speeds and state (tptdg::Error). An evader that starts
+/// inside the target has already attacked: game attack, point = xE, value = |xE - xP|, with a
+/// warning. The target's own warnings are included.
+GameSolution solve_game(const Target& target, const GameState& state, const Speeds& speeds,
+                        const SolveOptions& options = {});
+
+/// The value V (Vc or Va) alone, for finite differences: cheaper than solve_game with the
+/// newton attack solver.
+double game_value(const Target& target, const GameState& state, double gamma);
+
+}  // namespace tptdg

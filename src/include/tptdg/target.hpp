@@ -1,0 +1,83 @@
+#pragma once
+/// \file
+/// The target set Omega = { z : h(z) <= 0 }: h with derivatives, the nearest-point projection,
+/// the boundary as closed curves, an interior point, and what the load-time checks found.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tptdg/boundary.hpp"
+#include "tptdg/jet.hpp"
+
+namespace tptdg {
+
+/// The nearest point of the target to a query point.
+struct Projection {
+  Vec2 point;             ///< nearest point of Omega (the query itself when inside)
+  double distance = 0.0;  ///< |point - query|; 0 inside
+  bool inside = false;    ///< the query point lies in Omega (h <= 0)
+};
+
+/// How an expression target is loaded.
+struct TargetOptions {
+  /// A point with h < 0, used instead of searching for one.
+  std::optional<Vec2> interior_point;
+  /// Turn the non-convexity and singular-boundary warnings into errors.
+  bool strict = false;
+};
+
+/// A compact target set. Built once (with its checks), then immutable and safe to share between
+/// threads. Lengths are in scenario units.
+class Target {
+ public:
+  virtual ~Target();
+
+  /// h(z): negative inside, zero on the boundary, positive outside.
+  virtual double h(const Vec2& z) const = 0;
+  /// h with its exact gradient and Hessian.
+  virtual Jet jet(const Vec2& z) const = 0;
+  /// The global nearest point of Omega to `c`, exact to about 1e-12 relative to the target size.
+  virtual Projection project(const Vec2& c) const;
+  /// One line saying what the target is ("circle centre (0, 0) radius 1", "h(x, y) = ...").
+  virtual std::string description() const = 0;
+
+  /// The boundary: one closed curve per connected part of Omega, the main part first.
+  const std::vector<std::unique_ptr<BoundaryCurve>>& boundary() const { return boundary_; }
+  /// A point strictly inside the main part.
+  const Vec2& interior_point() const { return interior_; }
+  /// Diameter of the target (largest extent of its boundary samples).
+  double size() const { return size_; }
+  /// Smallest axis-aligned box holding the boundary samples: {min, max}.
+  const std::pair<Vec2, Vec2>& bounding_box() const { return box_; }
+  /// False when the checks found Omega non-convex or its boundary non-smooth.
+  bool is_convex() const { return warnings_.empty(); }
+  /// What the load-time checks found (non-convexity, singular boundary points), one line each.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+ protected:
+  /// Subclasses fill the boundary and the interior point, then call finish_construction().
+  void finish_construction();
+
+  std::vector<std::unique_ptr<BoundaryCurve>> boundary_;
+  Vec2 interior_ = Vec2::Zero();
+  std::vector<std::string> warnings_;
+
+ private:
+  double size_ = 0.0;
+  std::pair<Vec2, Vec2> box_;
+};
+
+/// h(x, y) given as text. Checks that Omega is non-empty and bounded (else throws tptdg::Error),
+/// and that it is convex with a smooth boundary (else warnings(); a tptdg::Error under strict).
+std::shared_ptr<const Target> make_expression_target(const std::string& expression,
+                                                     const TargetOptions& options = {});
+/// The disk |z - center| <= radius; radius > 0, else tptdg::Error.
+std::shared_ptr<const Target> make_circle_target(const Vec2& center, double radius);
+/// The ellipse with semi-axes (a, b) > 0 along its own axes, rotated counter-clockwise by
+/// `rotation_deg` degrees about `center`.
+std::shared_ptr<const Target> make_ellipse_target(const Vec2& center, const Vec2& semi_axes,
+                                                  double rotation_deg);
+
+}  // namespace tptdg

@@ -1,0 +1,173 @@
+#include "radial_curve.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "tptdg/error.hpp"
+#include "tptdg/target.hpp"
+
+namespace tptdg {
+namespace {
+
+constexpr double k_two_pi = 2.0 * std::numbers::pi;
+
+Vec2 direction(double theta) { return {std::cos(theta), std::sin(theta)}; }
+
+}  // namespace
+
+RadialCurve::RadialCurve(const Target& target, const Vec2& origin, double typical_radius)
+    : target_(target), origin_(origin), typical_radius_(typical_radius) {
+  constexpr int m = k_reference_samples;
+  radii_.resize(m);
+  double step = typical_radius / 32.0;
+  for (int j = 0; j < m; ++j) {
+    const double theta = k_two_pi * j / m;
+    const std::optional<double> r = first_crossing(direction(theta), step);
+    if (!r) {
+      std::ostringstream msg;
+      const Vec2 u = direction(theta);
+      msg.precision(3);
+      msg << "target is unbounded: h stays <= 0 along the ray from (" << origin.x() << ", "
+          << origin.y() << ") in direction (" << u.x() << ", " << u.y() << ") beyond distance "
+          << k_max_radius << "; the target set {h <= 0} must be bounded";
+      throw Error(msg.str());
+    }
+    radii_[j] = *r;
+    step = *r / 32.0;
+  }
+  build(find_corners());
+}
+
+// The first root of g(t) = h(o + t u). The march steps by half the first-order distance to the
+// zero set, -h / |grad h| (sphere tracing), between 1e-4 and 1 times `step`, so it slows down
+// near any part of the boundary and does not jump over a thin sliver of the outside.
+std::optional<double> RadialCurve::first_crossing(const Vec2& u, double step) const {
+  const double min_step = 1e-4 * step * 32.0;
+  double lo = 0.0;
+  double t = 0.0;
+  for (int k = 0;; ++k) {
+    const Jet j = target_.jet(origin_ + t * u);
+    if (j.value >= 0.0) return refine(u, lo, t, 0.5 * (lo + t));
+    lo = t;
+    const double distance = -j.value / j.gradient.norm();
+    const double max_step = k < 64 ? step : step * std::pow(1.25, k - 64);  // far out: speed up
+    t += std::clamp(0.5 * distance, min_step, max_step);
+    if (t > k_max_radius) return std::nullopt;
+  }
+}
+
+// Safeguarded Newton on g(t) = h(o + t u) in a bracket g(lo) < 0 <= g(hi): a Newton step when it
+// stays inside the bracket, bisection otherwise.
+double RadialCurve::refine(const Vec2& u, double lo, double hi, double guess) const {
+  double t = (guess > lo && guess < hi) ? guess : 0.5 * (lo + hi);
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const Jet j = target_.jet(origin_ + t * u);
+    if (j.value == 0.0) return t;
+    if (j.value < 0.0) lo = t; else hi = t;
+    const double slope = j.gradient.dot(u);
+    const double newton = slope > 0.0 ? t - j.value / slope : lo - 1.0;
+    const double next = (newton > lo && newton < hi) ? newton : 0.5 * (lo + hi);
+    if (std::abs(next - t) <= 2e-16 * t || hi - lo <= 4e-16 * hi) return next;
+    t = next;
+  }
+  return t;
+}
+
+double RadialCurve::interpolated_radius(double s) const {
+  constexpr int m = k_reference_samples;
+  const double x = wrap_parameter(s) * m;
+  const int j = std::min(static_cast<int>(x), m - 1);
+  const double f = x - j;
+  return (1.0 - f) * radii_[j] + f * radii_[(j + 1) % m];
+}
+
+// The crossing of the ray at s, bracketed from the reference rays on either side: start just
+// inside the nearer of their crossings and march out in steps finer than their difference, so
+// the first crossing is found even where the set is not star-shaped beyond it.
+double RadialCurve::crossing_near(double s) const {
+  constexpr int m = k_reference_samples;
+  const double x = wrap_parameter(s) * m;
+  const int j = std::min(static_cast<int>(x), m - 1);
+  const double r0 = radii_[j], r1 = radii_[(j + 1) % m];
+  const Vec2 u = direction(k_two_pi * wrap_parameter(s));
+  auto g = [&](double t) { return target_.h(origin_ + t * u); };
+  double lo = std::min(r0, r1) * (1.0 - 1e-4);
+  while (g(lo) >= 0.0) lo *= 0.5;  // only where the part bends inward between the rays
+  double stride = (std::abs(r1 - r0) + 1e-4 * std::max(r0, r1)) / 4.0;
+  double hi = lo + stride;
+  for (int k = 0; g(hi) < 0.0; ++k) {
+    // Construction proved the part bounded; the cap only guards against a NaN-valued h.
+    if (hi > k_max_radius) return interpolated_radius(s);
+    lo = hi;
+    if (k > 64) stride *= 2.0;
+    hi += stride;
+  }
+  return refine(u, lo, hi, interpolated_radius(s));
+}
+
+BoundaryPoint RadialCurve::at(double s) const {
+  s = wrap_parameter(s);
+  const double theta = k_two_pi * s;
+  const Vec2 p = origin_ + crossing_near(s) * direction(theta);
+  const Vec2 g = target_.jet(p).gradient;
+  const double gn = g.norm();
+  // At a singular point (grad h = 0) the radial direction stands in for the normal.
+  return {p, gn > 0.0 ? Vec2(g / gn) : direction(theta)};
+}
+
+bool RadialCurve::contains(const Vec2& q, double tolerance) const {
+  const Vec2 d = q - origin_;
+  double theta = std::atan2(d.y(), d.x());
+  if (theta < 0.0) theta += k_two_pi;
+  return d.norm() <= interpolated_radius(theta / k_two_pi) * (1.0 + tolerance);
+}
+
+// Singular points: where |grad h| along the boundary drops to (near) zero. The sampled minimum
+// is refined by Newton's method on grad h = 0 (linear convergence at a degenerate point is fine),
+// and the normals two reference rays away on either side bound the normal cone: any outward
+// normal between them is checked against the global projection where it matters.
+std::vector<Corner> RadialCurve::find_corners() const {
+  constexpr int m = k_reference_samples;
+  std::vector<Vec2> points(m);
+  std::vector<double> grad(m);
+  for (int j = 0; j < m; ++j) {
+    points[j] = origin_ + radii_[j] * direction(k_two_pi * j / m);
+    grad[j] = target_.jet(points[j]).gradient.norm();
+  }
+  std::vector<double> sorted = grad;
+  std::nth_element(sorted.begin(), sorted.begin() + m / 2, sorted.end());
+  const double median = sorted[m / 2];
+  const double spacing = k_two_pi * typical_radius_ / m;
+
+  std::vector<Corner> corners;
+  for (int j = 0; j < m; ++j) {
+    const double prev = grad[(j + m - 1) % m], next = grad[(j + 1) % m];
+    if (!(grad[j] <= prev && grad[j] < next && grad[j] < 0.05 * median)) continue;
+    Vec2 z = points[j];
+    for (int iteration = 0; iteration < 100; ++iteration) {
+      const Jet jz = target_.jet(z);
+      if (jz.gradient.norm() == 0.0 || !(std::abs(jz.hessian.determinant()) > 0.0)) break;
+      const Vec2 step = -jz.hessian.inverse() * jz.gradient;
+      if (!is_finite(step)) break;
+      z += step;
+      if (step.norm() <= 1e-16 * typical_radius_) break;
+    }
+    const Jet jz = target_.jet(z);
+    if (!(jz.gradient.norm() <= 1e-9 * median) || (z - points[j]).norm() > 4.0 * spacing ||
+        std::abs(jz.value) > 1e-9 * median * typical_radius_) {
+      continue;
+    }
+    const Vec2 d = z - origin_;
+    double theta = std::atan2(d.y(), d.x());
+    if (theta < 0.0) theta += k_two_pi;
+    corners.push_back({wrap_parameter(theta / k_two_pi), z, at((j - 2.0) / m).normal,
+                       at((j + 2.0) / m).normal});
+  }
+  std::sort(corners.begin(), corners.end(), [](const Corner& x, const Corner& y) { return x.s < y.s; });
+  return corners;
+}
+
+}  // namespace tptdg

@@ -1,0 +1,40 @@
+#pragma once
+// A boundary curve found along rays from an interior point: p(s) = o + r(theta) (cos, sin) with
+// theta = 2 pi s and r(theta) the first root of h(o + r u) = 0. Exact for any star-shaped part,
+// so for every convex one.
+
+#include <optional>
+
+#include "tptdg/boundary.hpp"
+
+namespace tptdg {
+
+class Target;
+
+class RadialCurve final : public BoundaryCurve {
+ public:
+  /// Traces the boundary around `origin` (h(origin) < 0). `typical_radius` sets the first search
+  /// step. Throws tptdg::Error if some ray never leaves the set within k_max_radius.
+  RadialCurve(const Target& target, const Vec2& origin, double typical_radius);
+
+  BoundaryPoint at(double s) const override;
+  const Vec2& origin() const { return origin_; }
+  /// True when q lies inside this part, within `tolerance` (relative) of its boundary.
+  bool contains(const Vec2& q, double tolerance) const;
+
+  static constexpr double k_max_radius = 1e7;
+
+ private:
+  std::optional<double> first_crossing(const Vec2& u, double step) const;
+  double crossing_near(double s) const;
+  double refine(const Vec2& u, double lo, double hi, double guess) const;
+  double interpolated_radius(double s) const;
+  std::vector<Corner> find_corners() const;
+
+  const Target& target_;
+  Vec2 origin_;
+  double typical_radius_;
+  std::vector<double> radii_;  // at theta = 2 pi j / k_reference_samples, for hints
+};
+
+}  // namespace tptdg

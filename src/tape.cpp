@@ -1,0 +1,172 @@
+#include "tape.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "tptdg/error.hpp"
+
+namespace tptdg {
+
+Tape::Tape(const std::vector<GiNaC::ex>& roots, const detail::Coordinates& coordinates)
+    : constants_{0.0, 0.0}, is_constant_{true, true} {
+  memo_[coordinates.x] = 0;
+  memo_[coordinates.y] = 1;
+  for (const auto& r : roots) roots_.push_back(emit(r));
+  memo_.clear();  // only needed while compiling
+  place_constants_first();
+}
+
+void Tape::place_constants_first() {
+  const std::size_t n = constants_.size();
+  std::vector<std::uint32_t> slot(n);
+  std::vector<double> constants;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_constant_[i]) {
+      slot[i] = static_cast<std::uint32_t>(constants.size());
+      constants.push_back(constants_[i]);
+    }
+  }
+  std::uint32_t next = static_cast<std::uint32_t>(constants.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_constant_[i]) slot[i] = next++;
+  }
+  for (Instruction& i : code_) {
+    i.out = slot[i.out];
+    i.a = slot[i.a];
+    i.b = slot[i.b];
+  }
+  for (auto& r : roots_) r = slot[r];
+  constants_ = std::move(constants);
+  is_constant_.clear();
+  slot_count_ = n;
+}
+
+std::uint32_t Tape::push(Op op, std::uint32_t a, std::uint32_t b) {
+  const auto out = static_cast<std::uint32_t>(constants_.size());
+  constants_.push_back(0.0);
+  is_constant_.push_back(false);
+  code_.push_back({op, out, a, b});
+  return out;
+}
+
+std::uint32_t Tape::constant(double v) {
+  const auto out = static_cast<std::uint32_t>(constants_.size());
+  constants_.push_back(v);
+  is_constant_.push_back(true);
+  return out;
+}
+
+// x^n by repeated squaring; negative n through one reciprocal.
+std::uint32_t Tape::emit_integer_power(std::uint32_t base, long exponent) {
+  if (exponent < 0) return push(Op::inv, emit_integer_power(base, -exponent));
+  if (exponent == 0) return constant(1.0);
+  std::uint32_t result = 0;
+  bool have = false;
+  std::uint32_t square = base;
+  for (long n = exponent;;) {
+    if (n & 1) {
+      result = have ? push(Op::mul, result, square) : square;
+      have = true;
+    }
+    n >>= 1;
+    if (n == 0) break;
+    square = push(Op::mul, square, square);
+  }
+  return result;
+}
+
+std::uint32_t Tape::emit(const GiNaC::ex& e) {
+  if (auto it = memo_.find(e); it != memo_.end()) return it->second;
+  std::uint32_t out = 0;
+  if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) {
+    const GiNaC::ex v = GiNaC::evalf(e);
+    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
+      throw Error(std::string("target expression has a non-real constant ") + GiNaC::ex_to<GiNaC::basic>(e).class_name());
+    }
+    out = constant(GiNaC::ex_to<GiNaC::numeric>(v).to_double());
+  } else if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+    const bool is_add = GiNaC::is_a<GiNaC::add>(e);
+    out = emit(e.op(0));
+    for (std::size_t i = 1; i < e.nops(); ++i) {
+      const GiNaC::ex term = e.op(i);
+      // a - b and a / b read better and round once less than a + (-1 * b) or a * b^-1.
+      if (is_add && GiNaC::is_a<GiNaC::mul>(term) && term.nops() >= 2 &&
+          GiNaC::is_a<GiNaC::numeric>(term.op(term.nops() - 1)) &&
+          GiNaC::ex_to<GiNaC::numeric>(term.op(term.nops() - 1)).is_equal(-1)) {
+        out = push(Op::sub, out, emit(-term));
+      } else if (!is_add && GiNaC::is_a<GiNaC::power>(term) && term.op(1).is_equal(-1)) {
+        out = push(Op::div, out, emit(term.op(0)));
+      } else {
+        out = push(is_add ? Op::add : Op::mul, out, emit(term));
+      }
+    }
+  } else if (GiNaC::is_a<GiNaC::power>(e)) {
+    const GiNaC::ex base = e.op(0);
+    const GiNaC::ex exponent = e.op(1);
+    const std::uint32_t b = emit(base);
+    if (GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<GiNaC::numeric>(exponent).is_integer() &&
+        std::abs(GiNaC::ex_to<GiNaC::numeric>(exponent).to_long()) <= 64) {
+      out = emit_integer_power(b, GiNaC::ex_to<GiNaC::numeric>(exponent).to_long());
+    } else if (exponent.is_equal(GiNaC::numeric(1, 2))) {
+      out = push(Op::sqrt, b);
+    } else if (exponent.is_equal(GiNaC::numeric(-1, 2))) {
+      out = push(Op::inv, push(Op::sqrt, b));
+    } else if (GiNaC::is_a<GiNaC::numeric>(exponent) &&
+               GiNaC::ex_to<GiNaC::numeric>(exponent).is_rational() &&
+               GiNaC::ex_to<GiNaC::numeric>(exponent).denom() == 2) {
+      // x^(k/2) = sqrt(x)^k keeps the domain of sqrt instead of pow's NaN for negative bases.
+      out = emit_integer_power(push(Op::sqrt, b), GiNaC::ex_to<GiNaC::numeric>(exponent).numer().to_long());
+    } else {
+      out = push(Op::pow, b, emit(exponent));
+    }
+  } else if (GiNaC::is_a<GiNaC::function>(e)) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    const std::uint32_t a = emit(e.op(0));
+    if (name == "exp") out = push(Op::exp, a);
+    else if (name == "log") out = push(Op::log, a);
+    else if (name == "sin") out = push(Op::sin, a);
+    else if (name == "cos") out = push(Op::cos, a);
+    else if (name == "tan") out = push(Op::tan, a);
+    else if (name == "abs") out = push(Op::abs, a);
+    else throw Error("target expression: function '" + name + "' is not supported; use sqrt exp log sin cos tan abs");
+  } else {
+    throw Error(std::string("target expression: unsupported term of type ") + GiNaC::ex_to<GiNaC::basic>(e).class_name());
+  }
+  memo_[e] = out;
+  return out;
+}
+
+void Tape::evaluate(double x, double y, double* out) const {
+  constexpr std::size_t k_stack_slots = 512;
+  double stack_slots[k_stack_slots];
+  std::vector<double> heap_slots;
+  double* s = stack_slots;
+  if (slot_count_ > k_stack_slots) {
+    heap_slots.resize(slot_count_);
+    s = heap_slots.data();
+  }
+  std::copy(constants_.begin(), constants_.end(), s);
+  s[0] = x;
+  s[1] = y;
+  for (const Instruction& i : code_) {
+    const double a = s[i.a];
+    switch (i.op) {
+      case Op::add: s[i.out] = a + s[i.b]; break;
+      case Op::sub: s[i.out] = a - s[i.b]; break;
+      case Op::mul: s[i.out] = a * s[i.b]; break;
+      case Op::div: s[i.out] = a / s[i.b]; break;
+      case Op::inv: s[i.out] = 1.0 / a; break;
+      case Op::sqrt: s[i.out] = std::sqrt(a); break;
+      case Op::pow: s[i.out] = std::pow(a, s[i.b]); break;
+      case Op::exp: s[i.out] = std::exp(a); break;
+      case Op::log: s[i.out] = std::log(a); break;
+      case Op::sin: s[i.out] = std::sin(a); break;
+      case Op::cos: s[i.out] = std::cos(a); break;
+      case Op::tan: s[i.out] = std::tan(a); break;
+      case Op::abs: s[i.out] = std::fabs(a); break;
+    }
+  }
+  for (std::size_t r = 0; r < roots_.size(); ++r) out[r] = s[roots_[r]];
+}
+
+}  // namespace tptdg

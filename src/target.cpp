@@ -1,0 +1,31 @@
+#include "tptdg/target.hpp"
+
+#include "curve_projection.hpp"
+
+namespace tptdg {
+
+Target::~Target() = default;
+
+Projection Target::project(const Vec2& c) const { return project_onto_boundary(*this, c); }
+
+void Target::finish_construction() {
+  Vec2 lo = boundary_.front()->reference().front().point, hi = lo;
+  for (const auto& curve : boundary_) {
+    for (const auto& r : curve->reference()) {
+      lo = lo.cwiseMin(r.point);
+      hi = hi.cwiseMax(r.point);
+    }
+  }
+  box_ = {lo, hi};
+  double diameter = 0.0;
+  for (const auto& curve : boundary_) {
+    for (const auto& a : curve->samples()) {
+      for (const auto& other : boundary_) {
+        for (const auto& b : other->samples()) diameter = std::max(diameter, (a.point - b.point).norm());
+      }
+    }
+  }
+  size_ = diameter;
+}
+
+}  // namespace tptdg
