@@ -34,6 +34,10 @@ void BoundaryCurve::build(std::vector<Corner> corners) {
   disk_ = {centre, radius + max_chord};
 
   samples_ = sample(k_seed_samples);
+  for (const auto& sample : samples_) {
+    sample_xs_.push_back(sample.point.x());
+    sample_ys_.push_back(sample.point.y());
+  }
 }
 
 double BoundaryCurve::parameter_at_length(double length) const {

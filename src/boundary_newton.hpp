@@ -1,8 +1,9 @@
 #pragma once
 // Newton's method for a stationary point of a smooth function phi restricted to the boundary
-// {h = 0}: the optimality system h(z) = 0, grad phi(z) x grad h(z) = 0 (the two gradients are
-// parallel), in the two unknowns z. Shared by the projection (phi = |z - c|^2 / 2) and the
-// attack point (phi = f).
+// {h = 0}: the optimality system h(z) = 0, grad phi(z) x n(z) = 0 with n = grad h / |grad h|
+// (the two gradients are parallel), in the two unknowns z. The unit normal matters: with grad h
+// itself, every singular boundary point (grad h = 0) would solve the system. Shared by the
+// projection (phi = |z - c|^2 / 2) and the attack point (phi = f).
 
 #include <Eigen/LU>
 #include <cmath>
@@ -27,22 +28,24 @@ std::optional<BoundaryNewtonResult> boundary_newton(const Target& target, Phi&& 
   for (int iteration = 1; iteration <= 40; ++iteration) {
     const Jet h = target.jet(z);
     const Jet f = phi(z);
-    const Vec2& gh = h.gradient;
+    const double gn = h.gradient.norm();
+    if (!(gn > 0.0)) return std::nullopt;
+    const Vec2 n = h.gradient / gn;
     const Vec2& gf = f.gradient;
-    const Mat2& Hh = h.hessian;
     const Mat2& Hf = f.hessian;
+    // d n / d z = (I - n n^T) H_h / |grad h|
+    const Mat2 dn = (Mat2::Identity() - n * n.transpose()) * h.hessian / gn;
     Mat2 J;
-    J << gh.x(), gh.y(),
-        Hf(0, 0) * gh.y() + gf.x() * Hh(0, 1) - Hf(0, 1) * gh.x() - gf.y() * Hh(0, 0),
-        Hf(0, 1) * gh.y() + gf.x() * Hh(1, 1) - Hf(1, 1) * gh.x() - gf.y() * Hh(0, 1);
-    const Vec2 F(h.value, gf.x() * gh.y() - gf.y() * gh.x());
+    J.row(0) = h.gradient.transpose();
+    J.row(1) = n.y() * Hf.row(0) - n.x() * Hf.row(1) + gf.x() * dn.row(1) - gf.y() * dn.row(0);
+    const Vec2 F(h.value, gf.x() * n.y() - gf.y() * n.x());
     if (!(std::abs(J.determinant()) > 0.0)) return std::nullopt;
     Vec2 step = -J.inverse() * F;
     const double length = step.norm();
     if (!std::isfinite(length)) return std::nullopt;
     if (length > max_step) step *= max_step / length;
     z += step;
-    if (length <= tolerance) return BoundaryNewtonResult{z, gh, iteration};
+    if (length <= tolerance) return BoundaryNewtonResult{z, h.gradient, iteration};
   }
   return std::nullopt;
 }

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "boundary_newton.hpp"
 
@@ -35,13 +36,24 @@ double golden_projection(const BoundaryCurve& curve, const Vec2& c, double a, do
   return 0.5 * (a + b);
 }
 
+// True when direction d lies in the corner's cone, turning counter-clockwise from
+// normal_before to normal_after.
+bool in_normal_cone(const Corner& k, const Vec2& d) {
+  const double span = std::atan2(cross(k.normal_before, k.normal_after), k.normal_before.dot(k.normal_after));
+  const double at = std::atan2(cross(k.normal_before, d), k.normal_before.dot(d));
+  const auto wrap = [](double a) { return a < 0.0 ? a + 2.0 * std::numbers::pi : a; };
+  return wrap(at) <= wrap(span);
+}
+
 }  // namespace
 
 CurveProjection project_onto_curve(const Target& target, const BoundaryCurve& curve, const Vec2& c) {
   const auto& samples = curve.samples();
   constexpr int n = BoundaryCurve::k_seed_samples;
   std::array<double, n> d2;
-  for (int i = 0; i < n; ++i) d2[i] = (samples[i].point - c).squaredNorm();
+  const double* xs = curve.sample_xs().data();
+  const double* ys = curve.sample_ys().data();
+  for (int i = 0; i < n; ++i) d2[i] = (xs[i] - c.x()) * (xs[i] - c.x()) + (ys[i] - c.y()) * (ys[i] - c.y());
   const double spacing = curve.length() / n;
   const double scale = curve.bounding_disk().second + (c - curve.bounding_disk().first).norm();
   const double tolerance = 1e-15 * scale;
@@ -63,8 +75,19 @@ CurveProjection project_onto_curve(const Target& target, const BoundaryCurve& cu
     const double curvature = prev - 2.0 * d2[i] + next;
     const double tau = curvature > 0.0 ? std::clamp(0.5 * (prev - next) / curvature, -1.0, 1.0) : 0.0;
     const Vec2 z = pb + 0.5 * tau * (pc - pa) + 0.5 * tau * tau * (pa - 2.0 * pb + pc);
-    std::optional<Vec2> refined = newton_projection(target, c, z, 2.0 * spacing, tolerance);
-    if (!refined || (*refined - c).norm() > di + tolerance) {
+    // Near a singular point Newton's local model is poor: keep its steps short of the corner.
+    double max_step = 2.0 * spacing;
+    for (const Corner& k : curve.corners()) max_step = std::min(max_step, 0.5 * (k.point - z).norm());
+    std::optional<Vec2> refined = newton_projection(target, c, z, max_step, tolerance);
+    if (refined && (*refined - c).norm() > di + tolerance) refined.reset();
+    // A corner whose normal cone holds the direction to c is a local nearest point where Newton,
+    // needing a smooth boundary, cannot go.
+    for (const Corner& k : curve.corners()) {
+      const Vec2 d = c - k.point;
+      if ((k.point - pb).norm() > 3.0 * spacing || !in_normal_cone(k, d)) continue;
+      if (!refined || d.norm() < (*refined - c).norm()) refined = k.point;
+    }
+    if (!refined) {
       const double s0 = samples[(i + n - 1) % n].s, s1 = samples[(i + 1) % n].s;
       const double s = golden_projection(curve, c, s0, s1 < s0 ? s1 + 1.0 : s1);
       refined = curve.at(s).point;

@@ -270,6 +270,7 @@ class ExpressionTarget final : public Target {
         }
       }
       if (worst < -1e-6) {
+        static_cast<RadialCurve&>(*boundary_[k]).set_convex(false);
         warnings_.push_back("target is not convex: its boundary curves inward near " +
                             format_point(worst_at, 3));
       }

@@ -19,6 +19,8 @@ class RadialCurve final : public BoundaryCurve {
 
   BoundaryPoint at(double s) const override;
   const Vec2& origin() const { return origin_; }
+  /// Records what the target's curvature check found.
+  void set_convex(bool convex) { convex_ = convex; }
   /// True when q lies inside this part, within `tolerance` (relative) of its boundary.
   bool contains(const Vec2& q, double tolerance) const;
 

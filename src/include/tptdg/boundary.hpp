@@ -42,6 +42,9 @@ class BoundaryCurve {
 
   /// About k_seed_samples points at nearly equal arc length, ascending in s.
   const std::vector<BoundarySample>& samples() const { return samples_; }
+  /// The coordinates of samples() as two arrays, for fast nearest-sample scans.
+  const std::vector<double>& sample_xs() const { return sample_xs_; }
+  const std::vector<double>& sample_ys() const { return sample_ys_; }
   /// Points where the normal jumps, ascending in s.
   const std::vector<Corner>& corners() const { return corners_; }
   /// Length of the curve (from the samples), in length units.
@@ -50,6 +53,8 @@ class BoundaryCurve {
   /// k_reference_samples points at equal steps of s, with the arc length from s = 0 to each.
   const std::vector<BoundarySample>& reference() const { return reference_; }
   const std::vector<double>& reference_arc_length() const { return arc_; }
+  /// False if the curve bends inward somewhere (then the part it bounds is not convex).
+  bool convex() const { return convex_; }
   /// A disk holding the whole curve: {centre, radius}.
   const std::pair<Vec2, double>& bounding_disk() const { return disk_; }
 
@@ -65,10 +70,13 @@ class BoundaryCurve {
   /// Fills the tables from at(); called once, at the end of a subclass constructor.
   void build(std::vector<Corner> corners);
 
+  bool convex_ = true;
+
  private:
   std::vector<BoundarySample> reference_;
   std::vector<double> arc_;  // k_reference_samples + 1 entries, the last is length()
   std::vector<BoundarySample> samples_;
+  std::vector<double> sample_xs_, sample_ys_;
   std::vector<Corner> corners_;
   std::pair<Vec2, double> disk_;
   double length_ = 0.0;

@@ -1,0 +1,259 @@
+#include "tptdg/barrier_curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "tptdg/apollonius.hpp"
+#include "tptdg/error.hpp"
+
+namespace tptdg {
+namespace {
+
+// What generates one candidate curve point: a smooth boundary point at parameter s of a curve,
+// or a corner with its normal rotated a fraction t through the corner's normal cone.
+struct Generator {
+  int curve = 0;
+  int corner = -1;     // -1: smooth point at s
+  double param = 0.0;  // s, or t in [0, 1] through the cone
+};
+
+struct Candidate {
+  Generator gen;
+  Vec2 point;  // the evader position on the barrier
+  bool kept = true;
+};
+
+Vec2 rotate_towards(const Vec2& from, const Vec2& to, double t) {
+  double angle = std::atan2(cross(from, to), from.dot(to));
+  if (angle < 0.0) angle += 2.0 * std::numbers::pi;  // the cone turns counter-clockwise
+  const double a = t * angle;
+  return {std::cos(a) * from.x() - std::sin(a) * from.y(), std::sin(a) * from.x() + std::cos(a) * from.y()};
+}
+
+class Builder {
+ public:
+  Builder(const Target& target, const Vec2& pursuer, double gamma)
+      : target_(target), pursuer_(pursuer), gamma_(gamma),
+        tolerance_(1e-9 * (target.size() + (pursuer - target.interior_point()).norm())) {}
+
+  BoundaryPoint boundary(const Generator& g) const {
+    const BoundaryCurve& c = *target_.boundary()[g.curve];
+    if (g.corner < 0) return c.at(g.param);
+    const Corner& k = c.corners()[g.corner];
+    return {k.point, rotate_towards(k.normal_before, k.normal_after, g.param)};
+  }
+
+  Candidate make(const Generator& g, bool check) const { return make(g, boundary(g), check); }
+
+  // A point of a convex curve is the nearest point of its own part to C = p + d n; it needs the
+  // global check only when another part might be nearer than d.
+  Candidate make(const Generator& g, const BoundaryPoint& b, bool check) const {
+    Candidate c{g, barrier_point(b.point, b.normal, pursuer_, gamma_), true};
+    const ApolloniusCircle a = apollonius_circle(pursuer_, c.point, gamma_);
+    const auto& curves = target_.boundary();
+    check = check || !curves[g.curve]->convex();
+    for (std::size_t k = 0; k < curves.size() && !check; ++k) {
+      const auto& [centre, radius] = curves[k]->bounding_disk();
+      check = static_cast<int>(k) != g.curve && (a.center - centre).norm() - radius <= a.radius;
+    }
+    if (check) c.kept = (target_.project(a.center).point - b.point).norm() <= tolerance_;
+    return c;
+  }
+
+  // Candidates around one curve in parameter order, each corner's cone swept where it sits.
+  // Corner cones are sampled a little wider than the true cone, so their points are checked.
+  std::vector<Candidate> curve_candidates(int k) const {
+    const BoundaryCurve& c = *target_.boundary()[k];
+    const auto& ref = c.reference();
+    std::vector<Candidate> out;
+    std::size_t next_corner = 0;
+    constexpr int k_cone_steps = 48;
+    // A part much shorter than the main one needs fewer candidates (at least 128).
+    const double ratio = target_.boundary().front()->length() / c.length();
+    const std::size_t stride = std::clamp<std::size_t>(static_cast<std::size_t>(ratio), 1, 8);
+    for (std::size_t j = 0; j < ref.size(); j += stride) {
+      while (next_corner < c.corners().size() && c.corners()[next_corner].s < ref[j].s) {
+        for (int i = 0; i <= k_cone_steps; ++i) {
+          out.push_back(make({k, static_cast<int>(next_corner), static_cast<double>(i) / k_cone_steps}, true));
+        }
+        ++next_corner;
+      }
+      out.push_back(make({k, -1, ref[j].s}, {ref[j].point, ref[j].normal}, false));
+    }
+    for (; next_corner < c.corners().size(); ++next_corner) {
+      for (int i = 0; i <= k_cone_steps; ++i) {
+        out.push_back(make({k, static_cast<int>(next_corner), static_cast<double>(i) / k_cone_steps}, true));
+      }
+    }
+    return out;
+  }
+
+  // Bisection between a kept and a rejected generator of the same kind for the last kept one.
+  Candidate junction(const Candidate& kept, const Candidate& rejected) const {
+    if (kept.gen.corner != rejected.gen.corner) return kept;
+    double a = kept.gen.param, b = rejected.gen.param;
+    if (kept.gen.corner < 0 && std::abs(b - a) > 0.5) b += (b < a ? 1.0 : -1.0);  // across s = 0
+    Candidate best = kept;
+    for (int i = 0; i < 40; ++i) {
+      Generator g = kept.gen;
+      g.param = 0.5 * (a + b);
+      const Candidate c = make(g, true);
+      if (c.kept) {
+        a = g.param;
+        best = c;
+      } else {
+        b = g.param;
+      }
+    }
+    return best;
+  }
+
+  const Target& target_;
+  Vec2 pursuer_;
+  double gamma_;
+  double tolerance_;
+};
+
+struct Piece {
+  std::vector<Candidate> run;
+  bool closed = false;
+};
+
+// Cuts a cyclic candidate list into maximal kept runs, each extended by its junctions.
+void cut_into_pieces(const Builder& b, const std::vector<Candidate>& all, std::vector<Piece>& pieces) {
+  const int n = static_cast<int>(all.size());
+  const int first_rejected = static_cast<int>(
+      std::find_if(all.begin(), all.end(), [](const Candidate& c) { return !c.kept; }) - all.begin());
+  if (first_rejected == n) {
+    pieces.push_back({all, true});
+    return;
+  }
+  Piece current;
+  for (int step = 1; step <= n; ++step) {
+    const int i = (first_rejected + step) % n;
+    const Candidate& c = all[i];
+    const Candidate& prev = all[(i + n - 1) % n];
+    if (c.kept) {
+      if (current.run.empty()) current.run.push_back(b.junction(c, prev));
+      current.run.push_back(c);
+    } else if (!current.run.empty()) {
+      current.run.push_back(b.junction(prev, c));
+      pieces.push_back(std::move(current));
+      current = {};
+    }
+  }
+  if (!current.run.empty()) pieces.push_back(std::move(current));
+}
+
+// Chains open pieces into loops, each time taking the piece whose start is nearest the end.
+std::vector<std::vector<Candidate>> stitch(std::vector<Piece> pieces) {
+  std::vector<std::vector<Candidate>> loops;
+  std::vector<Piece> open;
+  for (auto& p : pieces) {
+    if (p.closed) loops.push_back(std::move(p.run));
+    else open.push_back(std::move(p));
+  }
+  while (!open.empty()) {
+    std::vector<Candidate> loop = std::move(open.back().run);
+    open.pop_back();
+    for (;;) {
+      const Vec2 end = loop.back().point;
+      double gap_to_close = (end - loop.front().point).norm();
+      int best = -1;
+      double best_gap = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < static_cast<int>(open.size()); ++i) {
+        const double gap = (open[i].run.front().point - end).norm();
+        if (gap < best_gap) {
+          best_gap = gap;
+          best = i;
+        }
+      }
+      if (best < 0 || gap_to_close <= best_gap) break;
+      loop.insert(loop.end(), open[best].run.begin(), open[best].run.end());
+      open.erase(open.begin() + best);
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+double loop_length(const std::vector<Candidate>& loop) {
+  double length = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    length += (loop[(i + 1) % loop.size()].point - loop[i].point).norm();
+  }
+  return length;
+}
+
+// `count` points at nearly equal arc length: the generator parameter is interpolated between
+// neighbouring candidates of the same kind and the point recomputed exactly, so every output
+// point is a true image of the closed form.
+std::vector<Vec2> resample(const Builder& b, const std::vector<Candidate>& loop, int count) {
+  const std::size_t n = loop.size();
+  std::vector<double> arc(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) arc[i + 1] = arc[i] + (loop[(i + 1) % n].point - loop[i].point).norm();
+  std::vector<Vec2> out;
+  out.reserve(count);
+  for (int k = 0; k < count; ++k) {
+    const double target_length = arc[n] * k / count;
+    const std::size_t i = std::min<std::size_t>(
+        static_cast<std::size_t>(std::upper_bound(arc.begin(), arc.end(), target_length) - arc.begin()) - 1, n - 1);
+    const Candidate& a = loop[i];
+    const Candidate& c = loop[(i + 1) % n];
+    const double span = arc[i + 1] - arc[i];
+    const double f = span > 0.0 ? (target_length - arc[i]) / span : 0.0;
+    if (f == 0.0 || a.gen.curve != c.gen.curve || a.gen.corner != c.gen.corner) {
+      out.push_back(f < 0.5 ? a.point : c.point);
+      continue;
+    }
+    double pa = a.gen.param, pc = c.gen.param;
+    if (a.gen.corner < 0 && std::abs(pc - pa) > 0.5) pc += (pc < pa ? 1.0 : -1.0);
+    Generator g = a.gen;
+    g.param = pa + f * (pc - pa);
+    const Candidate m = b.make(g, false);
+    out.push_back(m.point);
+  }
+  return out;
+}
+
+}  // namespace
+
+Vec2 barrier_point(const Vec2& p, const Vec2& n, const Vec2& pursuer, double gamma) {
+  const double g2 = gamma * gamma;
+  const Vec2 r = p - pursuer;
+  const double a = n.dot(r);
+  const double d = (g2 * a + std::sqrt(g2 * g2 * a * a + g2 * (1.0 - g2) * r.squaredNorm())) / (1.0 - g2);
+  return (1.0 - g2) * (p + d * n) + g2 * pursuer;
+}
+
+std::vector<Vec2> BarrierCurve::points() const {
+  std::vector<Vec2> all;
+  for (const auto& l : loops) all.insert(all.end(), l.begin(), l.end());
+  return all;
+}
+
+BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points) {
+  if (points < 8) throw Error("barrier curve needs at least 8 points, got " + std::to_string(points));
+  const Builder b(target, pursuer, gamma);
+  std::vector<Piece> pieces;
+  for (int k = 0; k < static_cast<int>(target.boundary().size()); ++k) {
+    cut_into_pieces(b, b.curve_candidates(k), pieces);
+  }
+  const std::vector<std::vector<Candidate>> loops = stitch(std::move(pieces));
+  double total = 0.0;
+  for (const auto& l : loops) total += loop_length(l);
+  BarrierCurve out;
+  int remaining = points;
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    const int count = i + 1 == loops.size()
+                          ? remaining
+                          : std::max(3, static_cast<int>(std::lround(points * loop_length(loops[i]) / total)));
+    remaining -= count;
+    if (count >= 3) out.loops.push_back(resample(b, loops[i], count));
+  }
+  return out;
+}
+
+}  // namespace tptdg

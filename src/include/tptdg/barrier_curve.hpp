@@ -1,0 +1,32 @@
+#pragma once
+/// \file
+/// The barrier curve for a fixed pursuer: the evader positions with B = 0, from the closed form of
+/// MATH.md ("Barrier curve for a fixed pursuer: closed form").
+
+#include <vector>
+
+#include "tptdg/target.hpp"
+
+namespace tptdg {
+
+/// The evader position on the barrier whose Apollonius centre projects onto boundary point p with
+/// outward unit normal n:  d = (g^2 a + sqrt(g^4 a^2 + g^2 (1 - g^2) |p - xP|^2)) / (1 - g^2),
+/// a = n . (p - xP),  xE = (1 - g^2)(p + d n) + g^2 xP,  with g = gamma.
+Vec2 barrier_point(const Vec2& p, const Vec2& n, const Vec2& pursuer, double gamma);
+
+/// The barrier curve as closed polylines (the last point joins the first). One loop for a convex
+/// target; a non-convex target can give more.
+struct BarrierCurve {
+  std::vector<std::vector<Vec2>> loops;
+  /// All points of all loops, in order.
+  std::vector<Vec2> points() const;
+};
+
+/// `points` (>= 8) points in all, spaced at nearly equal arc length along the curve, each exactly
+/// on B = 0. Every boundary point p (and every normal of a corner's normal cone) maps to one
+/// curve point; for a non-convex target, only those p that are the global nearest point of their
+/// Apollonius centre are kept (MATH.md, "Where the paper is silent or wrong"), and the kept
+/// pieces are joined where two parts of the target are equally near.
+BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points);
+
+}  // namespace tptdg
