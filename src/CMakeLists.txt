@@ -15,6 +15,8 @@ add_library(tptdg_solver SHARED
   attack_point_ipopt.cpp
   game.cpp
   barrier_curve.cpp
+  strategy.cpp
+  simulate.cpp
 )
 add_library(tptdg::solver ALIAS tptdg_solver)
 set_target_properties(tptdg_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tptdg_solver

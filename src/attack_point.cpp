@@ -75,6 +75,14 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
       if (v <= 0.0 && v < best.objective) best = {corner.point, v, 0, true};
     }
   }
+  // Near the boundary f has a sharp minimum close to the evader's own nearest boundary point,
+  // narrower than the scan's spacing: seed from that point too.
+  const Projection near = target.project(evader);
+  if (!near.inside && f.value(near.point) <= 0.0) {
+    const double step = std::max(near.distance, 1e-3 * target.size());
+    const Candidate c = refine(target, f, near.point, step, tolerance);
+    if (c.objective < best.objective) best = c;
+  }
   if (!std::isfinite(best.objective)) {
     out.point = evader;
     out.objective = f.value(evader);

@@ -70,7 +70,6 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
   validate_state(state);
   GameSolution s;
   s.gamma = speeds.gamma();
-  s.warnings = target.warnings();
   s.apollonius = apollonius_circle(state.pursuer, state.evader, s.gamma);
   s.projection = target.project(s.apollonius.center);
   s.barrier = s.projection.distance - s.apollonius.radius;

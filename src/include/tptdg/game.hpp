@@ -63,7 +63,7 @@ struct SolveOptions {
 
 /// Solves the game at `state`. Validates speeds and state (tptdg::Error). An evader that starts
 /// inside the target has already attacked: game attack, point = xE, value = |xE - xP|, with a
-/// warning. The target's own warnings are included.
+/// warning. Warnings are about this state; the target's own are in Target::warnings().
 GameSolution solve_game(const Target& target, const GameState& state, const Speeds& speeds,
                         const SolveOptions& options = {});
 

@@ -1,0 +1,87 @@
+#include "tptdg/strategy.hpp"
+
+#include <cstdlib>
+
+#include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
+
+namespace tptdg {
+namespace {
+
+const Vec2& own(Role role, const GameState& s) { return role == Role::pursuer ? s.pursuer : s.evader; }
+const Vec2& other(Role role, const GameState& s) { return role == Role::pursuer ? s.evader : s.pursuer; }
+
+class Optimal final : public Strategy {
+ public:
+  explicit Optimal(Role role) : role_(role) {}
+  Vec2 control(const GameState&, const DecisionContext& c) const override {
+    const GameSolution& s = c.solution();
+    return role_ == Role::pursuer ? s.u_pursuer : s.u_evader;
+  }
+  std::string name() const override { return "optimal"; }
+  bool needs_solution() const override { return true; }
+
+ private:
+  Role role_;
+};
+
+// Towards the other player (pure pursuit) or straight away from them (pure evasion).
+class Chase final : public Strategy {
+ public:
+  Chase(Role role, double sign, std::string name) : role_(role), sign_(sign), name_(std::move(name)) {}
+  Vec2 control(const GameState& s, const DecisionContext&) const override {
+    return sign_ * unit_or_zero(other(role_, s) - own(role_, s));
+  }
+  std::string name() const override { return name_; }
+
+ private:
+  Role role_;
+  double sign_;
+  std::string name_;
+};
+
+// Towards a fixed point, arriving exactly: the last step uses only the speed it needs.
+class Straight final : public Strategy {
+ public:
+  Straight(Role role, Vec2 goal, std::string name) : role_(role), goal_(goal), name_(std::move(name)) {}
+  Vec2 control(const GameState& s, const DecisionContext& c) const override {
+    const Vec2 d = goal_ - own(role_, s);
+    const double reach = (role_ == Role::pursuer ? c.speeds.pursuer : c.speeds.evader) * c.dt;
+    const double n = d.norm();
+    return n > 0.0 ? Vec2(d / std::max(n, reach)) : Vec2::Zero();
+  }
+  std::string name() const override { return name_; }
+
+ private:
+  Role role_;
+  Vec2 goal_;
+  std::string name_;
+};
+
+Vec2 parse_point(const std::string& text, const std::string& name) {
+  const auto comma = text.find(',');
+  const auto number = [&](const std::string& part) {
+    char* end = nullptr;
+    const double v = std::strtod(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(v)) {
+      throw Error("strategy '" + name + "': expected straight:X,Y with two finite numbers");
+    }
+    return v;
+  };
+  if (comma == std::string::npos) throw Error("strategy '" + name + "': expected straight:X,Y with two finite numbers");
+  return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
+}
+
+}  // namespace
+
+std::unique_ptr<Strategy> make_strategy(Role role, const std::string& name) {
+  const bool pursuer = role == Role::pursuer;
+  if (name == "optimal") return std::make_unique<Optimal>(role);
+  if (pursuer && name == "pure-pursuit") return std::make_unique<Chase>(role, 1.0, name);
+  if (!pursuer && name == "pure-evasion") return std::make_unique<Chase>(role, -1.0, name);
+  if (name.rfind("straight:", 0) == 0) return std::make_unique<Straight>(role, parse_point(name.substr(9), name), name);
+  throw Error(std::string("unknown ") + (pursuer ? "pursuer" : "evader") + " strategy '" + name + "'; use " +
+              (pursuer ? "optimal, pure-pursuit or straight:X,Y" : "optimal, pure-evasion or straight:X,Y"));
+}
+
+}  // namespace tptdg
