@@ -17,6 +17,8 @@ add_library(tptdg_solver SHARED
   barrier_curve.cpp
   strategy.cpp
   simulate.cpp
+  scenario.cpp
+  parse.cpp
 )
 add_library(tptdg::solver ALIAS tptdg_solver)
 set_target_properties(tptdg_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tptdg_solver

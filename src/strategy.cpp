@@ -1,9 +1,7 @@
 #include "tptdg/strategy.hpp"
 
-#include <cstdlib>
-
 #include "tptdg/error.hpp"
-#include "tptdg/format.hpp"
+#include "tptdg/parse.hpp"
 
 namespace tptdg {
 namespace {
@@ -58,20 +56,6 @@ class Straight final : public Strategy {
   std::string name_;
 };
 
-Vec2 parse_point(const std::string& text, const std::string& name) {
-  const auto comma = text.find(',');
-  const auto number = [&](const std::string& part) {
-    char* end = nullptr;
-    const double v = std::strtod(part.c_str(), &end);
-    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(v)) {
-      throw Error("strategy '" + name + "': expected straight:X,Y with two finite numbers");
-    }
-    return v;
-  };
-  if (comma == std::string::npos) throw Error("strategy '" + name + "': expected straight:X,Y with two finite numbers");
-  return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
-}
-
 }  // namespace
 
 std::unique_ptr<Strategy> make_strategy(Role role, const std::string& name) {
@@ -79,7 +63,7 @@ std::unique_ptr<Strategy> make_strategy(Role role, const std::string& name) {
   if (name == "optimal") return std::make_unique<Optimal>(role);
   if (pursuer && name == "pure-pursuit") return std::make_unique<Chase>(role, 1.0, name);
   if (!pursuer && name == "pure-evasion") return std::make_unique<Chase>(role, -1.0, name);
-  if (name.rfind("straight:", 0) == 0) return std::make_unique<Straight>(role, parse_point(name.substr(9), name), name);
+  if (name.rfind("straight:", 0) == 0) return std::make_unique<Straight>(role, parse_point_argument(name.substr(9), "strategy " + name), name);
   throw Error(std::string("unknown ") + (pursuer ? "pursuer" : "evader") + " strategy '" + name + "'; use " +
               (pursuer ? "optimal, pure-pursuit or straight:X,Y" : "optimal, pure-evasion or straight:X,Y"));
 }

@@ -12,3 +12,6 @@ function(tptdg_add_test name)
   target_link_libraries(test_${name} PRIVATE tptdg_test_main ${ARGN} $<BUILD_INTERFACE:tptdg_warnings>)
   doctest_discover_tests(test_${name} TEST_PREFIX "${name}: " WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
+
+tptdg_add_test(expression tptdg::solver)
+tptdg_add_test(target tptdg::solver)

@@ -1,0 +1,72 @@
+#include <nlohmann/json.hpp>
+
+#include "run.hpp"
+#include "scenario_options.hpp"
+#include "text_table.hpp"
+#include "tptdg/barrier_curve.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
+#include "tptdg/game.hpp"
+#include "tptdg/parse.hpp"
+
+namespace tptdg::cli {
+
+int barrier_command(int argc, char** argv, std::ostream& out) {
+  cxxopts::Options options("tptdg-figure barrier",
+                           "The barrier curve B = 0 for the pursuer fixed at its position: the evader "
+                           "starts from which the pursuer can no longer win.");
+  add_scenario_options(options);
+  options.add_options()
+      ("points", "number of points (>= 8), spaced evenly along the curve",
+       cxxopts::value<std::string>()->default_value("400"))
+      ("format", "json, csv (x,y rows; a blank line between loops) or text",
+       cxxopts::value<std::string>()->default_value("json"));
+  cxxopts::ParseResult args;
+  if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
+  const std::string format = format_from(args, {"json", "csv", "text"});
+  const double requested = parse_number_argument(args["points"].as<std::string>(), "--points");
+  if (requested < 8 || requested > 1e6 || requested != std::floor(requested)) {
+    throw Error("--points must be a whole number from 8 to 1000000, got " + args["points"].as<std::string>());
+  }
+  const int points = static_cast<int>(requested);
+  const Scenario sc = scenario_from(args);
+  const auto target = sc.target->build();
+  validate_speeds(sc.speeds());
+  validate_state(sc.state());
+  print_warnings("barrier", target->warnings());
+  const BarrierCurve curve = barrier_curve(*target, *sc.pursuer.position, sc.speeds().gamma(), points);
+
+  if (format == "json") {
+    nlohmann::json j;
+    j["pursuer"] = {sc.pursuer.position->x(), sc.pursuer.position->y()};
+    j["gamma"] = sc.speeds().gamma();
+    const auto to_array = [](const std::vector<Vec2>& ps) {
+      nlohmann::json a = nlohmann::json::array();
+      for (const auto& p : ps) a.push_back({p.x(), p.y()});
+      return a;
+    };
+    j["points"] = to_array(curve.points());
+    j["loops"] = nlohmann::json::array();
+    for (const auto& l : curve.loops) j["loops"].push_back(to_array(l));
+    j["warnings"] = target->warnings();
+    out << j.dump(1) << "\n";
+  } else if (format == "csv") {
+    out.precision(17);
+    out << "x,y\n";
+    for (std::size_t i = 0; i < curve.loops.size(); ++i) {
+      if (i > 0) out << "\n";
+      for (const auto& p : curve.loops[i]) out << p.x() << "," << p.y() << "\n";
+    }
+  } else {
+    TextTable t;
+    t.row("pursuer (fixed)", format_point(*sc.pursuer.position));
+    t.row("gamma = vE/vP", format_number(sc.speeds().gamma()));
+    t.row("closed loops", std::to_string(curve.loops.size()));
+    t.row("points", std::to_string(curve.points().size()));
+    t.print(out);
+    for (const auto& p : curve.points()) out << "  " << format_point(p, 8) << "\n";
+  }
+  return k_exit_ok;
+}
+
+}  // namespace tptdg::cli

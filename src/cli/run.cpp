@@ -1,0 +1,74 @@
+#include "run.hpp"
+
+#include <cxxopts.hpp>
+
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "tptdg/error.hpp"
+#include "tptdg/version.hpp"
+
+namespace tptdg::cli {
+namespace {
+
+struct Subcommand {
+  const char* name;
+  const char* summary;
+  int (*run)(int, char**, std::ostream&);
+};
+
+constexpr Subcommand k_subcommands[] = {
+    {"solve", "solve the game at a state: barrier, winner, value, terminal point, strategies", solve_command},
+    {"barrier", "the barrier curve for a fixed pursuer, as points", barrier_command},
+    {"simulate", "play the game with feedback strategies and print the trajectory", simulate_command},
+};
+
+void print_usage(std::ostream& out) {
+  out << "usage: tptdg-figure COMMAND [SCENARIO.yaml] [options]\n\ncommands:\n";
+  for (const auto& c : k_subcommands) out << "  " << c.name << std::string(10 - std::strlen(c.name), ' ') << c.summary << "\n";
+  out << "\n`tptdg-figure COMMAND --help` lists a command's options; `tptdg-figure --version` the version.\n";
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage(std::cerr);
+    return k_exit_usage;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_usage(std::cout);
+    return k_exit_ok;
+  }
+  if (name == "--version") {
+    std::cout << "tptdg-figure " << version() << "\n";
+    return k_exit_ok;
+  }
+  for (const auto& c : k_subcommands) {
+    if (name != c.name) continue;
+    // Results are buffered and printed only on success, so a failure prints nothing but the
+    // one-line error.
+    std::ostringstream out;
+    try {
+      const int status = c.run(argc - 1, argv + 1, out);
+      std::cout << out.str() << std::flush;
+      return status;
+    } catch (const Error& e) {
+      std::cerr << "tptdg-figure " << name << ": error: " << e.what() << "\n";
+      return k_exit_usage;
+    } catch (const cxxopts::exceptions::exception& e) {
+      std::cerr << "tptdg-figure " << name << ": error: " << e.what() << "; see tptdg-figure " << name << " --help\n";
+      return k_exit_usage;
+    } catch (const std::exception& e) {
+      std::cerr << "tptdg-figure " << name << ": failed: " << e.what() << "\n";
+      return k_exit_failure;
+    }
+  }
+  std::cerr << "tptdg-figure: error: unknown command '" << name << "'; run tptdg-figure --help for the list\n";
+  return k_exit_usage;
+}
+
+}  // namespace tptdg::cli

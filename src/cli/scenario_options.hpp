@@ -1,0 +1,29 @@
+#pragma once
+// The flags every scenario-taking command shares; flags override the scenario file.
+
+#include <cxxopts.hpp>
+
+#include "tptdg/scenario.hpp"
+
+namespace tptdg::cli {
+
+/// Adds SCENARIO (positional) and --target, --interior-point, --strict, --pursuer, --evader,
+/// --vp, --ve, --attack-solver.
+void add_scenario_options(cxxopts::Options& options);
+/// Also --pursuer-strategy, --evader-strategy, --dt, --t-max, --capture-radius.
+void add_simulation_options(cxxopts::Options& options);
+
+/// Loads the scenario file (if given) and applies the flags on top.
+Scenario scenario_from(const cxxopts::ParseResult& args);
+
+/// Parses argv, turning --help into a printed help text (returns true then).
+bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::ParseResult& out,
+                   std::ostream& help);
+
+/// "tptdg-figure COMMAND: warning: ..." on stderr, one line each.
+void print_warnings(const char* command, const std::vector<std::string>& warnings);
+
+/// The --format value, checked against `allowed` (e.g. {"json", "text"}).
+std::string format_from(const cxxopts::ParseResult& args, std::initializer_list<const char*> allowed);
+
+}  // namespace tptdg::cli

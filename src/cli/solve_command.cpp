@@ -1,0 +1,83 @@
+#include <nlohmann/json.hpp>
+
+#include "run.hpp"
+#include "scenario_options.hpp"
+#include "text_table.hpp"
+#include "tptdg/format.hpp"
+#include "tptdg/game.hpp"
+
+namespace tptdg::cli {
+namespace {
+
+nlohmann::json point(const Vec2& p) { return {p.x(), p.y()}; }
+
+nlohmann::json to_json(const GameSolution& s, const std::vector<std::string>& warnings) {
+  nlohmann::json j;
+  j["gamma"] = s.gamma;
+  j["apollonius"] = {{"center", point(s.apollonius.center)}, {"radius", s.apollonius.radius}};
+  j["projection"] = point(s.projection.point);
+  j["barrier"] = s.barrier;
+  j["winner"] = to_string(s.winner);
+  j["game"] = to_string(s.game);
+  j["value"] = s.value;
+  j[s.game == GameKind::capture ? "capture_point" : "attack_point"] = point(s.point);
+  j["u_pursuer"] = point(s.u_pursuer);
+  j["u_evader"] = point(s.u_evader);
+  j["terminal_time"] = s.terminal_time;
+  if (s.game == GameKind::attack) {
+    j["attack_solver"] = {{"solver", to_string(s.attack.solver)}, {"converged", s.attack.converged},
+                          {"status", s.attack.status}, {"iterations", s.attack.iterations},
+                          {"local_minima", s.attack.local_minima}};
+  }
+  j["warnings"] = warnings;
+  return j;
+}
+
+void print_text(std::ostream& out, const Scenario& sc, const Target& target, const GameSolution& s) {
+  TextTable t;
+  t.row("target", target.description());
+  t.row("pursuer", format_point(*sc.pursuer.position) + ", speed " + format_number(*sc.pursuer.speed));
+  t.row("evader", format_point(*sc.evader.position) + ", speed " + format_number(*sc.evader.speed));
+  t.row("gamma = vE/vP", format_number(s.gamma));
+  t.row("Apollonius circle", "centre " + format_point(s.apollonius.center) + ", radius " +
+                                 format_number(s.apollonius.radius) + " (length units)");
+  t.row("projection of centre", format_point(s.projection.point));
+  t.row("barrier B", format_number(s.barrier) + (s.barrier > 0.0 ? "  (capture set)" : "  (attack set)"));
+  t.row("winner", to_string(s.winner));
+  const bool capture = s.game == GameKind::capture;
+  t.row("game", std::string(to_string(s.game)) + " game");
+  t.row(capture ? "value Vc" : "value Va",
+        format_number(s.value) + (capture ? " (distance from the target at capture)"
+                                          : " (pursuer's distance to x+ when the evader arrives)"));
+  t.row(capture ? "capture point x*" : "attack point x+", format_point(s.point));
+  t.row("time to terminal point", format_number(s.terminal_time) + " (time units)");
+  t.row("pursuer heading", format_point(s.u_pursuer));
+  t.row("evader heading", format_point(s.u_evader));
+  if (!capture) {
+    t.row("attack solver", std::string(to_string(s.attack.solver)) + ": " + s.attack.status + ", " +
+                               std::to_string(s.attack.iterations) + " iterations");
+  }
+  t.print(out);
+}
+
+}  // namespace
+
+int solve_command(int argc, char** argv, std::ostream& out) {
+  cxxopts::Options options("tptdg-figure solve", "Solves the target-defense game at one state.");
+  add_scenario_options(options);
+  options.add_options()("format", "json or text", cxxopts::value<std::string>()->default_value("text"));
+  cxxopts::ParseResult args;
+  if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
+  const std::string format = format_from(args, {"json", "text"});
+  const Scenario sc = scenario_from(args);
+  const auto target = sc.target->build();
+  const GameSolution s = solve_game(*target, sc.state(), sc.speeds(), {sc.attack_solver.value_or(AttackSolver::ipopt)});
+  std::vector<std::string> warnings = target->warnings();
+  warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
+  print_warnings("solve", warnings);
+  if (format == "json") out << to_json(s, warnings).dump(2) << "\n";
+  else print_text(out, sc, *target, s);
+  return k_exit_ok;
+}
+
+}  // namespace tptdg::cli

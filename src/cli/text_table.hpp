@@ -1,0 +1,24 @@
+#pragma once
+// Aligned "label   value" lines for the people-facing --format text.
+
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tptdg::cli {
+
+class TextTable {
+ public:
+  void row(std::string label, std::string value) { rows_.emplace_back(std::move(label), std::move(value)); }
+  void print(std::ostream& out) const {
+    std::size_t width = 0;
+    for (const auto& r : rows_) width = std::max(width, r.first.size());
+    for (const auto& [label, value] : rows_) out << label << std::string(width + 2 - label.size(), ' ') << value << "\n";
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::string>> rows_;
+};
+
+}  // namespace tptdg::cli

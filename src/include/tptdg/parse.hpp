@@ -1,0 +1,17 @@
+#pragma once
+/// \file
+/// Parsing of the small values given on command lines and in strategy names.
+
+#include <string>
+
+#include "tptdg/vec2.hpp"
+
+namespace tptdg {
+
+/// Parses "X,Y" (as in --pursuer 1,-0.5); throws tptdg::Error naming `what` otherwise.
+Vec2 parse_point_argument(const std::string& text, const std::string& what);
+
+/// Parses one finite number; throws tptdg::Error naming `what` otherwise.
+double parse_number_argument(const std::string& text, const std::string& what);
+
+}  // namespace tptdg

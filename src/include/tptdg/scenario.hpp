@@ -1,0 +1,64 @@
+#pragma once
+/// \file
+/// Scenario files (YAML): target, players, capture radius, simulation settings, and sections
+/// other modules read (figure, animation), all strictly validated with line and column.
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "tptdg/simulate.hpp"
+
+namespace tptdg {
+
+/// How the target is given: an expression h(x, y), or a built-in shape.
+struct TargetSpec {
+  enum class Kind { expression, circle, ellipse };
+  Kind kind = Kind::expression;
+  std::string expression;        ///< Kind::expression
+  Vec2 center = Vec2::Zero();    ///< circle and ellipse
+  double radius = 1.0;           ///< circle
+  Vec2 semi_axes = Vec2(1, 1);   ///< ellipse, along its own axes
+  double rotation_deg = 0.0;     ///< ellipse, counter-clockwise
+  std::optional<Vec2> interior_point;
+  bool strict = false;           ///< warnings about the target are errors
+
+  /// Builds the target (parsing, checks); throws tptdg::Error.
+  std::shared_ptr<const Target> build() const;
+};
+
+/// One player's start, top speed and strategy name (see make_strategy()).
+struct PlayerSpec {
+  std::optional<Vec2> position;
+  std::optional<double> speed;
+  std::string strategy = "optimal";
+};
+
+/// A scenario, from a file or assembled from command-line flags.
+struct Scenario {
+  std::string source;  ///< the file it came from, or "command line"
+  std::string title;   ///< optional, for captions and reports
+  std::optional<TargetSpec> target;
+  PlayerSpec pursuer, evader;
+  SimulationOptions simulation;
+  /// The attack-point solver asked for; each command has its own default when unset.
+  std::optional<AttackSolver> attack_solver;
+  /// Sections read by other modules (the renderer's `figure`, `animation`), kept as parsed
+  /// YAML so they can be validated with line and column where they are used.
+  YAML::Node figure, animation;
+
+  /// Throws tptdg::Error naming the first missing piece (target, positions, speeds) and where
+  /// to give it (a file key or a flag).
+  void require_complete() const;
+  GameState state() const;    ///< after require_complete()
+  Speeds speeds() const;      ///< after require_complete()
+};
+
+/// Reads and validates a scenario file: a missing key, a wrong type or an unknown key throws
+/// tptdg::Error with FILE:LINE:COLUMN. Values are not checked against each other here (a
+/// command may override them first); require_complete() and the solvers do that.
+Scenario load_scenario(const std::string& path);
+
+}  // namespace tptdg

@@ -1,0 +1,31 @@
+#include "tptdg/parse.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "tptdg/error.hpp"
+
+namespace tptdg {
+
+double parse_number_argument(const std::string& text, const std::string& what) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+    throw Error(what + " '" + text + "': expected a finite number");
+  }
+  return v;
+}
+
+Vec2 parse_point_argument(const std::string& text, const std::string& what) {
+  const auto comma = text.find(',');
+  const std::string expected = what + " '" + text + "': expected X,Y with two finite numbers, e.g. 1,-0.5";
+  if (comma == std::string::npos) throw Error(expected);
+  try {
+    return {parse_number_argument(text.substr(0, comma), what),
+            parse_number_argument(text.substr(comma + 1), what)};
+  } catch (const Error&) {
+    throw Error(expected);
+  }
+}
+
+}  // namespace tptdg

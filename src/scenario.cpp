@@ -1,0 +1,99 @@
+#include "tptdg/scenario.hpp"
+
+#include "tptdg/error.hpp"
+#include "tptdg/yaml_reader.hpp"
+
+namespace tptdg {
+namespace {
+
+TargetSpec read_target(YamlMap m) {
+  TargetSpec t;
+  const int given = m.has("expression") + m.has("circle") + m.has("ellipse");
+  if (given != 1) {
+    throw Error(m.where() + ": target: give exactly one of 'expression', 'circle' or 'ellipse'" +
+                (given == 0 ? "" : " (found " + std::to_string(given) + ")"));
+  }
+  if (auto e = m.optional_string("expression")) {
+    t.kind = TargetSpec::Kind::expression;
+    t.expression = *e;
+  }
+  if (auto c = m.optional_map("circle")) {
+    t.kind = TargetSpec::Kind::circle;
+    t.center = c->point("center");
+    t.radius = c->number("radius");
+    c->finish();
+  }
+  if (auto e = m.optional_map("ellipse")) {
+    t.kind = TargetSpec::Kind::ellipse;
+    t.center = e->point("center");
+    t.semi_axes = e->point("semi_axes");
+    t.rotation_deg = e->optional_number("rotation_deg").value_or(0.0);
+    e->finish();
+  }
+  t.interior_point = m.optional_point("interior_point");
+  t.strict = m.optional_boolean("strict").value_or(false);
+  m.finish();
+  return t;
+}
+
+PlayerSpec read_player(YamlMap m) {
+  PlayerSpec p;
+  p.position = m.point("position");
+  p.speed = m.number("speed");
+  p.strategy = m.optional_string("strategy").value_or("optimal");
+  m.finish();
+  return p;
+}
+
+}  // namespace
+
+std::shared_ptr<const Target> TargetSpec::build() const {
+  switch (kind) {
+    case Kind::circle: return make_circle_target(center, radius);
+    case Kind::ellipse: return make_ellipse_target(center, semi_axes, rotation_deg);
+    case Kind::expression: break;
+  }
+  return make_expression_target(expression, {interior_point, strict});
+}
+
+Scenario load_scenario(const std::string& path) {
+  YamlMap root(load_yaml_file(path), path, "");
+  Scenario s;
+  s.source = path;
+  s.title = root.optional_string("title").value_or("");
+  s.target = read_target(root.map("target"));
+  s.pursuer = read_player(root.map("pursuer"));
+  s.evader = read_player(root.map("evader"));
+  s.simulation.capture_radius = root.optional_number("capture_radius");
+  if (auto a = root.optional_string("attack_solver")) {
+    try {
+      s.attack_solver = parse_attack_solver(*a);
+    } catch (const Error& e) {
+      root.fail("attack_solver", e.what());
+    }
+  }
+  if (auto sim = root.optional_map("simulation")) {
+    s.simulation.dt = sim->optional_number("dt").value_or(s.simulation.dt);
+    s.simulation.t_max = sim->optional_number("t_max").value_or(s.simulation.t_max);
+    sim->finish();
+  }
+  if (root.has("figure")) s.figure = root.node("figure");
+  if (root.has("animation")) s.animation = root.node("animation");
+  root.finish();
+  return s;
+}
+
+void Scenario::require_complete() const {
+  const std::string in = source == "command line" ? "" : " (scenario " + source + ")";
+  if (!target) throw Error("no target" + in + ": pass --target EXPR or a scenario file with a 'target' section");
+  if (!pursuer.position) throw Error("no pursuer position" + in + ": pass --pursuer X,Y");
+  if (!evader.position) throw Error("no evader position" + in + ": pass --evader X,Y");
+  if (!pursuer.speed) throw Error("no pursuer speed" + in + ": pass --vp V");
+  if (!evader.speed) throw Error("no evader speed" + in + ": pass --ve V");
+}
+
+GameState Scenario::state() const { return {*pursuer.position, *evader.position}; }
+
+Speeds Scenario::speeds() const { return {*pursuer.speed, *evader.speed}; }
+
+}  // namespace tptdg

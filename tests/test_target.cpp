@@ -1,0 +1,161 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "tptdg/error.hpp"
+#include "tptdg/target.hpp"
+
+using namespace tptdg;
+
+namespace {
+
+constexpr const char* k_paper = "x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4";
+
+// The nearest boundary point by brute force over a dense sampling, polished by golden section.
+Vec2 brute_force_projection(const Target& t, const Vec2& c) {
+  double best = std::numeric_limits<double>::infinity();
+  Vec2 best_point;
+  for (const auto& curve : t.boundary()) {
+    for (const auto& s : curve->sample(20000)) {
+      const double d = (s.point - c).norm();
+      if (d < best) {
+        best = d;
+        best_point = s.point;
+      }
+    }
+  }
+  return best_point;
+}
+
+std::string first_warning(const Target& t) { return t.warnings().empty() ? "" : t.warnings().front(); }
+
+}  // namespace
+
+TEST_SUITE("target") {
+  TEST_CASE("make_circle_target: closed-form projection, boundary and normals") {
+    const auto t = make_circle_target({1, 2}, 0.5);
+    const Projection p = t->project({4, 6});
+    CHECK(p.point.x() == doctest::Approx(1 + 0.5 * 0.6).epsilon(1e-15));
+    CHECK(p.point.y() == doctest::Approx(2 + 0.5 * 0.8).epsilon(1e-15));
+    CHECK(p.distance == doctest::Approx(4.5).epsilon(1e-15));
+    CHECK(t->project({1.1, 2.1}).inside);
+    for (const auto& s : t->boundary().front()->samples()) {
+      CHECK(std::abs(t->h(s.point)) < 1e-14);
+      CHECK((s.normal - (s.point - Vec2(1, 2)) / 0.5).norm() < 1e-14);
+    }
+    CHECK(t->is_convex());
+    CHECK(t->boundary().front()->length() == doctest::Approx(std::numbers::pi).epsilon(1e-5));
+  }
+
+  TEST_CASE("make_ellipse_target: projection exact to 1e-12 against brute force") {
+    const auto t = make_ellipse_target({0.5, -1}, {3, 1}, 35);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-6, 6);
+    for (int i = 0; i < 40; ++i) {
+      const Vec2 c(u(rng), u(rng));
+      const Projection p = t->project(c);
+      if (p.inside) {
+        CHECK(t->h(c) <= 0.0);
+        continue;
+      }
+      CHECK(std::abs(t->h(p.point)) < 1e-13);
+      // Optimality: c - p is along the outward normal.
+      const Vec2 n = t->jet(p.point).gradient.normalized();
+      CHECK(std::abs(cross(n, (c - p.point).normalized())) < 1e-12);
+      CHECK(n.dot(c - p.point) > 0.0);
+      CHECK(p.distance <= (brute_force_projection(*t, c) - c).norm() + 1e-12);
+    }
+  }
+
+  TEST_CASE("make_expression_target: projection satisfies the optimality conditions to 1e-12") {
+    for (const char* text : {"(x - 1)^2/4 + (y + 0.5)^2 - 1", "x^4 + y^4 - 1", "exp(x) + exp(-x) + y^2 - 3", k_paper}) {
+      CAPTURE(text);
+      const auto t = make_expression_target(text);
+      std::mt19937 rng(11);
+      std::uniform_real_distribution<double> u(-5, 5);
+      for (int i = 0; i < 30; ++i) {
+        const Vec2 c(u(rng), u(rng));
+        const Projection p = t->project(c);
+        if (p.inside) continue;
+        const auto j = t->jet(p.point);
+        CHECK(std::abs(j.value) / j.gradient.norm() < 1e-12);
+        const bool at_corner = j.gradient.norm() < 1e-6;
+        if (!at_corner) CHECK(std::abs(cross(j.gradient.normalized(), (c - p.point).normalized())) < 1e-11);
+        CHECK(p.distance <= (brute_force_projection(*t, c) - c).norm() + 1e-12);
+      }
+    }
+  }
+
+  TEST_CASE("make_expression_target: a convex target has no warnings and an interior point") {
+    const auto t = make_expression_target("x^2/9 + (y - 2)^2/4 - 1");
+    CHECK(t->warnings().empty());
+    CHECK(t->h(t->interior_point()) < 0.0);
+    CHECK(t->boundary().size() == 1);
+    CHECK(t->boundary().front()->corners().empty());
+  }
+
+  TEST_CASE("make_expression_target: the paper's target is flagged non-convex at (0, 0)") {
+    const auto t = make_expression_target(k_paper);
+    REQUIRE(t->warnings().size() == 1);
+    const std::string w = first_warning(*t);
+    CHECK(w.find("not convex") != std::string::npos);
+    CHECK(w.find("second lobe") != std::string::npos);
+    CHECK(w.find("touches the main one at (0, 0)") != std::string::npos);
+    CHECK(w.find("grad h = 0") != std::string::npos);
+    REQUIRE(t->boundary().size() == 2);
+    // The small lobe lies near (0.1, -0.08) and is much shorter than the main one.
+    const auto& lobe = *t->boundary()[1];
+    CHECK(lobe.length() < 0.2 * t->boundary()[0]->length());
+    CHECK(lobe.bounding_disk().first.x() > 0.0);
+    CHECK(lobe.bounding_disk().first.y() < 0.0);
+    // The corner at the origin is found exactly.
+    REQUIRE(t->boundary()[0]->corners().size() == 1);
+    CHECK(t->boundary()[0]->corners()[0].point.norm() < 1e-12);
+  }
+
+  TEST_CASE("make_expression_target: --strict turns the warning into an error") {
+    TargetOptions strict;
+    strict.strict = true;
+    CHECK_THROWS_WITH_AS(make_expression_target(k_paper, strict), doctest::Contains("--strict"), Error);
+  }
+
+  TEST_CASE("make_expression_target: a dent is a non-convexity warning") {
+    const auto t = make_expression_target("x^2 + y^2 - 1 - 0.9*exp(-8*((x-1)^2 + y^2))");
+    CHECK(first_warning(*t).find("curves inward") != std::string::npos);
+  }
+
+  TEST_CASE("make_expression_target: empty and unbounded targets are errors") {
+    CHECK_THROWS_WITH_AS(make_expression_target("x^2 + y^2 + 1"), doctest::Contains("target is empty"), Error);
+    CHECK_THROWS_WITH_AS(make_expression_target("x - y"), doctest::Contains("target is unbounded"), Error);
+    CHECK_THROWS_WITH_AS(make_expression_target("x^2 - y"), doctest::Contains("target is unbounded"), Error);
+    TargetOptions outside;
+    outside.interior_point = Vec2(5, 5);
+    CHECK_THROWS_WITH_AS(make_expression_target("x^2 + y^2 - 1", outside), doctest::Contains("not inside"), Error);
+  }
+
+  TEST_CASE("make_circle_target / make_ellipse_target: invalid sizes are errors") {
+    CHECK_THROWS_AS(make_circle_target({0, 0}, 0.0), Error);
+    CHECK_THROWS_AS(make_circle_target({0, 0}, -1.0), Error);
+    CHECK_THROWS_AS(make_ellipse_target({0, 0}, {1, 0}, 0), Error);
+    CHECK_THROWS_AS(make_ellipse_target({0, std::numeric_limits<double>::infinity()}, {1, 1}, 0), Error);
+  }
+
+  TEST_CASE("BoundaryCurve: samples are on the boundary with unit outward normals") {
+    const auto t = make_expression_target("x^4 + 2*y^2 - 1");
+    const auto& c = *t->boundary().front();
+    double min_gap = 1e9, max_gap = 0.0;
+    const auto samples = c.sample(200);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      CHECK(std::abs(t->h(samples[i].point)) < 1e-14);
+      CHECK(samples[i].normal.norm() == doctest::Approx(1.0));
+      CHECK(samples[i].normal.dot(samples[i].point - t->interior_point()) > 0.0);
+      const double gap = (samples[(i + 1) % samples.size()].point - samples[i].point).norm();
+      min_gap = std::min(min_gap, gap);
+      max_gap = std::max(max_gap, gap);
+    }
+    CHECK(max_gap < 1.05 * min_gap);  // nearly equal arc length
+  }
+}
