@@ -15,3 +15,6 @@ endfunction()
 
 tptdg_add_test(expression tptdg::solver)
 tptdg_add_test(target tptdg::solver)
+tptdg_add_test(game tptdg::solver)
+tptdg_add_test(barrier_curve tptdg::solver)
+tptdg_add_test(simulate tptdg::solver)

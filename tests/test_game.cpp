@@ -1,0 +1,208 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "tptdg/error.hpp"
+#include "tptdg/game.hpp"
+
+using namespace tptdg;
+
+namespace {
+
+constexpr const char* k_paper = "x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4";
+
+struct RandomState {
+  GameState state;
+  double barrier;
+};
+
+// States with |B| >= margin, the evader well outside the target and the players apart, so the
+// value is smooth around them (the formulas switch at B = 0 and are singular at the target).
+std::vector<RandomState> random_states(const Target& t, double gamma, bool capture_set, int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  const auto [lo, hi] = t.bounding_box();
+  const Vec2 centre = 0.5 * (lo + hi);
+  const double r = t.size();
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<RandomState> out;
+  while (static_cast<int>(out.size()) < count) {
+    const GameState s{centre + 2.5 * r * Vec2(u(rng), u(rng)), centre + 2.5 * r * Vec2(u(rng), u(rng))};
+    if ((s.pursuer - s.evader).norm() < 0.3 * r || t.project(s.evader).distance < 0.1 * r) continue;
+    const double b = barrier(t, s, gamma);
+    if (std::abs(b) < 0.05 * r || (b > 0) != capture_set) continue;
+    out.push_back({s, b});
+  }
+  return out;
+}
+
+// Central differences of the value over the four state coordinates.
+std::pair<Vec2, Vec2> value_gradients(const Target& t, const GameState& s, double gamma, double h) {
+  Vec2 gp, ge;
+  for (int k = 0; k < 2; ++k) {
+    const Vec2 d = k == 0 ? Vec2(h, 0) : Vec2(0, h);
+    gp[k] = (game_value(t, {s.pursuer + d, s.evader}, gamma) - game_value(t, {s.pursuer - d, s.evader}, gamma)) / (2 * h);
+    ge[k] = (game_value(t, {s.pursuer, s.evader + d}, gamma) - game_value(t, {s.pursuer, s.evader - d}, gamma)) / (2 * h);
+  }
+  return {gp, ge};
+}
+
+// Brute force for x+: the best of a dense boundary sampling under the constraint f <= 0.
+Vec2 brute_force_attack_point(const Target& t, const GameState& s, double gamma) {
+  double best = std::numeric_limits<double>::infinity();
+  Vec2 best_point;
+  for (const auto& curve : t.boundary()) {
+    for (const auto& b : curve->sample(100000)) {
+      const double f = -(b.point - s.pursuer).norm() + (b.point - s.evader).norm() / gamma;
+      if (f <= 0.0 && f < best) {
+        best = f;
+        best_point = b.point;
+      }
+    }
+  }
+  return best_point;
+}
+
+}  // namespace
+
+TEST_SUITE("game") {
+  TEST_CASE("solve_game: the paper's reference values (MATH.md)") {
+    const auto t = make_expression_target(k_paper);
+    const GameSolution s = solve_game(*t, {{1, -0.5}, {3, 1}}, {1.0, 0.7});
+    CHECK(s.gamma == doctest::Approx(0.7));
+    CHECK(s.apollonius.center.x() == doctest::Approx(4.921569).epsilon(1e-6));
+    CHECK(s.apollonius.center.y() == doctest::Approx(2.441176).epsilon(1e-6));
+    CHECK(s.apollonius.radius == doctest::Approx(3.431373).epsilon(1e-6));
+    CHECK(s.projection.point.x() == doctest::Approx(1.394712).epsilon(1e-6));
+    CHECK(s.projection.point.y() == doctest::Approx(1.878728).epsilon(1e-6));
+    CHECK(s.barrier == doctest::Approx(0.140051).epsilon(1e-5));
+    CHECK(s.winner == Winner::pursuer);
+    CHECK(s.game == GameKind::capture);
+    CHECK(s.value == doctest::Approx(0.140051).epsilon(1e-5));
+    CHECK(s.point.x() == doctest::Approx(1.533015).epsilon(1e-6));
+    CHECK(s.point.y() == doctest::Approx(1.900784).epsilon(1e-6));
+    // Apollonius facts: |C - xE| = gamma R, |C - xP| = R / gamma; x* on the circle.
+    CHECK((s.apollonius.center - Vec2(3, 1)).norm() == doctest::Approx(0.7 * s.apollonius.radius));
+    CHECK((s.apollonius.center - Vec2(1, -0.5)).norm() == doctest::Approx(s.apollonius.radius / 0.7));
+    CHECK((s.point - s.apollonius.center).norm() == doctest::Approx(s.apollonius.radius));
+    // Vc = dist(x*, Omega).
+    CHECK(t->project(s.point).distance == doctest::Approx(s.value).epsilon(1e-12));
+
+    const GameSolution a = solve_game(*t, {{1, -0.5}, {2.5, 1}}, {1.0, 0.7});
+    CHECK(a.barrier == doctest::Approx(-0.305).epsilon(2e-3));
+    CHECK(a.winner == Winner::evader);
+    CHECK(a.game == GameKind::attack);
+    CHECK(a.attack.converged);
+    CHECK(std::abs(t->h(a.point)) < 1e-12);
+    CHECK(a.value == doctest::Approx((a.point - Vec2(1, -0.5)).norm() - (a.point - Vec2(2.5, 1)).norm() / 0.7));
+  }
+
+  TEST_CASE("barrier: matches the closed form for a circle (Garcia et al.)") {
+    const Vec2 c(0.5, -0.3);
+    const double rho = 1.2;
+    const auto t = make_circle_target(c, rho);
+    const auto e = make_expression_target("(x - 0.5)^2 + (y + 0.3)^2 - 1.44");
+    for (const RandomState& r : random_states(*t, 0.6, true, 20, 1)) {
+      const ApolloniusCircle a = apollonius_circle(r.state.pursuer, r.state.evader, 0.6);
+      const double closed = (a.center - c).norm() - rho - a.radius;
+      CHECK(r.barrier == doctest::Approx(closed).epsilon(1e-13));
+      CHECK(barrier(*e, r.state, 0.6) == doctest::Approx(closed).epsilon(1e-12));
+    }
+    for (const RandomState& r : random_states(*t, 0.6, false, 20, 2)) {
+      const ApolloniusCircle a = apollonius_circle(r.state.pursuer, r.state.evader, 0.6);
+      const double closed = (a.center - c).norm() <= rho ? -a.radius : (a.center - c).norm() - rho - a.radius;
+      CHECK(r.barrier == doctest::Approx(closed).epsilon(1e-13));
+    }
+  }
+
+  TEST_CASE("game_value: HJI residual and strategy directions from central differences") {
+    // vP |grad_P V| = vE |grad_E V|; capture set: uP = grad_P V/|.|, uE = -grad_E V/|.|;
+    // attack set: both signs flip (MATH.md, "Checks").
+    const Speeds speeds{1.0, 0.7};
+    const double gamma = speeds.gamma();
+    const auto paper = make_expression_target(k_paper);
+    const auto ellipse = make_ellipse_target({0, 0}, {2, 0.8}, 30);
+    const auto quartic = make_expression_target("x^4 + 2*y^4 + x*y - 1");
+    double worst = 0.0;
+    for (const Target* t : {paper.get(), ellipse.get(), quartic.get()}) {
+      for (const bool capture : {true, false}) {
+        for (const RandomState& r : random_states(*t, gamma, capture, 8, capture ? 3 : 4)) {
+          CAPTURE(t->description());
+          CAPTURE(r.state.pursuer);
+          CAPTURE(r.state.evader);
+          const auto [gp, ge] = value_gradients(*t, r.state, gamma, 1e-5);
+          const double residual = speeds.pursuer * gp.norm() - speeds.evader * ge.norm();
+          worst = std::max(worst, std::abs(residual));
+          CHECK(std::abs(residual) <= 1e-7);
+          const GameSolution s = solve_game(*t, r.state, speeds, {AttackSolver::newton});
+          const double sign = capture ? 1.0 : -1.0;
+          CHECK((s.u_pursuer - sign * gp.normalized()).norm() < 1e-6);
+          CHECK((s.u_evader + sign * ge.normalized()).norm() < 1e-6);
+        }
+      }
+    }
+    MESSAGE("largest HJI residual: " << worst);
+  }
+
+  TEST_CASE("solve_attack_point: equals a dense brute-force boundary search") {
+    const auto paper = make_expression_target(k_paper);
+    const auto ellipse = make_ellipse_target({0, 0}, {2.5, 0.5}, 10);  // thin: f has two local minima
+    const auto quartic = make_expression_target("x^4 + 2*y^4 + x*y - 1");
+    for (const Target* t : {paper.get(), ellipse.get(), quartic.get()}) {
+      for (const RandomState& r : random_states(*t, 0.7, false, 10, 5)) {
+        CAPTURE(t->description());
+        CAPTURE(r.state.pursuer);
+        CAPTURE(r.state.evader);
+        const AttackPoint a = solve_attack_point(*t, r.state.pursuer, r.state.evader, 0.7, AttackSolver::newton);
+        REQUIRE(a.converged);
+        const Vec2 brute = brute_force_attack_point(*t, r.state, 0.7);
+        const auto f = [&](const Vec2& z) { return -(z - r.state.pursuer).norm() + (z - r.state.evader).norm() / 0.7; };
+        CHECK(a.objective <= f(brute) + 1e-12);           // at least as good as every sample
+        CHECK((a.point - brute).norm() < 2e-3);           // and in the same place
+        CHECK(std::abs(t->h(a.point)) / t->jet(a.point).gradient.norm() < 1e-12);
+        CHECK((a.point - r.state.evader).norm() <= 0.7 * (a.point - r.state.pursuer).norm());
+      }
+    }
+  }
+
+  TEST_CASE("solve_attack_point: Ipopt and the Newton fast path agree to 1e-9") {
+    const auto paper = make_expression_target(k_paper);
+    const auto ellipse = make_ellipse_target({1, 0}, {2, 1}, -20);
+    for (const Target* t : {paper.get(), ellipse.get()}) {
+      for (const RandomState& r : random_states(*t, 0.7, false, 10, 6)) {
+        CAPTURE(r.state.pursuer);
+        CAPTURE(r.state.evader);
+        const AttackPoint ip = solve_attack_point(*t, r.state.pursuer, r.state.evader, 0.7, AttackSolver::ipopt);
+        const AttackPoint nt = solve_attack_point(*t, r.state.pursuer, r.state.evader, 0.7, AttackSolver::newton);
+        CHECK(ip.converged);
+        CHECK(ip.status == "optimal");
+        CHECK((ip.point - nt.point).norm() < 1e-9);
+        CHECK(std::abs(ip.objective - nt.objective) < 1e-9);
+      }
+    }
+  }
+
+  TEST_CASE("solve_game: an evader inside the target has attacked at t = 0") {
+    const auto t = make_circle_target({0, 0}, 1);
+    const GameSolution s = solve_game(*t, {{0, 3}, {0.2, 0.1}}, {1.0, 0.5});
+    CHECK(s.game == GameKind::attack);
+    CHECK(s.winner == Winner::evader);
+    CHECK(s.point == Vec2(0.2, 0.1));
+    CHECK(s.terminal_time == 0.0);
+    CHECK(s.value == doctest::Approx((Vec2(0.2, 0.1) - Vec2(0, 3)).norm()));
+    CHECK(!s.warnings.empty());
+  }
+
+  TEST_CASE("solve_game: bad speeds and states are errors") {
+    const auto t = make_circle_target({0, 0}, 1);
+    const GameState ok{{0, 3}, {3, 0}};
+    CHECK_THROWS_WITH_AS(solve_game(*t, ok, {1.0, 1.0}), doctest::Contains("slower evader"), Error);
+    CHECK_THROWS_WITH_AS(solve_game(*t, ok, {1.0, 1.5}), doctest::Contains("slower evader"), Error);
+    CHECK_THROWS_AS(solve_game(*t, ok, {0.0, 0.5}), Error);
+    CHECK_THROWS_AS(solve_game(*t, ok, {1.0, -0.5}), Error);
+    CHECK_THROWS_AS(solve_game(*t, ok, {std::nan(""), 0.5}), Error);
+    CHECK_THROWS_WITH_AS(solve_game(*t, {{1, 2}, {1, 2}}, {1.0, 0.5}), doctest::Contains("same point"), Error);
+    CHECK_THROWS_AS(solve_game(*t, {{std::numeric_limits<double>::infinity(), 2}, {1, 2}}, {1.0, 0.5}), Error);
+  }
+}
