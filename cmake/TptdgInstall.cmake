@@ -1,11 +1,12 @@
 # install(EXPORT) with a package config, so a downstream project can `find_package(tptdg)`.
 include(CMakePackageConfigHelpers)
-install(TARGETS tptdg_solver EXPORT tptdgTargets
+install(TARGETS tptdg_solver tptdg_render EXPORT tptdgTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/include/ ${PROJECT_SOURCE_DIR}/renderer/include/
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT tptdgTargets NAMESPACE tptdg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tptdg)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/tptdgConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/tptdgConfig.cmake

@@ -21,6 +21,9 @@ add_library(tptdg_solver SHARED
   parse.cpp
 )
 add_library(tptdg::solver ALIAS tptdg_solver)
+if(TPTDG_SANITIZE)
+  target_sources(tptdg_solver PRIVATE sanitizer_suppressions.cpp)
+endif()
 set_target_properties(tptdg_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tptdg_solver
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(tptdg_solver PUBLIC

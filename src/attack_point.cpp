@@ -50,7 +50,7 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
   const AttackObjective f{pursuer, evader, gamma};
   const double scale = target.size() + (evader - target.interior_point()).norm() +
                        (pursuer - target.interior_point()).norm();
-  const double tolerance = 1e-14 * scale;
+  const double tolerance = 1e-11 * scale;  // a Newton step this short leaves ~1e-22 (quadratic)
 
   AttackPoint out;
   out.solver = solver;

@@ -21,7 +21,8 @@ struct BoundaryNewtonResult {
 
 /// Iterates from z until a step is shorter than `tolerance`; steps are clipped to `max_step` so
 /// the iteration stays near the seed. Nothing if the system turns singular or does not settle
-/// within 40 iterations. `phi(z)` returns a Jet.
+/// within 40 iterations. `phi(z)` returns a Jet. Convergence is quadratic, so the step that
+/// falls below `tolerance` leaves an error far below it: it is taken and the loop stops there.
 template <class Phi>
 std::optional<BoundaryNewtonResult> boundary_newton(const Target& target, Phi&& phi, Vec2 z,
                                                     double max_step, double tolerance) {

@@ -56,17 +56,18 @@ CurveProjection project_onto_curve(const Target& target, const BoundaryCurve& cu
   for (int i = 0; i < n; ++i) d2[i] = (xs[i] - c.x()) * (xs[i] - c.x()) + (ys[i] - c.y()) * (ys[i] - c.y());
   const double spacing = curve.length() / n;
   const double scale = curve.bounding_disk().second + (c - curve.bounding_disk().first).norm();
-  const double tolerance = 1e-15 * scale;
+  const double tolerance = 1e-11 * scale;  // a Newton step this short leaves ~1e-22 (quadratic)
   const double d_min = std::sqrt(*std::min_element(d2.begin(), d2.end()));
 
   // Every sampled local minimum that could hide the nearest point is refined (one for a convex
   // part, more for a curve that bends inward).
   CurveProjection best{samples[0].point, std::numeric_limits<double>::infinity()};
+  const double reach = (d_min + 2.0 * spacing) * (d_min + 2.0 * spacing);
   for (int i = 0; i < n; ++i) {
+    if (d2[i] > reach) continue;  // most samples: too far to hide the nearest point
     const double prev = d2[(i + n - 1) % n], next = d2[(i + 1) % n];
     if (!(d2[i] <= prev && d2[i] <= next)) continue;
     const double di = std::sqrt(d2[i]);
-    if (di > d_min + 2.0 * spacing) continue;
     // Start from the vertex of the parabola through the three squared distances around the
     // sampled minimum, interpolating the points the same way: much closer than the sample.
     const Vec2& pa = samples[(i + n - 1) % n].point;

@@ -41,26 +41,30 @@ class EllipseCurve final : public BoundaryCurve {
   Mat2 rotation_;
 };
 
-// Distance from a point in the first quadrant to the ellipse (x/e0)^2 + (y/e1)^2 = 1, e0 >= e1,
-// for a point outside it: D. Eberly, "Distance from a Point to an Ellipse" (2013), robust
-// bisection on the secular equation. Returns the nearest point.
+// Nearest point of the ellipse (x/e0)^2 + (y/e1)^2 = 1, e0 >= e1, to a point outside it in the
+// first quadrant: D. Eberly, "Distance from a Point to an Ellipse" (2013). The secular function
+// G(s) = (r0 z0 / (s + r0))^2 + (z1 / (s + 1))^2 - 1 is convex and decreasing on its bracket, so
+// Newton's method from the left end converges monotonically; bisection guards every step.
 Vec2 nearest_on_ellipse_first_quadrant(double e0, double e1, double y0, double y1) {
   if (y1 > 0.0) {
     if (y0 > 0.0) {
       const double z0 = y0 / e0, z1 = y1 / e1;
       const double r0 = (e0 / e1) * (e0 / e1);
       const double n0 = r0 * z0;
-      double s0 = z1 - 1.0;
-      double s1 = std::hypot(n0, z1) - 1.0;
-      double s = 0.0;
-      for (int i = 0; i < 1100; ++i) {  // bisection halves to the last bit within ~1074 steps
-        s = 0.5 * (s0 + s1);
-        if (s == s0 || s == s1) break;
-        const double ratio0 = n0 / (s + r0), ratio1 = z1 / (s + 1.0);
-        const double g = ratio0 * ratio0 + ratio1 * ratio1 - 1.0;
-        if (g > 0.0) s0 = s;
-        else if (g < 0.0) s1 = s;
-        else break;
+      double lo = z1 - 1.0, hi = std::hypot(n0, z1) - 1.0;  // G(lo) >= 0 >= G(hi)
+      double s = lo;
+      for (int i = 0; i < 100; ++i) {
+        const double a = n0 / (s + r0), b = z1 / (s + 1.0);
+        const double g = a * a + b * b - 1.0;
+        if (g > 0.0) lo = s; else if (g < 0.0) hi = s; else break;
+        const double slope = -2.0 * (a * a / (s + r0) + b * b / (s + 1.0));
+        double next = s - g / slope;
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (std::abs(next - s) <= 1e-16 * std::max(1.0, std::abs(s)) || hi - lo <= 1e-16 * std::max(1.0, std::abs(hi))) {
+          s = next;
+          break;
+        }
+        s = next;
       }
       return {r0 * y0 / (s + r0), y1 / (s + 1.0)};
     }

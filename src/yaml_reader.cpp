@@ -25,6 +25,22 @@ const char* type_name(const YAML::Node& n) {
   }
 }
 
+// Edit distance, to recognise a misspelt key.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
 YAML::Node parse(const std::string& text, const std::string& source) {
   try {
     return YAML::Load(text);
@@ -76,8 +92,16 @@ std::vector<std::string> YamlMap::keys() const {
 }
 
 YAML::Node YamlMap::required(const std::string& key) {
-  if (!has(key)) throw Error(where() + ": " + (path_.empty() ? "document" : path_) +
-                             ": missing key '" + key + "'; add it");
+  if (!has(key)) {
+    for (const auto& kv : node_) {
+      const std::string other = kv.first.as<std::string>();
+      if (edit_distance(other, key) <= 2) {
+        throw Error(where(kv.first) + ": " + (path_.empty() ? "document" : path_) + ": unknown key '" +
+                    other + "'; did you mean '" + key + "'?");
+      }
+    }
+    throw Error(where() + ": " + (path_.empty() ? "document" : path_) + ": missing key '" + key + "'; add it");
+  }
   return node(key);
 }
 

@@ -18,3 +18,15 @@ tptdg_add_test(target tptdg::solver)
 tptdg_add_test(game tptdg::solver)
 tptdg_add_test(barrier_curve tptdg::solver)
 tptdg_add_test(simulate tptdg::solver)
+tptdg_add_test(scenario tptdg::solver)
+tptdg_add_test(cli nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli PRIVATE TPTDG_CLI="$<TARGET_FILE:tptdg_figure>")
+add_dependencies(test_cli tptdg_figure)
+
+# find_package(tptdg) works for a downstream project against an installed tree. Not under the
+# sanitizers: the downstream program is built without them and cannot load instrumented libraries.
+if(NOT TPTDG_SANITIZE)
+  add_test(NAME "install: a downstream project finds and links tptdg"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/downstream_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/downstream)
+endif()

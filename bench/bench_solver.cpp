@@ -1,0 +1,69 @@
+// Solver speed targets (issue 2): B for the quartic >= 1e6 evaluations/s per core; projection onto
+// an ellipse < 1 us; barrier curve of 1000 points < 2 ms for the quartic; attack point with Ipopt
+// < 3 ms median and with the Newton fast path < 30 us.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "tptdg/attack_point.hpp"
+#include "tptdg/barrier_curve.hpp"
+#include "tptdg/game.hpp"
+
+namespace {
+
+using namespace tptdg;
+
+const Target& paper() {
+  static const auto t = make_expression_target("x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4");
+  return *t;
+}
+
+// Evader positions around the paper's state, fixed so every run sees the same work.
+std::vector<Vec2> evaders(int n) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Vec2> out;
+  for (int i = 0; i < n; ++i) out.emplace_back(3.0 + u(rng), 1.0 + u(rng));
+  return out;
+}
+
+void barrier_quartic(benchmark::State& state) {
+  const auto es = evaders(1024);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(barrier(paper(), {{1, -0.5}, es[i++ & 1023]}, 0.7));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(barrier_quartic);
+
+void projection_ellipse(benchmark::State& state) {
+  const auto t = make_ellipse_target({0.5, -1}, {3, 1}, 35);
+  const auto cs = evaders(1024);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(t->project(cs[i++ & 1023] * 2.0));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(projection_ellipse);
+
+void barrier_curve_quartic_1000(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(barrier_curve(paper(), {1, -0.5}, 0.7, 1000));
+}
+BENCHMARK(barrier_curve_quartic_1000)->Unit(benchmark::kMillisecond);
+
+void attack_point(benchmark::State& state, AttackSolver solver) {
+  // Attack-set states near the paper's (2.5, 1).
+  std::vector<Vec2> es;
+  for (const Vec2& e : evaders(256)) {
+    const Vec2 q = e - Vec2(0.5, 0.0);
+    if (barrier(paper(), {{1, -0.5}, q}, 0.7) < -0.05 && paper().project(q).distance > 0.2) es.push_back(q);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solve_attack_point(paper(), {1, -0.5}, es[i++ % es.size()], 0.7, solver));
+  }
+}
+BENCHMARK_CAPTURE(attack_point, ipopt, AttackSolver::ipopt)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(attack_point, newton, AttackSolver::newton)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+}  // namespace

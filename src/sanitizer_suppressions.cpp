@@ -1,0 +1,21 @@
+// Built only with TPTDG_SANITIZE. LeakSanitizer asks every process for its default suppressions
+// through this hook, so the test programs, the tools they run and CMake's test discovery all get
+// the same list, with no environment to set up.
+//
+// Each entry is a third-party library that keeps allocations for the life of the process
+// (number caches, type registries, font caches, driver state): still reachable by design, not
+// leaks of ours.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libcln.so\n"
+         "leak:libginac.so\n"
+         "leak:libfontconfig.so\n"
+         "leak:libglib-2.0.so\n"
+         "leak:libgobject-2.0.so\n"
+         "leak:libpango-1.0.so\n"
+         "leak:libpangoft2-1.0.so\n"
+         "leak:libharfbuzz.so\n"
+         "leak:libgallium\n"
+         "leak:libOSMesa.so\n"
+         "leak:libLLVM\n"
+         "leak:libx264.so\n";
+}

@@ -1,0 +1,59 @@
+#pragma once
+// Runs the tptdg-figure binary as a child process and captures its exit status, stdout, stderr.
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+struct CliResult {
+  int status = -1;
+  std::string out, err;
+  /// The lines of stderr that are not warnings.
+  int error_lines() const {
+    std::istringstream in(err);
+    int n = 0;
+    for (std::string line; std::getline(in, line);) n += line.find(": warning: ") == std::string::npos;
+    return n;
+  }
+};
+
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Runs TPTDG_CLI with `args` (no shell), in `directory` if given.
+inline CliResult run_cli(const std::vector<std::string>& args, const std::string& directory = "") {
+  char out_path[] = "/tmp/tptdg-cli-out-XXXXXX";
+  char err_path[] = "/tmp/tptdg-cli-err-XXXXXX";
+  const int out_fd = mkstemp(out_path), err_fd = mkstemp(err_path);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(out_fd, STDOUT_FILENO);
+    dup2(err_fd, STDERR_FILENO);
+    if (!directory.empty() && chdir(directory.c_str()) != 0) _exit(126);
+    std::vector<char*> argv{const_cast<char*>(TPTDG_CLI)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(TPTDG_CLI, argv.data());
+    _exit(127);
+  }
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  close(out_fd);
+  close(err_fd);
+  CliResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  r.out = read_file(out_path);
+  r.err = read_file(err_path);
+  unlink(out_path);
+  unlink(err_path);
+  return r;
+}

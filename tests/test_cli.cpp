@@ -1,0 +1,171 @@
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+const std::string k_examples = std::string(TPTDG_SOURCE_DIR) + "/examples/";
+const std::vector<std::string> k_circle_state = {"--target", "x^2 + y^2 - 1", "--pursuer", "0,-2", "--evader",
+                                                 "3,2", "--vp", "1", "--ve", "0.5"};
+
+std::vector<std::string> with(std::vector<std::string> base, const std::vector<std::string>& more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+
+// `command` on the circle state, then `more` flags.
+std::vector<std::string> circle(const std::string& command, const std::vector<std::string>& more = {}) {
+  return with(with({command}, k_circle_state), more);
+}
+
+void check_bad_input(const std::vector<std::string>& args, const std::string& message) {
+  CAPTURE(message);
+  const CliResult r = run_cli(args);
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK(r.error_lines() == 1);
+  CHECK(r.err.find(message) != std::string::npos);
+}
+
+}  // namespace
+
+TEST_SUITE("cli") {
+  TEST_CASE("solve --format json: the keys other tools parse, with the paper's values") {
+    const CliResult r = run_cli({"solve", k_examples + "paper-capture.yaml", "--format", "json"});
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["gamma"].get<double>() == doctest::Approx(0.7));
+    CHECK(j["apollonius"]["center"][0].get<double>() == doctest::Approx(4.921569).epsilon(1e-6));
+    CHECK(j["apollonius"]["radius"].get<double>() == doctest::Approx(3.431373).epsilon(1e-6));
+    CHECK(j["projection"][1].get<double>() == doctest::Approx(1.878728).epsilon(1e-6));
+    CHECK(j["barrier"].get<double>() == doctest::Approx(0.140051).epsilon(1e-5));
+    CHECK(j["winner"] == "pursuer");
+    CHECK(j["game"] == "capture");
+    CHECK(j["value"].get<double>() == doctest::Approx(0.140051).epsilon(1e-5));
+    CHECK(j["capture_point"][0].get<double>() == doctest::Approx(1.533015).epsilon(1e-6));
+    CHECK(j["u_pursuer"].size() == 2);
+    CHECK(j["u_evader"].size() == 2);
+    REQUIRE(j["warnings"].size() == 1);
+    CHECK(j["warnings"][0].get<std::string>().find("not convex") != std::string::npos);
+    CHECK(r.err.find("warning: target is not convex") != std::string::npos);
+
+    const CliResult a = run_cli({"solve", k_examples + "paper-attack.yaml", "--format", "json"});
+    REQUIRE(a.status == 0);
+    const auto ja = nlohmann::json::parse(a.out);
+    CHECK(ja["winner"] == "evader");
+    CHECK(ja["game"] == "attack");
+    CHECK(ja["attack_point"].size() == 2);
+    CHECK(ja["attack_solver"]["solver"] == "ipopt");
+    CHECK(ja.find("capture_point") == ja.end());
+  }
+
+  TEST_CASE("solve: flags override the scenario file") {
+    const CliResult r = run_cli({"solve", k_examples + "paper-capture.yaml", "--evader", "2.5,1", "--format", "json"});
+    REQUIRE(r.status == 0);
+    CHECK(nlohmann::json::parse(r.out)["game"] == "attack");
+    const CliResult t = run_cli(circle("solve", {"--format", "text"}));
+    REQUIRE(t.status == 0);
+    CHECK(t.out.find("barrier B") != std::string::npos);
+    CHECK(t.out.find("(length units)") != std::string::npos);
+  }
+
+  TEST_CASE("barrier --format json|csv: the curve's points") {
+    const CliResult j = run_cli(circle("barrier", {"--points", "64", "--format", "json"}));
+    REQUIRE(j.status == 0);
+    const auto points = nlohmann::json::parse(j.out)["points"];
+    CHECK(points.size() == 64);
+    const CliResult c = run_cli(circle("barrier", {"--points", "64", "--format", "csv"}));
+    REQUIRE(c.status == 0);
+    std::istringstream in(c.out);
+    std::string line;
+    std::getline(in, line);
+    CHECK(line == "x,y");
+    int rows = 0;
+    while (std::getline(in, line)) rows += !line.empty();
+    CHECK(rows == 64);
+  }
+
+  TEST_CASE("simulate --format json|csv: outcome, times, final positions and the trajectory") {
+    const CliResult r = run_cli({"simulate", k_examples + "paper-capture.yaml", "--pursuer-strategy", "pure-pursuit",
+                                 "--dt", "0.002", "--format", "json"});
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["outcome"] == "attack");
+    CHECK(j["t_switch"].is_number());
+    CHECK(j["t_final"].get<double>() > j["t_switch"].get<double>());
+    CHECK(j["final"]["evader"].size() == 2);
+    CHECK(j["trajectory"][0].size() == 6);
+    const auto& last = j["trajectory"].back();
+    CHECK(last[0].get<double>() == j["t_final"].get<double>());
+    CHECK(last[3].get<double>() == j["final"]["evader"][0].get<double>());
+
+    const CliResult o = run_cli({"simulate", k_examples + "paper-capture.yaml", "--format", "json"});
+    REQUIRE(o.status == 0);
+    CHECK(nlohmann::json::parse(o.out)["t_switch"].is_null());
+
+    const CliResult c = run_cli({"simulate", k_examples + "circle.yaml", "--dt", "0.01", "--format", "csv"});
+    REQUIRE(c.status == 0);
+    CHECK(c.out.rfind("# outcome=capture", 0) == 0);
+    CHECK(c.out.find("\nt,xP,yP,xE,yE,B\n") != std::string::npos);
+  }
+
+  TEST_CASE("simulate: an evader starting inside the target is an attack at t = 0") {
+    const CliResult r = run_cli({"simulate", "--target", "x^2 + y^2 - 1", "--pursuer", "0,3", "--evader", "0.2,0",
+                                 "--vp", "1", "--ve", "0.5", "--format", "json"});
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["outcome"] == "attack");
+    CHECK(j["t_final"].get<double>() == 0.0);
+  }
+
+  TEST_CASE("bad input: one line, exit code 2, nothing on stdout") {
+    const std::vector<std::string> state = {"--pursuer", "0,-2", "--evader", "3,2", "--vp", "1", "--ve", "0.5"};
+    check_bad_input(with({"solve", "--target", "x^2 +* y"}, state), "unexpected '*' at column 6");
+    check_bad_input(with({"solve", "--target", "x^2 + q"}, state), "unknown symbol 'q'");
+    check_bad_input(with({"solve", "--target", "x^2 + y^2 + 1"}, state), "target is empty");
+    check_bad_input(with({"solve", "--target", "x - y"}, state), "target is unbounded");
+    check_bad_input(circle("solve", {"--ve", "1"}), "slower evader");
+    check_bad_input(circle("solve", {"--ve", "2"}), "slower evader");
+    check_bad_input(circle("solve", {"--vp", "0"}), "positive finite");
+    check_bad_input(circle("solve", {"--ve", "-0.5"}), "positive finite");
+    check_bad_input(circle("solve", {"--ve", "inf"}), "finite number");
+    check_bad_input(circle("solve", {"--evader", "nan,1"}), "two finite numbers");
+    check_bad_input(circle("solve", {"--evader", "1"}), "two finite numbers");
+    check_bad_input(circle("solve", {"--evader", "0,-2"}), "same point");
+    check_bad_input(circle("simulate", {"--dt", "0"}), "dt must be a positive");
+    check_bad_input(circle("simulate", {"--dt", "-1"}), "dt must be a positive");
+    check_bad_input(circle("simulate", {"--pursuer-strategy", "greedy"}), "unknown pursuer strategy");
+    check_bad_input(circle("solve", {"--format", "xml"}), "unknown --format");
+    check_bad_input(circle("barrier", {"--points", "2"}), "--points");
+    check_bad_input(circle("solve", {"--no-such-flag"}), "no-such-flag");
+    check_bad_input({"solve", "--pursuer", "0,0"}, "no target");
+    check_bad_input({"frobnicate"}, "unknown command");
+    check_bad_input({"solve", "/nonexistent.yaml"}, "cannot open file");
+
+    const std::filesystem::path dir = std::filesystem::path(TPTDG_BINARY_DIR) / "tests";
+    const auto bad = [&](const std::string& name, const std::string& text, const std::string& message) {
+      const std::string path = (dir / (name + ".yaml")).string();
+      std::ofstream(path) << text;
+      check_bad_input({"solve", path}, message);
+    };
+    const std::string ok = "target: {circle: {center: [0, 0], radius: 1}}\npursuer: {position: [0, -2], speed: 1}\n";
+    bad("cli_missing", ok + "evader: {position: [3, 2]}\n", ":3:9: evader: missing key 'speed'");
+    bad("cli_type", ok + "evader: {position: [3, 2], speed: [1]}\n", ":3:35: evader.speed: expected a number");
+    bad("cli_unknown", ok + "evader: {position: [3, 2], speed: 0.5, colour: red}\n", ":3:40: unknown key 'colour'");
+    bad("cli_strict", "target: {expression: \"x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4\", strict: true}\n"
+                      "pursuer: {position: [1, -0.5], speed: 1}\nevader: {position: [3, 1], speed: 0.7}\n",
+        "--strict");
+  }
+
+  TEST_CASE("--help and --version succeed") {
+    CHECK(run_cli({"--help"}).status == 0);
+    CHECK(run_cli({"solve", "--help"}).out.find("--attack-solver") != std::string::npos);
+    CHECK(run_cli({"--version"}).out.rfind("tptdg-figure ", 0) == 0);
+  }
+}
