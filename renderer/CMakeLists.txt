@@ -14,3 +14,6 @@ target_include_directories(tptdg_render PUBLIC
 target_link_libraries(tptdg_render
   PUBLIC tptdg::solver
   PRIVATE PkgConfig::CAIRO Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # headless OpenGL for the 3-D canvas
+target_sources(tptdg_render PRIVATE gl_axes.cpp gl_camera.cpp gl_canvas.cpp gl_context.cpp gl_functions.cpp gl_mesh.cpp gl_scene.cpp gl_shaders.cpp)
+target_link_libraries(tptdg_render PRIVATE PkgConfig::OSMESA)
