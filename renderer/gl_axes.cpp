@@ -13,6 +13,7 @@ GlPolyline segment(const Vec3& a, const Vec3& b, const GlColor& color, double wi
   line.points = {a, b};
   line.color = color;
   line.width_px = width_px;
+  line.depth = GlDepth::backdrop;
   return line;
 }
 
@@ -33,6 +34,7 @@ GlMesh pane(const GlBox& box, int axis, double at, const GlColor& color) {
   mesh.triangles = {0, 1, 2, 0, 2, 3};
   mesh.color = color;
   mesh.lit = false;
+  mesh.backdrop = true;
   return mesh;
 }
 
@@ -95,6 +97,7 @@ GlAxes make_axes_box(const GlBox& box, const GlAxisTicks& ticks, const GlView& v
     outline.closed = true;
     outline.color = style.pane_edge_color;
     outline.width_px = style.pane_edge_width_px;
+    outline.depth = GlDepth::backdrop;
     axes.lines.push_back(outline);
   }
 

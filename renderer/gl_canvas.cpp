@@ -43,6 +43,7 @@ struct MeshDraw {
   std::size_t first = 0;  // into the index buffer
   std::size_t count = 0;
   bool lit = true;
+  bool backdrop = false;
   GlMaterial material;
 };
 
@@ -427,6 +428,7 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
     draw.first = mesh_indices.size();
     draw.count = mesh.triangles.size();
     draw.lit = mesh.lit;
+    draw.backdrop = mesh.backdrop;
     draw.material = mesh.material;
     for (const std::uint32_t t : mesh.triangles) mesh_indices.push_back(base + t);
     mesh_draws.push_back(draw);
@@ -505,15 +507,8 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
   const Eigen::Matrix4f projection = to_float(view.projection_matrix());
   const Eigen::Matrix4f mvp = to_float(view.projection_matrix() * view.view_matrix());
 
-  // Meshes.
+  // Meshes: uploaded once, drawn in two groups (backdrop, then depth-tested).
   if (!mesh_draws.empty()) {
-    gl.UseProgram(im.mesh_program.id);
-    gl.UniformMatrix4fv(im.mesh_program.view, 1, GL_FALSE, view_matrix.data());
-    gl.UniformMatrix4fv(im.mesh_program.projection, 1, GL_FALSE, projection.data());
-    const Vec3 light = scene.light.normalized();
-    gl.Uniform3f(im.mesh_program.light, static_cast<float>(light.x()),
-                 static_cast<float>(light.y()), static_cast<float>(light.z()));
-    gl.Uniform1i(im.mesh_program.ortho, view.orthographic() ? 1 : 0);
     gl.BindVertexArray(im.mesh_vao);
     gl.BindBuffer(GL_ARRAY_BUFFER, im.mesh_vbo);
     gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh_vertices.size() * sizeof(MeshVertex)),
@@ -522,20 +517,26 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
                   static_cast<GLsizeiptr>(mesh_indices.size() * sizeof(std::uint32_t)),
                   mesh_indices.data(), GL_STREAM_DRAW);
-    // Push surfaces back by the depth they span over half the widest line, so a line lying on a
-    // surface (or a marker sitting on it) is not half hidden where the surface slopes.
-    gl.Enable(GL_POLYGON_OFFSET_FILL);
-    gl.PolygonOffset(std::min(1.0f + static_cast<float>(offset_half_width), k_offset_factor_max),
-                     k_offset_units);
+  }
+  auto meshes_pass = [&](bool backdrop) {
+    if (mesh_draws.empty()) return;
+    gl.UseProgram(im.mesh_program.id);
+    gl.UniformMatrix4fv(im.mesh_program.view, 1, GL_FALSE, view_matrix.data());
+    gl.UniformMatrix4fv(im.mesh_program.projection, 1, GL_FALSE, projection.data());
+    const Vec3 light = scene.light.normalized();
+    gl.Uniform3f(im.mesh_program.light, static_cast<float>(light.x()),
+                 static_cast<float>(light.y()), static_cast<float>(light.z()));
+    gl.Uniform1i(im.mesh_program.ortho, view.orthographic() ? 1 : 0);
+    gl.BindVertexArray(im.mesh_vao);
     for (const MeshDraw& draw : mesh_draws) {
+      if (draw.backdrop != backdrop) continue;
       gl.Uniform1i(im.mesh_program.lit, draw.lit ? 1 : 0);
       gl.Uniform4f(im.mesh_program.material, draw.material.ambient, draw.material.diffuse,
                    draw.material.specular, draw.material.shininess);
       gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(draw.count), GL_UNSIGNED_INT,
                       reinterpret_cast<void*>(draw.first * sizeof(std::uint32_t)));
     }
-    gl.Disable(GL_POLYGON_OFFSET_FILL);
-  }
+  };
 
   if (!line_draws.empty()) {
     gl.BindVertexArray(im.line_vao);
@@ -607,8 +608,24 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
     }
   };
 
-  // Depth-tested lines and markers, then the hidden parts of lines that ask for them (where a
-  // surface is nearer than the line), then everything drawn on top, each in scene order.
+  // The backdrop, in order and covered by everything else; then depth-tested meshes, lines and
+  // markers; then the hidden parts of lines that ask for them (where something is nearer than
+  // the line); then everything drawn on top, each group in scene order.
+  gl.Disable(GL_DEPTH_TEST);
+  gl.DepthMask(GL_FALSE);
+  meshes_pass(true);
+  lines_pass(GlDepth::backdrop, false);
+  markers_pass(GlDepth::backdrop);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthMask(GL_TRUE);
+  gl.DepthFunc(GL_LEQUAL);
+  // Push surfaces back by the depth they span over half the widest line, so a line lying on a
+  // surface (or a marker sitting on it) is not half hidden where the surface slopes.
+  gl.Enable(GL_POLYGON_OFFSET_FILL);
+  gl.PolygonOffset(std::min(1.0f + static_cast<float>(offset_half_width), k_offset_factor_max),
+                   k_offset_units);
+  meshes_pass(false);
+  gl.Disable(GL_POLYGON_OFFSET_FILL);
   lines_pass(GlDepth::tested, false);
   markers_pass(GlDepth::tested);
   gl.DepthMask(GL_FALSE);

@@ -58,7 +58,9 @@ struct GlAxisGuide {
   Vec3 title_position = Vec3::Zero();
 };
 
-/// Panes, lines and label anchors of an axes box; add them to a scene with add_axes().
+/// Panes, lines and label anchors of an axes box; add them to a scene with add_axes(). Panes and
+/// lines are backdrop (GlMesh::backdrop, GlDepth::backdrop): back panes lie behind everything in
+/// the box, so they are drawn first and never hide data or show through it.
 struct GlAxes {
   std::vector<GlMesh> panes;
   std::vector<GlPolyline> lines;

@@ -43,8 +43,8 @@ struct GlMaterial {
 };
 
 /// An indexed triangle mesh. Lit meshes are two-sided: both faces get the same lighting.
-/// Meshes are drawn in order with depth test and depth write; translucent ones (alpha < 1) are
-/// blended but not sorted, so put them last.
+/// Meshes are drawn in order with depth test and depth write (backdrop meshes first, without);
+/// translucent ones (alpha < 1) are blended but not sorted, so put them last.
 struct GlMesh {
   /// Vertex positions, world coordinates; all finite.
   std::vector<Vec3> positions;
@@ -59,6 +59,9 @@ struct GlMesh {
   std::vector<std::uint32_t> triangles;
   /// false: flat, unlit colours (background panes, colour patches).
   bool lit = true;
+  /// true: part of the backdrop (like the axes box's back panes): drawn first, in order, without
+  /// depth test or depth write, so all other geometry covers it.
+  bool backdrop = false;
   /// Lighting coefficients when `lit`.
   GlMaterial material;
 };
@@ -70,6 +73,9 @@ enum class GlDepth {
   tested,
   /// Drawn over everything, after all depth-tested geometry, in scene order.
   on_top,
+  /// Part of the backdrop (grid lines on back panes): drawn right after the backdrop meshes,
+  /// before everything else, without depth test, so all other geometry covers it.
+  backdrop,
 };
 
 /// A polyline of constant width in pixels, with mitred joins and butt ends. A non-finite point
