@@ -30,6 +30,7 @@ struct MeshVertex {
   float position[3];
   float normal[3];
   float color[4];
+  float value;  // GlMesh::values mapped so the colour map's stops span [0, 1]
 };
 
 struct LineVertex {
@@ -45,7 +46,27 @@ struct MeshDraw {
   bool lit = true;
   bool backdrop = false;
   GlMaterial material;
+  int map_count = 0;  // colour-map stops, 0: vertex colours
+  float map_value[k_max_color_stops] = {};
+  float map_color[4 * k_max_color_stops] = {};
 };
+
+// Maps values so the colour map's first and last stops land on 0 and 1: floats then resolve
+// stops finely even for values with a large offset (1e6 + small variations).
+struct ValueMap {
+  double offset = 0.0;
+  double scale = 1.0;
+  float operator()(double v) const { return static_cast<float>((v - offset) * scale); }
+};
+
+ValueMap value_map(const std::vector<GlColorStop>& stops) {
+  ValueMap m;
+  if (stops.empty()) return m;
+  m.offset = stops.front().value;
+  const double span = stops.back().value - stops.front().value;
+  m.scale = span > 0.0 ? 1.0 / span : 1.0;
+  return m;
+}
 
 struct LineDraw {
   std::size_t first = 0;
@@ -204,6 +225,9 @@ struct GlCanvas::Impl {
     gl.EnableVertexAttribArray(detail::k_mesh_color);
     gl.VertexAttribPointer(detail::k_mesh_color, 4, GL_FLOAT, GL_FALSE, mesh_stride,
                            reinterpret_cast<void*>(offsetof(MeshVertex, color)));
+    gl.EnableVertexAttribArray(detail::k_mesh_value);
+    gl.VertexAttribPointer(detail::k_mesh_value, 1, GL_FLOAT, GL_FALSE, mesh_stride,
+                           reinterpret_cast<void*>(offsetof(MeshVertex, value)));
 
     gl.BindVertexArray(line_vao);
     gl.BindBuffer(GL_ARRAY_BUFFER, line_vbo);
@@ -413,8 +437,11 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
         }
       }
     }
+    const bool mapped = !mesh.values.empty();
+    const ValueMap map = value_map(mesh.colormap);
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
       MeshVertex v{};
+      v.value = mapped ? map(mesh.values[i]) : 0.0f;
       put(v.position, to_model(view, mesh.positions[i]));
       put(v.normal, mesh.lit ? normals[i] : Vec3::UnitZ());
       const GlColor c = clamped(mesh.colors.empty() ? mesh.color : mesh.colors[i]);
@@ -430,6 +457,18 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
     draw.lit = mesh.lit;
     draw.backdrop = mesh.backdrop;
     draw.material = mesh.material;
+    if (mapped) {
+      draw.map_count = static_cast<int>(mesh.colormap.size());
+      for (int k = 0; k < draw.map_count; ++k) {
+        const GlColorStop& stop = mesh.colormap[static_cast<std::size_t>(k)];
+        draw.map_value[k] = map(stop.value);
+        const GlColor c = clamped(stop.color);
+        draw.map_color[4 * k + 0] = c.r;
+        draw.map_color[4 * k + 1] = c.g;
+        draw.map_color[4 * k + 2] = c.b;
+        draw.map_color[4 * k + 3] = c.a;
+      }
+    }
     for (const std::uint32_t t : mesh.triangles) mesh_indices.push_back(base + t);
     mesh_draws.push_back(draw);
   }
@@ -533,6 +572,11 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
       gl.Uniform1i(im.mesh_program.lit, draw.lit ? 1 : 0);
       gl.Uniform4f(im.mesh_program.material, draw.material.ambient, draw.material.diffuse,
                    draw.material.specular, draw.material.shininess);
+      gl.Uniform1i(im.mesh_program.map_count, draw.map_count);
+      if (draw.map_count > 0) {
+        gl.Uniform1fv(im.mesh_program.map_value, draw.map_count, draw.map_value);
+        gl.Uniform4fv(im.mesh_program.map_color, draw.map_count, draw.map_color);
+      }
       gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(draw.count), GL_UNSIGNED_INT,
                       reinterpret_cast<void*>(draw.first * sizeof(std::uint32_t)));
     }

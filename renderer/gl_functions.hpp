@@ -64,6 +64,8 @@ using DrawElementsFn = void(APIENTRY*)(GLenum mode, GLsizei count, GLenum type, 
   X(PFNGLUNIFORM2FPROC, Uniform2f)                                         \
   X(PFNGLUNIFORM3FPROC, Uniform3f)                                         \
   X(PFNGLUNIFORM4FPROC, Uniform4f)                                         \
+  X(PFNGLUNIFORM1FVPROC, Uniform1fv)                                       \
+  X(PFNGLUNIFORM4FVPROC, Uniform4fv)                                       \
   X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                           \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                           \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                             \

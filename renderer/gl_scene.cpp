@@ -89,6 +89,27 @@ void validate_scene(const GlScene& scene) {
     for (const auto& c : mesh.colors) {
       if (!color_ok(c)) fail(item, "a vertex colour has a NaN component");
     }
+    if (!mesh.values.empty()) {
+      if (mesh.values.size() != n) {
+        fail(item, std::to_string(mesh.values.size()) + " values for " + std::to_string(n) +
+                       " vertices; give one per vertex or none");
+      }
+      for (double v : mesh.values) {
+        if (!std::isfinite(v)) fail(item, "a value is not finite; drop undefined vertices");
+      }
+      const std::size_t stops = mesh.colormap.size();
+      if (stops < 2 || stops > static_cast<std::size_t>(k_max_color_stops)) {
+        fail(item, "colormap has " + std::to_string(stops) + " stops; give 2 to " +
+                       std::to_string(k_max_color_stops) + " with the values");
+      }
+      for (std::size_t k = 0; k < stops; ++k) {
+        if (!std::isfinite(mesh.colormap[k].value) ||
+            (k > 0 && mesh.colormap[k].value < mesh.colormap[k - 1].value)) {
+          fail(item, "colormap stop values must be finite and non-decreasing");
+        }
+        if (!color_ok(mesh.colormap[k].color)) fail(item, "a colormap colour has a NaN component");
+      }
+    }
     const GlMaterial& mat = mesh.material;
     if (!(std::isfinite(mat.ambient) && std::isfinite(mat.diffuse) &&
           std::isfinite(mat.specular) && mat.shininess >= 1.0f && std::isfinite(mat.shininess))) {

@@ -12,12 +12,15 @@ constexpr const char* k_mesh_vs = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
+layout(location = 3) in float a_value;
 uniform mat4 u_view;
 uniform mat4 u_projection;
 out vec3 v_position;
 out vec3 v_normal;
 out vec4 v_color;
+out float v_value;
 void main() {
+  v_value = a_value;
   vec4 eye = u_view * vec4(a_position, 1.0);
   v_position = eye.xyz;
   v_normal = mat3(u_view) * a_normal;  // u_view is a rotation plus a translation
@@ -30,13 +33,29 @@ constexpr const char* k_mesh_fs = R"(#version 330 core
 in vec3 v_position;
 in vec3 v_normal;
 in vec4 v_color;
+in float v_value;
 uniform int u_lit;
 uniform vec4 u_material;
 uniform vec3 u_light;
 uniform int u_ortho;
+uniform int u_map_count;
+uniform float u_map_value[16];
+uniform vec4 u_map_color[16];
 out vec4 frag_color;
+vec4 colormap(float v) {
+  if (v <= u_map_value[0]) return u_map_color[0];
+  for (int i = 1; i < u_map_count; ++i) {
+    if (v <= u_map_value[i]) {
+      float span = u_map_value[i] - u_map_value[i - 1];
+      float t = span > 0.0 ? (v - u_map_value[i - 1]) / span : 1.0;
+      return mix(u_map_color[i - 1], u_map_color[i], t);
+    }
+  }
+  return u_map_color[u_map_count - 1];
+}
 void main() {
-  vec3 rgb = v_color.rgb;
+  vec4 base = u_map_count > 0 ? colormap(v_value) : v_color;
+  vec3 rgb = base.rgb;
   if (u_lit != 0) {
     vec3 n = normalize(v_normal);
     vec3 v = u_ortho != 0 ? vec3(0.0, 0.0, 1.0) : normalize(-v_position);
@@ -48,7 +67,7 @@ void main() {
     rgb = rgb * (u_material.x + u_material.y * diffuse) + vec3(u_material.z * specular);
   }
   rgb = clamp(rgb, 0.0, 1.0);
-  frag_color = vec4(rgb * v_color.a, v_color.a);  // premultiplied, like the Image layout
+  frag_color = vec4(rgb * base.a, base.a);  // premultiplied, like the Image layout
 }
 )";
 
@@ -167,6 +186,9 @@ MeshProgram make_mesh_program(const GlFunctions& gl) {
   p.material = gl.GetUniformLocation(p.id, "u_material");
   p.light = gl.GetUniformLocation(p.id, "u_light");
   p.ortho = gl.GetUniformLocation(p.id, "u_ortho");
+  p.map_count = gl.GetUniformLocation(p.id, "u_map_count");
+  p.map_value = gl.GetUniformLocation(p.id, "u_map_value");
+  p.map_color = gl.GetUniformLocation(p.id, "u_map_color");
   return p;
 }
 

@@ -11,6 +11,7 @@ enum GlAttribute : GLuint {
   k_mesh_position = 0,
   k_mesh_normal = 1,
   k_mesh_color = 2,
+  k_mesh_value = 3,
   k_line_prev = 0,
   k_line_cur = 1,
   k_line_next = 2,
@@ -28,6 +29,9 @@ struct MeshProgram {
   GLint material = -1;    // vec4: ambient, diffuse, specular, shininess
   GLint light = -1;       // vec3: unit direction toward the light, eye space
   GLint ortho = -1;       // int: 1 when the view direction is -z everywhere
+  GLint map_count = -1;   // int: colour-map stops, 0 for vertex colours
+  GLint map_value = -1;   // float[16]: stop values (shifted and scaled, see gl_canvas.cpp)
+  GLint map_color = -1;   // vec4[16]: straight stop colours
 };
 
 /// Polylines expanded to screen-aligned strips of constant pixel width in the vertex shader.

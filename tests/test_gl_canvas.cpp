@@ -142,6 +142,60 @@ TEST_SUITE("gl_canvas") {
     CHECK(c.r + c.g + c.b < 60);
   }
 
+  TEST_CASE("render: a colour map on values puts a sharp step exactly at the zero crossing") {
+    GlScene scene;
+    GlMesh plane = quad(-1, -1, 1, 1, 0, k_green);
+    // Value x: the step at 0 runs down the middle of the image, across the quad's diagonal.
+    for (const Vec3& p : plane.positions) plane.values.push_back(p.x() * 1e-3 + 1e6);
+    plane.colormap = {{1e6 - 1e-3, k_red}, {1e6, k_red}, {1e6, k_blue}, {1e6 + 1e-3, k_blue}};
+    scene.meshes.push_back(plane);
+    GlCamera camera = top_view();
+    camera.margin_px = 0;
+    GlCanvas canvas(GlCanvasOptions{0, 1});  // no MSAA: every pixel is one or the other
+    const Image image = canvas.render(scene, make_view(scene, camera, 101, 101));
+    for (int y = 5; y < 100; y += 10) {
+      CHECK(image.at(49, y) == 0xFFFF0000u);
+      CHECK(image.at(51, y) == 0xFF0000FFu);
+      CHECK(image.at(2, y) == 0xFFFF0000u);
+      CHECK(image.at(98, y) == 0xFF0000FFu);
+    }
+    SUBCASE("bad colour maps are errors") {
+      scene.meshes[0].colormap.resize(1);
+      CHECK_THROWS_WITH_AS(validate_scene(scene), doctest::Contains("colormap has 1 stops"),
+                           tptdg::Error);
+      scene.meshes[0].colormap = {{1.0, k_red}, {0.0, k_blue}};
+      CHECK_THROWS_WITH_AS(validate_scene(scene), doctest::Contains("non-decreasing"),
+                           tptdg::Error);
+      scene.meshes[0].colormap = {{0.0, k_red}, {1.0, k_blue}};
+      scene.meshes[0].values.pop_back();
+      CHECK_THROWS_WITH_AS(validate_scene(scene), doctest::Contains("3 values for 4"),
+                           tptdg::Error);
+    }
+  }
+
+  TEST_CASE("render: backdrop geometry is covered by everything else, even when nearer") {
+    GlScene scene;
+    GlMesh pane = quad(-1, -1, 1, 1, 1.0, k_red);  // nearer to a camera above
+    pane.backdrop = true;
+    scene.meshes.push_back(pane);
+    scene.meshes.push_back(quad(-0.5, -0.5, 0.5, 0.5, 0.0, k_blue));
+    GlPolyline grid;
+    grid.points = {Vec3(-1, 0.8, 1.0), Vec3(1, 0.8, 1.0)};
+    grid.color = k_green;
+    grid.width_px = 3;
+    grid.depth = GlDepth::backdrop;
+    scene.lines.push_back(grid);
+    GlCamera camera = top_view();
+    camera.projection = GlProjection::perspective;
+    const GlView view = make_view(scene, camera, 100, 100);
+    const Image image = GlCanvas().render(scene, view);
+    CHECK(image.at(50, 50) == 0xFF0000FFu);  // the data quad, though farther
+    const GlProjected corner = view.project(Vec3(-0.9, -0.9, 1.0));
+    CHECK(image.at(static_cast<int>(corner.x), static_cast<int>(corner.y)) == 0xFFFF0000u);
+    const GlProjected line = view.project(Vec3(0.0, 0.8, 1.0));
+    CHECK(image.at(static_cast<int>(line.x), static_cast<int>(line.y)) == 0xFF00FF00u);
+  }
+
   TEST_CASE("render: an on-top line and a marker appear at project()'s pixel") {
     GlScene scene;
     scene.meshes.push_back(quad(-1, -1, 1, 1, 0, GlColor::rgb(0xCCCCCC), true));

@@ -36,11 +36,20 @@ struct GlColor {
 /// Blinn-Phong coefficients of a lit mesh: colour * (ambient + diffuse * max(n.l, 0)) + specular
 /// * max(n.h, 0)^shininess, with the light at the camera (a headlight).
 struct GlMaterial {
-  float ambient = 0.35f;
-  float diffuse = 0.65f;
-  float specular = 0.15f;
+  float ambient = 0.45f;
+  float diffuse = 0.55f;
+  float specular = 0.1f;
   float shininess = 40.0f;
 };
+
+/// A colour-map stop: `color` at `value`.
+struct GlColorStop {
+  double value = 0.0;
+  GlColor color;
+};
+
+/// Largest number of stops a colour map may have.
+inline constexpr int k_max_color_stops = 16;
 
 /// An indexed triangle mesh. Lit meshes are two-sided: both faces get the same lighting.
 /// Meshes are drawn in order with depth test and depth write (backdrop meshes first, without);
@@ -55,6 +64,14 @@ struct GlMesh {
   std::vector<GlColor> colors;
   /// The colour used when `colors` is empty.
   GlColor color = GlColor::rgb(0xB0B0B0);
+  /// Per-vertex scalars, coloured per pixel through `colormap` (so a colour boundary such as the
+  /// zero level of a value function is sharp and lies exactly where the linear interpolant
+  /// crosses it); when set, `colors` and `color` are not used. E.g. the positions' z.
+  std::vector<double> values;
+  /// Stops for `values`: 2 to k_max_color_stops, values non-decreasing; linear between stops,
+  /// clamped outside, and two stops at one value make a step (red below 0, blue above:
+  /// {{-1, red}, {0, red}, {0, blue}, {1, blue}}).
+  std::vector<GlColorStop> colormap;
   /// Three vertex indices per triangle; must not be empty.
   std::vector<std::uint32_t> triangles;
   /// false: flat, unlit colours (background panes, colour patches).
@@ -126,8 +143,9 @@ struct GlScene {
   /// Where nothing is drawn; alpha 0 gives a transparent background to composite on.
   GlColor background = GlColor::rgb(0xFFFFFF);
   /// Direction toward the light in camera coordinates (x right, y up, z toward the viewer), any
-  /// non-zero length; (0, 0, 1) is a pure headlight.
-  Vec3 light = Vec3(0.0, 0.0, 1.0);
+  /// non-zero length: the default is a headlight moved a little up and to the left, so that
+  /// surfaces facing the camera still show their shape; (0, 0, 1) is a pure headlight.
+  Vec3 light = Vec3(-0.4, 0.5, 1.0);
 };
 
 /// Bounding box of every finite point of the scene; throws tptdg::Error if there is none.
