@@ -52,7 +52,11 @@ GlCamera camera() {
 
 GlScene landscape(const GlGrid& g, const GlView* view) {
   GlScene scene;
-  scene.meshes.push_back(make_height_field(g, by_sign));
+  scene.meshes.push_back(make_height_field(g));
+  GlMesh& surface = scene.meshes.back();
+  for (const Vec3& p : surface.positions) surface.values.push_back(p.z());
+  surface.colormap = {{-1.5, GlColor::rgb(0x8B1A1A)}, {0.0, GlColor::rgb(0xF4A582)},
+                      {0.0, GlColor::rgb(0x92C5DE)}, {2.0, GlColor::rgb(0x1F4E8C)}};
   GlPolyline contour;
   contour.closed = true;
   contour.width_px = 2.0;
@@ -92,7 +96,8 @@ void BM_landscape_render(benchmark::State& state) {
     Image image = canvas.render(scene, view);
     benchmark::DoNotOptimize(image.pixels.data());
   }
-  state.counters["triangles"] = static_cast<double>(scene.meshes.back().triangles.size() / 3);
+  // The surface is the first non-backdrop mesh (add_axes puts the panes first).
+  state.counters["triangles"] = static_cast<double>(scene.meshes[3].triangles.size() / 3);
 }
 BENCHMARK(BM_landscape_render)->Args({4, 1})->Args({0, 1})->Args({4, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libginac-dev
   libyaml-cpp-dev nlohmann-json3-dev libcxxopts-dev libmstch-dev
   libcairo2-dev libpango1.0-dev libosmesa6-dev libgif-dev
+  libgl-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   fonts-texgyre fonts-stix fonts-dejavu-core
   doctest-dev libbenchmark-dev

@@ -380,6 +380,48 @@ TEST_SUITE("gl_canvas") {
     CHECK(worst < 200);  // only edges and the contour line differ much
   }
 
+  TEST_CASE("render: far-from-origin coordinates render like the same scene at the origin") {
+    auto scene_at = [](const Vec3& offset) {
+      GlScene scene;
+      GlMesh mesh = quad(-1, -1, 1, 1, 0, k_green, true);
+      for (Vec3& p : mesh.positions) p += offset;
+      mesh.positions[2].z() += 0.5;  // not flat: exercises normals too
+      scene.meshes.push_back(mesh);
+      GlPolyline line{.points = {offset + Vec3(-1, 0, 0.2), offset + Vec3(1, 0, 0.2)}};
+      line.depth = GlDepth::on_top;
+      scene.lines.push_back(line);
+      return scene;
+    };
+    const GlScene near = scene_at(Vec3::Zero());
+    const GlScene far = scene_at(Vec3(1e7, -3e6, 5e5));
+    GlCanvas canvas;
+    const Image a = canvas.render(near, make_view(near, GlCamera{}, 120, 90));
+    const Image b = canvas.render(far, make_view(far, GlCamera{}, 120, 90));
+    CHECK(a.pixels == b.pixels);
+  }
+
+  TEST_CASE("render: a non-finite point breaks a polyline into pieces") {
+    GlScene scene;
+    scene.meshes.push_back(quad(-1, -1, 1, 1, 0, GlColor::rgb(0xFFFFFF)));
+    GlPolyline line{.points = {Vec3(-0.9, 0, 0), Vec3(-0.2, 0, 0), Vec3(NAN, 0, 0),
+                               Vec3(0.2, 0, 0), Vec3(0.9, 0, 0)}};
+    line.color = k_red;
+    line.width_px = 3;
+    line.closed = true;  // ignored: a broken line cannot close
+    scene.lines.push_back(line);
+    const GlView view = make_view(scene, top_view(), 100, 100);
+    const Image image = GlCanvas().render(scene, view);
+    auto at = [&](double x) {
+      const GlProjected p = view.project(Vec3(x, 0, 0));
+      return image.at(static_cast<int>(p.x), static_cast<int>(p.y));
+    };
+    CHECK(at(-0.5) == 0xFFFF0000u);
+    CHECK(at(0.5) == 0xFFFF0000u);
+    CHECK(at(0.0) == 0xFFFFFFFFu);  // the gap
+    const GlProjected below = view.project(Vec3(0.0, -0.5, 0));
+    CHECK(image.at(static_cast<int>(below.x), static_cast<int>(below.y)) == 0xFFFFFFFFu);
+  }
+
   TEST_CASE("render: bad inputs are one-line errors") {
     GlScene scene;
     scene.meshes.push_back(quad(-1, -1, 1, 1, 0, k_green));
