@@ -6,15 +6,20 @@
 /// Thread safety: every OpenGL call in the process is made under one process-wide lock, and a
 /// canvas makes its context current only for the duration of a render (then detaches it), so any
 /// thread may use any canvas and concurrent renders, on one canvas or on several, are safe: they
-/// run one after another. llvmpipe itself rasterises with several threads.
+/// run one after another (destroying or moving a canvas while another thread renders with it is a
+/// data race, as for any object). make_view() and GlView::project() are pure and thread safe.
+/// llvmpipe itself rasterises with several threads.
 ///
 /// Determinism: the same scene, view and options give byte-identical pixels run after run on one
-/// machine. llvmpipe's rasteriser thread count is read once per process from LP_NUM_THREADS;
-/// when the first canvas makes its context and LP_NUM_THREADS is unset, it is set to 2 (so the
-/// count never depends on the machine's core count). Setting the environment is not thread safe:
-/// create the first canvas's context before starting threads that read the environment, or set
-/// LP_NUM_THREADS yourself at start-up. Across machines (other CPUs, Mesa or LLVM versions) pixels
-/// may differ slightly: compare with a tolerance there.
+/// machine (tested). llvmpipe's rasteriser thread count is read once per process from
+/// LP_NUM_THREADS; when the first canvas makes its context and LP_NUM_THREADS is unset, it is set
+/// to 2, so the count never depends on the machine's core count. (With Mesa 22.3 the pixels were
+/// also the same for 1, 2 and 3 threads; the fixed count guards against drivers where they are
+/// not.) Setting the environment is not thread safe: make the first context (a render or info())
+/// before starting threads that read the environment, or set LP_NUM_THREADS yourself at start-up.
+/// Mesa keeps compiled shaders in ~/.cache/mesa_shader_cache; that changes speed, not pixels.
+/// Across machines (other CPUs, Mesa or LLVM versions) pixels may differ slightly: compare with a
+/// tolerance there.
 
 #include <memory>
 #include <string>
