@@ -30,3 +30,4 @@ if(NOT TPTDG_SANITIZE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/downstream_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/downstream)
 endif()
+tptdg_add_test(gl_canvas tptdg::render)
