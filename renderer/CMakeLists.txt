@@ -14,3 +14,13 @@ target_include_directories(tptdg_render PUBLIC
 target_link_libraries(tptdg_render
   PUBLIC tptdg::solver
   PRIVATE PkgConfig::CAIRO Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)
+
+# 2-D drawing core: scene, styles, figure layout, Cairo canvas (all text through Pango).
+pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+target_sources(tptdg_render PRIVATE
+  scene.cpp style.cpp figure.cpp cairo_canvas.cpp detail/text_engine.cpp)
+target_include_directories(tptdg_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tptdg_render PRIVATE PkgConfig::PANGOCAIRO PkgConfig::FONTCONFIG)
+target_compile_definitions(tptdg_render PRIVATE
+  TPTDG_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/templates")

@@ -1,0 +1,606 @@
+#include "tptdg/render/cairo_canvas.hpp"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include "detail/geometry.hpp"
+#include "detail/text_engine.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/render/atomic_output.hpp"
+
+namespace tptdg::render {
+namespace {
+
+// The creation date written into every PDF, so the bytes do not depend on the clock.
+constexpr const char* k_pdf_date = "2000-01-01T00:00:00Z";
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
+
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+void check_status(cairo_status_t status, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS) {
+    throw Error(std::string("drawing failed (") + what + "): " + cairo_status_to_string(status));
+  }
+}
+
+std::string add_pdf_date_prefix(std::string pdf);
+
+void set_color(cairo_t* cr, const Color& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
+
+class Painter {
+ public:
+  Painter(cairo_t* cr, const Style& style) : cr_(cr), style_(style) {}
+
+  void figure(const Figure& figure, const FigureLayout& layout) {
+    if (style_.page.background) {
+      set_color(cr_, *style_.page.background);
+      cairo_paint(cr_);
+    }
+    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
+      panel(figure.panels[i], layout.panels[i]);
+    }
+    if (layout.legend) legend(*layout.legend);
+    if (layout.caption) text(*layout.caption);
+  }
+
+ private:
+  void panel(const Panel& panel, const PanelLayout& pl) {
+    const AxesStyle& ax = style_.axes;
+    cairo_save(cr_);
+    cairo_rectangle(cr_, pl.plot.min.x(), pl.plot.min.y(), pl.plot.width(), pl.plot.height());
+    cairo_clip(cr_);
+    if (panel.axes && ax.grid) grid(pl);
+    const auto& items = panel.scene.items();
+    // Text items are numbered in insertion order in the layout.
+    std::vector<std::size_t> text_index(items.size(), 0);
+    std::size_t next_text = 0;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (std::holds_alternative<TextShape>(items[i].shape)) text_index[i] = next_text++;
+    }
+    for (const std::size_t i : panel.scene.draw_order()) item(items[i], pl, text_index[i]);
+    cairo_restore(cr_);
+    if (panel.axes) frame(pl);
+    for (const Tick& t : pl.x_ticks) text(t.label);
+    for (const Tick& t : pl.y_ticks) text(t.label);
+    if (pl.x_label) text(*pl.x_label);
+    if (pl.y_label) text(*pl.y_label);
+    if (pl.title) text(*pl.title);
+    if (pl.legend) legend(*pl.legend);
+  }
+
+  void grid(const PanelLayout& pl) {
+    const AxesStyle& ax = style_.axes;
+    cairo_save(cr_);
+    set_color(cr_, ax.grid_color);
+    cairo_set_line_width(cr_, ax.grid_width_pt);
+    set_dash(ax.grid_dash_pt);
+    cairo_set_line_cap(cr_, CAIRO_LINE_CAP_BUTT);
+    for (const Tick& t : pl.x_ticks) {
+      cairo_move_to(cr_, t.position_pt, pl.plot.min.y());
+      cairo_line_to(cr_, t.position_pt, pl.plot.max.y());
+    }
+    for (const Tick& t : pl.y_ticks) {
+      cairo_move_to(cr_, pl.plot.min.x(), t.position_pt);
+      cairo_line_to(cr_, pl.plot.max.x(), t.position_pt);
+    }
+    cairo_stroke(cr_);
+    cairo_restore(cr_);
+  }
+
+  void frame(const PanelLayout& pl) {
+    const AxesStyle& ax = style_.axes;
+    cairo_save(cr_);
+    set_color(cr_, ax.color);
+    cairo_set_line_width(cr_, ax.width_pt);
+    cairo_set_line_join(cr_, CAIRO_LINE_JOIN_MITER);
+    cairo_set_line_cap(cr_, CAIRO_LINE_CAP_BUTT);
+    cairo_rectangle(cr_, pl.plot.min.x(), pl.plot.min.y(), pl.plot.width(), pl.plot.height());
+    cairo_stroke(cr_);
+    const double len = ax.tick_length_pt;
+    const double dir = ax.ticks_inward ? -1.0 : 1.0;  // page y grows downwards
+    for (const Tick& t : pl.x_ticks) {
+      cairo_move_to(cr_, t.position_pt, pl.plot.max.y());
+      cairo_line_to(cr_, t.position_pt, pl.plot.max.y() + dir * len);
+    }
+    for (const Tick& t : pl.y_ticks) {
+      cairo_move_to(cr_, pl.plot.min.x(), t.position_pt);
+      cairo_line_to(cr_, pl.plot.min.x() - dir * len, t.position_pt);
+    }
+    cairo_stroke(cr_);
+    cairo_restore(cr_);
+  }
+
+  void set_dash(const std::vector<double>& dash) {
+    cairo_set_dash(cr_, dash.empty() ? nullptr : dash.data(), static_cast<int>(dash.size()), 0.0);
+  }
+
+  // Fills (if the look fills) and strokes (if it strokes) the current path.
+  void fill_and_stroke(const Look& look, bool round_joins) {
+    if (look.fill) {
+      set_color(cr_, *look.fill);
+      look.stroke ? cairo_fill_preserve(cr_) : cairo_fill(cr_);
+    }
+    if (look.stroke) {
+      set_color(cr_, *look.stroke);
+      cairo_set_line_width(cr_, look.width_pt);
+      set_dash(look.dash_pt);
+      // Round caps would lengthen every dash; solid lines get round ends and joins.
+      cairo_set_line_cap(cr_, look.dash_pt.empty() && round_joins ? CAIRO_LINE_CAP_ROUND
+                                                                  : CAIRO_LINE_CAP_BUTT);
+      cairo_set_line_join(cr_, round_joins ? CAIRO_LINE_JOIN_ROUND : CAIRO_LINE_JOIN_MITER);
+      cairo_stroke(cr_);
+    }
+    cairo_new_path(cr_);
+  }
+
+  void item(const Item& item, const PanelLayout& pl, std::size_t text_index) {
+    const Look& look = item.look;
+    std::visit(
+        [&](const auto& s) {
+          using T = std::decay_t<decltype(s)>;
+          if constexpr (std::is_same_v<T, PathShape>) {
+            const Vec2 first = pl.to_page(s.points.front());
+            cairo_move_to(cr_, first.x(), first.y());
+            for (std::size_t k = 1; k < s.points.size(); ++k) {
+              const Vec2 p = pl.to_page(s.points[k]);
+              cairo_line_to(cr_, p.x(), p.y());
+            }
+            if (s.closed) cairo_close_path(cr_);
+            Look l = look;
+            if (!s.closed) l.fill.reset();  // an open polyline is a curve, never a region
+            fill_and_stroke(l, true);
+          } else if constexpr (std::is_same_v<T, CircleShape>) {
+            const Vec2 c = pl.to_page(s.center);
+            cairo_new_sub_path(cr_);
+            cairo_arc(cr_, c.x(), c.y(), s.radius * pl.scale, 0.0, 2.0 * M_PI);
+            cairo_close_path(cr_);
+            fill_and_stroke(look, true);
+          } else if constexpr (std::is_same_v<T, MarkerShape>) {
+            marker(pl.to_page(s.at), look);
+          } else if constexpr (std::is_same_v<T, ArrowShape>) {
+            arrow(pl.to_page(s.at), Vec2(s.direction.x(), -s.direction.y()),
+                  detail::arrow_head_length(s, look), look);
+          } else if constexpr (std::is_same_v<T, TextShape>) {
+            text(pl.scene_texts.at(text_index));
+          } else {
+            raster(s, pl);
+          }
+        },
+        item.shape);
+  }
+
+  void marker(const Vec2& c, const Look& look) {
+    const double size = look.marker_size_pt;
+    const double h = size / 2.0;
+    cairo_new_path(cr_);
+    switch (look.marker) {
+      case Marker::square:
+        cairo_rectangle(cr_, c.x() - h, c.y() - h, size, size);
+        break;
+      case Marker::circle:
+        cairo_new_sub_path(cr_);
+        cairo_arc(cr_, c.x(), c.y(), h, 0.0, 2.0 * M_PI);
+        cairo_close_path(cr_);
+        break;
+      case Marker::triangle: {
+        const double r = size * detail::k_triangle_radius;
+        for (int k = 0; k < 3; ++k) {
+          const double a = -M_PI / 2.0 + k * 2.0 * M_PI / 3.0;
+          k == 0 ? cairo_move_to(cr_, c.x() + r * std::cos(a), c.y() + r * std::sin(a))
+                 : cairo_line_to(cr_, c.x() + r * std::cos(a), c.y() + r * std::sin(a));
+        }
+        cairo_close_path(cr_);
+        break;
+      }
+      case Marker::diamond: {
+        const double r = size * detail::k_diamond_radius;
+        cairo_move_to(cr_, c.x(), c.y() - r);
+        cairo_line_to(cr_, c.x() + r, c.y());
+        cairo_line_to(cr_, c.x(), c.y() + r);
+        cairo_line_to(cr_, c.x() - r, c.y());
+        cairo_close_path(cr_);
+        break;
+      }
+      case Marker::cross:
+      case Marker::plus: {
+        // Line markers: drawn in the stroke colour (or the fill colour if there is no stroke).
+        const double r = look.marker == Marker::cross ? h * M_SQRT1_2 * 1.2 : h;
+        if (look.marker == Marker::cross) {
+          cairo_move_to(cr_, c.x() - r, c.y() - r);
+          cairo_line_to(cr_, c.x() + r, c.y() + r);
+          cairo_move_to(cr_, c.x() - r, c.y() + r);
+          cairo_line_to(cr_, c.x() + r, c.y() - r);
+        } else {
+          cairo_move_to(cr_, c.x() - r, c.y());
+          cairo_line_to(cr_, c.x() + r, c.y());
+          cairo_move_to(cr_, c.x(), c.y() - r);
+          cairo_line_to(cr_, c.x(), c.y() + r);
+        }
+        Look l = look;
+        if (!l.stroke) l.stroke = l.fill;
+        l.fill.reset();
+        l.dash_pt.clear();
+        fill_and_stroke(l, false);
+        return;
+      }
+    }
+    Look l = look;
+    l.dash_pt.clear();
+    fill_and_stroke(l, look.marker == Marker::circle);
+  }
+
+  // A filled head centred on `c` along the page direction `d`.
+  void arrow(const Vec2& c, const Vec2& d, double length, const Look& look) {
+    const Vec2 u = unit_or_zero(d);
+    const Vec2 n(-u.y(), u.x());
+    const Vec2 tip = c + u * (length / 2.0);
+    const Vec2 base = c - u * (length / 2.0);
+    const double w = length * detail::k_arrow_half_width;
+    cairo_move_to(cr_, tip.x(), tip.y());
+    cairo_line_to(cr_, base.x() + n.x() * w, base.y() + n.y() * w);
+    // A slight notch makes the head read as an arrow, not a triangle marker.
+    const Vec2 notch = base + u * (length * 0.2);
+    cairo_line_to(cr_, notch.x(), notch.y());
+    cairo_line_to(cr_, base.x() - n.x() * w, base.y() - n.y() * w);
+    cairo_close_path(cr_);
+    const std::optional<Color> color = look.stroke ? look.stroke : look.fill;
+    if (color) {
+      set_color(cr_, *color);
+      cairo_fill(cr_);
+    }
+    cairo_new_path(cr_);
+  }
+
+  void raster(const RasterShape& s, const PanelLayout& pl) {
+    const Image& image = *s.image;
+    // ARGB32 rows are 4-byte aligned, so Cairo's stride is exactly width * 4, Image's layout.
+    const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, image.width);
+    if (stride != image.width * 4) throw Error("raster layer: unexpected Cairo stride");
+    // Cairo only reads a source surface; the cast does not lead to writes.
+    SurfacePtr surface(cairo_image_surface_create_for_data(
+        reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(image.pixels.data())),
+        CAIRO_FORMAT_ARGB32, image.width, image.height, stride));
+    const Vec2 tl = pl.to_page(Vec2(s.where.min.x(), s.where.max.y()));
+    const Vec2 br = pl.to_page(Vec2(s.where.max.x(), s.where.min.y()));
+    cairo_save(cr_);
+    cairo_translate(cr_, tl.x(), tl.y());
+    cairo_scale(cr_, (br.x() - tl.x()) / image.width, (br.y() - tl.y()) / image.height);
+    cairo_set_source_surface(cr_, surface.get(), 0.0, 0.0);
+    cairo_pattern_set_filter(cairo_get_source(cr_), CAIRO_FILTER_GOOD);
+    cairo_rectangle(cr_, 0, 0, image.width, image.height);
+    cairo_fill(cr_);
+    cairo_restore(cr_);
+  }
+
+  void text(const TextBlock& b) {
+    detail::TextSpec spec{b.markup, style_.page.font_family, b.size_pt, b.wrap_width_pt,
+                          b.centered ? PANGO_ALIGN_CENTER : PANGO_ALIGN_LEFT};
+    const detail::LayoutPtr layout = detail::make_layout(spec);
+    const detail::TextExtent e = detail::extent_of(layout.get());
+    cairo_save(cr_);
+    set_color(cr_, b.color);
+    if (b.rotated) {
+      cairo_translate(cr_, b.box.min.x(), b.box.max.y());
+      cairo_rotate(cr_, -M_PI / 2.0);
+      cairo_move_to(cr_, -e.x, -e.y);
+    } else {
+      cairo_move_to(cr_, b.box.min.x() - e.x, b.box.min.y() - e.y);
+    }
+    pango_cairo_show_layout(cr_, layout.get());
+    cairo_restore(cr_);
+  }
+
+  void legend(const LegendLayout& lg) {
+    const LegendStyle& ls = style_.legend;
+    cairo_save(cr_);
+    cairo_rectangle(cr_, lg.box.min.x(), lg.box.min.y(), lg.box.width(), lg.box.height());
+    Look box;
+    box.fill = ls.background;
+    box.stroke = ls.border_width_pt > 0.0 ? ls.border : std::nullopt;
+    box.width_pt = ls.border_width_pt;
+    fill_and_stroke(box, false);
+    for (const LegendLayout::Row& row : lg.rows) {
+      const Rect& r = row.sample;
+      const Vec2 c = r.center();
+      auto draw = [&](SampleKind kind) {
+        for (const auto& sample : row.entry.samples) {
+          if (sample.kind != kind) continue;
+          switch (kind) {
+            case SampleKind::patch: {
+              const double h = std::min(r.height(), style_.page.legend_font_size_pt * 0.8);
+              cairo_rectangle(cr_, r.min.x(), c.y() - h / 2.0, r.width(), h);
+              fill_and_stroke(sample.look, false);
+              break;
+            }
+            case SampleKind::line: {
+              cairo_move_to(cr_, r.min.x(), c.y());
+              cairo_line_to(cr_, r.max.x(), c.y());
+              Look l = sample.look;
+              l.fill.reset();
+              fill_and_stroke(l, true);
+              break;
+            }
+            case SampleKind::arrow:
+              arrow(c, Vec2(1.0, 0.0), std::min(sample.look.arrow_size_pt, r.height()), sample.look);
+              break;
+            case SampleKind::marker:
+              marker(c, sample.look);
+              break;
+          }
+        }
+      };
+      draw(SampleKind::patch);
+      draw(SampleKind::line);
+      draw(SampleKind::arrow);
+      draw(SampleKind::marker);
+      text(row.label);
+    }
+    cairo_restore(cr_);
+  }
+
+  cairo_t* cr_;
+  const Style& style_;
+};
+
+void paint(cairo_surface_t* surface, double px_per_pt, const Figure& figure, const Style& style,
+           const FigureLayout& layout) {
+  ContextPtr cr(cairo_create(surface));
+  cairo_scale(cr.get(), px_per_pt, px_per_pt);
+  Painter(cr.get(), style).figure(figure, layout);
+  check_status(cairo_status(cr.get()), "figure");
+}
+
+void check_px(const std::optional<int>& v, const char* name) {
+  if (v && (*v < 1 || *v > k_max_image_side)) {
+    throw Error(std::string(name) + " " + std::to_string(*v) + " px is out of range; use 1 to " +
+                std::to_string(k_max_image_side) + " px");
+  }
+}
+
+Image draw_image(const Figure& figure, const Style& style, const FigureLayout& layout,
+                 const RenderSize& size) {
+  check_image_size(size.width_px, size.height_px,
+                   "figure of " + std::to_string(static_cast<int>(std::lround(size.width_pt))) +
+                       " x " + std::to_string(static_cast<int>(std::lround(size.height_pt))) +
+                       " pt at " + std::to_string(size.px_per_pt * 72.0) +
+                       " dpi (lower the dpi or the pixel size)");
+  Image image(size.width_px, size.height_px, 0u);
+  SurfacePtr surface(cairo_image_surface_create_for_data(
+      reinterpret_cast<unsigned char*>(image.pixels.data()), CAIRO_FORMAT_ARGB32, image.width,
+      image.height, image.width * 4));
+  check_status(cairo_surface_status(surface.get()), "image surface");
+  paint(surface.get(), size.px_per_pt, figure, style, layout);
+  cairo_surface_flush(surface.get());
+  return image;
+}
+
+std::string encode_png(Image& image) {
+  SurfacePtr surface(cairo_image_surface_create_for_data(
+      reinterpret_cast<unsigned char*>(image.pixels.data()), CAIRO_FORMAT_ARGB32, image.width,
+      image.height, image.width * 4));
+  std::string bytes;
+  check_status(cairo_surface_write_to_png_stream(surface.get(), append_to_string, &bytes), "PNG");
+  return bytes;
+}
+
+std::string draw_vector(OutputFormat format, const Figure& figure, const Style& style,
+                        const FigureLayout& layout, const RenderSize& size) {
+  std::string bytes;
+  SurfacePtr surface;
+  if (format == OutputFormat::svg) {
+    surface.reset(cairo_svg_surface_create_for_stream(append_to_string, &bytes, size.width_pt,
+                                                      size.height_pt));
+    cairo_svg_surface_restrict_to_version(surface.get(), CAIRO_SVG_VERSION_1_1);
+    cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
+  } else {
+    surface.reset(cairo_pdf_surface_create_for_stream(append_to_string, &bytes, size.width_pt,
+                                                      size.height_pt));
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, k_pdf_date);
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "tptdg");
+  }
+  check_status(cairo_surface_status(surface.get()), "vector surface");
+  paint(surface.get(), 1.0, figure, style, layout);
+  cairo_surface_finish(surface.get());
+  check_status(cairo_surface_status(surface.get()), "vector output");
+  surface.reset();
+  return format == OutputFormat::svg ? renumber_svg_ids(bytes) : add_pdf_date_prefix(bytes);
+}
+
+std::string encode(const Figure& figure, const Style& style, OutputFormat format,
+                   const RenderOptions& options) {
+  const auto [layout, size] = resolve_render(figure, style, options);
+  if (format == OutputFormat::png) {
+    Image image = draw_image(figure, style, layout, size);
+    return encode_png(image);
+  }
+  return draw_vector(format, figure, style, layout, size);
+}
+
+// Cairo 1.16 writes a date set with cairo_pdf_surface_set_metadata() without the "D:" prefix
+// the PDF date syntax asks for (fixed in 1.17). Insert it, and move the byte offsets in the
+// cross-reference table and startxref past the insertion. Any surprise leaves `pdf` unchanged.
+std::string add_pdf_date_prefix(std::string pdf) {
+  static constexpr std::string_view k_key = "/CreationDate (";
+  const std::size_t key = pdf.find(k_key);
+  if (key == std::string::npos) return pdf;
+  const std::size_t insert_at = key + k_key.size();
+  if (pdf.compare(insert_at, 2, "D:") == 0) return pdf;
+  const std::size_t xref = pdf.rfind("\nxref\n");
+  const std::size_t startxref = pdf.rfind("\nstartxref\n");
+  if (xref == std::string::npos || startxref == std::string::npos || xref < insert_at ||
+      startxref < xref) {
+    return pdf;
+  }
+  std::string out = pdf;
+  out.insert(insert_at, "D:");
+  constexpr std::size_t k_shift = 2;
+  std::size_t line = xref + k_shift + 6;  // after "\nxref\n", in `out`
+  std::size_t first = 0;
+  std::size_t count = 0;
+  if (std::sscanf(out.c_str() + line, "%zu %zu", &first, &count) != 2) return pdf;
+  line = out.find('\n', line);
+  if (line == std::string::npos) return pdf;
+  ++line;
+  for (std::size_t k = 0; k < count; ++k, line += 20) {
+    // Entries are exactly 20 bytes: "nnnnnnnnnn ggggg n\r\n" or "... n \n".
+    if (line + 20 > out.size() || out[line + 10] != ' ') return pdf;
+    const std::size_t offset = std::stoul(out.substr(line, 10));
+    if (out[line + 17] == 'n' && offset > insert_at) {
+      char buf[11];
+      std::snprintf(buf, sizeof buf, "%010zu", offset + k_shift);
+      out.replace(line, 10, buf);
+    }
+  }
+  const std::size_t number = startxref + k_shift + 11;  // after "\nstartxref\n"
+  std::size_t end = number;
+  while (end < out.size() && std::isdigit(static_cast<unsigned char>(out[end]))) ++end;
+  if (end == number) return pdf;
+  const std::size_t value = std::stoul(out.substr(number, end - number));
+  out.replace(number, end - number, std::to_string(value + k_shift));
+  return out;
+}
+
+bool id_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ||
+         c == ':';
+}
+
+}  // namespace
+
+OutputFormat format_from_path(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".png") return OutputFormat::png;
+  if (ext == ".svg") return OutputFormat::svg;
+  if (ext == ".pdf") return OutputFormat::pdf;
+  throw Error("cannot write '" + path + "': unsupported extension '" +
+              std::filesystem::path(path).extension().string() + "'; use .png, .svg or .pdf");
+}
+
+std::pair<FigureLayout, RenderSize> resolve_render(const Figure& figure, const Style& style,
+                                                   const RenderOptions& options) {
+  check_px(options.width_px, "width");
+  check_px(options.height_px, "height");
+  if (options.dpi && !(std::isfinite(*options.dpi) && *options.dpi > 0.0)) {
+    throw Error("dpi " + std::to_string(*options.dpi) + " is invalid; use a number > 0");
+  }
+  const double width_pt =
+      figure.width_pt > 0.0 ? figure.width_pt : style.size(figure.size).width_pt;
+  double height_pt = 0.0;  // 0: the figure's own (possibly automatic) height
+  if (options.width_px && options.height_px) {
+    height_pt = width_pt * *options.height_px / *options.width_px;
+  }
+  FigureLayout layout = layout_figure(figure, style, 0.0, height_pt);
+  RenderSize size;
+  size.width_pt = layout.width_pt;
+  size.height_pt = layout.height_pt;
+  if (options.width_px) {
+    size.px_per_pt = *options.width_px / layout.width_pt;
+  } else if (options.height_px) {
+    size.px_per_pt = *options.height_px / layout.height_pt;
+  } else {
+    size.px_per_pt = options.dpi.value_or(style.page.dpi) / 72.0;
+  }
+  const auto px = [&](double pt) {
+    const double v = std::round(pt * size.px_per_pt);
+    return v > 1e9 ? 1000000000 : static_cast<int>(v);
+  };
+  size.width_px = options.width_px.value_or(px(layout.width_pt));
+  size.height_px = options.height_px.value_or(px(layout.height_pt));
+  return {std::move(layout), size};
+}
+
+Image render_image(const Figure& figure, const Style& style, const RenderOptions& options) {
+  const auto [layout, size] = resolve_render(figure, style, options);
+  return draw_image(figure, style, layout, size);
+}
+
+std::string render_bytes(const Figure& figure, const Style& style, OutputFormat format,
+                         const RenderOptions& options) {
+  return encode(figure, style, format, options);
+}
+
+void render_file(const Figure& figure, const Style& style, const std::string& path,
+                 const RenderOptions& options) {
+  const OutputFormat format = format_from_path(path);
+  AtomicOutput out(path);  // checks the directory before any drawing
+  const std::string bytes = encode(figure, style, format, options);
+  {
+    std::ofstream file(out.temp_path(), std::ios::binary | std::ios::trunc);
+    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    file.close();
+    if (!file) {
+      throw Error("cannot write '" + path + "': write failed (disk full or not writable?)");
+    }
+  }
+  out.commit();
+}
+
+std::string renumber_svg_ids(std::string_view svg) {
+  static constexpr std::array<std::string_view, 3> k_openers{" id=\"", "href=\"#", "url(#"};
+  std::map<std::string, std::string, std::less<>> renamed;
+  std::map<std::string, int, std::less<>> counters;
+  std::string out;
+  out.reserve(svg.size());
+  std::size_t i = 0;
+  while (i < svg.size()) {
+    std::size_t best = std::string_view::npos;
+    std::size_t opener_len = 0;
+    for (const std::string_view opener : k_openers) {
+      const std::size_t at = svg.find(opener, i);
+      if (at < best) {
+        best = at;
+        opener_len = opener.size();
+      }
+    }
+    if (best == std::string_view::npos) {
+      out.append(svg.substr(i));
+      break;
+    }
+    const std::size_t start = best + opener_len;
+    std::size_t end = start;
+    while (end < svg.size() && id_char(svg[end])) ++end;
+    out.append(svg.substr(i, start - i));
+    const std::string_view id = svg.substr(start, end - start);
+    std::size_t stem_len = 0;
+    while (stem_len < id.size() && std::isalpha(static_cast<unsigned char>(id[stem_len]))) {
+      ++stem_len;
+    }
+    if (stem_len == 0 || stem_len == id.size()) {
+      out.append(id);  // no number in it: not from a counter
+    } else {
+      auto it = renamed.find(id);
+      if (it == renamed.end()) {
+        const std::string stem(id.substr(0, stem_len));
+        it = renamed.emplace(std::string(id), stem + std::to_string(++counters[stem])).first;
+      }
+      out.append(it->second);
+    }
+    i = end;
+  }
+  return out;
+}
+
+}  // namespace tptdg::render

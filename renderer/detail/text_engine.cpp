@@ -1,0 +1,119 @@
+#include "detail/text_engine.hpp"
+
+#include <glib-object.h>
+
+#include <mutex>
+
+#include "tptdg/error.hpp"
+
+namespace tptdg::render::detail {
+namespace {
+
+// One font map and context per thread: Pango objects are not thread-safe, and Pango itself keeps
+// a per-thread default font map for the same reason. Creating a PangoFcFontMap initialises
+// fontconfig; that first initialisation is serialised because FcInit() racing with itself in
+// two threads is the one fontconfig path documented as unsafe before 2.13.
+std::mutex g_font_map_creation;
+
+class ThreadContext {
+ public:
+  ThreadContext() {
+    {
+      std::lock_guard lock(g_font_map_creation);
+      font_map_ = pango_cairo_font_map_new();
+    }
+    context_ = pango_font_map_create_context(font_map_);
+    // Points as the layout unit, no hinting, unrounded glyph positions: text advances scale
+    // linearly, so measurements made here hold at any output resolution and surface type.
+    pango_cairo_context_set_resolution(context_, 72.0);
+    cairo_font_options_t* options = cairo_font_options_create();
+    cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
+    cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+    cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
+    pango_cairo_context_set_font_options(context_, options);
+    cairo_font_options_destroy(options);
+    pango_context_set_round_glyph_positions(context_, FALSE);
+  }
+  ~ThreadContext() {
+    g_object_unref(context_);
+    g_object_unref(font_map_);
+  }
+  ThreadContext(const ThreadContext&) = delete;
+  ThreadContext& operator=(const ThreadContext&) = delete;
+
+  PangoContext* context() const { return context_; }
+
+ private:
+  PangoFontMap* font_map_ = nullptr;
+  PangoContext* context_ = nullptr;
+};
+
+ThreadContext& thread_context() {
+  thread_local ThreadContext context;
+  return context;
+}
+
+}  // namespace
+
+void GObjectDeleter::operator()(void* p) const {
+  if (p != nullptr) g_object_unref(p);
+}
+
+void check_markup(const std::string& markup, const std::string& what) {
+  GError* error = nullptr;
+  if (!pango_parse_markup(markup.c_str(), -1, 0, nullptr, nullptr, nullptr, &error)) {
+    std::string message = error != nullptr ? error->message : "unknown error";
+    if (error != nullptr) g_error_free(error);
+    for (char& c : message) {
+      if (c == '\n') c = ' ';
+    }
+    throw Error(what + ": bad text markup '" + markup + "': " + message +
+                "; use Pango markup (<i>, <b>, <sub>, <sup>) and write & < > as &amp; &lt; &gt;");
+  }
+}
+
+std::string escape_markup(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+LayoutPtr make_layout(const TextSpec& spec) {
+  LayoutPtr layout(pango_layout_new(thread_context().context()));
+  PangoFontDescription* font = pango_font_description_new();
+  pango_font_description_set_family(font, spec.family.c_str());
+  pango_font_description_set_absolute_size(font, spec.size_pt * PANGO_SCALE);
+  pango_layout_set_font_description(layout.get(), font);
+  pango_font_description_free(font);
+  if (spec.wrap_width_pt > 0.0) {
+    pango_layout_set_width(layout.get(), static_cast<int>(spec.wrap_width_pt * PANGO_SCALE));
+    pango_layout_set_wrap(layout.get(), PANGO_WRAP_WORD);
+  }
+  pango_layout_set_alignment(layout.get(), spec.align);
+  pango_layout_set_markup(layout.get(), spec.markup.c_str(), -1);
+  return layout;
+}
+
+TextExtent extent_of(PangoLayout* layout) {
+  PangoRectangle logical;
+  pango_layout_get_extents(layout, nullptr, &logical);
+  TextExtent e;
+  e.x = static_cast<double>(logical.x) / PANGO_SCALE;
+  e.y = static_cast<double>(logical.y) / PANGO_SCALE;
+  e.width = static_cast<double>(logical.width) / PANGO_SCALE;
+  e.height = static_cast<double>(logical.height) / PANGO_SCALE;
+  e.baseline = static_cast<double>(pango_layout_get_baseline(layout)) / PANGO_SCALE;
+  e.lines = pango_layout_get_line_count(layout);
+  return e;
+}
+
+TextExtent measure(const TextSpec& spec) { return extent_of(make_layout(spec).get()); }
+
+}  // namespace tptdg::render::detail

@@ -1,0 +1,201 @@
+#pragma once
+/// \file
+/// The backend-neutral drawing list: items in world coordinates (y up) with looks in points, a
+/// z-order, legend labels, and world bounds. A canvas draws it; the figure layout places it.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "tptdg/render/image.hpp"
+#include "tptdg/vec2.hpp"
+
+namespace tptdg::render {
+
+/// A colour with straight (not premultiplied) alpha, each channel in [0, 1].
+struct Color {
+  double r = 0.0;
+  double g = 0.0;
+  double b = 0.0;
+  double a = 1.0;
+
+  /// The same colour with its alpha multiplied by `alpha` (clamped to [0, 1]).
+  Color with_alpha(double alpha) const;
+  bool operator==(const Color&) const = default;
+};
+
+/// Parses "black" (and the other names listed by color_names()), "#rrggbb" or "#rrggbbaa".
+/// Throws tptdg::Error "bad colour 'X': ..." naming the accepted forms; "none" is not a colour.
+Color parse_color(std::string_view text);
+
+/// The colour names parse_color() accepts, comma-separated, for messages and documentation.
+std::string_view color_names();
+
+/// Shapes of point markers.
+enum class Marker { square, circle, triangle, diamond, cross, plus };
+
+/// Parses "square", "circle", "triangle", "diamond", "cross" or "plus"; throws tptdg::Error.
+Marker parse_marker(std::string_view text);
+
+/// How an item is drawn; every length is in points (1/72 in), whatever the world scale.
+struct Look {
+  std::optional<Color> stroke = Color{};  ///< outline colour; nullopt draws no outline
+  double width_pt = 1.0;                  ///< stroke width
+  std::vector<double> dash_pt;            ///< on/off lengths; empty is a solid line
+  std::optional<Color> fill;              ///< fill colour with its alpha; nullopt: no fill
+  Marker marker = Marker::circle;  ///< shape used by markers
+  double marker_size_pt = 4.0;               ///< marker width (a circle's diameter)
+  double arrow_size_pt = 5.0;                ///< arrow head length
+
+  bool operator==(const Look&) const = default;
+};
+
+/// An axis-aligned rectangle; `empty()` until something is added.
+struct Rect {
+  Vec2 min{1.0, 1.0};
+  Vec2 max{-1.0, -1.0};
+
+  /// A rectangle from two corners in any order.
+  static Rect from_corners(const Vec2& a, const Vec2& b);
+  bool empty() const { return !(min.x() <= max.x() && min.y() <= max.y()); }
+  double width() const { return empty() ? 0.0 : max.x() - min.x(); }
+  double height() const { return empty() ? 0.0 : max.y() - min.y(); }
+  Vec2 center() const { return (min + max) / 2.0; }
+  /// Grows to contain `p`.
+  void add(const Vec2& p);
+  /// Grows to contain `r` (an empty `r` changes nothing).
+  void add(const Rect& r);
+  /// True when the closed rectangles share a point (empty rectangles intersect nothing).
+  bool intersects(const Rect& r) const;
+  /// True when `r` lies inside this rectangle (within `tolerance`).
+  bool contains(const Rect& r, double tolerance = 0.0) const;
+  /// True when `p` lies inside (closed).
+  bool contains(const Vec2& p) const;
+  /// This rectangle grown by `d` on every side.
+  Rect expanded(double d) const;
+};
+
+/// Where a text's box sits relative to its anchor point, TikZ style: `south_west` puts the
+/// box's lower-left corner on the point, so the text extends up and to the right.
+enum class Anchor {
+  center, north, south, east, west, north_east, north_west, south_east, south_west
+};
+
+/// A polyline or polygon through world points.
+struct PathShape {
+  std::vector<Vec2> points;
+  bool closed = false;
+};
+
+/// A true circle (kept as a circle in SVG and PDF).
+struct CircleShape {
+  Vec2 center;
+  double radius = 0.0;
+};
+
+/// A point marker; shape, size, stroke and fill come from the item's look.
+struct MarkerShape {
+  Vec2 at;
+};
+
+/// A filled arrow head at `at` pointing along `direction`; size from the look or `head_pt`.
+struct ArrowShape {
+  Vec2 at;
+  Vec2 direction;
+  double head_pt = 0.0;  ///< head length; 0 uses the look's arrow_size_pt
+};
+
+/// Text (Pango markup) anchored at a world point, moved by `offset_pt` (x right, y up).
+struct TextShape {
+  Vec2 at;
+  std::string markup;
+  Vec2 offset_pt = Vec2::Zero();
+  Anchor anchor = Anchor::center;
+  double size_pt = 0.0;      ///< font size; 0 uses the style's base size
+  Color color{};             ///< text colour
+};
+
+/// A raster image stretched over the world rectangle `where` (row 0 at the top, at max.y).
+struct RasterShape {
+  std::shared_ptr<const Image> image;
+  Rect where;
+};
+
+/// One drawable thing.
+using Shape =
+    std::variant<PathShape, CircleShape, MarkerShape, ArrowShape, TextShape, RasterShape>;
+
+/// Options shared by every item: a legend label (Pango markup; empty for none) and a z-order
+/// (higher draws later; equal z keeps insertion order).
+struct ItemOptions {
+  std::string legend;
+  int z = 0;
+};
+
+/// One entry of the drawing list.
+struct Item {
+  Shape shape;
+  Look look;
+  ItemOptions options;
+};
+
+/// What a legend sample draws for one part of an entry.
+enum class SampleKind { line, patch, marker, arrow };
+
+/// One legend row: the label and the samples drawn over each other, in the items' looks.
+struct LegendEntry {
+  std::string label;
+  struct Sample {
+    SampleKind kind;
+    Look look;
+  };
+  std::vector<Sample> samples;
+};
+
+/// A drawing list in world coordinates (y up). Adding validates its input and throws
+/// tptdg::Error for non-finite points, negative sizes or empty text.
+class Scene {
+ public:
+  /// A polyline (or polygon if `closed`) through `points` (at least 2).
+  void add_path(std::vector<Vec2> points, bool closed, const Look& look, ItemOptions options = {});
+  /// A circle of `radius` > 0 world units about `center`.
+  void add_circle(const Vec2& center, double radius, const Look& look, ItemOptions options = {});
+  /// A marker at `at`, in the look's shape and size.
+  void add_marker(const Vec2& at, const Look& look, ItemOptions options = {});
+  /// An arrow head at `at` pointing along `direction` (non-zero); `head_pt` 0 uses the look's.
+  void add_arrow(const Vec2& at, const Vec2& direction, const Look& look, double head_pt = 0.0,
+                 ItemOptions options = {});
+  /// An arrow head on a polyline at `fraction` (0..1) of its arc length, pointing along it.
+  void add_arrow_along(const std::vector<Vec2>& path, double fraction, const Look& look,
+                       double head_pt = 0.0, ItemOptions options = {});
+  /// Text in Pango markup (e.g. "<i>x</i><sub>P</sub>"); it has no legend sample.
+  void add_text(TextShape text, int z = 0);
+  /// A raster layer over the world rectangle `where`; it has no legend sample.
+  void add_image(std::shared_ptr<const Image> image, const Rect& where, int z = -100);
+
+  /// Every item in insertion order.
+  const std::vector<Item>& items() const { return items_; }
+  /// Indices into items() in drawing order (z ascending, then insertion order).
+  std::vector<std::size_t> draw_order() const;
+  /// The world rectangle covering all geometry (text anchors count as points, markers as their
+  /// centres); empty for an empty scene.
+  Rect bounds() const;
+  /// Legend rows in order of first appearance of each label; items with the same label share a
+  /// row (e.g. a trajectory's line and its start marker).
+  std::vector<LegendEntry> legend_entries() const;
+  bool empty() const { return items_.empty(); }
+
+ private:
+  void push(Shape shape, const Look& look, ItemOptions options);
+  std::vector<Item> items_;
+};
+
+/// The point at `fraction` (clamped to 0..1) of a polyline's arc length and the unit tangent
+/// there; throws tptdg::Error for fewer than 2 points or a zero-length path.
+std::pair<Vec2, Vec2> point_along(const std::vector<Vec2>& path, double fraction);
+
+}  // namespace tptdg::render
