@@ -205,7 +205,7 @@ class Painter {
         cairo_close_path(cr_);
         break;
       case Marker::triangle: {
-        const double r = size * detail::k_triangle_radius;
+        const double r = size * k_triangle_radius;
         for (int k = 0; k < 3; ++k) {
           const double a = -M_PI / 2.0 + k * 2.0 * M_PI / 3.0;
           k == 0 ? cairo_move_to(cr_, c.x() + r * std::cos(a), c.y() + r * std::sin(a))
@@ -215,7 +215,7 @@ class Painter {
         break;
       }
       case Marker::diamond: {
-        const double r = size * detail::k_diamond_radius;
+        const double r = size * k_diamond_radius;
         cairo_move_to(cr_, c.x(), c.y() - r);
         cairo_line_to(cr_, c.x() + r, c.y());
         cairo_line_to(cr_, c.x(), c.y() + r);

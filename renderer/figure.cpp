@@ -103,50 +103,62 @@ AxisTicks make_ticks(double lo, double hi, double step, double em, Texts& texts)
   return t;
 }
 
-// Ticks are not crowded: at least 3.5 em apart along x and 2.5 em along y, and neighbouring
-// labels keep 1.2 em (x) or 0.5 em (y) between them.
-bool ticks_fit(const AxisTicks& t, double pt_per_unit, bool horizontal, double em) {
+// Ticks are not crowded: at least 3 em apart along x and 2.2 em along y, and neighbouring labels
+// keep 1 em (x) or 0.5 em (y) between them. The relaxed test (for small panels that would
+// otherwise get fewer than 3 ticks) asks for 2 em and 1.6 em, and half those label gaps.
+bool ticks_fit(const AxisTicks& t, double pt_per_unit, bool horizontal, double em,
+               bool relaxed = false) {
   const double spacing = t.step * pt_per_unit;
-  if (spacing < (horizontal ? 3.5 : 2.5) * em) return false;
+  const double k = relaxed ? 0.5 : 1.0;
+  if (spacing < (horizontal ? (relaxed ? 2.0 : 3.0) : (relaxed ? 1.6 : 2.2)) * em) return false;
   for (std::size_t i = 0; i + 1 < t.values.size(); ++i) {
     const TextBlock& a = t.labels[i];
     const TextBlock& b = t.labels[i + 1];
     const bool ok = horizontal
-                        ? spacing >= (block_width(a) + block_width(b)) / 2.0 + 1.2 * em
-                        : spacing >= std::max(block_height(a), block_height(b)) + 0.5 * em;
+                        ? spacing >= (block_width(a) + block_width(b)) / 2.0 + k * em
+                        : spacing >= std::max(block_height(a), block_height(b)) + k * 0.5 * em;
     if (!ok) return false;
   }
   return true;
 }
 
-// The smallest 1-2-5 step that fits, with at most k_max_ticks ticks.
+// The smallest 1-2-5 step that fits, with at most k_max_ticks ticks; in a panel too small for
+// 3 such ticks, the smallest that fits the relaxed test if it gives more.
 AxisTicks choose_ticks(double lo, double hi, double length_pt, bool horizontal, const Style& style,
                        Texts& texts) {
-  AxisTicks best;
   const double range = hi - lo;
-  if (!(range > 0.0) || !(length_pt > 0.0)) return best;
+  if (!(range > 0.0) || !(length_pt > 0.0)) return {};
   const double em = style.page.tick_font_size_pt;
   const double pt_per_unit = length_pt / range;
   const int k_top = static_cast<int>(std::floor(std::log10(range))) + 1;
-  for (int k = k_top - 6; k <= k_top; ++k) {
+  std::optional<AxisTicks> strict, relaxed;
+  AxisTicks last;
+  for (int k = k_top - 6; k <= k_top && !strict; ++k) {
     for (const double m : {1.0, 2.0, 5.0}) {
       const double step = m * std::pow(10.0, k);
-      if (step * pt_per_unit < 2.5 * em || range / step > 2.0 * k_max_ticks) continue;
+      if (step * pt_per_unit < 1.6 * em || range / step > 2.0 * k_max_ticks) continue;
       AxisTicks candidate = make_ticks(lo, hi, step, em, texts);
-      if (candidate.values.empty()) continue;
-      if (candidate.values.size() <= k_max_ticks && ticks_fit(candidate, pt_per_unit, horizontal, em)) {
-        return candidate;
+      if (candidate.values.empty() || candidate.values.size() > k_max_ticks) continue;
+      if (!relaxed && ticks_fit(candidate, pt_per_unit, horizontal, em, true)) relaxed = candidate;
+      if (ticks_fit(candidate, pt_per_unit, horizontal, em)) {
+        strict = std::move(candidate);
+        break;
       }
-      best = std::move(candidate);
+      last = std::move(candidate);
     }
   }
-  // Nothing fits (a tiny plot): keep a single tick, the one nearest the middle.
-  if (best.values.size() > 1) {
-    std::size_t mid = best.values.size() / 2;
-    best.values = {best.values[mid]};
-    best.labels = {best.labels[mid]};
+  if (strict && (strict->values.size() >= 3 || !relaxed ||
+                 relaxed->values.size() <= strict->values.size())) {
+    return *strict;
   }
-  return best;
+  if (relaxed) return *relaxed;
+  // Nothing fits (a tiny plot): keep a single tick, the one nearest the middle.
+  if (last.values.size() > 1) {
+    const std::size_t mid = last.values.size() / 2;
+    last.values = {last.values[mid]};
+    last.labels = {last.labels[mid]};
+  }
+  return last;
 }
 
 // ------------------------------------------------------------------------------------------
@@ -174,7 +186,7 @@ std::vector<Reach> item_reaches(const Scene& scene, const Style& style, Texts& t
             r.left = r.right = r.down = r.up = half_stroke;
           } else if constexpr (std::is_same_v<T, MarkerShape>) {
             r.world.add(s.at);
-            r.left = r.right = r.down = r.up = detail::marker_half_extent(item.look);
+            r.left = r.right = r.down = r.up = marker_half_extent(item.look);
           } else if constexpr (std::is_same_v<T, ArrowShape>) {
             r.world.add(s.at);
             r.left = r.right = r.down = r.up = detail::arrow_head_length(s, item.look) * 0.6;
@@ -272,8 +284,8 @@ LegendPlan plan_legend(std::vector<LegendEntry> entries, const Style& style, Tex
     plan.row_h = std::max(plan.row_h, block_height(plan.labels.back()));
     for (const auto& sample : e.samples) {
       if (sample.kind == SampleKind::marker) {
-        sample_h = std::max(sample_h, 2.0 * detail::marker_half_extent(sample.look));
-        plan.sample_w = std::max(plan.sample_w, 2.0 * detail::marker_half_extent(sample.look));
+        sample_h = std::max(sample_h, 2.0 * marker_half_extent(sample.look));
+        plan.sample_w = std::max(plan.sample_w, 2.0 * marker_half_extent(sample.look));
       }
       if (sample.kind == SampleKind::arrow) {
         sample_h = std::max(sample_h, sample.look.arrow_size_pt);
@@ -479,7 +491,7 @@ Coverage build_coverage(const Scene& scene, const PanelLayout& pl) {
             }
           } else if constexpr (std::is_same_v<T, MarkerShape>) {
             cov.box(Rect{pl.to_page(s.at), pl.to_page(s.at)}.expanded(
-                detail::marker_half_extent(look)));
+                marker_half_extent(look)));
           } else if constexpr (std::is_same_v<T, ArrowShape>) {
             cov.box(Rect{pl.to_page(s.at), pl.to_page(s.at)}.expanded(
                 detail::arrow_head_length(s, look) * 0.6));

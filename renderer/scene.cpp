@@ -109,6 +109,16 @@ Marker parse_marker(std::string_view text) {
               "'; use square, circle, triangle, diamond, cross or plus");
 }
 
+double marker_half_extent(const Look& look) {
+  const double stroke = look.stroke ? look.width_pt / 2.0 : 0.0;
+  double r = look.marker_size_pt / 2.0;
+  if (look.marker == Marker::triangle) r = look.marker_size_pt * k_triangle_radius;
+  if (look.marker == Marker::diamond) r = look.marker_size_pt * k_diamond_radius;
+  // Mitred corners of a square, a triangle or a diamond reach at most one stroke width past the
+  // outline, so twice the half width bounds them.
+  return r + 2.0 * stroke;
+}
+
 Rect Rect::from_corners(const Vec2& a, const Vec2& b) {
   return {a.cwiseMin(b), a.cwiseMax(b)};
 }

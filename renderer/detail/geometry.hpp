@@ -8,25 +8,7 @@
 
 namespace tptdg::render::detail {
 
-// Marker outlines relative to the marker size: a square of side `size`, a circle of diameter
-// `size`, an up-pointing equilateral triangle and a diamond a little larger than the square, so
-// all shapes look the same weight.
-inline constexpr double k_triangle_radius = 0.62;  // circumradius / size
-inline constexpr double k_diamond_radius = 0.62;   // half diagonal / size
-
-/// Half the width of the box a marker of this look covers, stroke included, in points.
-inline double marker_half_extent(const Look& look) {
-  const double stroke = look.stroke ? look.width_pt / 2.0 : 0.0;
-  double r = look.marker_size_pt / 2.0;
-  switch (look.marker) {
-    case Marker::triangle: r = look.marker_size_pt * k_triangle_radius; break;
-    case Marker::diamond: r = look.marker_size_pt * k_diamond_radius; break;
-    default: break;
-  }
-  // A square's corners and a triangle's tips stick out further when mitred; joins are mitred
-  // at most at the stroke width, so one stroke width is a safe bound.
-  return r + 2.0 * stroke;
-}
+/// marker_half_extent() is public (scene.hpp); the shapes' proportions are in scene.cpp.
 
 /// Arrow heads: length `h` along the direction, half-width k_arrow_half_width * h, centred on
 /// the anchor point.

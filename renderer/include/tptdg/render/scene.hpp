@@ -54,6 +54,14 @@ struct Look {
   bool operator==(const Look&) const = default;
 };
 
+/// Half the width of the square a marker of this look covers, stroke included, in points.
+double marker_half_extent(const Look& look);
+
+/// Circumradius of a triangle marker and half-diagonal of a diamond, per unit of marker size:
+/// a little larger than a square's so every shape looks the same weight.
+inline constexpr double k_triangle_radius = 0.62;
+inline constexpr double k_diamond_radius = 0.62;
+
 /// An axis-aligned rectangle; `empty()` until something is added.
 struct Rect {
   Vec2 min{1.0, 1.0};
