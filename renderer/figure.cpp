@@ -527,8 +527,6 @@ bool grow(Deco& d, const Deco& need) {
   return changed;
 }
 
-enum class Outside { no, right, below };
-
 struct PanelState {
   const Panel* panel = nullptr;
   std::size_t index = 0;
@@ -591,6 +589,7 @@ class Layouter {
     // laid out again; a legend never moves back inside, so this ends after at most n + 1 passes.
     while (true) {
       solve();
+      if (drop_hanging_legends()) continue;
       const std::vector<std::size_t> homeless = place_inside_legends();
       if (homeless.empty()) break;
       move_outside(homeless);
@@ -900,6 +899,20 @@ class Layouter {
     const double in = style_.legend.inset_pt +
                       (style_.axes.ticks_inward ? style_.axes.tick_length_pt : 0.0);
     return size.width + 2 * in <= plot.width() && size.height + 2 * in <= plot.height();
+  }
+
+  // A legend right of a plot lower than itself would hang into the texts under the plot: it
+  // goes below instead. Returns true if one moved (the caller lays out again).
+  bool drop_hanging_legends() {
+    std::vector<std::size_t> hanging;
+    for (const auto& st : states_) {
+      if (st.has_legend && st.legend_pos == LegendPosition::outside_right &&
+          st.legend_size.height > st.plot.height()) {
+        hanging.push_back(st.index);
+      }
+    }
+    move_legends(hanging, LegendPosition::outside_below);
+    return !hanging.empty();
   }
 
   // Chooses inside spots for automatic legends; returns the panels whose legend found none.

@@ -9,10 +9,14 @@
 namespace tptdg::render::detail {
 namespace {
 
-// One font map and context per thread: Pango objects are not thread-safe, and Pango itself keeps
-// a per-thread default font map for the same reason. Creating a PangoFcFontMap initialises
-// fontconfig; that first initialisation is serialised because FcInit() racing with itself in
-// two threads is the one fontconfig path documented as unsafe before 2.13.
+// One font map and context per thread: Pango objects are not thread-safe (Pango keeps a
+// per-thread default font map for the same reason), so two threads never share one. Creating a
+// PangoFcFontMap starts fontconfig's process-wide initialisation on Pango's helper threads; that
+// happens once per thread and is cheap, so it is serialised as a precaution rather than relying
+// on every library version tolerating two first initialisations at once. Everything after
+// creation runs unlocked: the parallel tests render byte-identical output from two threads, and
+// a ThreadSanitizer run reports nothing in tptdg code (only inside the uninstrumented
+// glib/Pango/cairo libraries, whose futex and atomic synchronisation it cannot see).
 std::mutex g_font_map_creation;
 
 class ThreadContext {

@@ -15,7 +15,9 @@ namespace tptdg::render {
 
 /// Where a panel's legend goes. `automatic` tries the inside positions in the order listed
 /// (upper_right first) and takes the first whose box touches no drawn geometry; if none is free
-/// it goes outside: below the plot when the figure height is automatic, else to its right.
+/// it goes outside: below the plot when the figure height is automatic; with a fixed height,
+/// right of the plot or below it, whichever leaves the data drawn larger. A legend right of a
+/// plot lower than itself goes below instead (also when asked for with outside_right).
 enum class LegendPosition {
   automatic, none,
   upper_right, upper_left, lower_left, lower_right,
@@ -25,7 +27,7 @@ enum class LegendPosition {
 
 /// One plot: a scene plus its axes and labels. Texts are Pango markup ("<i>x</i>").
 struct Panel {
-  Scene scene;
+  Scene scene;          ///< what to draw, in world coordinates
   std::string title;    ///< e.g. "(a) Optimal play"; above or below per the style
   std::string x_label;  ///< e.g. "<i>x</i>"
   std::string y_label;  ///< e.g. "<i>y</i>"
@@ -39,7 +41,7 @@ struct Panel {
 
 /// One or more panels in a grid, and a caption under them.
 struct Figure {
-  std::vector<Panel> panels;
+  std::vector<Panel> panels;  ///< row-major in the grid
   int columns = 0;       ///< panels per row; 0 puts all panels in one row
   std::string caption;   ///< Pango markup, wrapped to the figure width; empty for none
   /// One legend for all panels, centred under them (each label once, in the look it first
@@ -52,32 +54,33 @@ struct Figure {
 
 /// A text placed on the page: its logical box in page points (origin top-left, y down).
 struct TextBlock {
-  std::string markup;
-  double size_pt = 0.0;
+  std::string markup;     ///< Pango markup
+  double size_pt = 0.0;   ///< font size
   Rect box;               ///< page points, y down; for a rotated text, the rotated box
   bool rotated = false;   ///< reads bottom-up (a y-axis label)
   double wrap_width_pt = 0.0;  ///< > 0: wrapped at this width (the caption)
   bool centered = false;  ///< lines centred in the box (else left-aligned)
-  Color color{};
+  Color color{};          ///< text colour
 };
 
 /// A placed legend: the box, and per entry the sample rectangle and the label.
 struct LegendLayout {
   LegendPosition position = LegendPosition::none;  ///< the resolved position
   Rect box;  ///< page points
+  /// One entry: its samples are drawn in `sample`, its label in `label`.
   struct Row {
     LegendEntry entry;
     Rect sample;
     TextBlock label;
   };
-  std::vector<Row> rows;
+  std::vector<Row> rows;  ///< in legend order (row-major over columns)
 };
 
 /// A placed axis tick.
 struct Tick {
   double value = 0.0;      ///< world coordinate
   double position_pt = 0.0;  ///< page x (x axis) or page y (y axis)
-  TextBlock label;
+  TextBlock label;         ///< placed beside the axis
 };
 
 /// A placed panel.
@@ -86,13 +89,13 @@ struct PanelLayout {
   Rect plot;        ///< the plot area (inside the frame), page points
   Rect world;       ///< the world rectangle shown in `plot` (equal aspect)
   double scale = 1.0;  ///< page points per world unit, the same in x and y
-  std::vector<Tick> x_ticks;
-  std::vector<Tick> y_ticks;
-  std::optional<TextBlock> x_label;
-  std::optional<TextBlock> y_label;
-  std::optional<TextBlock> title;
+  std::vector<Tick> x_ticks;         ///< along the bottom edge
+  std::vector<Tick> y_ticks;         ///< along the left edge
+  std::optional<TextBlock> x_label;  ///< under the x tick labels
+  std::optional<TextBlock> y_label;  ///< left of the y tick labels
+  std::optional<TextBlock> title;    ///< above or below, per the style
   std::vector<TextBlock> scene_texts;  ///< the scene's text items, in items() order
-  std::optional<LegendLayout> legend;
+  std::optional<LegendLayout> legend;  ///< this panel's legend, if it has one
 
   /// World point to page point (y flips).
   Vec2 to_page(const Vec2& world_point) const;
@@ -100,11 +103,11 @@ struct PanelLayout {
 
 /// A laid-out figure: everything a canvas needs except the scenes' geometry.
 struct FigureLayout {
-  double width_pt = 0.0;
-  double height_pt = 0.0;
+  double width_pt = 0.0;   ///< page width
+  double height_pt = 0.0;  ///< page height (computed when automatic)
   std::vector<PanelLayout> panels;  ///< in Figure::panels order
   std::optional<LegendLayout> legend;  ///< the shared legend (Figure::shared_legend)
-  std::optional<TextBlock> caption;
+  std::optional<TextBlock> caption;  ///< under everything
 
   /// Boxes of every text outside the plots (ticks, axis labels, titles, legends, caption).
   std::vector<Rect> text_boxes() const;

@@ -69,9 +69,13 @@ struct Rect {
 
   /// A rectangle from two corners in any order.
   static Rect from_corners(const Vec2& a, const Vec2& b);
+  /// True until a point is added (min > max).
   bool empty() const { return !(min.x() <= max.x() && min.y() <= max.y()); }
+  /// Extent in x; 0 when empty.
   double width() const { return empty() ? 0.0 : max.x() - min.x(); }
+  /// Extent in y; 0 when empty.
   double height() const { return empty() ? 0.0 : max.y() - min.y(); }
+  /// The midpoint.
   Vec2 center() const { return (min + max) / 2.0; }
   /// Grows to contain `p`.
   void add(const Vec2& p);
@@ -95,42 +99,42 @@ enum class Anchor {
 
 /// A polyline or polygon through world points.
 struct PathShape {
-  std::vector<Vec2> points;
-  bool closed = false;
+  std::vector<Vec2> points;  ///< world points, at least 2
+  bool closed = false;       ///< joins the last point to the first; only closed paths fill
 };
 
 /// A true circle (kept as a circle in SVG and PDF).
 struct CircleShape {
-  Vec2 center;
-  double radius = 0.0;
+  Vec2 center;          ///< world point
+  double radius = 0.0;  ///< world units, > 0
 };
 
 /// A point marker; shape, size, stroke and fill come from the item's look.
 struct MarkerShape {
-  Vec2 at;
+  Vec2 at;  ///< world point
 };
 
 /// A filled arrow head at `at` pointing along `direction`; size from the look or `head_pt`.
 struct ArrowShape {
-  Vec2 at;
-  Vec2 direction;
+  Vec2 at;         ///< world point the head is centred on
+  Vec2 direction;  ///< unit world direction it points to
   double head_pt = 0.0;  ///< head length; 0 uses the look's arrow_size_pt
 };
 
 /// Text (Pango markup) anchored at a world point, moved by `offset_pt` (x right, y up).
 struct TextShape {
-  Vec2 at;
-  std::string markup;
-  Vec2 offset_pt = Vec2::Zero();
-  Anchor anchor = Anchor::center;
+  Vec2 at;                        ///< world anchor point
+  std::string markup;             ///< Pango markup
+  Vec2 offset_pt = Vec2::Zero();  ///< moves the anchor, in points (x right, y up)
+  Anchor anchor = Anchor::center; ///< which point of the text box sits on the anchor
   double size_pt = 0.0;      ///< font size; 0 uses the style's base size
   Color color{};             ///< text colour
 };
 
 /// A raster image stretched over the world rectangle `where` (row 0 at the top, at max.y).
 struct RasterShape {
-  std::shared_ptr<const Image> image;
-  Rect where;
+  std::shared_ptr<const Image> image;  ///< shared, never copied
+  Rect where;                          ///< world rectangle it fills
 };
 
 /// One drawable thing.
@@ -140,15 +144,15 @@ using Shape =
 /// Options shared by every item: a legend label (Pango markup; empty for none) and a z-order
 /// (higher draws later; equal z keeps insertion order).
 struct ItemOptions {
-  std::string legend;
-  int z = 0;
+  std::string legend;  ///< legend label (Pango markup); empty: not in the legend
+  int z = 0;           ///< drawing order
 };
 
 /// One entry of the drawing list.
 struct Item {
-  Shape shape;
-  Look look;
-  ItemOptions options;
+  Shape shape;          ///< what to draw
+  Look look;            ///< how
+  ItemOptions options;  ///< legend label and z
 };
 
 /// What a legend sample draws for one part of an entry.
@@ -156,12 +160,13 @@ enum class SampleKind { line, patch, marker, arrow };
 
 /// One legend row: the label and the samples drawn over each other, in the items' looks.
 struct LegendEntry {
-  std::string label;
+  std::string label;  ///< Pango markup
+  /// One sample: what kind, in whose look.
   struct Sample {
     SampleKind kind;
     Look look;
   };
-  std::vector<Sample> samples;
+  std::vector<Sample> samples;  ///< drawn patch first, then lines, arrows, markers
 };
 
 /// A drawing list in world coordinates (y up). Adding validates its input and throws
@@ -195,6 +200,7 @@ class Scene {
   /// Legend rows in order of first appearance of each label; items with the same label share a
   /// row (e.g. a trajectory's line and its start marker).
   std::vector<LegendEntry> legend_entries() const;
+  /// True when nothing was added.
   bool empty() const { return items_.empty(); }
 
  private:
