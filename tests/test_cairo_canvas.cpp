@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -76,11 +75,22 @@ Figure disk_figure(double width_pt, double height_pt, const Rect& bounds) {
   return f;
 }
 
+// Every value between `open` and the next `close` in `text`.
+std::vector<std::string> values_after(const std::string& text, const std::string& open,
+                                      const std::string& close) {
+  std::vector<std::string> out;
+  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+    const std::size_t start = at + open.size();
+    out.push_back(text.substr(start, text.find(close, start) - start));
+  }
+  return out;
+}
+
 // Checks a PDF's cross-reference table points at its objects.
 void check_pdf_xref(const std::string& pdf) {
-  std::smatch m;
-  REQUIRE(std::regex_search(pdf, m, std::regex("startxref\n([0-9]+)\n%%EOF")));
-  const std::size_t xref = std::stoul(m[1]);
+  const std::size_t at = pdf.rfind("startxref\n");
+  REQUIRE(at != std::string::npos);
+  const std::size_t xref = std::stoul(pdf.substr(at + 10));
   REQUIRE(pdf.compare(xref, 5, "xref\n") == 0);
   std::size_t first = 0, count = 0;
   REQUIRE(std::sscanf(pdf.c_str() + xref + 5, "%zu %zu", &first, &count) == 2);
@@ -244,20 +254,15 @@ TEST_SUITE("cairo_canvas") {
     CHECK(svg.find("version=\"1.1\"") != std::string::npos);
     CHECK(svg.find("width=\"252pt\"") != std::string::npos);
     std::set<std::string> ids;
-    const std::regex id_re(" id=\"([^\"]+)\"");
-    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), id_re); it != std::sregex_iterator();
-         ++it) {
-      CHECK(ids.insert((*it)[1]).second);  // unique
+    for (const std::string& id : values_after(svg, " id=\"", "\"")) {
+      CHECK(ids.insert(id).second);  // unique
     }
     CHECK(ids.count("surface1") == 1);
     CHECK(ids.count("glyph1") == 1);
-    const std::regex ref_re("(?:href=\"#|url\\(#)([^\")]+)");
-    int refs = 0;
-    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), ref_re);
-         it != std::sregex_iterator(); ++it, ++refs) {
-      CHECK(ids.count((*it)[1]) == 1);
-    }
-    CHECK(refs > 10);
+    std::vector<std::string> refs = values_after(svg, "href=\"#", "\"");
+    for (const std::string& r : values_after(svg, "url(#", ")")) refs.push_back(r);
+    for (const std::string& r : refs) CHECK(ids.count(r) == 1);
+    CHECK(refs.size() > 10);
   }
 
   TEST_CASE("renumber_svg_ids: first appearance order, references follow") {

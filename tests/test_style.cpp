@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cctype>
 #include <sstream>
 
 #include "render_samples.hpp"
@@ -185,9 +185,13 @@ TEST_SUITE("style") {
       // "FILE:LINE:COLUMN: ..." (built with append(): GCC 12 warns falsely on chained +).
       std::string prefix = path;
       prefix.append(":").append(std::to_string(line)).append(":");
-      CHECK(message.rfind(prefix, 0) == 0);
-      CHECK(std::regex_search(message.substr(std::min(prefix.size(), message.size())),
-                              std::regex("^[0-9]+: ")));
+      REQUIRE(message.rfind(prefix, 0) == 0);
+      std::size_t column_end = prefix.size();
+      while (column_end < message.size() && std::isdigit(static_cast<unsigned char>(message[column_end]))) {
+        ++column_end;
+      }
+      CHECK(column_end > prefix.size());
+      CHECK(message.compare(column_end, 2, ": ") == 0);
       CHECK(message.find(c.message) != std::string::npos);
       CHECK(message.find('\n') == std::string::npos);
     }

@@ -98,7 +98,7 @@ LayoutPtr make_layout(const TextSpec& spec) {
   pango_font_description_free(font);
   if (spec.wrap_width_pt > 0.0) {
     pango_layout_set_width(layout.get(), static_cast<int>(spec.wrap_width_pt * PANGO_SCALE));
-    pango_layout_set_wrap(layout.get(), PANGO_WRAP_WORD);
+    pango_layout_set_wrap(layout.get(), PANGO_WRAP_WORD_CHAR);
   }
   pango_layout_set_alignment(layout.get(), spec.align);
   pango_layout_set_markup(layout.get(), spec.markup.c_str(), -1);

@@ -23,7 +23,7 @@ struct TextSpec {
   std::string markup;
   std::string family;
   double size_pt = 8.0;
-  double wrap_width_pt = 0.0;  // > 0 wraps at word boundaries
+  double wrap_width_pt = 0.0;  // > 0 wraps at words (inside a word only if it is too long)
   PangoAlignment align = PANGO_ALIGN_LEFT;
 };
 
