@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -381,11 +383,16 @@ void check_px(const std::optional<int>& v, const char* name) {
 
 Image draw_image(const Figure& figure, const Style& style, const FigureLayout& layout,
                  const RenderSize& size) {
-  check_image_size(size.width_px, size.height_px,
-                   "figure of " + std::to_string(static_cast<int>(std::lround(size.width_pt))) +
-                       " x " + std::to_string(static_cast<int>(std::lround(size.height_pt))) +
-                       " pt at " + std::to_string(size.px_per_pt * 72.0) +
-                       " dpi (lower the dpi or the pixel size)");
+  if (size.width_px < 1 || size.height_px < 1 || size.width_px > k_max_image_side ||
+      size.height_px > k_max_image_side) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "figure of %.0f x %.0f pt at %g dpi is %d x %d px, out of range; use 1 to %d px "
+                  "per side (lower the dpi or give a pixel size)",
+                  size.width_pt, size.height_pt, size.px_per_pt * 72.0, size.width_px,
+                  size.height_px, k_max_image_side);
+    throw Error(buf);
+  }
   Image image(size.width_px, size.height_px, 0u);
   SurfacePtr surface(cairo_image_surface_create_for_data(
       reinterpret_cast<unsigned char*>(image.pixels.data()), CAIRO_FORMAT_ARGB32, image.width,
@@ -548,11 +555,16 @@ void render_file(const Figure& figure, const Style& style, const std::string& pa
   AtomicOutput out(path);  // checks the directory before any drawing
   const std::string bytes = encode(figure, style, format, options);
   {
+    errno = 0;
     std::ofstream file(out.temp_path(), std::ios::binary | std::ios::trunc);
+    if (!file.is_open()) {
+      throw Error("cannot write '" + path + "': cannot create a file in its directory (" +
+                  std::strerror(errno) + "); choose another output path");
+    }
     file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     file.close();
     if (!file) {
-      throw Error("cannot write '" + path + "': write failed (disk full or not writable?)");
+      throw Error("cannot write '" + path + "': write failed (disk full?)");
     }
   }
   out.commit();
