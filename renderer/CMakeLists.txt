@@ -17,3 +17,13 @@ target_link_libraries(tptdg_render
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # headless OpenGL for the 3-D canvas
 target_sources(tptdg_render PRIVATE gl_axes.cpp gl_camera.cpp gl_canvas.cpp gl_context.cpp gl_functions.cpp gl_mesh.cpp gl_scene.cpp gl_shaders.cpp)
 target_link_libraries(tptdg_render PRIVATE PkgConfig::OSMESA)
+
+# 2-D drawing core: scene, styles, figure layout, Cairo canvas (all text through Pango).
+pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+target_sources(tptdg_render PRIVATE
+  scene.cpp style.cpp figure.cpp cairo_canvas.cpp detail/text_engine.cpp)
+target_include_directories(tptdg_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tptdg_render PRIVATE PkgConfig::PANGOCAIRO PkgConfig::FONTCONFIG)
+target_compile_definitions(tptdg_render PRIVATE
+  TPTDG_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/templates")
