@@ -28,6 +28,7 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(renderer)
+add_subdirectory(src/figures)
 add_subdirectory(src/cli)
 add_subdirectory(bench)
 

@@ -6,8 +6,10 @@ add_executable(tptdg_figure
   solve_command.cpp
   barrier_command.cpp
   simulate_command.cpp
+  figure_options.cpp
+  render_command.cpp
 )
 set_target_properties(tptdg_figure PROPERTIES OUTPUT_NAME tptdg-figure RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(tptdg_figure PRIVATE tptdg::solver tptdg::render cxxopts::cxxopts nlohmann_json::nlohmann_json
+target_link_libraries(tptdg_figure PRIVATE tptdg_figures cxxopts::cxxopts nlohmann_json::nlohmann_json
                       $<BUILD_INTERFACE:tptdg_warnings>)
 install(TARGETS tptdg_figure RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

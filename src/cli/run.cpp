@@ -23,6 +23,7 @@ constexpr Subcommand k_subcommands[] = {
     {"solve", "solve the game at a state: barrier, winner, value, terminal point, strategies", solve_command},
     {"barrier", "the barrier curve for a fixed pursuer, as points", barrier_command},
     {"simulate", "play the game with feedback strategies and print the trajectory", simulate_command},
+    {"render", "draw a scenario as PNG, SVG or PDF", render_command},
 };
 
 void print_usage(std::ostream& out) {

@@ -19,5 +19,6 @@ int run(int argc, char** argv);
 int solve_command(int argc, char** argv, std::ostream& out);
 int barrier_command(int argc, char** argv, std::ostream& out);
 int simulate_command(int argc, char** argv, std::ostream& out);
+int render_command(int argc, char** argv, std::ostream& out);
 
 }  // namespace tptdg::cli

@@ -46,7 +46,7 @@ struct Scenario {
   /// The attack-point solver asked for; each command has its own default when unset.
   std::optional<AttackSolver> attack_solver;
   /// Sections read by other modules (the renderer's `figure`, `animation`), kept as parsed
-  /// YAML so they can be validated with line and column where they are used.
+  /// YAML so they can be validated with line and column where they are used; null when absent.
   YAML::Node figure, animation;
 
   /// Throws tptdg::Error naming the first missing piece (target, positions, speeds) and where

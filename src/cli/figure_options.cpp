@@ -1,0 +1,57 @@
+#include "figure_options.hpp"
+
+#include <cmath>
+
+#include "tptdg/error.hpp"
+#include "tptdg/parse.hpp"
+#include "tptdg/render/image.hpp"
+
+namespace tptdg::cli {
+namespace {
+
+int pixels(const cxxopts::ParseResult& args, const char* name) {
+  const std::string text = args[name].as<std::string>();
+  const double v = parse_number_argument(text, std::string("--") + name);
+  if (v != std::floor(v) || v < 1 || v > render::k_max_image_side) {
+    throw Error(std::string("--") + name + " " + text + ": the size must be a whole number of pixels from 1 to " +
+                std::to_string(render::k_max_image_side));
+  }
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+void add_figure_options(cxxopts::Options& options) {
+  options.add_options("figure")
+      ("style", "paper, slides, web, or a style file (YAML)", cxxopts::value<std::string>())
+      ("size", "a size of the style (paper: subfigure, column, wide)", cxxopts::value<std::string>())
+      ("width", "width in pixels (PNG); with --height fixes the aspect", cxxopts::value<std::string>())
+      ("height", "height in pixels (PNG)", cxxopts::value<std::string>())
+      ("dpi", "raster resolution (default: the style's)", cxxopts::value<std::string>())
+      ("what", "layers to draw: all, or a list of " + figures::layer_names() + " ('-x' removes x)",
+       cxxopts::value<std::string>())
+      ("title", "panel title (Pango markup)", cxxopts::value<std::string>())
+      ("caption", "figure caption (Pango markup; default: a line stating the scenario)",
+       cxxopts::value<std::string>())
+      ("legend", "legend position: automatic, none, upper_right, ..., outside_below",
+       cxxopts::value<std::string>());
+}
+
+void apply_figure_flags(const cxxopts::ParseResult& args, figures::FigureSettings& s) {
+  const auto given = [&](const char* name) { return args.count(name) > 0; };
+  if (given("style")) s.style = args["style"].as<std::string>();
+  if (given("size")) s.size = args["size"].as<std::string>();
+  if (given("width")) s.output.width_px = pixels(args, "width");
+  if (given("height")) s.output.height_px = pixels(args, "height");
+  if (given("dpi")) {
+    const double dpi = parse_number_argument(args["dpi"].as<std::string>(), "--dpi");
+    if (!(dpi > 0 && dpi <= 9600)) throw Error("--dpi " + args["dpi"].as<std::string>() + ": use 1 to 9600");
+    s.output.dpi = dpi;
+  }
+  if (given("what")) s.layers = figures::parse_layers(args["what"].as<std::string>());
+  if (given("title")) s.title = args["title"].as<std::string>();
+  if (given("caption")) s.caption = args["caption"].as<std::string>();
+  if (given("legend")) s.legend = figures::parse_legend_position(args["legend"].as<std::string>());
+}
+
+}  // namespace tptdg::cli

@@ -1,0 +1,10 @@
+# Figure builders: the one place where games meet drawing. Turns played scenarios into figures,
+# and runs figure manifests. Used by the command line and the tests; not installed.
+add_library(tptdg_figures STATIC
+  game_play.cpp
+  layers.cpp
+  game_panel.cpp
+  figure_settings.cpp
+)
+target_include_directories(tptdg_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render PRIVATE $<BUILD_INTERFACE:tptdg_warnings>)

@@ -1,0 +1,100 @@
+#include "figure_settings.hpp"
+
+#include <array>
+#include <utility>
+
+#include "game_panel.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/yaml_reader.hpp"
+
+namespace tptdg::figures {
+namespace {
+
+using render::LegendPosition;
+
+constexpr std::array<std::pair<const char*, LegendPosition>, 12> k_legend_positions{{
+    {"automatic", LegendPosition::automatic}, {"none", LegendPosition::none},
+    {"upper_right", LegendPosition::upper_right}, {"upper_left", LegendPosition::upper_left},
+    {"lower_left", LegendPosition::lower_left}, {"lower_right", LegendPosition::lower_right},
+    {"center_right", LegendPosition::center_right}, {"center_left", LegendPosition::center_left},
+    {"lower_center", LegendPosition::lower_center}, {"upper_center", LegendPosition::upper_center},
+    {"outside_right", LegendPosition::outside_right}, {"outside_below", LegendPosition::outside_below},
+}};
+
+int pixel_size(YamlMap& m, const char* key) {
+  const double v = m.number(key);
+  if (v != std::floor(v) || v < 1 || v > render::k_max_image_side) {
+    m.fail(key, "expected a whole number of pixels from 1 to " + std::to_string(render::k_max_image_side));
+  }
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+LegendPosition parse_legend_position(const std::string& name) {
+  std::string names;
+  for (const auto& [n, p] : k_legend_positions) {
+    if (name == n) return p;
+    names += (names.empty() ? "" : ", ") + std::string(n);
+  }
+  throw Error("unknown legend position '" + name + "'; use " + names);
+}
+
+FigureSettings read_figure_settings(const Scenario& scenario) {
+  FigureSettings f;
+  if (!scenario.figure || scenario.figure.IsNull()) return f;  // no section: all defaults
+  YamlMap m(scenario.figure, scenario.source, "figure");
+  f.style = m.optional_string("style").value_or(f.style);
+  f.size = m.optional_string("size").value_or("");
+  f.title = m.optional_string("title").value_or("");
+  f.caption = m.optional_string("caption");
+  const auto checked = [&](const char* key, auto parse) {
+    try {
+      return parse();
+    } catch (const Error& e) {
+      m.fail(key, e.what());
+    }
+  };
+  if (m.has("layers")) {
+    const YAML::Node n = m.node("layers");
+    std::string list;
+    if (n.IsSequence()) {
+      for (const auto& item : n) list += (list.empty() ? "" : ",") + item.as<std::string>();
+    } else if (n.IsScalar()) {
+      list = n.Scalar();
+    }
+    f.layers = checked("layers", [&] { return parse_layers(list); });
+  }
+  if (auto legend = m.optional_string("legend")) {
+    f.legend = checked("legend", [&] { return parse_legend_position(*legend); });
+  }
+  if (m.has("bounds")) {
+    const std::vector<double> b = m.numbers("bounds");
+    if (b.size() != 4 || !(b[0] < b[2] && b[1] < b[3])) {
+      m.fail("bounds", "expected [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
+    }
+    f.bounds = render::Rect::from_corners({b[0], b[1]}, {b[2], b[3]});
+  }
+  if (m.has("width")) f.output.width_px = pixel_size(m, "width");
+  if (m.has("height")) f.output.height_px = pixel_size(m, "height");
+  if (m.has("dpi")) {
+    const double dpi = m.number("dpi");
+    if (!(dpi > 0 && dpi <= 9600)) m.fail("dpi", "expected a resolution from 1 to 9600");
+    f.output.dpi = dpi;
+  }
+  m.finish();
+  return f;
+}
+
+render::Figure scenario_figure(const GamePlay& play, const render::Style& style, const FigureSettings& settings) {
+  render::Figure fig;
+  render::Panel panel = game_panel(play, style, settings.layers, settings.title);
+  if (settings.legend != LegendPosition::automatic && has(settings.layers, Layer::legend)) panel.legend = settings.legend;
+  panel.bounds = settings.bounds;
+  fig.panels.push_back(std::move(panel));
+  fig.caption = settings.caption.value_or(scenario_caption(play));
+  fig.size = settings.size;
+  return fig;
+}
+
+}  // namespace tptdg::figures

@@ -1,0 +1,35 @@
+#pragma once
+// The `figure:` section of a scenario file and the command-line flags that override it.
+
+#include <optional>
+#include <string>
+
+#include "game_play.hpp"
+#include "layers.hpp"
+#include "tptdg/render/cairo_canvas.hpp"
+#include "tptdg/render/figure.hpp"
+
+namespace tptdg::figures {
+
+struct FigureSettings {
+  std::string style = "paper";              ///< a style name or a style file
+  std::string size;                         ///< a size of the style ("column"); empty: its default
+  Layers layers = all_layers();
+  std::string title;                        ///< panel title (markup)
+  std::optional<std::string> caption;       ///< figure caption (markup); unset: the scenario line
+  render::LegendPosition legend = render::LegendPosition::automatic;
+  std::optional<render::Rect> bounds;       ///< world rectangle; unset: fit everything
+  render::RenderOptions output;             ///< pixel size or dpi
+};
+
+/// Reads `figure:` (keys style, size, layers, title, caption, legend, bounds, width, height, dpi)
+/// with line and column in errors; defaults where the section or a key is missing.
+FigureSettings read_figure_settings(const Scenario& scenario);
+
+/// Parses a legend position name ("automatic", "none", "upper_right", ..., "outside_below").
+render::LegendPosition parse_legend_position(const std::string& name);
+
+/// A one-panel figure of a played scenario.
+render::Figure scenario_figure(const GamePlay& play, const render::Style& style, const FigureSettings& settings);
+
+}  // namespace tptdg::figures

@@ -1,0 +1,41 @@
+#include "game_play.hpp"
+
+#include <algorithm>
+
+namespace tptdg::figures {
+
+GamePlay play(const Scenario& scenario) { return play(scenario, scenario.target->build()); }
+
+GamePlay play(const Scenario& scenario, std::shared_ptr<const Target> target) {
+  scenario.require_complete();
+  GamePlay g;
+  g.target = std::move(target);
+  g.start = scenario.state();
+  g.speeds = scenario.speeds();
+  g.title = scenario.title;
+  g.pursuer_strategy = scenario.pursuer.strategy;
+  g.evader_strategy = scenario.evader.strategy;
+  const auto pursuer = make_strategy(Role::pursuer, g.pursuer_strategy);
+  const auto evader = make_strategy(Role::evader, g.evader_strategy);
+  g.solution = solve_game(*g.target, g.start, g.speeds, {scenario.attack_solver.value_or(AttackSolver::ipopt)});
+  g.barrier = barrier_curve(*g.target, g.start.pursuer, g.speeds.gamma(), k_figure_barrier_points);
+  SimulationOptions options = scenario.simulation;
+  options.attack_solver = AttackSolver::newton;
+  g.simulation = simulate(*g.target, g.start, g.speeds, *pursuer, *evader, options);
+  return g;
+}
+
+GameState state_at(const SimulationResult& simulation, double t) {
+  const auto& rows = simulation.trajectory;
+  if (t <= rows.front().t) return rows.front().state;
+  if (t >= rows.back().t) return rows.back().state;
+  const auto it = std::upper_bound(rows.begin(), rows.end(), t,
+                                   [](double v, const TrajectorySample& s) { return v < s.t; });
+  const TrajectorySample& b = *it;
+  const TrajectorySample& a = *(it - 1);
+  const double f = (t - a.t) / (b.t - a.t);
+  return {a.state.pursuer + f * (b.state.pursuer - a.state.pursuer),
+          a.state.evader + f * (b.state.evader - a.state.evader)};
+}
+
+}  // namespace tptdg::figures

@@ -1,0 +1,37 @@
+#pragma once
+// A scenario played out: the game solved at the start, the barrier curve for the pursuer's start,
+// and the simulated trajectories. What every figure, frame and report of a scenario shows.
+
+#include <memory>
+
+#include "tptdg/barrier_curve.hpp"
+#include "tptdg/scenario.hpp"
+
+namespace tptdg::figures {
+
+struct GamePlay {
+  std::shared_ptr<const Target> target;
+  GameState start;
+  Speeds speeds;
+  std::string pursuer_strategy, evader_strategy;
+  GameSolution solution;        ///< at t = 0
+  BarrierCurve barrier;         ///< for the pursuer fixed at its start
+  SimulationResult simulation;  ///< under the scenario's strategies
+  std::string title;            ///< the scenario's title, may be empty
+};
+
+/// Points on the barrier curve drawn in figures.
+inline constexpr int k_figure_barrier_points = 800;
+
+/// Builds the target, solves at the start, traces the barrier curve and simulates. The attack
+/// point at the start comes from Ipopt (the solver of record) unless the scenario asks for
+/// another solver; the simulation's per-step feedback uses the Newton path. Throws tptdg::Error.
+GamePlay play(const Scenario& scenario);
+
+/// The same with a target already built (so several panels can share one).
+GamePlay play(const Scenario& scenario, std::shared_ptr<const Target> target);
+
+/// The state at time t of the simulation (interpolated between recorded steps; clamped).
+GameState state_at(const SimulationResult& simulation, double t);
+
+}  // namespace tptdg::figures

@@ -1,0 +1,25 @@
+#pragma once
+// Which parts of a game figure are drawn (--what).
+
+#include <bitset>
+#include <string>
+
+namespace tptdg::figures {
+
+enum class Layer {
+  target, barrier, apollonius, dominance, trajectories, capture_point, projection, attack_point,
+  final_positions, crossing, labels, legend, count
+};
+using Layers = std::bitset<static_cast<std::size_t>(Layer::count)>;
+
+inline bool has(const Layers& layers, Layer l) { return layers.test(static_cast<std::size_t>(l)); }
+
+/// Every layer.
+Layers all_layers();
+/// "all", or a comma-separated list of layer names, each optionally prefixed with '-' to remove
+/// it from all ("all,-dominance" or "-dominance"); throws tptdg::Error naming the known names.
+Layers parse_layers(const std::string& list);
+/// The names, comma-separated, for messages and help.
+std::string layer_names();
+
+}  // namespace tptdg::figures
