@@ -14,3 +14,7 @@ target_include_directories(tptdg_render PUBLIC
 target_link_libraries(tptdg_render
   PUBLIC tptdg::solver
   PRIVATE PkgConfig::CAIRO Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)
+pkg_check_modules(TPTDG_LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil libswscale)
+pkg_check_modules(TPTDG_GIF REQUIRED IMPORTED_TARGET GLOBAL libgif)
+target_sources(tptdg_render PRIVATE animation.cpp animation_spec.cpp frame_sink.cpp gif_sink.cpp mp4_sink.cpp palette.cpp png_frames_sink.cpp progress.cpp test_pattern.cpp)
+target_link_libraries(tptdg_render PRIVATE PkgConfig::TPTDG_LIBAV PkgConfig::TPTDG_GIF)
