@@ -85,9 +85,24 @@ void draw_test_pattern(Image& frame, int index, int count) {
   cairo_rectangle(cr, left, top, right - left, bottom - top);
   cairo_stroke(cr);
 
-  // Target disk.
+  // Level curves around the target, a few thousand anti-aliased segments as in real figures.
   const Point centre = px({0.1, -0.1});
   const double radius = 0.28 / 3.2 * (right - left);
+  cairo_set_source_rgb(cr, 0.62, 0.70, 0.85);
+  cairo_set_line_width(cr, 1.0 * s + 0.3);
+  for (int level = 1; level <= 6; ++level) {
+    constexpr int k_segments = 300;
+    for (int k = 0; k <= k_segments; ++k) {
+      const double a = 2.0 * k_pi * k / k_segments;
+      const double r = radius * (1.0 + 0.55 * level) * (1.0 + 0.06 * level * std::cos(3.0 * a + level));
+      const double x = centre.x + 1.25 * r * std::cos(a), y = centre.y + r * std::sin(a);
+      if (k == 0) cairo_move_to(cr, x, y); else cairo_line_to(cr, x, y);
+    }
+    cairo_close_path(cr);
+  }
+  cairo_stroke(cr);
+
+  // Target disk.
   cairo_arc(cr, centre.x, centre.y, radius, 0, 2 * k_pi);
   cairo_set_source_rgb(cr, 0.80, 0.92, 0.80);
   cairo_fill_preserve(cr);
