@@ -1,5 +1,6 @@
 #include "tptdg/render/atomic_output.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -8,6 +9,7 @@
 #include <array>
 #include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -34,10 +36,32 @@ std::atomic<int> g_signal{0};
 std::mutex g_install_mutex;
 bool g_installed = false;
 
+// Removes a directory and the files directly in it (temporary frame directories are flat) with
+// system calls only: opendir() and std::filesystem are not async-signal-safe.
+void remove_flat_directory(const char* path) {
+  for (int attempt = 0; attempt < 3; ++attempt) {  // a worker may add a file meanwhile
+    if (::rmdir(path) == 0 || errno == ENOENT) return;
+    const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return;
+    alignas(8) char buf[4096];
+    for (;;) {
+      const ssize_t n = ::getdents64(fd, buf, sizeof buf);
+      if (n <= 0) break;
+      for (ssize_t off = 0; off < n;) {
+        const auto* entry = reinterpret_cast<const struct dirent64*>(buf + off);
+        const char* name = entry->d_name;
+        if (std::strcmp(name, ".") != 0 && std::strcmp(name, "..") != 0) ::unlinkat(fd, name, 0);
+        off += entry->d_reclen;
+      }
+    }
+    ::close(fd);
+  }
+}
+
 void remove_registered_files() {
   for (auto& slot : g_slots) {
     if (!slot.ready.load()) continue;
-    if (::unlink(slot.path.data()) != 0) ::rmdir(slot.path.data());  // empty directories only
+    if (::unlink(slot.path.data()) != 0 && (errno == EISDIR || errno == EPERM)) remove_flat_directory(slot.path.data());
   }
 }
 
@@ -64,6 +88,7 @@ void install_handlers() {
   if (g_installed) return;
   struct sigaction sa {};
   sa.sa_handler = on_signal;
+  sa.sa_flags = SA_RESTART;  // a cooperative interrupt must not fail a write() in progress
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
@@ -136,8 +161,18 @@ AtomicOutput::~AtomicOutput() {
 
 void AtomicOutput::commit() {
   std::error_code ec;
-  if (fs::is_directory(temp_path_, ec) && fs::exists(final_path_, ec)) {
-    fs::remove_all(final_path_, ec);  // rename() cannot replace a non-empty directory
+  if (fs::is_directory(temp_path_, ec) && fs::is_directory(final_path_, ec)) {
+    // rename() cannot replace a non-empty directory. Swap the two atomically where the file
+    // system can, so the final path never goes missing, then delete the old one, which now sits
+    // at the (still registered) temporary path.
+    if (::renameat2(AT_FDCWD, temp_path_.c_str(), AT_FDCWD, final_path_.c_str(),
+                    RENAME_EXCHANGE) == 0) {
+      committed_ = true;
+      fs::remove_all(temp_path_, ec);
+      unregister_path(temp_path_);
+      return;
+    }
+    fs::remove_all(final_path_, ec);
   }
   if (::rename(temp_path_.c_str(), final_path_.c_str()) != 0) {
     throw Error("cannot write '" + final_path_ + "': " + std::strerror(errno));

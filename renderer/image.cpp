@@ -2,6 +2,8 @@
 
 #include <cairo.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 
@@ -15,6 +17,19 @@ struct SurfaceDeleter {
   void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
 };
 using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+
+struct PngWriter {
+  std::FILE* file;
+  int error;  // errno of the first failed write
+  static cairo_status_t write(void* closure, const unsigned char* data, unsigned int length) {
+    auto* self = static_cast<PngWriter*>(closure);
+    if (std::fwrite(data, 1, length, self->file) != length) {
+      if (self->error == 0) self->error = errno != 0 ? errno : EIO;
+      return CAIRO_STATUS_WRITE_ERROR;
+    }
+    return CAIRO_STATUS_SUCCESS;
+  }
+};
 
 }  // namespace
 
@@ -43,8 +58,18 @@ void write_png(const Image& image, const std::string& path) {
                 static_cast<std::size_t>(image.width) * 4);
   }
   cairo_surface_mark_dirty(surface.get());
-  if (cairo_surface_write_to_png(surface.get(), out.temp_path().c_str()) != CAIRO_STATUS_SUCCESS) {
-    throw Error("cannot write PNG '" + path + "': write failed (disk full or not writable?)");
+  // Through our own FILE so the message can say why a write failed (full disk, quota, EFBIG).
+  PngWriter writer{std::fopen(out.temp_path().c_str(), "wb"), 0};
+  if (writer.file == nullptr) {
+    throw Error("cannot write PNG '" + path + "': " + std::strerror(errno));
+  }
+  const cairo_status_t status =
+      cairo_surface_write_to_png_stream(surface.get(), &PngWriter::write, &writer);
+  if (std::fclose(writer.file) != 0 && writer.error == 0) writer.error = errno;
+  if (status != CAIRO_STATUS_SUCCESS || writer.error != 0) {
+    const std::string reason =
+        writer.error != 0 ? std::strerror(writer.error) : cairo_status_to_string(status);
+    throw Error("cannot write PNG '" + path + "': " + reason);
   }
   out.commit();
 }
