@@ -138,7 +138,9 @@ std::thread start_without_signals(std::function<void()> body) {
   return thread;
 }
 
-std::string not_written(const std::string& output) { return "; '" + output + "' not written"; }
+std::string not_written(const std::string& output) {
+  return "; '" + output + "' not written";
+}
 
 [[noreturn]] void rethrow_with_output(std::exception_ptr error, const std::string& output) {
   try {
@@ -169,9 +171,9 @@ AnimationSummary encode_animation(FrameSink& sink, const DrawFrame& draw,
   std::ostream& log = options.log != nullptr ? *options.log : std::cerr;
   const bool on_stderr = options.log == nullptr || options.log == &std::cerr;
   const bool show_progress =
-      !options.quiet && (options.progress == ProgressMode::always ||
-                         (options.progress == ProgressMode::automatic && on_stderr &&
-                          stderr_is_terminal()));
+      !options.quiet &&
+      (options.progress == ProgressMode::always ||
+       (options.progress == ProgressMode::automatic && on_stderr && stderr_is_terminal()));
   const bool verbose = options.verbose && !options.quiet;
   const int hold = hold_frame_count(spec);
   const int total = spec.frame_count + hold;
@@ -289,8 +291,8 @@ AnimationSummary encode_animation(FrameSink& sink, const DrawFrame& draw,
   summary.bytes = size_on_disk(spec.output);
   if (verbose) {
     log << "animation: wrote '" << spec.output << "', " << summary.frames_written << " frames, "
-        << fixed(summary.duration_seconds, 2) << " s, " << fixed(static_cast<double>(summary.bytes) / 1e6, 2)
-        << " MB\n"
+        << fixed(summary.duration_seconds, 2) << " s, "
+        << fixed(static_cast<double>(summary.bytes) / 1e6, 2) << " MB\n"
         << "animation: " << fixed(summary.wall_seconds, 2) << " s wall ("
         << fixed(summary.frames_written / std::max(summary.wall_seconds, 1e-9), 1)
         << " frames/s): drawing " << fixed(summary.draw_seconds, 2)

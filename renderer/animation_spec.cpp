@@ -21,9 +21,8 @@ constexpr double k_max_fps = 1000.0;
 constexpr double k_max_gif_fps = 50.0;
 // Keeps frame numbers, timestamps and PNG names comfortably inside int.
 constexpr long long k_max_total_frames = 10'000'000;
-constexpr std::array<const char*, 9> k_presets = {"ultrafast", "superfast", "veryfast",
-                                                  "faster",    "fast",      "medium",
-                                                  "slow",      "slower",    "veryslow"};
+constexpr std::array<const char*, 9> k_presets = {
+    "ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"};
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
@@ -106,9 +105,12 @@ int hold_frame_count(const AnimationSpec& spec) {
 
 std::string format_name(AnimationFormat format) {
   switch (format) {
-    case AnimationFormat::mp4: return "MP4";
-    case AnimationFormat::gif: return "GIF";
-    case AnimationFormat::png_frames: return "PNG frames";
+    case AnimationFormat::mp4:
+      return "MP4";
+    case AnimationFormat::gif:
+      return "GIF";
+    case AnimationFormat::png_frames:
+      return "PNG frames";
   }
   return "?";
 }
@@ -148,7 +150,8 @@ AnimationFormat check_animation_spec(const AnimationSpec& spec, const EncoderOpt
     throw Error("animation hold is " + number(spec.hold_seconds) +
                 " s; use a finite number of seconds >= 0");
   }
-  const double hold = spec.hold_seconds > 0.0 ? std::max(1.0, std::round(spec.hold_seconds * spec.fps)) : 0.0;
+  const double hold =
+      spec.hold_seconds > 0.0 ? std::max(1.0, std::round(spec.hold_seconds * spec.fps)) : 0.0;
   const double total = static_cast<double>(spec.frame_count) + hold;
   if (total > static_cast<double>(k_max_total_frames)) {
     throw Error("animation has " + number(total) + " frames with its hold; use at most " +

@@ -61,7 +61,9 @@ void remove_flat_directory(const char* path) {
 void remove_registered_files() {
   for (auto& slot : g_slots) {
     if (!slot.ready.load()) continue;
-    if (::unlink(slot.path.data()) != 0 && (errno == EISDIR || errno == EPERM)) remove_flat_directory(slot.path.data());
+    if (::unlink(slot.path.data()) != 0 && (errno == EISDIR || errno == EPERM)) {
+      remove_flat_directory(slot.path.data());
+    }
   }
 }
 

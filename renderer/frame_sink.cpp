@@ -34,9 +34,12 @@ std::unique_ptr<FrameSink> make_frame_sink(const AnimationSpec& spec,
   const AnimationFormat format = check_animation_spec(spec, options);
   set_interrupt_message("'" + spec.output + "'");
   switch (format) {
-    case AnimationFormat::mp4: return detail::make_mp4_sink(spec, options);
-    case AnimationFormat::gif: return detail::make_gif_sink(spec);
-    case AnimationFormat::png_frames: return detail::make_png_frames_sink(spec);
+    case AnimationFormat::mp4:
+      return detail::make_mp4_sink(spec, options);
+    case AnimationFormat::gif:
+      return detail::make_gif_sink(spec);
+    case AnimationFormat::png_frames:
+      return detail::make_png_frames_sink(spec);
   }
   return nullptr;
 }

@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -39,8 +40,8 @@ class GifSink final : public FrameSink {
     // giflib's EGifOpenFileName creates files 0600; open it ourselves so the umask decides.
     fd_ = ::open(out_.temp_path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd_ < 0) {
-      throw Error(write_error(spec.output, std::string(std::strerror(errno)) +
-                                               "; choose another output path"));
+      throw Error(write_error(spec.output,
+                              std::string(std::strerror(errno)) + "; choose another output path"));
     }
     buffer_.reserve(k_buffer_bytes + 4096);
     int error = 0;
@@ -68,8 +69,8 @@ class GifSink final : public FrameSink {
 
   std::string description() const override {
     return "GIF89a looping, adaptive local palettes of up to 256 colours, changed regions only, " +
-           std::to_string(spec().width) + "x" + std::to_string(spec().height) + " px, delays from " +
-           std::to_string(spec().fps) + " fps in 1/100 s";
+           std::to_string(spec().width) + "x" + std::to_string(spec().height) + " px, " +
+           fps_text() + " fps as delays in 1/100 s";
   }
 
   void write_frame(const Image& frame) override {
@@ -121,6 +122,12 @@ class GifSink final : public FrameSink {
   }
 
  private:
+  std::string fps_text() const {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", spec().fps);
+    return buf;
+  }
+
   static int output(GifFileType* gif, const GifByteType* data, int length) {
     auto* self = static_cast<GifSink*>(gif->UserData);
     if (self->io_error_ != 0) return 0;
@@ -147,8 +154,8 @@ class GifSink final : public FrameSink {
   void check(int status, const char* what) {
     if (status != GIF_ERROR && io_error_ == 0) return;
     if (io_error_ != 0) throw EncodeError(write_error(spec().output, std::strerror(io_error_)));
-    throw EncodeError(write_error(spec().output, std::string("GIF ") + what + ": " +
-                                                     GifErrorString(gif_->Error)));
+    throw EncodeError(write_error(spec().output,
+                                  std::string("GIF ") + what + ": " + GifErrorString(gif_->Error)));
   }
 
   // Display time of frame k in centiseconds, rounded, so that delays (differences of these)

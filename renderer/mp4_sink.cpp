@@ -53,10 +53,11 @@ class Mp4Sink final : public FrameSink {
   }
 
   std::string description() const override {
-    return "H.264 MP4 (libx264 preset " + options_.preset + ", crf " + std::to_string(options_.crf) +
-           ", " + std::to_string(options_.threads) + " threads, yuv420p BT.709), " +
-           std::to_string(spec().width) + "x" + std::to_string(spec().height) + " px, " +
-           std::to_string(rate_.num) + "/" + std::to_string(rate_.den) + " fps";
+    return "H.264 MP4 (libx264 preset " + options_.preset + ", crf " +
+           std::to_string(options_.crf) + ", " + std::to_string(options_.threads) +
+           " threads, yuv420p BT.709), " + std::to_string(spec().width) + "x" +
+           std::to_string(spec().height) + " px, " + std::to_string(rate_.num) + "/" +
+           std::to_string(rate_.den) + " fps";
   }
 
   void write_frame(const Image& frame) override {
@@ -64,7 +65,8 @@ class Mp4Sink final : public FrameSink {
     const std::uint32_t* src = frame.pixels.data();
     if (!is_opaque(frame)) {
       composite_.resize(frame.pixels.size());
-      for (std::size_t i = 0; i < frame.pixels.size(); ++i) composite_[i] = over_white(frame.pixels[i]);
+      for (std::size_t i = 0; i < frame.pixels.size(); ++i)
+        composite_[i] = over_white(frame.pixels[i]);
       src = composite_.data();
     }
     // The encoder may still reference the previous picture; copy-on-write if so.
@@ -97,7 +99,8 @@ class Mp4Sink final : public FrameSink {
 
  private:
   void check(int code, const char* what) const {
-    if (code < 0) throw EncodeError(write_error(spec().output, std::string(what) + ": " + av_error(code)));
+    if (code < 0)
+      throw EncodeError(write_error(spec().output, std::string(what) + ": " + av_error(code)));
   }
 
   void open() {
@@ -105,19 +108,22 @@ class Mp4Sink final : public FrameSink {
     const std::string& path = out_.temp_path();
     // The temporary name does not end in .mp4, so name the muxer explicitly.
     if (avformat_alloc_output_context2(&format_, nullptr, "mp4", path.c_str()) < 0 || !format_) {
-      throw Error("cannot write MP4: FFmpeg has no mp4 muxer; install libavformat "
-                  "(scripts/install-deps.sh)");
+      throw Error(
+          "cannot write MP4: FFmpeg has no mp4 muxer; install libavformat "
+          "(scripts/install-deps.sh)");
     }
     const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
     if (codec == nullptr) {
-      throw Error("cannot write MP4: FFmpeg was built without libx264; install Debian's "
-                  "libavcodec (scripts/install-deps.sh)");
+      throw Error(
+          "cannot write MP4: FFmpeg was built without libx264; install Debian's "
+          "libavcodec (scripts/install-deps.sh)");
     }
     stream_ = avformat_new_stream(format_, nullptr);
     codec_ = avcodec_alloc_context3(codec);
     frame_ = av_frame_alloc();
     packet_ = av_packet_alloc();
-    if (!stream_ || !codec_ || !frame_ || !packet_) throw EncodeError(write_error(s.output, "out of memory"));
+    if (!stream_ || !codec_ || !frame_ || !packet_)
+      throw EncodeError(write_error(s.output, "out of memory"));
 
     // A rational rate: 30 -> 30/1, 29.97 -> 2997/100. One tick of the time base is one frame.
     rate_ = av_d2q(s.fps, 1001000);
@@ -140,9 +146,11 @@ class Mp4Sink final : public FrameSink {
     const int opened = avcodec_open2(codec_, codec, &codec_options);
     av_dict_free(&codec_options);
     if (opened < 0) {
-      throw EncodeError("cannot open the H.264 encoder for '" + s.output + "': " + av_error(opened));
+      throw EncodeError("cannot open the H.264 encoder for '" + s.output +
+                        "': " + av_error(opened));
     }
-    check(avcodec_parameters_from_context(stream_->codecpar, codec_), "cannot set stream parameters");
+    check(avcodec_parameters_from_context(stream_->codecpar, codec_),
+          "cannot set stream parameters");
     stream_->time_base = codec_->time_base;
     stream_->avg_frame_rate = rate_;
     stream_->r_frame_rate = rate_;
@@ -157,10 +165,11 @@ class Mp4Sink final : public FrameSink {
     check(av_frame_get_buffer(frame_, 0), "cannot allocate a video frame");
 
     // AV_PIX_FMT_RGB32 is native-endian 0xAARRGGBB, exactly Image's layout (BGRA bytes on x86).
-    scaler_ = sws_getContext(s.width, s.height, AV_PIX_FMT_RGB32, s.width, s.height,
-                             AV_PIX_FMT_YUV420P, SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT,
-                             nullptr, nullptr, nullptr);
-    if (scaler_ == nullptr) throw EncodeError(write_error(s.output, "cannot create the colour converter"));
+    scaler_ =
+        sws_getContext(s.width, s.height, AV_PIX_FMT_RGB32, s.width, s.height, AV_PIX_FMT_YUV420P,
+                       SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
+    if (scaler_ == nullptr)
+      throw EncodeError(write_error(s.output, "cannot create the colour converter"));
     // Full-range RGB in, BT.709 limited-range YUV out, matching the tags set above.
     sws_setColorspaceDetails(scaler_, sws_getCoefficients(SWS_CS_ITU709), 1,
                              sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16, 1 << 16);

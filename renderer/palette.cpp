@@ -14,7 +14,9 @@ constexpr std::uint32_t k_table_size = 1u << k_table_bits;
 // Exact colours kept before falling back to 5-bit bins; keeps the hash table at most half full.
 constexpr std::size_t k_max_exact = 65536;
 
-std::uint32_t slot_of(std::uint32_t key) { return (key * 2654435761u) >> (32 - k_table_bits); }
+std::uint32_t slot_of(std::uint32_t key) {
+  return (key * 2654435761u) >> (32 - k_table_bits);
+}
 
 struct Box {
   std::uint32_t begin, end;  // range of order_
@@ -156,7 +158,9 @@ const std::vector<std::uint32_t>& PaletteBuilder::build(int max_colours) {
     }
   }
   const auto rounded = [](const double* c) {
-    const auto q = [](double v) { return static_cast<std::uint32_t>(std::clamp(std::lround(v), 0L, 255L)); };
+    const auto q = [](double v) {
+      return static_cast<std::uint32_t>(std::clamp(std::lround(v), 0L, 255L));
+    };
     return (q(c[0]) << 16) | (q(c[1]) << 8) | q(c[2]);
   };
 
@@ -226,14 +230,16 @@ const std::vector<std::uint32_t>& PaletteBuilder::build(int max_colours) {
         rs[c] = box.s[c] - ls[c];
         rq[c] = box.q[c] - lq[c];
       }
-      if (colour[3 * i + axis] == colour[3 * order_[k + 1] + axis]) continue;  // split between values
+      if (colour[3 * i + axis] == colour[3 * order_[k + 1] + axis])
+        continue;  // split between values
       const double e = sse_of(lw, ls, lq) + sse_of(box.w - lw, rs, rq);
       if (e < best) {
         best = e;
         cut = k + 1;
       }
     }
-    if (best == 1e300) {  // all equal along the axis (cannot happen with sse > 0 on it); split evenly
+    if (best ==
+        1e300) {  // all equal along the axis (cannot happen with sse > 0 on it); split evenly
       cut = box.begin + (box.end - box.begin) / 2;
     }
     boxes[worst] = make_box(box.begin, cut);

@@ -29,8 +29,8 @@ class PngFramesSink final : public FrameSink {
     const long long total = static_cast<long long>(spec.frame_count) + hold_frame_count(spec);
     digits_ = std::max(6, static_cast<int>(std::to_string(total).size()));
     if (::mkdir(out_.temp_path().c_str(), 0777) != 0) {
-      throw Error(write_error(spec.output, std::string(std::strerror(errno)) +
-                                               "; choose another output path"));
+      throw Error(write_error(spec.output,
+                              std::string(std::strerror(errno)) + "; choose another output path"));
     }
   }
 
@@ -46,7 +46,8 @@ class PngFramesSink final : public FrameSink {
     try {
       write_png(frame, path);
     } catch (const Error& e) {
-      throw EncodeError(write_error(spec().output, "frame " + std::to_string(count_) + ": " + e.what()));
+      throw EncodeError(
+          write_error(spec().output, "frame " + std::to_string(count_) + ": " + e.what()));
     }
   }
 
@@ -58,7 +59,8 @@ class PngFramesSink final : public FrameSink {
     if (::link(last.c_str(), next.c_str()) == 0) return;
     std::error_code ec;  // file systems without hard links: copy
     if (!fs::copy_file(last, next, ec)) {
-      throw EncodeError(write_error(spec().output, "frame " + std::to_string(count_) + ": " + ec.message()));
+      throw EncodeError(
+          write_error(spec().output, "frame " + std::to_string(count_) + ": " + ec.message()));
     }
   }
 

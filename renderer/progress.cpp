@@ -34,7 +34,9 @@ int terminal_width() {
   return 80;
 }
 
-bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
+bool stderr_is_terminal() {
+  return ::isatty(STDERR_FILENO) == 1;
+}
 
 std::string ProgressBar::format_line(int done, int total, double elapsed_seconds, int width) {
   total = std::max(total, 1);
@@ -68,7 +70,8 @@ std::string ProgressBar::format_line(int done, int total, double elapsed_seconds
     line += ']';
   }
   line += tail;
-  if (width > 1 && static_cast<int>(line.size()) > width - 1) line.resize(static_cast<std::size_t>(width - 1));
+  if (width > 1 && static_cast<int>(line.size()) > width - 1)
+    line.resize(static_cast<std::size_t>(width - 1));
   return line;
 }
 

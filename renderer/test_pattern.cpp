@@ -63,7 +63,8 @@ void draw_test_pattern(Image& frame, int index, int count) {
   // Plot area and world -> pixel mapping, x in [-1.6, 1.6], y in [-0.9, 0.9].
   const double left = 0.08 * w, right = 0.97 * w, top = 0.14 * h, bottom = 0.92 * h;
   const auto px = [&](Point p) {
-    return Point{left + (p.x + 1.6) / 3.2 * (right - left), bottom - (p.y + 0.9) / 1.8 * (bottom - top)};
+    return Point{left + (p.x + 1.6) / 3.2 * (right - left),
+                 bottom - (p.y + 0.9) / 1.8 * (bottom - top)};
   };
 
   // Grid and frame.
@@ -94,9 +95,13 @@ void draw_test_pattern(Image& frame, int index, int count) {
     constexpr int k_segments = 300;
     for (int k = 0; k <= k_segments; ++k) {
       const double a = 2.0 * k_pi * k / k_segments;
-      const double r = radius * (1.0 + 0.55 * level) * (1.0 + 0.06 * level * std::cos(3.0 * a + level));
+      const double r =
+          radius * (1.0 + 0.55 * level) * (1.0 + 0.06 * level * std::cos(3.0 * a + level));
       const double x = centre.x + 1.25 * r * std::cos(a), y = centre.y + r * std::sin(a);
-      if (k == 0) cairo_move_to(cr, x, y); else cairo_line_to(cr, x, y);
+      if (k == 0)
+        cairo_move_to(cr, x, y);
+      else
+        cairo_line_to(cr, x, y);
     }
     cairo_close_path(cr);
   }
@@ -116,7 +121,10 @@ void draw_test_pattern(Image& frame, int index, int count) {
   const auto trail = [&](Point (*path)(double), double r, double g, double b) {
     for (int k = 0; k < samples; ++k) {
       const Point p = px(path(t * k / (samples - 1)));
-      if (k == 0) cairo_move_to(cr, p.x, p.y); else cairo_line_to(cr, p.x, p.y);
+      if (k == 0)
+        cairo_move_to(cr, p.x, p.y);
+      else
+        cairo_line_to(cr, p.x, p.y);
     }
     cairo_set_source_rgb(cr, r, g, b);
     cairo_set_line_width(cr, 2.5 * s + 0.5);
@@ -132,11 +140,13 @@ void draw_test_pattern(Image& frame, int index, int count) {
   cairo_set_dash(cr, dash, 2, 0);
   cairo_set_source_rgb(cr, 0.85, 0.65, 0.10);
   cairo_set_line_width(cr, 1.5 * s + 0.5);
-  cairo_arc(cr, e.x, e.y, (0.5 + 0.3 * std::sin(2 * k_pi * t)) * std::hypot(e.x - p.x, e.y - p.y) * 0.5 + 4,
-            0, 2 * k_pi);
+  cairo_arc(cr, e.x, e.y,
+            (0.5 + 0.3 * std::sin(2 * k_pi * t)) * std::hypot(e.x - p.x, e.y - p.y) * 0.5 + 4, 0,
+            2 * k_pi);
   cairo_stroke(cr);
   cairo_set_dash(cr, nullptr, 0, 0);
-  for (const auto& [q, r, g, b] : {std::tuple{e, 0.12, 0.47, 0.71}, std::tuple{p, 0.84, 0.15, 0.16}}) {
+  for (const auto& [q, r, g, b] :
+       {std::tuple{e, 0.12, 0.47, 0.71}, std::tuple{p, 0.84, 0.15, 0.16}}) {
     cairo_arc(cr, q.x, q.y, 7.0 * s + 1.5, 0, 2 * k_pi);
     cairo_set_source_rgb(cr, r, g, b);
     cairo_fill_preserve(cr);

@@ -40,19 +40,28 @@ int main(int argc, char** argv) {
         if (i + 1 >= argc) throw tptdg::Error(arg + " needs a value");
         return argv[++i];
       };
-      if (arg == "--frames") spec.frame_count = std::stoi(value());
+      if (arg == "--frames")
+        spec.frame_count = std::stoi(value());
       else if (arg == "--size") {
         const std::string v = value();
         spec.width = std::stoi(v.substr(0, v.find('x')));
         spec.height = std::stoi(v.substr(v.find('x') + 1));
-      } else if (arg == "--fps") spec.fps = std::stod(value());
-      else if (arg == "--hold") spec.hold_seconds = std::stod(value());
-      else if (arg == "--delay-ms") delay_ms = std::stoi(value());
-      else if (arg == "--fail-at") fail_at = std::stoi(value());
-      else if (arg == "--threads") options.encoder.threads = std::stoi(value());
-      else if (arg == "--quiet") options.quiet = true;
-      else if (arg == "--verbose") options.verbose = true;
-      else if (arg == "--progress") options.progress = render::ProgressMode::always;
+      } else if (arg == "--fps")
+        spec.fps = std::stod(value());
+      else if (arg == "--hold")
+        spec.hold_seconds = std::stod(value());
+      else if (arg == "--delay-ms")
+        delay_ms = std::stoi(value());
+      else if (arg == "--fail-at")
+        fail_at = std::stoi(value());
+      else if (arg == "--threads")
+        options.encoder.threads = std::stoi(value());
+      else if (arg == "--quiet")
+        options.quiet = true;
+      else if (arg == "--verbose")
+        options.verbose = true;
+      else if (arg == "--progress")
+        options.progress = render::ProgressMode::always;
       else if (arg == "--fsize-limit") {
         // Simulates a full disk: writes past the limit fail with EFBIG instead of killing us.
         std::signal(SIGXFSZ, SIG_IGN);

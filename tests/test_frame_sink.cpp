@@ -53,7 +53,8 @@ struct TempDir {
   std::string operator/(const std::string& name) const { return (path / name).string(); }
   std::vector<std::string> entries() const {
     std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(path))
+      names.push_back(e.path().filename().string());
     return names;
   }
 };
@@ -130,14 +131,15 @@ std::vector<Image> decode_video(const std::string& path) {
   AVFormatContext* format = nullptr;
   REQUIRE(avformat_open_input(&format, path.c_str(), nullptr, nullptr) == 0);
   std::unique_ptr<AVFormatContext*, void (*)(AVFormatContext**)> format_owner(&format,
-                                                                           avformat_close_input);
+                                                                              avformat_close_input);
   REQUIRE(avformat_find_stream_info(format, nullptr) >= 0);
   const int stream = av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
   REQUIRE(stream >= 0);
   const AVCodec* codec = avcodec_find_decoder(format->streams[stream]->codecpar->codec_id);
   REQUIRE(codec != nullptr);
   AVCodecContext* ctx = avcodec_alloc_context3(codec);
-  std::unique_ptr<AVCodecContext*, void (*)(AVCodecContext**)> ctx_owner(&ctx, avcodec_free_context);
+  std::unique_ptr<AVCodecContext*, void (*)(AVCodecContext**)> ctx_owner(&ctx,
+                                                                         avcodec_free_context);
   REQUIRE(avcodec_parameters_to_context(ctx, format->streams[stream]->codecpar) >= 0);
   ctx->thread_count = 1;
   REQUIRE(avcodec_open2(ctx, codec, nullptr) == 0);
@@ -149,16 +151,16 @@ std::vector<Image> decode_video(const std::string& path) {
   const auto receive = [&] {
     while (avcodec_receive_frame(ctx, frame) == 0) {
       Image image(frame->width, frame->height);
-      SwsContext* sws = sws_getContext(frame->width, frame->height,
-                                       static_cast<AVPixelFormat>(frame->format), frame->width,
-                                       frame->height, AV_PIX_FMT_RGB32, SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT,
-                                       nullptr, nullptr, nullptr);
+      SwsContext* sws = sws_getContext(
+          frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), frame->width,
+          frame->height, AV_PIX_FMT_RGB32, SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT,
+          nullptr, nullptr, nullptr);
       REQUIRE(sws != nullptr);
       const int space = frame->colorspace == AVCOL_SPC_BT709 ? SWS_CS_ITU709 : SWS_CS_DEFAULT;
       const int full = frame->color_range == AVCOL_RANGE_JPEG ? 1 : 0;
       if (static_cast<AVPixelFormat>(frame->format) == AV_PIX_FMT_YUV420P) {
-        sws_setColorspaceDetails(sws, sws_getCoefficients(space), full, sws_getCoefficients(space), 1,
-                                 0, 1 << 16, 1 << 16);
+        sws_setColorspaceDetails(sws, sws_getCoefficients(space), full, sws_getCoefficients(space),
+                                 1, 0, 1 << 16, 1 << 16);
       }
       std::uint8_t* dst[1] = {reinterpret_cast<std::uint8_t*>(image.pixels.data())};
       const int dst_stride[1] = {image.width * 4};
@@ -184,7 +186,7 @@ std::vector<Image> decode_video(const std::string& path) {
 struct DecodedGif {
   std::vector<Image> frames;
   std::vector<int> delays;  // centiseconds
-  std::string version;  // the signature, e.g. "GIF89a"
+  std::string version;      // the signature, e.g. "GIF89a"
   bool loops_forever = false;
   int width = 0, height = 0;
 };
@@ -210,13 +212,15 @@ DecodedGif decode_gif(const std::string& path) {
       if (b.Function == APPLICATION_EXT_FUNC_CODE && b.ByteCount == 11 &&
           std::string(reinterpret_cast<const char*>(b.Bytes), 11) == "NETSCAPE2.0") {
         const ExtensionBlock& sub = image.ExtensionBlocks[e + 1];
-        out.loops_forever = sub.ByteCount == 3 && sub.Bytes[0] == 1 && sub.Bytes[1] == 0 && sub.Bytes[2] == 0;
+        out.loops_forever =
+            sub.ByteCount == 3 && sub.Bytes[0] == 1 && sub.Bytes[1] == 0 && sub.Bytes[2] == 0;
       }
     }
     GraphicsControlBlock gcb{};
     REQUIRE(DGifSavedExtensionToGCB(gif, i, &gcb) == GIF_OK);
     CHECK(gcb.DisposalMode == DISPOSE_DO_NOT);
-    const ColorMapObject* map = image.ImageDesc.ColorMap ? image.ImageDesc.ColorMap : gif->SColorMap;
+    const ColorMapObject* map =
+        image.ImageDesc.ColorMap ? image.ImageDesc.ColorMap : gif->SColorMap;
     REQUIRE(map != nullptr);
     const GifImageDesc& d = image.ImageDesc;
     for (int y = 0; y < d.Height; ++y) {
@@ -225,8 +229,8 @@ DecodedGif decode_gif(const std::string& path) {
         if (index == gcb.TransparentColor) continue;
         REQUIRE(index < map->ColorCount);
         const GifColorType c = map->Colors[index];
-        canvas.at(d.Left + x, d.Top + y) = 0xFF000000u | (std::uint32_t{c.Red} << 16) |
-                                           (std::uint32_t{c.Green} << 8) | c.Blue;
+        canvas.at(d.Left + x, d.Top + y) =
+            0xFF000000u | (std::uint32_t{c.Red} << 16) | (std::uint32_t{c.Green} << 8) | c.Blue;
       }
     }
     out.frames.push_back(canvas);
@@ -251,9 +255,9 @@ std::string png_frame(const std::string& dir, int number) {
 // alpha mistakes that a mostly white frame would hide.
 Image colour_blocks(int width, int height) {
   Image image(width, height);
-  const std::uint32_t colours[6] = {0xFFFF0000u, 0xFF00FF00u, 0xFF0000FFu,
-                                    0xFFFFFF00u, 0x80800000u /* 50% red, premultiplied */,
-                                    0xFF202020u};
+  const std::uint32_t colours[6] = {
+      0xFFFF0000u, 0xFF00FF00u, 0xFF0000FFu, 0xFFFFFF00u, 0x80800000u /* 50% red, premultiplied */,
+      0xFF202020u};
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) image.at(x, y) = colours[std::min(5, x * 6 / width)];
   }
@@ -296,393 +300,424 @@ AnimationSpec valid_spec(const std::string& output) {
 }  // namespace
 
 TEST_SUITE("frame_sink") {
+  TEST_CASE("make_frame_sink: MP4 decodes to the PNG frames with the right count, size and rate") {
+    TempDir dir;
+    const auto frames = test_frames(60, 640, 360);
+    export_frames(dir / "a.mp4", frames, 30.0);
+    export_frames(dir / "png", frames, 30.0);
 
-TEST_CASE("make_frame_sink: MP4 decodes to the PNG frames with the right count, size and rate") {
-  TempDir dir;
-  const auto frames = test_frames(60, 640, 360);
-  export_frames(dir / "a.mp4", frames, 30.0);
-  export_frames(dir / "png", frames, 30.0);
+    auto probe = ffprobe(dir / "a.mp4");
+    CHECK(probe["codec_name"] == "h264");
+    CHECK(probe["pix_fmt"] == "yuv420p");
+    CHECK(probe["width"] == "640");
+    CHECK(probe["height"] == "360");
+    CHECK(probe["nb_read_frames"] == "60");
+    CHECK(probe["r_frame_rate"] == "30/1");
+    CHECK(probe["avg_frame_rate"] == "30/1");
+    CHECK(std::stod(probe["duration"]) == doctest::Approx(2.0).epsilon(1e-6));
+    CHECK(probe["color_space"] == "bt709");
+    CHECK(probe["color_range"] == "tv");
 
-  auto probe = ffprobe(dir / "a.mp4");
-  CHECK(probe["codec_name"] == "h264");
-  CHECK(probe["pix_fmt"] == "yuv420p");
-  CHECK(probe["width"] == "640");
-  CHECK(probe["height"] == "360");
-  CHECK(probe["nb_read_frames"] == "60");
-  CHECK(probe["r_frame_rate"] == "30/1");
-  CHECK(probe["avg_frame_rate"] == "30/1");
-  CHECK(std::stod(probe["duration"]) == doctest::Approx(2.0).epsilon(1e-6));
-  CHECK(probe["color_space"] == "bt709");
-  CHECK(probe["color_range"] == "tv");
+    // +faststart: the index (moov) comes before the media data (mdat).
+    const std::vector<char> bytes = file_bytes(dir / "a.mp4");
+    const std::string head(bytes.begin(),
+                           bytes.begin() + std::min<std::size_t>(bytes.size(), 4096));
+    CHECK(head.find("moov") != std::string::npos);
+    CHECK(head.find("moov") < head.find("mdat"));
 
-  // +faststart: the index (moov) comes before the media data (mdat).
-  const std::vector<char> bytes = file_bytes(dir / "a.mp4");
-  const std::string head(bytes.begin(), bytes.begin() + std::min<std::size_t>(bytes.size(), 4096));
-  CHECK(head.find("moov") != std::string::npos);
-  CHECK(head.find("moov") < head.find("mdat"));
-
-  const auto decoded = decode_video(dir / "a.mp4");
-  REQUIRE(decoded.size() == 60);
-  for (int i = 0; i < 60; ++i) CHECK(read_test_pattern_index(decoded[i]) == i);
-  for (int i : {0, 17, 59}) {
-    const Image png = read_png(png_frame(dir / "png", i + 1));
-    const double error = mean_abs_error(decoded[i], png);
-    MESSAGE("MP4 frame " << i << ": mean abs error " << error << "/255");
-    CHECK(error < 3.0);
-  }
-}
-
-TEST_CASE("make_frame_sink: MP4 keeps colours, channel order and premultiplied alpha over white") {
-  TempDir dir;
-  const std::vector<Image> frames(3, colour_blocks(192, 64));
-  export_frames(dir / "c.mp4", frames, 10.0);
-  const auto decoded = decode_video(dir / "c.mp4");
-  REQUIRE(decoded.size() == 3);
-  // Saturated primaries lose a little in limited-range 4:2:0; the half-transparent red block is
-  // red at 50% over white: (255, 127, 127).
-  const std::uint32_t expected[6] = {0xFF0000u, 0x00FF00u, 0x0000FFu, 0xFFFF00u, 0xFF7F7Fu, 0x202020u};
-  for (int k = 0; k < 6; ++k) check_close(block_centre(decoded[1], k), expected[k], 6);
-}
-
-TEST_CASE("make_frame_sink: MP4 frame rate and duration at fractional rates") {
-  TempDir dir;
-  const auto frames = test_frames(12, 128, 72);
-  struct Case {
-    double fps;
-    const char* rate;
-  };
-  for (const Case c : {Case{24.0, "24/1"}, Case{29.97, "2997/100"}, Case{12.5, "25/2"}}) {
-    CAPTURE(c.fps);
-    std::string name = std::to_string(c.fps);  // not "r" + ...: GCC 12 warns falsely (-Wrestrict)
-    name.append(".mp4");
-    const std::string path = dir / name;
-    export_frames(path, frames, c.fps);
-    auto probe = ffprobe(path);
-    CHECK(probe["nb_read_frames"] == "12");
-    CHECK(probe["r_frame_rate"] == c.rate);
-    CHECK(probe["avg_frame_rate"] == c.rate);
-    CHECK(std::stod(probe["duration"]) == doctest::Approx(12.0 / c.fps).epsilon(1e-3));
-  }
-}
-
-TEST_CASE("make_frame_sink: MP4 hold repeats the last frame for the hold time") {
-  TempDir dir;
-  const auto frames = test_frames(10, 160, 90);
-  const AnimationSummary summary = export_frames(dir / "h.mp4", frames, 10.0, 1.0);
-  CHECK(summary.frames_written == 20);
-  CHECK(summary.duration_seconds == doctest::Approx(2.0));
-  auto probe = ffprobe(dir / "h.mp4");
-  CHECK(probe["nb_read_frames"] == "20");
-  CHECK(std::stod(probe["duration"]) == doctest::Approx(2.0).epsilon(1e-6));
-  const auto decoded = decode_video(dir / "h.mp4");
-  REQUIRE(decoded.size() == 20);
-  for (int i = 9; i < 20; ++i) CHECK(read_test_pattern_index(decoded[i]) == 9);
-  CHECK(mean_abs_error(decoded[19], frames[9]) < 3.0);
-}
-
-TEST_CASE("make_frame_sink: MP4 is deterministic") {
-  TempDir dir;
-  const auto frames = test_frames(30, 320, 180);
-  export_frames(dir / "a.mp4", frames, 30.0);
-  export_frames(dir / "b.mp4", frames, 30.0);
-  const auto a = decode_video(dir / "a.mp4");
-  const auto b = decode_video(dir / "b.mp4");
-  REQUIRE(a.size() == b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) CHECK(a[i].pixels == b[i].pixels);
-  // With a fixed x264 thread count the files are byte-identical too.
-  CHECK(file_bytes(dir / "a.mp4") == file_bytes(dir / "b.mp4"));
-}
-
-TEST_CASE("make_frame_sink: GIF decodes to the PNG frames, loops forever, delays add up") {
-  TempDir dir;
-  const auto frames = test_frames(45, 640, 360);
-  export_frames(dir / "a.gif", frames, 30.0);
-  export_frames(dir / "png", frames, 30.0);
-
-  const DecodedGif gif = decode_gif(dir / "a.gif");
-  CHECK(gif.version == "GIF89a");
-  CHECK(gif.loops_forever);
-  CHECK(gif.width == 640);
-  CHECK(gif.height == 360);
-  REQUIRE(gif.frames.size() == 45);
-  int total = 0;
-  for (const int d : gif.delays) {
-    CHECK((d == 3 || d == 4));  // 100/30 cs, rounding distributed
-    total += d;
-  }
-  CHECK(total == 150);  // 45 frames at 30 fps = 1.5 s exactly
-  for (int i = 0; i < 45; ++i) CHECK(read_test_pattern_index(gif.frames[i]) == i);
-  for (int i : {0, 1, 22, 44}) {
-    const Image png = read_png(png_frame(dir / "png", i + 1));
-    const double error = mean_abs_error(gif.frames[i], png);
-    MESSAGE("GIF frame " << i << ": mean abs error " << error << "/255");
-    CHECK(error < 1.0);
-  }
-
-  auto probe = ffprobe(dir / "a.gif");
-  CHECK(probe["codec_name"] == "gif");
-  CHECK(probe["nb_read_frames"] == "45");
-  CHECK(std::stod(probe["duration"]) == doctest::Approx(1.5).epsilon(1e-6));
-  // FFmpeg's own GIF decoder agrees with giflib's picture.
-  const auto ffmpeg_frames = decode_video(dir / "a.gif");
-  REQUIRE(ffmpeg_frames.size() == 45);
-  CHECK(mean_abs_error(ffmpeg_frames[44], gif.frames[44]) < 0.01);
-}
-
-TEST_CASE("make_frame_sink: GIF keeps colours, channel order and premultiplied alpha over white") {
-  TempDir dir;
-  const std::vector<Image> frames(2, colour_blocks(192, 64));
-  export_frames(dir / "c.gif", frames, 10.0);
-  const DecodedGif gif = decode_gif(dir / "c.gif");
-  REQUIRE(gif.frames.size() == 1);  // identical frames merge into one longer frame
-  CHECK(gif.delays[0] == 20);
-  const std::uint32_t expected[6] = {0xFF0000u, 0x00FF00u, 0x0000FFu, 0xFFFF00u, 0xFF7F7Fu, 0x202020u};
-  for (int k = 0; k < 6; ++k) check_close(block_centre(gif.frames[0], k), expected[k], 0);
-}
-
-TEST_CASE("make_frame_sink: GIF delays stay exact at rates that are not whole centiseconds") {
-  TempDir dir;
-  const auto frames = test_frames(20, 96, 64);
-  for (const double fps : {7.0, 24.0, 50.0, 0.7}) {
-    CAPTURE(fps);
-    std::string name = std::to_string(fps);  // not "d" + ...: GCC 12 warns falsely (-Wrestrict)
-    name.append(".gif");
-    const std::string path = dir / name;
-    export_frames(path, frames, fps);
-    const DecodedGif gif = decode_gif(path);
-    REQUIRE(gif.frames.size() == 20);
-    long long total = 0;
-    for (std::size_t k = 0; k < gif.delays.size(); ++k) {
-      total += gif.delays[k];
-      // Each frame starts at the centisecond nearest its exact time.
-      CHECK(total == std::llround(100.0 * static_cast<double>(k + 1) / fps));
-      CHECK(gif.delays[k] >= 2);
+    const auto decoded = decode_video(dir / "a.mp4");
+    REQUIRE(decoded.size() == 60);
+    for (int i = 0; i < 60; ++i) CHECK(read_test_pattern_index(decoded[i]) == i);
+    for (int i : {0, 17, 59}) {
+      const Image png = read_png(png_frame(dir / "png", i + 1));
+      const double error = mean_abs_error(decoded[i], png);
+      MESSAGE("MP4 frame " << i << ": mean abs error " << error << "/255");
+      CHECK(error < 3.0);
     }
   }
-}
 
-TEST_CASE("make_frame_sink: GIF hold and repeated frames lengthen the last delay") {
-  TempDir dir;
-  auto frames = test_frames(5, 96, 64);
-  frames[3] = frames[2];  // a still moment mid-animation
-  export_frames(dir / "h.gif", frames, 10.0, 1.0);
-  const DecodedGif gif = decode_gif(dir / "h.gif");
-  REQUIRE(gif.frames.size() == 4);
-  CHECK(gif.delays == std::vector<int>{10, 10, 20, 110});
-  CHECK(mean_abs_error(gif.frames[3], frames[4]) < 1.0);
-
-  // A hold longer than the 655.35 s a GIF delay can hold continues with invisible frames.
-  const std::vector<Image> one(1, frames[0]);
-  export_frames(dir / "long.gif", one, 1.0, 700.0);
-  const DecodedGif long_gif = decode_gif(dir / "long.gif");
-  long long total = 0;
-  for (const int d : long_gif.delays) total += d;
-  CHECK(total == 70100);
-  CHECK(long_gif.frames.size() == 2);
-  CHECK(long_gif.frames.back().pixels == long_gif.frames.front().pixels);
-}
-
-TEST_CASE("make_frame_sink: GIF is deterministic") {
-  TempDir dir;
-  const auto frames = test_frames(20, 320, 180);
-  export_frames(dir / "a.gif", frames, 20.0);
-  export_frames(dir / "b.gif", frames, 20.0);
-  CHECK(file_bytes(dir / "a.gif") == file_bytes(dir / "b.gif"));
-}
-
-TEST_CASE("make_frame_sink: outputs get the mode of a normal file under the umask") {
-  TempDir dir;
-  const auto frames = test_frames(2, 64, 48);
-  const mode_t old = ::umask(027);
-  export_frames(dir / "m.gif", frames, 10.0);
-  export_frames(dir / "m.mp4", frames, 10.0);
-  export_frames(dir / "m", frames, 10.0);
-  ::umask(old);
-  struct stat st {};
-  REQUIRE(::stat((dir / "m.gif").c_str(), &st) == 0);
-  CHECK((st.st_mode & 07777) == 0640);  // giflib alone would make it 0600
-  REQUIRE(::stat((dir / "m.mp4").c_str(), &st) == 0);
-  CHECK((st.st_mode & 07777) == 0640);
-  REQUIRE(::stat((dir / "m").c_str(), &st) == 0);
-  CHECK((st.st_mode & 07777) == 0750);
-  REQUIRE(::stat(png_frame(dir / "m", 1).c_str(), &st) == 0);
-  CHECK((st.st_mode & 07777) == 0640);
-}
-
-TEST_CASE("make_frame_sink: PNG frames are numbered from 1, exact, hold-linked and byte-identical") {
-  TempDir dir;
-  const auto frames = test_frames(4, 160, 90);
-  const AnimationSummary summary = export_frames(dir / "f/", frames, 10.0, 0.3);
-  CHECK(summary.frames_written == 7);
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir / "f")) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  CHECK(names == std::vector<std::string>{"frame_000001.png", "frame_000002.png", "frame_000003.png",
-                                          "frame_000004.png", "frame_000005.png", "frame_000006.png",
-                                          "frame_000007.png"});
-  for (int i = 0; i < 4; ++i) CHECK(read_png(png_frame(dir / "f", i + 1)).pixels == frames[i].pixels);
-  for (int n = 5; n <= 7; ++n) {
-    CHECK(file_bytes(png_frame(dir / "f", n)) == file_bytes(png_frame(dir / "f", 4)));
+  TEST_CASE(
+      "make_frame_sink: MP4 keeps colours, channel order and premultiplied alpha over white") {
+    TempDir dir;
+    const std::vector<Image> frames(3, colour_blocks(192, 64));
+    export_frames(dir / "c.mp4", frames, 10.0);
+    const auto decoded = decode_video(dir / "c.mp4");
+    REQUIRE(decoded.size() == 3);
+    // Saturated primaries lose a little in limited-range 4:2:0; the half-transparent red block is
+    // red at 50% over white: (255, 127, 127).
+    const std::uint32_t expected[6] = {0xFF0000u, 0x00FF00u, 0x0000FFu,
+                                       0xFFFF00u, 0xFF7F7Fu, 0x202020u};
+    for (int k = 0; k < 6; ++k) check_close(block_centre(decoded[1], k), expected[k], 6);
   }
-  struct stat st {};
-  REQUIRE(::stat(png_frame(dir / "f", 4).c_str(), &st) == 0);
-  CHECK(st.st_nlink == 4);  // the hold costs hard links, not encodes
 
-  export_frames(dir / "g", frames, 10.0, 0.3);
-  for (int n = 1; n <= 7; ++n) CHECK(file_bytes(png_frame(dir / "f", n)) == file_bytes(png_frame(dir / "g", n)));
-}
-
-TEST_CASE("make_frame_sink: PNG frame names widen past 999999 frames") {
-  TempDir dir;
-  AnimationSpec spec = valid_spec(dir / "wide");
-  spec.frame_count = 1;
-  spec.fps = 1.0;
-  spec.hold_seconds = 1'000'000.0;
-  const auto sink = make_frame_sink(spec);  // nothing is drawn: only the naming is checked
-  CHECK(sink->description().find("frame_0000001.png") != std::string::npos);
-}
-
-TEST_CASE("make_frame_sink: PNG frames replace an earlier frame directory as a whole") {
-  TempDir dir;
-  export_frames(dir / "f", test_frames(5, 64, 48), 10.0);
-  export_frames(dir / "f", test_frames(2, 64, 48), 10.0);
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir / "f")) names.push_back(e.path().filename().string());
-  CHECK(names.size() == 2);
-  CHECK(dir.entries() == std::vector<std::string>{"f"});  // no temporaries left over
-
-  std::ofstream(dir / "f/notes.txt") << "mine";
-  CHECK_THROWS_WITH_AS(export_frames(dir / "f", test_frames(2, 64, 48), 10.0),
-                       doctest::Contains("notes.txt"), tptdg::Error);
-  CHECK(fs::exists(dir / "f/notes.txt"));
-}
-
-TEST_CASE("make_frame_sink: a failure mid-run leaves no output and says so") {
-  TempDir dir;
-  for (const std::string name : {"x.mp4", "x.gif", "x"}) {
-    CAPTURE(name);
-    AnimationSpec spec = valid_spec(dir / name);
-    spec.frame_count = 10;
-    AnimationOptions options;
-    options.quiet = true;
-    CHECK_THROWS_WITH_AS(export_animation(spec,
-                                          [&](int i, Image& frame) {
-                                            if (i == 6) throw std::runtime_error("boom");
-                                            draw_test_pattern(frame, i, 10);
-                                          },
-                                          options),
-                         doctest::Contains("' not written"), EncodeError);
-    CHECK(dir.entries().empty());
+  TEST_CASE("make_frame_sink: MP4 frame rate and duration at fractional rates") {
+    TempDir dir;
+    const auto frames = test_frames(12, 128, 72);
+    struct Case {
+      double fps;
+      const char* rate;
+    };
+    for (const Case c : {Case{24.0, "24/1"}, Case{29.97, "2997/100"}, Case{12.5, "25/2"}}) {
+      CAPTURE(c.fps);
+      std::string name = std::to_string(c.fps);  // not "r" + ...: GCC 12 warns falsely (-Wrestrict)
+      name.append(".mp4");
+      const std::string path = dir / name;
+      export_frames(path, frames, c.fps);
+      auto probe = ffprobe(path);
+      CHECK(probe["nb_read_frames"] == "12");
+      CHECK(probe["r_frame_rate"] == c.rate);
+      CHECK(probe["avg_frame_rate"] == c.rate);
+      CHECK(std::stod(probe["duration"]) == doctest::Approx(12.0 / c.fps).epsilon(1e-3));
+    }
   }
-}
 
-TEST_CASE("make_frame_sink: an unwritable output is rejected before drawing") {
-  TempDir dir;
-  // Root may write anywhere access() asks about, but not under /sys; /proc/1 is read-only for all.
-  if (::geteuid() == 0) {
-    CHECK_THROWS_WITH_AS(make_frame_sink(valid_spec("/proc/1/x.mp4")),
-                         doctest::Contains("is not writable"), tptdg::Error);
-    for (const std::string path : {"/sys/x.mp4", "/sys/x.gif", "/sys/x/"}) {
-      CAPTURE(path);
-      CHECK_THROWS_WITH_AS(make_frame_sink(valid_spec(path)), doctest::Contains("cannot write"),
+  TEST_CASE("make_frame_sink: MP4 hold repeats the last frame for the hold time") {
+    TempDir dir;
+    const auto frames = test_frames(10, 160, 90);
+    const AnimationSummary summary = export_frames(dir / "h.mp4", frames, 10.0, 1.0);
+    CHECK(summary.frames_written == 20);
+    CHECK(summary.duration_seconds == doctest::Approx(2.0));
+    auto probe = ffprobe(dir / "h.mp4");
+    CHECK(probe["nb_read_frames"] == "20");
+    CHECK(std::stod(probe["duration"]) == doctest::Approx(2.0).epsilon(1e-6));
+    const auto decoded = decode_video(dir / "h.mp4");
+    REQUIRE(decoded.size() == 20);
+    for (int i = 9; i < 20; ++i) CHECK(read_test_pattern_index(decoded[i]) == 9);
+    CHECK(mean_abs_error(decoded[19], frames[9]) < 3.0);
+  }
+
+  TEST_CASE("make_frame_sink: MP4 is deterministic") {
+    TempDir dir;
+    const auto frames = test_frames(30, 320, 180);
+    export_frames(dir / "a.mp4", frames, 30.0);
+    export_frames(dir / "b.mp4", frames, 30.0);
+    const auto a = decode_video(dir / "a.mp4");
+    const auto b = decode_video(dir / "b.mp4");
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) CHECK(a[i].pixels == b[i].pixels);
+    // With a fixed x264 thread count the files are byte-identical too.
+    CHECK(file_bytes(dir / "a.mp4") == file_bytes(dir / "b.mp4"));
+  }
+
+  TEST_CASE("make_frame_sink: GIF decodes to the PNG frames, loops forever, delays add up") {
+    TempDir dir;
+    const auto frames = test_frames(45, 640, 360);
+    export_frames(dir / "a.gif", frames, 30.0);
+    export_frames(dir / "png", frames, 30.0);
+
+    const DecodedGif gif = decode_gif(dir / "a.gif");
+    CHECK(gif.version == "GIF89a");
+    CHECK(gif.loops_forever);
+    CHECK(gif.width == 640);
+    CHECK(gif.height == 360);
+    REQUIRE(gif.frames.size() == 45);
+    int total = 0;
+    for (const int d : gif.delays) {
+      CHECK((d == 3 || d == 4));  // 100/30 cs, rounding distributed
+      total += d;
+    }
+    CHECK(total == 150);  // 45 frames at 30 fps = 1.5 s exactly
+    for (int i = 0; i < 45; ++i) CHECK(read_test_pattern_index(gif.frames[i]) == i);
+    for (int i : {0, 1, 22, 44}) {
+      const Image png = read_png(png_frame(dir / "png", i + 1));
+      const double error = mean_abs_error(gif.frames[i], png);
+      MESSAGE("GIF frame " << i << ": mean abs error " << error << "/255");
+      CHECK(error < 1.0);
+    }
+
+    auto probe = ffprobe(dir / "a.gif");
+    CHECK(probe["codec_name"] == "gif");
+    CHECK(probe["nb_read_frames"] == "45");
+    CHECK(std::stod(probe["duration"]) == doctest::Approx(1.5).epsilon(1e-6));
+    // FFmpeg's own GIF decoder agrees with giflib's picture.
+    const auto ffmpeg_frames = decode_video(dir / "a.gif");
+    REQUIRE(ffmpeg_frames.size() == 45);
+    CHECK(mean_abs_error(ffmpeg_frames[44], gif.frames[44]) < 0.01);
+  }
+
+  TEST_CASE(
+      "make_frame_sink: GIF keeps colours, channel order and premultiplied alpha over white") {
+    TempDir dir;
+    const std::vector<Image> frames(2, colour_blocks(192, 64));
+    export_frames(dir / "c.gif", frames, 10.0);
+    const DecodedGif gif = decode_gif(dir / "c.gif");
+    REQUIRE(gif.frames.size() == 1);  // identical frames merge into one longer frame
+    CHECK(gif.delays[0] == 20);
+    const std::uint32_t expected[6] = {0xFF0000u, 0x00FF00u, 0x0000FFu,
+                                       0xFFFF00u, 0xFF7F7Fu, 0x202020u};
+    for (int k = 0; k < 6; ++k) check_close(block_centre(gif.frames[0], k), expected[k], 0);
+  }
+
+  TEST_CASE("make_frame_sink: GIF delays stay exact at rates that are not whole centiseconds") {
+    TempDir dir;
+    const auto frames = test_frames(20, 96, 64);
+    for (const double fps : {7.0, 24.0, 50.0, 0.7}) {
+      CAPTURE(fps);
+      std::string name = std::to_string(fps);  // not "d" + ...: GCC 12 warns falsely (-Wrestrict)
+      name.append(".gif");
+      const std::string path = dir / name;
+      export_frames(path, frames, fps);
+      const DecodedGif gif = decode_gif(path);
+      REQUIRE(gif.frames.size() == 20);
+      long long total = 0;
+      for (std::size_t k = 0; k < gif.delays.size(); ++k) {
+        total += gif.delays[k];
+        // Each frame starts at the centisecond nearest its exact time.
+        CHECK(total == std::llround(100.0 * static_cast<double>(k + 1) / fps));
+        CHECK(gif.delays[k] >= 2);
+      }
+    }
+  }
+
+  TEST_CASE("make_frame_sink: GIF hold and repeated frames lengthen the last delay") {
+    TempDir dir;
+    auto frames = test_frames(5, 96, 64);
+    frames[3] = frames[2];  // a still moment mid-animation
+    export_frames(dir / "h.gif", frames, 10.0, 1.0);
+    const DecodedGif gif = decode_gif(dir / "h.gif");
+    REQUIRE(gif.frames.size() == 4);
+    CHECK(gif.delays == std::vector<int>{10, 10, 20, 110});
+    CHECK(mean_abs_error(gif.frames[3], frames[4]) < 1.0);
+
+    // A hold longer than the 655.35 s a GIF delay can hold continues with invisible frames.
+    const std::vector<Image> one(1, frames[0]);
+    export_frames(dir / "long.gif", one, 1.0, 700.0);
+    const DecodedGif long_gif = decode_gif(dir / "long.gif");
+    long long total = 0;
+    for (const int d : long_gif.delays) total += d;
+    CHECK(total == 70100);
+    CHECK(long_gif.frames.size() == 2);
+    CHECK(long_gif.frames.back().pixels == long_gif.frames.front().pixels);
+  }
+
+  TEST_CASE("make_frame_sink: GIF is deterministic") {
+    TempDir dir;
+    const auto frames = test_frames(20, 320, 180);
+    export_frames(dir / "a.gif", frames, 20.0);
+    export_frames(dir / "b.gif", frames, 20.0);
+    CHECK(file_bytes(dir / "a.gif") == file_bytes(dir / "b.gif"));
+  }
+
+  TEST_CASE("make_frame_sink: outputs get the mode of a normal file under the umask") {
+    TempDir dir;
+    const auto frames = test_frames(2, 64, 48);
+    const mode_t old = ::umask(027);
+    export_frames(dir / "m.gif", frames, 10.0);
+    export_frames(dir / "m.mp4", frames, 10.0);
+    export_frames(dir / "m", frames, 10.0);
+    ::umask(old);
+    struct stat st {};
+    REQUIRE(::stat((dir / "m.gif").c_str(), &st) == 0);
+    CHECK((st.st_mode & 07777) == 0640);  // giflib alone would make it 0600
+    REQUIRE(::stat((dir / "m.mp4").c_str(), &st) == 0);
+    CHECK((st.st_mode & 07777) == 0640);
+    REQUIRE(::stat((dir / "m").c_str(), &st) == 0);
+    CHECK((st.st_mode & 07777) == 0750);
+    REQUIRE(::stat(png_frame(dir / "m", 1).c_str(), &st) == 0);
+    CHECK((st.st_mode & 07777) == 0640);
+  }
+
+  TEST_CASE(
+      "make_frame_sink: PNG frames are numbered from 1, exact, hold-linked and byte-identical") {
+    TempDir dir;
+    const auto frames = test_frames(4, 160, 90);
+    const AnimationSummary summary = export_frames(dir / "f/", frames, 10.0, 0.3);
+    CHECK(summary.frames_written == 7);
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir / "f"))
+      names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    CHECK(names == std::vector<std::string>{"frame_000001.png", "frame_000002.png",
+                                            "frame_000003.png", "frame_000004.png",
+                                            "frame_000005.png", "frame_000006.png",
+                                            "frame_000007.png"});
+    for (int i = 0; i < 4; ++i)
+      CHECK(read_png(png_frame(dir / "f", i + 1)).pixels == frames[i].pixels);
+    for (int n = 5; n <= 7; ++n) {
+      CHECK(file_bytes(png_frame(dir / "f", n)) == file_bytes(png_frame(dir / "f", 4)));
+    }
+    struct stat st {};
+    REQUIRE(::stat(png_frame(dir / "f", 4).c_str(), &st) == 0);
+    CHECK(st.st_nlink == 4);  // the hold costs hard links, not encodes
+
+    export_frames(dir / "g", frames, 10.0, 0.3);
+    for (int n = 1; n <= 7; ++n)
+      CHECK(file_bytes(png_frame(dir / "f", n)) == file_bytes(png_frame(dir / "g", n)));
+  }
+
+  TEST_CASE("make_frame_sink: PNG frame names widen past 999999 frames") {
+    TempDir dir;
+    AnimationSpec spec = valid_spec(dir / "wide");
+    spec.frame_count = 1;
+    spec.fps = 1.0;
+    spec.hold_seconds = 1'000'000.0;
+    const auto sink = make_frame_sink(spec);  // nothing is drawn: only the naming is checked
+    CHECK(sink->description().find("frame_0000001.png") != std::string::npos);
+  }
+
+  TEST_CASE("make_frame_sink: PNG frames replace an earlier frame directory as a whole") {
+    TempDir dir;
+    export_frames(dir / "f", test_frames(5, 64, 48), 10.0);
+    export_frames(dir / "f", test_frames(2, 64, 48), 10.0);
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir / "f"))
+      names.push_back(e.path().filename().string());
+    CHECK(names.size() == 2);
+    CHECK(dir.entries() == std::vector<std::string>{"f"});  // no temporaries left over
+
+    std::ofstream(dir / "f/notes.txt") << "mine";
+    CHECK_THROWS_WITH_AS(export_frames(dir / "f", test_frames(2, 64, 48), 10.0),
+                         doctest::Contains("notes.txt"), tptdg::Error);
+    CHECK(fs::exists(dir / "f/notes.txt"));
+  }
+
+  TEST_CASE("make_frame_sink: a failure mid-run leaves no output and says so") {
+    TempDir dir;
+    for (const std::string name : {"x.mp4", "x.gif", "x"}) {
+      CAPTURE(name);
+      AnimationSpec spec = valid_spec(dir / name);
+      spec.frame_count = 10;
+      AnimationOptions options;
+      options.quiet = true;
+      CHECK_THROWS_WITH_AS(export_animation(
+                               spec,
+                               [&](int i, Image& frame) {
+                                 if (i == 6) throw std::runtime_error("boom");
+                                 draw_test_pattern(frame, i, 10);
+                               },
+                               options),
+                           doctest::Contains("' not written"), EncodeError);
+      CHECK(dir.entries().empty());
+    }
+  }
+
+  TEST_CASE("make_frame_sink: an unwritable output is rejected before drawing") {
+    TempDir dir;
+    // Root may write anywhere access() asks about, but not under /sys; /proc/1 is read-only for
+    // all.
+    if (::geteuid() == 0) {
+      CHECK_THROWS_WITH_AS(make_frame_sink(valid_spec("/proc/1/x.mp4")),
+                           doctest::Contains("is not writable"), tptdg::Error);
+      for (const std::string path : {"/sys/x.mp4", "/sys/x.gif", "/sys/x/"}) {
+        CAPTURE(path);
+        CHECK_THROWS_WITH_AS(make_frame_sink(valid_spec(path)), doctest::Contains("cannot write"),
+                             tptdg::Error);
+      }
+    } else {
+      fs::create_directory(dir / "ro");
+      fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+      CHECK_THROWS_WITH_AS(make_frame_sink(valid_spec(dir / "ro/x.gif")),
+                           doctest::Contains("is not writable"), tptdg::Error);
+      fs::permissions(dir / "ro", fs::perms::owner_all);
+    }
+  }
+
+  TEST_CASE("check_animation_spec: rejects bad input with one-line messages") {
+    TempDir dir;
+    const auto with = [&](auto change, const std::string& output = "") {
+      AnimationSpec spec = valid_spec(output.empty() ? dir / "a.mp4" : output);
+      change(spec);
+      return error_of(spec);
+    };
+    const auto none = [](AnimationSpec&) {};
+    CHECK(with(none).empty());
+    CHECK(with(none, dir / "A.GIF").empty());
+    CHECK(with(none, dir / "frames").empty());
+    CHECK(with(none, dir / "frames.v2/").empty());
+
+    SUBCASE("output") {
+      CHECK(with(none, dir / "a.avi")
+                .find("unknown extension '.avi'; use a .mp4 or .gif file, or a directory") !=
+            std::string::npos);
+      CHECK(with(none, "x").empty());
+      CHECK(with([](AnimationSpec& s) { s.output.clear(); }).find("empty") != std::string::npos);
+      CHECK(with(none, dir / "missing/a.mp4")
+                .find("directory '" + (dir / "missing") + "' does not exist") != std::string::npos);
+      CHECK(with(none, dir / "missing/frames/").find("does not exist") != std::string::npos);
+      fs::create_directory(dir / "d.gif");
+      CHECK(with(none, dir / "d.gif").find("is a directory; give a file name ending in .gif") !=
+            std::string::npos);
+      std::ofstream(dir / "plain") << "x";
+      CHECK(with(none, dir / "plain").find("exists and is not a directory") != std::string::npos);
+      CHECK(with(none, ".").find("names no frame directory") != std::string::npos);
+      CHECK(with(none, "/").find("names no frame directory") != std::string::npos);
+    }
+    SUBCASE("size") {
+      CHECK(with([](AnimationSpec& s) { s.width = 65; })
+                .find("MP4 (H.264, yuv420p) needs an even frame size, got 65x48 px; use even width "
+                      "and height, e.g. 66x48") != std::string::npos);
+      CHECK(with([](AnimationSpec& s) { s.height = 47; }).find("even frame size") !=
+            std::string::npos);
+      CHECK(with([](AnimationSpec& s) { s.width = 0; }).find("out of range") != std::string::npos);
+      CHECK(with([](AnimationSpec& s) { s.height = -2; }).find("out of range") !=
+            std::string::npos);
+      CHECK(with([](AnimationSpec& s) { s.width = 20000; }).find("out of range") !=
+            std::string::npos);
+      CHECK(with([](AnimationSpec& s) { s.width = 65; }, dir / "odd.gif")
+                .empty());  // only MP4 needs even sizes
+      CHECK(with([](AnimationSpec& s) { s.width = 65; }, dir / "odd").empty());
+    }
+    SUBCASE("fps") {
+      for (const double fps : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+        CAPTURE(fps);
+        CHECK(with([&](AnimationSpec& s) { s.fps = fps; }).find("use a finite frame rate > 0") !=
+              std::string::npos);
+      }
+      CHECK(with([](AnimationSpec& s) { s.fps = 2000; }).find("too high") != std::string::npos);
+      CHECK(with([](AnimationSpec& s) { s.fps = 60; }, dir / "a.gif")
+                .find("use at most 50 fps, or .mp4") != std::string::npos);
+      CHECK(with([](AnimationSpec& s) { s.fps = 60; }).empty());
+    }
+    SUBCASE("frames and hold") {
+      CHECK(with([](AnimationSpec& s) { s.frame_count = 0; }) ==
+            "animation has 0 frames; it needs at least 1 frame");
+      CHECK(with([](AnimationSpec& s) { s.frame_count = -3; }).find("at least 1 frame") !=
+            std::string::npos);
+      CHECK(with([](AnimationSpec& s) {
+              s.hold_seconds = -1;
+            }).find("use a finite number of seconds >= 0") != std::string::npos);
+      CHECK(with([](AnimationSpec& s) { s.hold_seconds = std::nan(""); }).find("seconds >= 0") !=
+            std::string::npos);
+      CHECK(with([](AnimationSpec& s) { s.hold_seconds = 1e9; }).find("at most") !=
+            std::string::npos);
+    }
+    SUBCASE("encoder options") {
+      const AnimationSpec spec = valid_spec(dir / "a.mp4");
+      EncoderOptions bad;
+      bad.crf = 60;
+      CHECK(error_of(spec, bad).find("crf 60 is out of range") != std::string::npos);
+      bad = {};
+      bad.preset = "warp";
+      CHECK(error_of(spec, bad).find("preset 'warp' is unknown") != std::string::npos);
+      bad = {};
+      bad.threads = 0;
+      CHECK(error_of(spec, bad).find("threads 0 is out of range") != std::string::npos);
+    }
+    // Every message is one line.
+    for (const std::string& m :
+         {with([](AnimationSpec& s) { s.width = 65; }), with(none, dir / "a.avi")}) {
+      CHECK(m.find('\n') == std::string::npos);
+    }
+  }
+
+  TEST_CASE("hold_frame_count: rounds the hold to frames and keeps a short hold") {
+    AnimationSpec spec = valid_spec("a.mp4");
+    spec.fps = 30;
+    CHECK(hold_frame_count(spec) == 0);
+    spec.hold_seconds = 2.0;
+    CHECK(hold_frame_count(spec) == 60);
+    spec.hold_seconds = 0.001;
+    CHECK(hold_frame_count(spec) == 1);
+  }
+
+  TEST_CASE("write_frame: rejects a frame of the wrong size") {
+    TempDir dir;
+    for (const std::string name : {"s.mp4", "s.gif", "s"}) {
+      const auto sink = make_frame_sink(valid_spec(dir / name));
+      CHECK_THROWS_WITH_AS(sink->write_frame(Image(32, 32)), doctest::Contains("expected 64x48"),
                            tptdg::Error);
     }
-  } else {
-    fs::create_directory(dir / "ro");
-    fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
-    CHECK_THROWS_WITH_AS(make_frame_sink(valid_spec(dir / "ro/x.gif")),
-                         doctest::Contains("is not writable"), tptdg::Error);
-    fs::permissions(dir / "ro", fs::perms::owner_all);
+    CHECK(dir.entries().empty());  // destroyed uncommitted: temporaries gone
   }
-}
-
-TEST_CASE("check_animation_spec: rejects bad input with one-line messages") {
-  TempDir dir;
-  const auto with = [&](auto change, const std::string& output = "") {
-    AnimationSpec spec = valid_spec(output.empty() ? dir / "a.mp4" : output);
-    change(spec);
-    return error_of(spec);
-  };
-  const auto none = [](AnimationSpec&) {};
-  CHECK(with(none).empty());
-  CHECK(with(none, dir / "A.GIF").empty());
-  CHECK(with(none, dir / "frames").empty());
-  CHECK(with(none, dir / "frames.v2/").empty());
-
-  SUBCASE("output") {
-    CHECK(with(none, dir / "a.avi").find("unknown extension '.avi'; use a .mp4 or .gif file, or a directory") != std::string::npos);
-    CHECK(with(none, "x").empty());
-    CHECK(with([](AnimationSpec& s) { s.output.clear(); }).find("empty") != std::string::npos);
-    CHECK(with(none, dir / "missing/a.mp4").find("directory '" + (dir / "missing") + "' does not exist") != std::string::npos);
-    CHECK(with(none, dir / "missing/frames/").find("does not exist") != std::string::npos);
-    fs::create_directory(dir / "d.gif");
-    CHECK(with(none, dir / "d.gif").find("is a directory; give a file name ending in .gif") != std::string::npos);
-    std::ofstream(dir / "plain") << "x";
-    CHECK(with(none, dir / "plain").find("exists and is not a directory") != std::string::npos);
-    CHECK(with(none, ".").find("names no frame directory") != std::string::npos);
-    CHECK(with(none, "/").find("names no frame directory") != std::string::npos);
-  }
-  SUBCASE("size") {
-    CHECK(with([](AnimationSpec& s) { s.width = 65; }).find("MP4 (H.264, yuv420p) needs an even frame size, got 65x48 px; use even width and height, e.g. 66x48") != std::string::npos);
-    CHECK(with([](AnimationSpec& s) { s.height = 47; }).find("even frame size") != std::string::npos);
-    CHECK(with([](AnimationSpec& s) { s.width = 0; }).find("out of range") != std::string::npos);
-    CHECK(with([](AnimationSpec& s) { s.height = -2; }).find("out of range") != std::string::npos);
-    CHECK(with([](AnimationSpec& s) { s.width = 20000; }).find("out of range") != std::string::npos);
-    CHECK(with([](AnimationSpec& s) { s.width = 65; }, dir / "odd.gif").empty());  // only MP4 needs even sizes
-    CHECK(with([](AnimationSpec& s) { s.width = 65; }, dir / "odd").empty());
-  }
-  SUBCASE("fps") {
-    for (const double fps : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
-      CAPTURE(fps);
-      CHECK(with([&](AnimationSpec& s) { s.fps = fps; }).find("use a finite frame rate > 0") != std::string::npos);
-    }
-    CHECK(with([](AnimationSpec& s) { s.fps = 2000; }).find("too high") != std::string::npos);
-    CHECK(with([](AnimationSpec& s) { s.fps = 60; }, dir / "a.gif").find("use at most 50 fps, or .mp4") != std::string::npos);
-    CHECK(with([](AnimationSpec& s) { s.fps = 60; }).empty());
-  }
-  SUBCASE("frames and hold") {
-    CHECK(with([](AnimationSpec& s) { s.frame_count = 0; }) == "animation has 0 frames; it needs at least 1 frame");
-    CHECK(with([](AnimationSpec& s) { s.frame_count = -3; }).find("at least 1 frame") != std::string::npos);
-    CHECK(with([](AnimationSpec& s) { s.hold_seconds = -1; }).find("use a finite number of seconds >= 0") != std::string::npos);
-    CHECK(with([](AnimationSpec& s) { s.hold_seconds = std::nan(""); }).find("seconds >= 0") != std::string::npos);
-    CHECK(with([](AnimationSpec& s) { s.hold_seconds = 1e9; }).find("at most") != std::string::npos);
-  }
-  SUBCASE("encoder options") {
-    const AnimationSpec spec = valid_spec(dir / "a.mp4");
-    EncoderOptions bad;
-    bad.crf = 60;
-    CHECK(error_of(spec, bad).find("crf 60 is out of range") != std::string::npos);
-    bad = {};
-    bad.preset = "warp";
-    CHECK(error_of(spec, bad).find("preset 'warp' is unknown") != std::string::npos);
-    bad = {};
-    bad.threads = 0;
-    CHECK(error_of(spec, bad).find("threads 0 is out of range") != std::string::npos);
-  }
-  // Every message is one line.
-  for (const std::string& m : {with([](AnimationSpec& s) { s.width = 65; }), with(none, dir / "a.avi")}) {
-    CHECK(m.find('\n') == std::string::npos);
-  }
-}
-
-TEST_CASE("hold_frame_count: rounds the hold to frames and keeps a short hold") {
-  AnimationSpec spec = valid_spec("a.mp4");
-  spec.fps = 30;
-  CHECK(hold_frame_count(spec) == 0);
-  spec.hold_seconds = 2.0;
-  CHECK(hold_frame_count(spec) == 60);
-  spec.hold_seconds = 0.001;
-  CHECK(hold_frame_count(spec) == 1);
-}
-
-TEST_CASE("write_frame: rejects a frame of the wrong size") {
-  TempDir dir;
-  for (const std::string name : {"s.mp4", "s.gif", "s"}) {
-    const auto sink = make_frame_sink(valid_spec(dir / name));
-    CHECK_THROWS_WITH_AS(sink->write_frame(Image(32, 32)), doctest::Contains("expected 64x48"),
-                         tptdg::Error);
-  }
-  CHECK(dir.entries().empty());  // destroyed uncommitted: temporaries gone
-}
 
 }  // TEST_SUITE
