@@ -3,7 +3,8 @@
 // the CLI: 0 done, 2 bad input (tptdg::Error), 1 failure, 128 + signal when interrupted.
 //
 //   tptdg_animation_driver OUT [--frames N] [--size WxH] [--fps F] [--hold S] [--delay-ms D]
-//                              [--fail-at K] [--fsize-limit BYTES] [--threads T] [--quiet]
+//                              [--fail-at K] [--fsize-limit BYTES] [--threads T] [--crf C]
+//                              [--preset P] [--quiet]
 //                              [--verbose] [--progress]
 #include <sys/resource.h>
 
@@ -56,6 +57,10 @@ int main(int argc, char** argv) {
         fail_at = std::stoi(value());
       else if (arg == "--threads")
         options.encoder.threads = std::stoi(value());
+      else if (arg == "--crf")
+        options.encoder.crf = std::stoi(value());
+      else if (arg == "--preset")
+        options.encoder.preset = value();
       else if (arg == "--quiet")
         options.quiet = true;
       else if (arg == "--verbose")
