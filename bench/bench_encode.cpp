@@ -168,6 +168,28 @@ void BM_draw_only(benchmark::State& state) {
   report(state, runs);
 }
 
+// Pairs of runs, ffmpeg then pipeline, back to back: on a shared machine the ratio within a pair
+// is steadier than the ratio of separately taken bests. Reports the median pair ratio.
+void BM_pipeline_vs_ffmpeg_pairs(benchmark::State& state) {
+  std::vector<double> ratios;
+  std::vector<Run> pipeline_runs;
+  double ffmpeg_best = 1e300;
+  for (auto _ : state) {
+    const Run ffmpeg = run_ffmpeg(scratch_dir() + "/ffmpeg.mp4");
+    const Run pipeline =
+        run_pipeline(scratch_dir() + "/pipeline.mp4", static_cast<int>(state.range(0)), false);
+    if (!ffmpeg.ok || !pipeline.ok) state.SkipWithError("a run failed");
+    state.SetIterationTime(pipeline.seconds);
+    ratios.push_back(pipeline.seconds / ffmpeg.seconds);
+    pipeline_runs.push_back(pipeline);
+    ffmpeg_best = std::min(ffmpeg_best, ffmpeg.seconds);
+  }
+  report(state, pipeline_runs);
+  std::sort(ratios.begin(), ratios.end());
+  state.counters["median_ratio"] = ratios[ratios.size() / 2];
+  state.counters["ffmpeg_best_s"] = ffmpeg_best;
+}
+
 }  // namespace
 
 // ffmpeg first: the pipeline cases divide by its time.
@@ -181,3 +203,10 @@ BENCHMARK(BM_pipeline_mp4)
     ->Unit(benchmark::kSecond);
 BENCHMARK(BM_pipeline_gif)->UseManualTime()->Iterations(3)->Unit(benchmark::kSecond);
 BENCHMARK(BM_draw_only)->UseManualTime()->Iterations(3)->Unit(benchmark::kSecond);
+BENCHMARK(BM_pipeline_vs_ffmpeg_pairs)
+    ->ArgName("x264_threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseManualTime()
+    ->Iterations(5)
+    ->Unit(benchmark::kSecond);
