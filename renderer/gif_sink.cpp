@@ -43,29 +43,15 @@ class GifSink final : public FrameSink {
       throw Error(write_error(spec.output,
                               std::string(std::strerror(errno)) + "; choose another output path"));
     }
-    buffer_.reserve(k_buffer_bytes + 4096);
-    int error = 0;
-    gif_ = EGifOpen(this, &GifSink::output, &error);
-    if (gif_ == nullptr) throw EncodeError(write_error(spec.output, GifErrorString(error)));
-    EGifSetGifVersion(gif_, true);  // GIF89a: needed for delays, transparency and looping
-    check(EGifPutScreenDesc(gif_, spec.width, spec.height, 8, 0, nullptr), "screen descriptor");
-    // NETSCAPE2.0 application extension, loop count 0: loop forever.
-    check(EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE), "loop extension");
-    check(EGifPutExtensionBlock(gif_, 11, "NETSCAPE2.0"), "loop extension");
-    const unsigned char loop[3] = {1, 0, 0};
-    check(EGifPutExtensionBlock(gif_, 3, loop), "loop extension");
-    check(EGifPutExtensionTrailer(gif_), "loop extension");
-    const std::size_t n = static_cast<std::size_t>(spec.width) * spec.height;
-    previous_.assign(n, 0);
-    current_.assign(n, 0);
-    indices_.reserve(n);
-    pending_indices_.reserve(n);
+    try {
+      open();
+    } catch (...) {
+      release();  // the destructor does not run when the constructor throws
+      throw;
+    }
   }
 
-  ~GifSink() override {
-    if (gif_ != nullptr) EGifCloseFile(gif_, nullptr);
-    if (fd_ >= 0) ::close(fd_);
-  }
+  ~GifSink() override { release(); }
 
   std::string description() const override {
     return "GIF89a looping, adaptive local palettes of up to 256 colours, changed regions only, " +
@@ -122,6 +108,34 @@ class GifSink final : public FrameSink {
   }
 
  private:
+  void open() {
+    const AnimationSpec& spec = this->spec();
+    buffer_.reserve(k_buffer_bytes + 4096);
+    int error = 0;
+    gif_ = EGifOpen(this, &GifSink::output, &error);
+    if (gif_ == nullptr) throw EncodeError(write_error(spec.output, GifErrorString(error)));
+    EGifSetGifVersion(gif_, true);  // GIF89a: needed for delays, transparency and looping
+    check(EGifPutScreenDesc(gif_, spec.width, spec.height, 8, 0, nullptr), "screen descriptor");
+    // NETSCAPE2.0 application extension, loop count 0: loop forever.
+    check(EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE), "loop extension");
+    check(EGifPutExtensionBlock(gif_, 11, "NETSCAPE2.0"), "loop extension");
+    const unsigned char loop[3] = {1, 0, 0};
+    check(EGifPutExtensionBlock(gif_, 3, loop), "loop extension");
+    check(EGifPutExtensionTrailer(gif_), "loop extension");
+    const std::size_t n = static_cast<std::size_t>(spec.width) * spec.height;
+    previous_.assign(n, 0);
+    current_.assign(n, 0);
+    indices_.reserve(n);
+    pending_indices_.reserve(n);
+  }
+
+  void release() {
+    if (gif_ != nullptr) EGifCloseFile(gif_, nullptr);
+    gif_ = nullptr;
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+
   std::string fps_text() const {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", spec().fps);

@@ -40,17 +40,15 @@ class Mp4Sink final : public FrameSink {
   Mp4Sink(const AnimationSpec& spec, const EncoderOptions& options)
       : FrameSink(spec), out_(spec.output), options_(options) {
     quiet_libav_logging();
-    open();
+    try {
+      open();
+    } catch (...) {
+      release();  // the destructor does not run when the constructor throws
+      throw;
+    }
   }
 
-  ~Mp4Sink() override {
-    if (format_ != nullptr && format_->pb != nullptr) avio_closep(&format_->pb);
-    avformat_free_context(format_);
-    avcodec_free_context(&codec_);
-    av_frame_free(&frame_);
-    av_packet_free(&packet_);
-    sws_freeContext(scaler_);
-  }
+  ~Mp4Sink() override { release(); }
 
   std::string description() const override {
     return "H.264 MP4 (libx264 preset " + options_.preset + ", crf " +
@@ -98,6 +96,17 @@ class Mp4Sink final : public FrameSink {
   }
 
  private:
+  void release() {
+    if (format_ != nullptr && format_->pb != nullptr) avio_closep(&format_->pb);
+    avformat_free_context(format_);
+    format_ = nullptr;
+    avcodec_free_context(&codec_);
+    av_frame_free(&frame_);
+    av_packet_free(&packet_);
+    sws_freeContext(scaler_);
+    scaler_ = nullptr;
+  }
+
   void check(int code, const char* what) const {
     if (code < 0)
       throw EncodeError(write_error(spec().output, std::string(what) + ": " + av_error(code)));

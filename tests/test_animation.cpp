@@ -338,34 +338,38 @@ TEST_SUITE("animation") {
   }
 
   TEST_CASE("export_animation: the call the animate command makes") {
-  TempDir dir;
-  std::ostringstream log;
-  const std::string out = dir / "game.mp4";
-  const AnimationSpec spec{
-      .output = out, .width = 320, .height = 180, .fps = 25, .frame_count = 50, .hold_seconds = 1};
-  AnimationOptions options;
-  options.verbose = true;
-  options.log = &log;
-  const AnimationSummary summary = export_animation(
-      spec, [](int i, Image& frame) { draw_test_pattern(frame, i, 50); }, options);
-  CHECK(summary.output == out);
-  CHECK(summary.frames_drawn == 50);
-  CHECK(summary.frames_written == 75);
-  CHECK(summary.duration_seconds == doctest::Approx(3.0));
-  CHECK(summary.bytes == fs::file_size(out));
-  CHECK(summary.wall_seconds > 0.0);
-  CHECK(summary.draw_seconds > 0.0);
-  CHECK(summary.encode_seconds > 0.0);
-  const std::string text = log.str();
-  CHECK(text.find("animation: writing '" + out + "': H.264 MP4 (libx264 preset veryfast, crf 20") !=
-        std::string::npos);
-  CHECK(text.find("320x180 px, 25/1 fps\n") != std::string::npos);
-  CHECK(text.find("50 frames + 25 held = 75 frames, 3.00 s at 25 fps") != std::string::npos);
-  CHECK(text.find("animation: wrote '" + out + "', 75 frames, 3.00 s") != std::string::npos);
-  CHECK(dir.entries() == std::vector<std::string>{"game.mp4"});
-}
+    TempDir dir;
+    std::ostringstream log;
+    const std::string out = dir / "game.mp4";
+    const AnimationSpec spec{.output = out,
+                             .width = 320,
+                             .height = 180,
+                             .fps = 25,
+                             .frame_count = 50,
+                             .hold_seconds = 1};
+    AnimationOptions options;
+    options.verbose = true;
+    options.log = &log;
+    const AnimationSummary summary = export_animation(
+        spec, [](int i, Image& frame) { draw_test_pattern(frame, i, 50); }, options);
+    CHECK(summary.output == out);
+    CHECK(summary.frames_drawn == 50);
+    CHECK(summary.frames_written == 75);
+    CHECK(summary.duration_seconds == doctest::Approx(3.0));
+    CHECK(summary.bytes == fs::file_size(out));
+    CHECK(summary.wall_seconds > 0.0);
+    CHECK(summary.draw_seconds > 0.0);
+    CHECK(summary.encode_seconds > 0.0);
+    const std::string text = log.str();
+    CHECK(text.find("animation: writing '" + out +
+                    "': H.264 MP4 (libx264 preset veryfast, crf 20") != std::string::npos);
+    CHECK(text.find("320x180 px, 25/1 fps\n") != std::string::npos);
+    CHECK(text.find("50 frames + 25 held = 75 frames, 3.00 s at 25 fps") != std::string::npos);
+    CHECK(text.find("animation: wrote '" + out + "', 75 frames, 3.00 s") != std::string::npos);
+    CHECK(dir.entries() == std::vector<std::string>{"game.mp4"});
+  }
 
-TEST_CASE("driver: a progress bar on a terminal, none on a file") {
+  TEST_CASE("driver: a progress bar on a terminal, none on a file") {
     TempDir dir, logs;
     {
       const Child child =
@@ -473,7 +477,14 @@ TEST_CASE("driver: a progress bar on a terminal, none on a file") {
     CHECK(dir.entries().empty());
   }
 
-  TEST_CASE("driver: peak memory is flat in the number of frames (1280x720)") {
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr bool k_sanitized = true;  // ASan's quarantine and shadow memory swamp the numbers
+#else
+  constexpr bool k_sanitized = false;
+#endif
+
+  TEST_CASE("driver: peak memory is flat in the number of frames (1280x720)" *
+            doctest::skip(k_sanitized)) {
     for (const std::string name : {"mem.mp4", "mem.gif"}) {
       CAPTURE(name);
       TempDir dir, logs;
