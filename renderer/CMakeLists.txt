@@ -27,3 +27,7 @@ target_include_directories(tptdg_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tptdg_render PRIVATE PkgConfig::PANGOCAIRO PkgConfig::FONTCONFIG)
 target_compile_definitions(tptdg_render PRIVATE
   TPTDG_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/templates")
+pkg_check_modules(TPTDG_LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil libswscale)
+pkg_check_modules(TPTDG_GIF REQUIRED IMPORTED_TARGET GLOBAL libgif)
+target_sources(tptdg_render PRIVATE animation.cpp animation_spec.cpp frame_sink.cpp gif_sink.cpp mp4_sink.cpp palette.cpp png_frames_sink.cpp progress.cpp test_pattern.cpp)
+target_link_libraries(tptdg_render PRIVATE PkgConfig::TPTDG_LIBAV PkgConfig::TPTDG_GIF)
