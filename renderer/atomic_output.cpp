@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 
 #include "tptdg/error.hpp"
@@ -181,6 +182,22 @@ void AtomicOutput::commit() {
   }
   committed_ = true;
   unregister_path(temp_path_);
+}
+
+void write_file_atomically(const std::string& path, std::string_view bytes) {
+  AtomicOutput out(path);
+  {
+    errno = 0;
+    std::ofstream file(out.temp_path(), std::ios::binary | std::ios::trunc);
+    if (!file.is_open()) {
+      throw Error("cannot write '" + path + "': cannot create a file in its directory (" + std::strerror(errno) +
+                  "); choose another output path");
+    }
+    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    file.close();
+    if (!file) throw Error("cannot write '" + path + "': write failed (disk full?)");
+  }
+  out.commit();
 }
 
 void set_interrupt_message(const std::string& what) {

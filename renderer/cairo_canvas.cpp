@@ -552,22 +552,8 @@ std::string render_bytes(const Figure& figure, const Style& style, OutputFormat 
 void render_file(const Figure& figure, const Style& style, const std::string& path,
                  const RenderOptions& options) {
   const OutputFormat format = format_from_path(path);
-  AtomicOutput out(path);  // checks the directory before any drawing
-  const std::string bytes = encode(figure, style, format, options);
-  {
-    errno = 0;
-    std::ofstream file(out.temp_path(), std::ios::binary | std::ios::trunc);
-    if (!file.is_open()) {
-      throw Error("cannot write '" + path + "': cannot create a file in its directory (" +
-                  std::strerror(errno) + "); choose another output path");
-    }
-    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    file.close();
-    if (!file) {
-      throw Error("cannot write '" + path + "': write failed (disk full?)");
-    }
-  }
-  out.commit();
+  { AtomicOutput check(path); }  // the directory is checked before any drawing
+  write_file_atomically(path, encode(figure, style, format, options));
 }
 
 std::string renumber_svg_ids(std::string_view svg) {

@@ -24,6 +24,7 @@ constexpr Subcommand k_subcommands[] = {
     {"barrier", "the barrier curve for a fixed pursuer, as points", barrier_command},
     {"simulate", "play the game with feedback strategies and print the trajectory", simulate_command},
     {"render", "draw a scenario as PNG, SVG or PDF", render_command},
+    {"paper", "regenerate the paper's Figures 1 and 2 (PNG, SVG, PDF)", paper_command},
 };
 
 void print_usage(std::ostream& out) {

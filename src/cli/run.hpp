@@ -20,5 +20,6 @@ int solve_command(int argc, char** argv, std::ostream& out);
 int barrier_command(int argc, char** argv, std::ostream& out);
 int simulate_command(int argc, char** argv, std::ostream& out);
 int render_command(int argc, char** argv, std::ostream& out);
+int paper_command(int argc, char** argv, std::ostream& out);
 
 }  // namespace tptdg::cli

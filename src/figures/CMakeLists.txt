@@ -5,6 +5,10 @@ add_library(tptdg_figures STATIC
   layers.cpp
   game_panel.cpp
   figure_settings.cpp
+  figure_job.cpp
+  paper_figures.cpp
+  figure_build.cpp
 )
 target_include_directories(tptdg_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render PRIVATE $<BUILD_INTERFACE:tptdg_warnings>)
+target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render
+                      PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)

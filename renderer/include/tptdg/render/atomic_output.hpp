@@ -3,6 +3,7 @@
 /// Output files appear complete or not at all: write to a temporary sibling, rename when done.
 
 #include <string>
+#include <string_view>
 
 namespace tptdg::render {
 
@@ -31,6 +32,10 @@ class AtomicOutput {
   std::string temp_path_;
   bool committed_ = false;
 };
+
+/// Writes `bytes` to `path` through an AtomicOutput: the complete file or none. Throws
+/// tptdg::Error naming the path for a missing or unwritable directory or a failed write.
+void write_file_atomically(const std::string& path, std::string_view bytes);
 
 /// Makes SIGINT and SIGTERM print "interrupted: <what> not written" after cleanup; idempotent.
 void set_interrupt_message(const std::string& what);

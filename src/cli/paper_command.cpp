@@ -1,0 +1,43 @@
+#include <filesystem>
+#include <sstream>
+
+#include "figure_build.hpp"
+#include "paper_figures.hpp"
+#include "run.hpp"
+#include "scenario_options.hpp"
+#include "tptdg/error.hpp"
+
+namespace tptdg::cli {
+
+int paper_command(int argc, char** argv, std::ostream& out) {
+  cxxopts::Options options("tptdg-figure paper",
+                           "Regenerates the paper's Figures 1(a), 1(b), 2(a), 2(b) and the two-panel Figures 1 "
+                           "and 2 (Lee & Bakolas), each as PNG, SVG and PDF.");
+  options.add_options()
+      ("o,output", "output directory (created if missing)", cxxopts::value<std::string>())
+      ("style", "paper, slides, web, or a style file", cxxopts::value<std::string>()->default_value("paper"))
+      ("formats", "comma-separated: png, svg, pdf", cxxopts::value<std::string>()->default_value("png,svg,pdf"))
+      ("j,jobs", "figures rendered in parallel", cxxopts::value<std::string>()->default_value("2"))
+      ("h,help", "show this help");
+  cxxopts::ParseResult args;
+  if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
+  if (!args.count("output")) throw Error("no output directory: pass -o DIR");
+  std::vector<std::string> formats;
+  std::stringstream list(args["formats"].as<std::string>());
+  for (std::string f; std::getline(list, f, ',');) {
+    if (f != "png" && f != "svg" && f != "pdf") throw Error("unknown format '" + f + "' in --formats; use png, svg, pdf");
+    formats.push_back(f);
+  }
+  if (formats.empty()) throw Error("--formats is empty; use png, svg, pdf");
+  const std::string dir = args["output"].as<std::string>();
+  figures::create_output_directory(dir);
+  figures::BuildOptions build;
+  build.jobs = figures::parse_jobs(args["jobs"].as<std::string>());
+  build.output_dir = dir;
+  const figures::BuildReport report =
+      figures::build_figures(figures::paper_figure_jobs(args["style"].as<std::string>(), formats), build);
+  for (const auto& line : report.lines) out << line << "\n";
+  return k_exit_ok;
+}
+
+}  // namespace tptdg::cli

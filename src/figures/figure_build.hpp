@@ -1,0 +1,46 @@
+#pragma once
+// Builds a list of figure jobs: in parallel, a shard of them, skipping those whose inputs and tool
+// have not changed, or checking that committed figures are what the current code renders.
+
+#include <string>
+#include <vector>
+
+#include "figure_job.hpp"
+
+namespace tptdg::figures {
+
+struct BuildOptions {
+  std::string output_dir = ".";  ///< outputs are relative to it
+  int jobs = 1;                  ///< figures rendered at once
+  int shard_index = 0;           ///< this shard, 0-based: jobs i with i % shard_count == shard_index
+  int shard_count = 1;
+  bool check = false;            ///< render to a temporary place and compare instead of writing
+  bool force = false;            ///< rebuild even when the fingerprint says unchanged
+  /// --check: a PNG differs when more than this share of its pixels differ by more than
+  /// png_channel_tolerance in some channel (anti-aliasing varies slightly across machines).
+  int png_channel_tolerance = 16;
+  double png_pixel_fraction = 1e-3;
+};
+
+struct BuildReport {
+  std::vector<std::string> lines;  ///< one per figure: written, unchanged, up to date or stale
+  int written = 0, unchanged = 0, stale = 0;
+};
+
+/// Builds `jobs` (see BuildOptions). Without --check the outputs are written atomically and a
+/// fingerprint per figure is kept in `<output_dir>/.tptdg-build.json`; a figure whose
+/// fingerprint matches and whose outputs all exist is skipped. Throws tptdg::Error for bad input
+/// (the first failing figure, named); with --check, stale figures are counted in the report.
+BuildReport build_figures(const std::vector<FigureJob>& jobs, const BuildOptions& options);
+
+/// What makes a figure what it is: the tool (version and binaries), the job, and its style file.
+std::string job_fingerprint(const FigureJob& job);
+
+/// Parses -j N (1..64); throws tptdg::Error otherwise.
+int parse_jobs(const std::string& text);
+/// Parses --shard K/N (1 <= K <= N <= 1000) into a 0-based index and a count.
+std::pair<int, int> parse_shard(const std::string& text);
+/// Creates `dir` (and parents) if missing; throws tptdg::Error if it cannot.
+void create_output_directory(const std::string& dir);
+
+}  // namespace tptdg::figures

@@ -1,0 +1,74 @@
+#include "figure_job.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include "game_panel.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/render/atomic_output.hpp"
+#include "tptdg/render/cairo_canvas.hpp"
+
+namespace tptdg::figures {
+std::string scenario_key(const Scenario& s) {
+  std::ostringstream k;
+  k.precision(17);
+  const TargetSpec& t = *s.target;
+  k << static_cast<int>(t.kind) << '|' << t.expression << '|' << t.center.transpose() << '|' << t.radius << '|'
+    << t.semi_axes.transpose() << '|' << t.rotation_deg << '|' << t.strict << '|'
+    << (t.interior_point ? *t.interior_point : Vec2(NAN, NAN)).transpose();
+  const std::string target = k.str();
+  k << '#' << s.pursuer.position->transpose() << '|' << *s.pursuer.speed << '|' << s.pursuer.strategy << '|'
+    << s.evader.position->transpose() << '|' << *s.evader.speed << '|' << s.evader.strategy << '|'
+    << s.simulation.dt << '|' << s.simulation.t_max << '|' << s.simulation.capture_radius.value_or(-1) << '|'
+    << (s.attack_solver ? to_string(*s.attack_solver) : "default");
+  return k.str();
+}
+
+std::shared_ptr<const GamePlay> PlayCache::get(const Scenario& scenario) {
+  scenario.require_complete();
+  const std::string key = scenario_key(scenario);
+  const std::string target_key = key.substr(0, key.find('#'));
+  std::shared_ptr<const Target> target;
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = plays_.find(key); it != plays_.end()) return it->second;
+    if (auto it = targets_.find(target_key); it != targets_.end()) target = it->second;
+  }
+  // Build and play outside the lock so two figures can work at once; the first result wins.
+  if (!target) target = scenario.target->build();
+  auto played = std::make_shared<const GamePlay>(play(scenario, target));
+  std::lock_guard lock(mutex_);
+  targets_.emplace(target_key, target);
+  return plays_.emplace(key, std::move(played)).first->second;
+}
+
+render::Figure make_figure(const FigureJob& job, const render::Style& style, PlayCache& cache) {
+  if (job.panels.empty()) throw Error("figure '" + job.name + "' has no panels");
+  render::Figure fig;
+  for (const PanelJob& p : job.panels) fig.panels.push_back(game_panel(*cache.get(p.scenario), style, job.layers, p.title));
+  fig.size = job.size;
+  if (job.panels.size() > 1) fig.shared_legend = true;
+  if (job.caption) fig.caption = *job.caption;
+  else if (job.panels.size() == 1) fig.caption = scenario_caption(*cache.get(job.panels.front().scenario));
+  return fig;
+}
+
+std::vector<std::string> render_job(const FigureJob& job, PlayCache& cache) {
+  if (job.outputs.empty()) throw Error("figure '" + job.name + "' lists no outputs");
+  std::vector<render::OutputFormat> formats;
+  for (const auto& o : job.outputs) formats.push_back(render::format_from_path(o));  // fail before work
+  const render::Style style = render::find_style(job.style, game_roles());
+  const render::Figure fig = make_figure(job, style, cache);
+  std::vector<std::string> bytes;
+  for (const auto f : formats) bytes.push_back(render::render_bytes(fig, style, f, job.raster));
+  return bytes;
+}
+
+void write_job(const FigureJob& job, const std::string& directory, PlayCache& cache) {
+  const std::vector<std::string> bytes = render_job(job, cache);
+  for (std::size_t i = 0; i < job.outputs.size(); ++i) {
+    render::write_file_atomically((std::filesystem::path(directory) / job.outputs[i]).string(), bytes[i]);
+  }
+}
+
+}  // namespace tptdg::figures

@@ -1,0 +1,57 @@
+#pragma once
+// A figure to make: one or more panels (each a scenario with a title), a style, a caption and the
+// files to write. Both the `paper` command and figure manifests are lists of these.
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "figure_settings.hpp"
+#include "game_play.hpp"
+
+namespace tptdg::figures {
+
+struct PanelJob {
+  Scenario scenario;
+  std::string title;  ///< e.g. "(a) Optimal play"
+};
+
+struct FigureJob {
+  std::string name;               ///< names the figure in messages ("fig1a")
+  std::vector<PanelJob> panels;   ///< one for a single figure; several side by side
+  std::string style = "paper";    ///< a style name or file
+  std::string size;               ///< a size of the style; empty: its default
+  std::optional<std::string> caption;  ///< unset: one panel's scenario line, or none for several
+  Layers layers = all_layers();
+  render::RenderOptions raster;   ///< pixel size or dpi for PNG outputs
+  std::vector<std::string> outputs;  ///< files to write, the format by extension
+};
+
+/// Everything about a complete scenario that changes how it plays, as text ("target#players"):
+/// a cache key and part of a figure's fingerprint.
+std::string scenario_key(const Scenario& scenario);
+
+/// Plays scenarios once per process even when several figures show the same one (the paper's
+/// composites reuse their panels' simulations). Thread-safe.
+class PlayCache {
+ public:
+  std::shared_ptr<const GamePlay> get(const Scenario& scenario);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const GamePlay>> plays_;
+  std::map<std::string, std::shared_ptr<const Target>> targets_;
+};
+
+/// The figure of a job, ready to render.
+render::Figure make_figure(const FigureJob& job, const render::Style& style, PlayCache& cache);
+
+/// The encoded bytes of every output of `job`, in `job.outputs` order (nothing is written).
+std::vector<std::string> render_job(const FigureJob& job, PlayCache& cache);
+
+/// Renders `job` and writes its outputs atomically, each under `directory` unless absolute.
+void write_job(const FigureJob& job, const std::string& directory, PlayCache& cache);
+
+}  // namespace tptdg::figures
