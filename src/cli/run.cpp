@@ -25,6 +25,7 @@ constexpr Subcommand k_subcommands[] = {
     {"simulate", "play the game with feedback strategies and print the trajectory", simulate_command},
     {"render", "draw a scenario as PNG, SVG or PDF", render_command},
     {"paper", "regenerate the paper's Figures 1 and 2 (PNG, SVG, PDF)", paper_command},
+    {"build", "render the figures a manifest lists; --check for stale ones", build_command},
 };
 
 void print_usage(std::ostream& out) {

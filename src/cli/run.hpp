@@ -21,5 +21,6 @@ int barrier_command(int argc, char** argv, std::ostream& out);
 int simulate_command(int argc, char** argv, std::ostream& out);
 int render_command(int argc, char** argv, std::ostream& out);
 int paper_command(int argc, char** argv, std::ostream& out);
+int build_command(int argc, char** argv, std::ostream& out);
 
 }  // namespace tptdg::cli

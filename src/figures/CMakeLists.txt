@@ -8,6 +8,7 @@ add_library(tptdg_figures STATIC
   figure_job.cpp
   paper_figures.cpp
   figure_build.cpp
+  manifest.cpp
 )
 target_include_directories(tptdg_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render

@@ -107,7 +107,8 @@ std::map<std::string, std::string> read_stamps(const fs::path& path) {
   std::map<std::string, std::string> stamps;
   if (!fs::exists(path)) return stamps;
   try {
-    for (const auto& [k, v] : nlohmann::json::parse(read_file(path.string())).items()) stamps[k] = v.get<std::string>();
+    const nlohmann::json j = nlohmann::json::parse(read_file(path.string()));  // must outlive items()
+    for (const auto& [k, v] : j.items()) stamps[k] = v.get<std::string>();
   } catch (const std::exception&) {
     stamps.clear();  // an unreadable stamp file only means everything is rebuilt
   }
