@@ -1,5 +1,6 @@
 #include "tptdg/expression.hpp"
 
+#include <mutex>
 #include <sstream>
 
 #include "expression_parser.hpp"
@@ -8,6 +9,10 @@
 namespace tptdg {
 
 Expression Expression::parse(const std::string& text) {
+  // GiNaC is not thread-safe (shared, non-atomic reference counts and caches): every use of it
+  // happens here, under one lock. The compiled tapes are plain data, free to share.
+  static std::mutex ginac;
+  std::lock_guard lock(ginac);
   const detail::Coordinates c;
   const GiNaC::ex h = detail::parse_expression(text, c);
   const GiNaC::ex hx = h.diff(c.x), hy = h.diff(c.y);

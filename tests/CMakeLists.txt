@@ -43,3 +43,4 @@ target_compile_definitions(test_animation PRIVATE TPTDG_ANIMATION_DRIVER="$<TARG
 add_dependencies(test_animation tptdg_animation_driver)
 tptdg_add_test(palette tptdg::render)
 tptdg_add_test(progress tptdg::render)
+tptdg_add_test(figures tptdg_figures)

@@ -163,6 +163,72 @@ TEST_SUITE("cli") {
         "--strict");
   }
 
+  TEST_CASE("render, paper, build: write their files") {
+    const std::filesystem::path dir = std::filesystem::path(TPTDG_BINARY_DIR) / "tests" / "cli_render";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    for (const char* ext : {"png", "svg", "pdf"}) {
+      const std::string out = (dir / (std::string("circle.") + ext)).string();
+      const CliResult r = run_cli({"render", k_examples + "circle.yaml", "-o", out, "--style", "web"});
+      CHECK(r.status == 0);
+      CHECK(std::filesystem::file_size(out) > 1000);
+    }
+    const CliResult sized = run_cli({"render", k_examples + "ellipse.yaml", "-o", (dir / "e.png").string(), "--width",
+                                     "640", "--height", "480", "--what", "all,-dominance"});
+    CHECK(sized.status == 0);
+    const CliResult paper = run_cli({"paper", "-o", (dir / "paper").string(), "--formats", "svg"});
+    CHECK(paper.status == 0);
+    CHECK(std::filesystem::exists(dir / "paper" / "fig2b.svg"));
+    CHECK(paper.out.find("wrote: fig1") != std::string::npos);
+  }
+
+  TEST_CASE("render, paper, build: bad input, one line, exit 2, no partial file") {
+    const std::filesystem::path dir = std::filesystem::path(TPTDG_BINARY_DIR) / "tests" / "cli_render_bad";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string scenario = k_examples + "circle.yaml";
+    const std::string png = (dir / "x.png").string();
+    check_bad_input({"render", scenario, "-o", (dir / "x.gif").string()}, "unsupported extension '.gif'");
+    check_bad_input({"render", scenario, "-o", "/nonexistent-dir/x.png"}, "does not exist");
+    check_bad_input({"render", scenario, "-o", "/proc/x.png"}, "cannot write");
+    check_bad_input({"render", scenario, "-o", png, "--width", "0"}, "from 1 to 16384");
+    check_bad_input({"render", scenario, "-o", png, "--width", "20000"}, "from 1 to 16384");
+    check_bad_input({"render", scenario, "-o", png, "--what", "targets"}, "unknown figure layer");
+    check_bad_input({"render", scenario, "-o", png, "--view", "side"}, "unknown --view");
+    check_bad_input({"render", scenario, "-o", png, "--style", "poster"}, "poster");
+    check_bad_input({"render", scenario}, "no output file");
+    // A copied style with an unknown key, and one with an unknown colour.
+    const std::string style = read_file(std::string(TPTDG_SOURCE_DIR) + "/templates/styles/paper.yaml");
+    const auto edited = [&](const std::string& name, const std::string& from, const std::string& to) {
+      std::string text = style;
+      text.replace(text.find(from), from.size(), to);
+      const std::string path = (dir / name).string();
+      std::ofstream(path) << text;
+      return path;
+    };
+    check_bad_input({"render", scenario, "-o", png, "--style", edited("key.yaml", "  font_size: 8", "  font_sise: 8")},
+                    "font_sise");
+    check_bad_input({"render", scenario, "-o", png, "--style", edited("colour.yaml", "stroke: \"#d00000\"", "stroke: redish")},
+                    "redish");
+    check_bad_input({"paper", "-o", (dir / "p").string(), "--formats", "png,gif"}, "unknown format 'gif'");
+    check_bad_input({"paper"}, "no output directory");
+    const std::string manifest = (dir / "m.yaml").string();
+    std::ofstream(manifest) << "figures:\n  - {name: a, scenario: nowhere.yaml, outputs: [a.png]}\n";
+    check_bad_input({"build", manifest}, "nowhere.yaml");
+    check_bad_input({"build", k_examples + "paper.manifest.yaml", "--shard", "3/2"}, "expected K/N");
+    check_bad_input({"build", k_examples + "paper.manifest.yaml", "--shard", "x"}, "expected K/N");
+    // Nothing was written by any of them.
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      CHECK(e.path().extension() == ".yaml");
+    }
+  }
+
+  TEST_CASE("build --check: exit 0 on the committed figures") {
+    const CliResult r = run_cli({"build", k_examples + "paper.manifest.yaml", "--check"});
+    CHECK(r.status == 0);
+    CHECK(r.out.find("stale") == std::string::npos);
+  }
+
   TEST_CASE("--help and --version succeed") {
     CHECK(run_cli({"--help"}).status == 0);
     CHECK(run_cli({"solve", "--help"}).out.find("--attack-solver") != std::string::npos);

@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <thread>
 
 #include "tptdg/error.hpp"
 #include "tptdg/target.hpp"
@@ -141,6 +142,19 @@ TEST_SUITE("target") {
     CHECK_THROWS_AS(make_circle_target({0, 0}, -1.0), Error);
     CHECK_THROWS_AS(make_ellipse_target({0, 0}, {1, 0}, 0), Error);
     CHECK_THROWS_AS(make_ellipse_target({0, std::numeric_limits<double>::infinity()}, {1, 1}, 0), Error);
+  }
+
+  TEST_CASE("make_expression_target: safe to build from several threads at once") {
+    // GiNaC, used while parsing, is not thread-safe; figure builds make targets in parallel.
+    std::vector<std::thread> threads;
+    std::vector<double> sizes(4);
+    for (int t = 0; t < 4; ++t) {
+      threads.emplace_back([&sizes, t] {
+        for (int k = 0; k < 5; ++k) sizes[t] = make_expression_target(k_paper)->size();
+      });
+    }
+    for (auto& t : threads) t.join();
+    for (const double s : sizes) CHECK(s == sizes.front());
   }
 
   TEST_CASE("BoundaryCurve: samples are on the boundary with unit outward normals") {

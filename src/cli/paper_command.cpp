@@ -18,6 +18,7 @@ int paper_command(int argc, char** argv, std::ostream& out) {
       ("style", "paper, slides, web, or a style file", cxxopts::value<std::string>()->default_value("paper"))
       ("formats", "comma-separated: png, svg, pdf", cxxopts::value<std::string>()->default_value("png,svg,pdf"))
       ("j,jobs", "figures rendered in parallel", cxxopts::value<std::string>()->default_value("2"))
+      ("force", "rebuild figures even when nothing they depend on changed")
       ("h,help", "show this help");
   cxxopts::ParseResult args;
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
@@ -34,6 +35,7 @@ int paper_command(int argc, char** argv, std::ostream& out) {
   figures::BuildOptions build;
   build.jobs = figures::parse_jobs(args["jobs"].as<std::string>());
   build.output_dir = dir;
+  build.force = args.count("force") > 0;
   const figures::BuildReport report =
       figures::build_figures(figures::paper_figure_jobs(args["style"].as<std::string>(), formats), build);
   for (const auto& line : report.lines) out << line << "\n";

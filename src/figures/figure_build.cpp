@@ -121,7 +121,7 @@ std::string job_fingerprint(const FigureJob& job) {
   ContentHash h;
   h.add(tool_fingerprint()).add(job.name).add(job.size).add(job.caption.value_or("\x01")).add(job.layers.to_string());
   h.add(read_file(render::style_path(job.style)));
-  for (const auto& p : job.panels) h.add(scenario_key(p.scenario)).add(p.title).add(p.scenario.title);
+  for (const auto& p : job.panels) h.add(scenario_key(p.scenario)).add(p.title);
   h.add(std::to_string(job.raster.width_px.value_or(0)) + "x" + std::to_string(job.raster.height_px.value_or(0)) +
         "@" + std::to_string(job.raster.dpi.value_or(0)));
   for (const auto& o : job.outputs) h.add(o);

@@ -18,7 +18,8 @@ class Tape;
 class Expression {
  public:
   /// Parses and differentiates `text`. Throws tptdg::Error naming the column of a syntax error or
-  /// an unknown symbol, and listing what is allowed.
+  /// an unknown symbol, and listing what is allowed. Safe to call from several threads (calls
+  /// are serialised: GiNaC is not thread-safe).
   static Expression parse(const std::string& text);
 
   /// h at z.

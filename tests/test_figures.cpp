@@ -1,0 +1,259 @@
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "figure_build.hpp"
+#include "game_panel.hpp"
+#include "manifest.hpp"
+#include "paper_figures.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/render/cairo_canvas.hpp"
+#include "tptdg/render/image.hpp"
+
+using namespace tptdg;
+using namespace tptdg::figures;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path k_source(TPTDG_SOURCE_DIR);
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(TPTDG_BINARY_DIR) / "tests" / "figures" / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The markers of a scene at a position, by look.
+bool has_marker_at(const render::Scene& scene, const render::Look& look, const Vec2& at) {
+  for (const auto& item : scene.items()) {
+    if (const auto* m = std::get_if<render::MarkerShape>(&item.shape); m && item.look == look && (m->at - at).norm() < 1e-12) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Per-pixel comparison with a tolerance; writes |a - b| (amplified) as an image when they differ.
+int differing_pixels(const render::Image& a, const render::Image& b, int tolerance, const fs::path& diff_path) {
+  REQUIRE(a.width == b.width);
+  REQUIRE(a.height == b.height);
+  render::Image diff(a.width, a.height, 0xFFFFFFFFu);
+  int count = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    int worst = 0;
+    for (int shift = 0; shift < 24; shift += 8) {
+      worst = std::max(worst, std::abs(int((a.pixels[i] >> shift) & 0xFF) - int((b.pixels[i] >> shift) & 0xFF)));
+    }
+    if (worst > tolerance) {
+      ++count;
+      diff.pixels[i] = 0xFFFF0000u;
+    }
+  }
+  if (count > 0) render::write_png(diff, diff_path.string());
+  return count;
+}
+
+}  // namespace
+
+TEST_SUITE("figures") {
+  TEST_CASE("game_panel: markers are where the solver says") {
+    const render::Style style = render::find_style("paper", game_roles());
+    for (const Scenario& s : {paper_capture_scenario(), paper_attack_scenario()}) {
+      const GamePlay g = play(s);
+      const render::Panel p = game_panel(g, style, all_layers());
+      CHECK(has_marker_at(p.scene, style.role("projection"), g.solution.projection.point));
+      CHECK(has_marker_at(p.scene, style.role(g.solution.game == GameKind::capture ? "capture_point" : "attack_point"),
+                          g.solution.point));
+      CHECK(has_marker_at(p.scene, style.role("pursuer_start"), g.start.pursuer));
+      CHECK(has_marker_at(p.scene, style.role("evader_start"), g.start.evader));
+      CHECK(has_marker_at(p.scene, style.role("pursuer_final"), g.simulation.final_state.pursuer));
+    }
+    // The crossing marker appears only when the state crosses the barrier.
+    Scenario pure = paper_capture_scenario();
+    pure.pursuer.strategy = "pure-pursuit";
+    const GamePlay g = play(pure);
+    REQUIRE(g.simulation.t_switch);
+    CHECK(has_marker_at(game_panel(g, style, all_layers()).scene, style.role("crossing"),
+                        state_at(g.simulation, *g.simulation.t_switch).evader));
+  }
+
+  TEST_CASE("parse_layers: lists, removals and errors") {
+    CHECK(parse_layers("all") == all_layers());
+    const Layers no_disk = parse_layers("-dominance");
+    CHECK(!has(no_disk, Layer::dominance));
+    CHECK(has(no_disk, Layer::barrier));
+    const Layers two = parse_layers("target,barrier");
+    CHECK(two.count() == 2);
+    CHECK_THROWS_WITH_AS(parse_layers("target,bariers"), doctest::Contains("unknown figure layer 'bariers'"), Error);
+  }
+
+  TEST_CASE("paper figures: match the committed golden images within a tolerance") {
+    // figures/ holds the committed renders; a failing comparison writes the difference image.
+    const fs::path out = scratch("golden");
+    BuildOptions o;
+    o.output_dir = out.string();
+    o.jobs = 2;
+    build_figures(paper_figure_jobs("paper", {"png"}), o);
+    for (const char* name : {"fig1a", "fig1b", "fig2a", "fig2b", "fig1", "fig2"}) {
+      CAPTURE(name);
+      const render::Image fresh = render::read_png((out / (std::string(name) + ".png")).string());
+      const render::Image golden = render::read_png((k_source / "figures" / (std::string(name) + ".png")).string());
+      const fs::path diff = out / (std::string(name) + ".diff.png");
+      const int n = differing_pixels(fresh, golden, 16, diff);
+      INFO("difference image: " << diff.string());
+      CHECK(n <= static_cast<int>(1e-3 * static_cast<double>(fresh.pixels.size())));
+    }
+  }
+
+  TEST_CASE("paper figures: the drawn barrier curve passes through the zeros of B on a grid") {
+    const GamePlay g = play(paper_capture_scenario());
+    const render::Style style = render::find_style("paper", game_roles());
+    render::Figure fig;
+    fig.panels.push_back(game_panel(g, style, parse_layers("barrier")));
+    fig.panels.back().legend = render::LegendPosition::none;
+    const auto [layout, size] = render::resolve_render(fig, style, {std::nullopt, std::nullopt, 300.0});
+    const render::Image image = render::render_image(fig, style, {std::nullopt, std::nullopt, 300.0});
+    const auto& panel = layout.panels.front();
+    int checked = 0, red = 0;
+    // Zeros of B along grid lines of the evader's plane, located by bisection.
+    for (double y = -0.5; y <= 4.0; y += 0.25) {
+      for (double x = -1.75; x < 3.0; x += 0.05) {
+        const auto b = [&](double xe) { return barrier(*g.target, {g.start.pursuer, {xe, y}}, g.speeds.gamma()); };
+        double lo = x, hi = x + 0.05;
+        if ((b(lo) > 0) == (b(hi) > 0)) continue;
+        for (int k = 0; k < 40; ++k) ((b(0.5 * (lo + hi)) > 0) == (b(lo) > 0) ? lo : hi) = 0.5 * (lo + hi);
+        const Vec2 page = panel.to_page({0.5 * (lo + hi), y}) * size.px_per_pt;
+        ++checked;
+        bool found = false;
+        for (int dy = -2; dy <= 2 && !found; ++dy) {
+          for (int dx = -2; dx <= 2 && !found; ++dx) {
+            const std::uint32_t p = image.at(int(page.x()) + dx, int(page.y()) + dy);
+            found = ((p >> 16) & 0xFF) > 150 && ((p >> 8) & 0xFF) < 100 && (p & 0xFF) < 100;
+          }
+        }
+        red += found;
+      }
+    }
+    CHECK(checked > 20);
+    CHECK(red == checked);
+  }
+
+  TEST_CASE("build_figures: byte-identical across runs and across -j 1 and -j 2") {
+    const auto jobs = paper_figure_jobs("paper", {"png", "svg", "pdf"});
+    std::vector<fs::path> dirs;
+    for (const int j : {1, 2, 2}) {
+      BuildOptions o;
+      o.output_dir = scratch("j" + std::to_string(j) + "-" + std::to_string(dirs.size())).string();
+      o.jobs = j;
+      build_figures(jobs, o);
+      dirs.emplace_back(o.output_dir);
+    }
+    for (const auto& job : jobs) {
+      for (const auto& file : job.outputs) {
+        CAPTURE(file);
+        const std::string first = read_file(dirs[0] / file);
+        CHECK(!first.empty());
+        CHECK(read_file(dirs[1] / file) == first);
+        CHECK(read_file(dirs[2] / file) == first);
+      }
+    }
+  }
+
+  TEST_CASE("build_figures: skips unchanged figures; --check passes unchanged, fails changed, names them") {
+    const fs::path dir = scratch("check");
+    BuildOptions o;
+    o.output_dir = dir.string();
+    const auto jobs = paper_figure_jobs("paper", {"png", "svg"});
+    const std::vector<FigureJob> two(jobs.begin(), jobs.begin() + 2);
+    CHECK(build_figures(two, o).written == 2);
+    CHECK(build_figures(two, o).unchanged == 2);
+    o.check = true;
+    CHECK(build_figures(two, o).stale == 0);
+    // Change the SVG of fig1a by one byte and blank a block of fig1b's PNG.
+    std::string svg = read_file(dir / "fig1a.svg");
+    svg[svg.size() / 2] = svg[svg.size() / 2] == ' ' ? '\t' : ' ';
+    std::ofstream(dir / "fig1a.svg", std::ios::binary) << svg;
+    render::Image png = render::read_png((dir / "fig1b.png").string());
+    for (int y = 100; y < 200; ++y) for (int x = 100; x < 200; ++x) png.at(x, y) = 0xFF00FF00u;
+    render::write_png(png, (dir / "fig1b.png").string());
+    const BuildReport r = build_figures(two, o);
+    CHECK(r.stale == 2);
+    CHECK(r.lines[0].find("stale: fig1a (fig1a.svg differs)") != std::string::npos);
+    CHECK(r.lines[1].find("stale: fig1b (fig1b.png: ") != std::string::npos);
+    // A small change below the PNG tolerance is not stale.
+    o.check = false;
+    o.force = true;
+    build_figures(two, o);
+    png = render::read_png((dir / "fig1b.png").string());
+    png.at(5, 5) ^= 0x00000003u;
+    render::write_png(png, (dir / "fig1b.png").string());
+    o.check = true;
+    CHECK(build_figures(two, o).stale == 0);
+  }
+
+  TEST_CASE("load_manifest: the paper manifest gives the paper command's figures") {
+    const Manifest m = load_manifest((k_source / "examples" / "paper.manifest.yaml").string());
+    CHECK(fs::path(m.output_dir).filename() == "figures");
+    const auto paper = paper_figure_jobs("paper", {"png", "svg", "pdf"});
+    REQUIRE(m.figures.size() == paper.size());
+    for (std::size_t i = 0; i < paper.size(); ++i) {
+      CAPTURE(paper[i].name);
+      CHECK(m.figures[i].name == paper[i].name);
+      CHECK(job_fingerprint(m.figures[i]) == job_fingerprint(paper[i]));
+    }
+  }
+
+  TEST_CASE("load_manifest: bad manifests name the problem with line and column") {
+    const fs::path dir = scratch("manifests");
+    fs::copy_file(k_source / "examples" / "circle.yaml", dir / "circle.yaml");
+    const auto error_of = [&](const std::string& text) -> std::string {
+      std::ofstream(dir / "m.yaml") << text;
+      try {
+        (void)load_manifest((dir / "m.yaml").string());
+      } catch (const Error& e) {
+        return e.what();
+      }
+      return "";
+    };
+    CHECK(error_of("figures:\n  - {name: a, scenario: missing.yaml, outputs: [a.png]}\n").find(":2:25: figures[0].scenario: scenario file") != std::string::npos);
+    CHECK(error_of("figures:\n  - {name: a, scenario: circle.yaml, outputs: [a.gif]}\n").find("unsupported extension") != std::string::npos);
+    CHECK(error_of("figures:\n  - {name: a, scenario: circle.yaml, outputs: [a.png], colour: red}\n").find("unknown key 'colour'") != std::string::npos);
+    CHECK(error_of("figures:\n  - {name: a, scenario: circle.yaml, outputs: [a.png]}\n  - {name: a, scenario: circle.yaml, outputs: [b.png]}\n").find("used twice") != std::string::npos);
+    CHECK(error_of("figures: []\n").find("non-empty list") != std::string::npos);
+  }
+
+  TEST_CASE("parse_shard and parse_jobs: malformed values are errors") {
+    CHECK(parse_shard("1/2") == std::pair{0, 2});
+    CHECK(parse_shard("3/3") == std::pair{2, 3});
+    for (const char* bad : {"0/2", "3/2", "1", "a/b", "1/0", "1.5/2", "/2", "1/"}) {
+      CAPTURE(bad);
+      CHECK_THROWS_WITH_AS(parse_shard(bad), doctest::Contains("expected K/N"), Error);
+    }
+    CHECK_THROWS_AS(parse_jobs("0"), Error);
+    CHECK_THROWS_AS(parse_jobs("x"), Error);
+  }
+
+  TEST_CASE("build_figures: shards split the list and together cover it") {
+    const auto jobs = paper_figure_jobs("paper", {"svg"});
+    std::size_t total = 0;
+    for (int k = 0; k < 3; ++k) {
+      BuildOptions o;
+      o.output_dir = scratch("shard" + std::to_string(k)).string();
+      o.shard_index = k;
+      o.shard_count = 3;
+      total += build_figures(jobs, o).lines.size();
+      CHECK(fs::exists(fs::path(o.output_dir) / (jobs[k].name + ".svg")));
+    }
+    CHECK(total == jobs.size());
+  }
+}
