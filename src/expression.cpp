@@ -13,7 +13,10 @@ Expression Expression::parse(const std::string& text) {
   // happens here, under one lock. The compiled tapes are plain data, free to share.
   static std::mutex ginac;
   std::lock_guard lock(ginac);
-  const detail::Coordinates c;
+  // One pair of symbols for the whole process: GiNaC orders the terms of sums and products by
+  // hashes that depend on symbol serial numbers, so fresh symbols per parse could reorder the
+  // arithmetic and change results in the last bit from one parse of the same text to the next.
+  static const detail::Coordinates c;
   const GiNaC::ex h = detail::parse_expression(text, c);
   const GiNaC::ex hx = h.diff(c.x), hy = h.diff(c.y);
   const GiNaC::ex hxx = hx.diff(c.x), hxy = hx.diff(c.y), hyy = hy.diff(c.y);
