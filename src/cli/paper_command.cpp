@@ -2,12 +2,38 @@
 #include <sstream>
 
 #include "figure_build.hpp"
+#include "game_animation.hpp"
+#include "game_panel.hpp"
 #include "paper_figures.hpp"
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/render/animation.hpp"
 
 namespace tptdg::cli {
+namespace {
+
+// The four single-panel figures of the paper as MP4 animations.
+void animate_paper(const std::string& dir, const std::string& style_name, std::ostream& out) {
+  const render::Style style = render::find_style(style_name, figures::game_roles());
+  figures::PlayCache cache;
+  for (const figures::FigureJob& job : figures::paper_figure_jobs(style_name, {"mp4"})) {
+    if (job.panels.size() != 1) continue;
+    const auto play = cache.get(job.panels.front().scenario);
+    const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {});
+    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 1280, 720);
+    render::AnimationSpec spec;
+    spec.output = (std::filesystem::path(dir) / job.outputs.front()).string();
+    spec.width = 1280;
+    spec.height = 720;
+    spec.frame_count = clock.frames;
+    spec.hold_seconds = 1.0;
+    render::export_animation(spec, [&](int i, render::Image& frame) { animation.draw(i, frame); });
+    out << "wrote: " << spec.output << " (" << clock.frames << " frames)\n";
+  }
+}
+
+}  // namespace
 
 int paper_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure paper",
@@ -19,6 +45,7 @@ int paper_command(int argc, char** argv, std::ostream& out) {
       ("formats", "comma-separated: png, svg, pdf", cxxopts::value<std::string>()->default_value("png,svg,pdf"))
       ("j,jobs", "figures rendered in parallel", cxxopts::value<std::string>()->default_value("2"))
       ("force", "rebuild figures even when nothing they depend on changed")
+      ("animate", "instead, animate the four scenarios: DIR/fig1a.mp4 ... fig2b.mp4 (1280x720, 30 fps)")
       ("h,help", "show this help");
   cxxopts::ParseResult args;
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
@@ -32,6 +59,10 @@ int paper_command(int argc, char** argv, std::ostream& out) {
   if (formats.empty()) throw Error("--formats is empty; use png, svg, pdf");
   const std::string dir = args["output"].as<std::string>();
   figures::create_output_directory(dir);
+  if (args.count("animate")) {
+    animate_paper(dir, args.count("style") ? args["style"].as<std::string>() : "slides", out);
+    return k_exit_ok;
+  }
   figures::BuildOptions build;
   build.jobs = figures::parse_jobs(args["jobs"].as<std::string>());
   build.output_dir = dir;

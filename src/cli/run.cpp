@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tptdg/error.hpp"
+#include "tptdg/render/animation.hpp"
 #include "tptdg/version.hpp"
 
 namespace tptdg::cli {
@@ -26,6 +27,7 @@ constexpr Subcommand k_subcommands[] = {
     {"render", "draw a scenario as PNG, SVG or PDF", render_command},
     {"paper", "regenerate the paper's Figures 1 and 2 (PNG, SVG, PDF)", paper_command},
     {"build", "render the figures a manifest lists; --check for stale ones", build_command},
+    {"animate", "animate a simulated game: MP4, GIF or PNG frames", animate_command},
 };
 
 void print_usage(std::ostream& out) {
@@ -59,6 +61,9 @@ int run(int argc, char** argv) {
       const int status = c.run(argc - 1, argv + 1, out);
       std::cout << out.str() << std::flush;
       return status;
+    } catch (const render::Interrupted& e) {  // SIGINT/SIGTERM between frames; nothing was written
+      std::cerr << "tptdg-figure " << name << ": " << e.what() << "\n";
+      return 128 + e.signal();
     } catch (const Error& e) {
       std::cerr << "tptdg-figure " << name << ": error: " << e.what() << "\n";
       return k_exit_usage;

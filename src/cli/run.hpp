@@ -22,5 +22,6 @@ int simulate_command(int argc, char** argv, std::ostream& out);
 int render_command(int argc, char** argv, std::ostream& out);
 int paper_command(int argc, char** argv, std::ostream& out);
 int build_command(int argc, char** argv, std::ostream& out);
+int animate_command(int argc, char** argv, std::ostream& out);
 
 }  // namespace tptdg::cli

@@ -9,6 +9,7 @@ add_library(tptdg_figures STATIC
   paper_figures.cpp
   figure_build.cpp
   manifest.cpp
+  game_animation.cpp
 )
 target_include_directories(tptdg_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render

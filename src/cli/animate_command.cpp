@@ -1,0 +1,87 @@
+#include "figure_options.hpp"
+#include "game_animation.hpp"
+#include "game_panel.hpp"
+#include "run.hpp"
+#include "scenario_options.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/parse.hpp"
+#include "tptdg/render/animation.hpp"
+
+namespace tptdg::cli {
+namespace {
+
+// A number flag given on the command line (count() ignores defaults).
+std::optional<double> given_number(const cxxopts::ParseResult& args, const char* name) {
+  if (!args.count(name)) return std::nullopt;
+  return parse_number_argument(args[name].as<std::string>(), std::string("--") + name);
+}
+
+// A number flag with a default value.
+double number(const cxxopts::ParseResult& args, const char* name) {
+  return parse_number_argument(args[name].as<std::string>(), std::string("--") + name);
+}
+
+}  // namespace
+
+int animate_command(int argc, char** argv, std::ostream& out) {
+  cxxopts::Options options("tptdg-figure animate",
+                           "Animates a simulated game headless: MP4 (H.264), GIF, or a directory of PNG frames "
+                           "(by -o). Every frame recomputes the Apollonius circle, the barrier curve and the "
+                           "capture or attack point for the current positions.");
+  add_scenario_options(options);
+  add_simulation_options(options);
+  options.add_options("animation")
+      ("o,output", "OUT.mp4, OUT.gif, or a directory (ending in /) for PNG frames", cxxopts::value<std::string>())
+      ("fps", "frames per second", cxxopts::value<std::string>()->default_value("30"))
+      ("duration", "seconds of video for the whole game (default: --speed 1)", cxxopts::value<std::string>())
+      ("speed", "game time per second of video", cxxopts::value<std::string>())
+      ("hold", "seconds to hold the last frame", cxxopts::value<std::string>()->default_value("1"))
+      ("width", "frame width in pixels (even for MP4)", cxxopts::value<std::string>()->default_value("1280"))
+      ("height", "frame height in pixels (even for MP4)", cxxopts::value<std::string>()->default_value("720"))
+      ("style", "slides, web, paper, or a style file", cxxopts::value<std::string>()->default_value("slides"))
+      ("what", "layers to draw (as for render)", cxxopts::value<std::string>()->default_value("all"))
+      ("quiet", "no progress bar")
+      ("verbose", "details: codec, size, rate, timings");
+  cxxopts::ParseResult args;
+  if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
+  if (!args.count("output")) throw Error("no output: pass -o OUT.mp4, OUT.gif or a directory ending in /");
+
+  const auto whole_pixels = [&](const char* name) {
+    const double v = parse_number_argument(args[name].as<std::string>(), std::string("--") + name);
+    if (v != std::floor(v) || v < 1 || v > render::k_max_image_side) {
+      throw Error(std::string("--") + name + " " + args[name].as<std::string>() +
+                  ": use a whole number of pixels from 1 to " + std::to_string(render::k_max_image_side));
+    }
+    return static_cast<int>(v);
+  };
+  render::AnimationSpec spec;
+  spec.output = args["output"].as<std::string>();
+  spec.width = whole_pixels("width");
+  spec.height = whole_pixels("height");
+  figures::AnimationTiming timing;
+  timing.fps = number(args, "fps");
+  timing.duration = given_number(args, "duration");
+  timing.speed = given_number(args, "speed");
+  spec.fps = timing.fps;
+  spec.hold_seconds = number(args, "hold");
+  spec.frame_count = 1;
+  render::check_animation_spec(spec);  // extension, sizes, fps, hold, directory: before any work
+
+  const Scenario scenario = scenario_from(args);
+  const render::Style style = render::find_style(args["style"].as<std::string>(), figures::game_roles());
+  const figures::Layers layers = figures::parse_layers(args["what"].as<std::string>());
+  auto play = std::make_shared<const figures::GamePlay>(figures::play(scenario));
+  print_warnings("animate", play->target->warnings());
+  const figures::FrameClock clock = figures::make_frame_clock(play->simulation, timing);
+  spec.frame_count = clock.frames;
+  const figures::GameAnimation animation(play, style, clock, layers, spec.width, spec.height);
+
+  render::AnimationOptions run;
+  run.quiet = args.count("quiet") > 0;
+  run.verbose = args.count("verbose") > 0;
+  // Interrupted and EncodeError reach run(): 128 + signal, and 1.
+  render::export_animation(spec, [&](int i, render::Image& frame) { animation.draw(i, frame); }, run);
+  return k_exit_ok;
+}
+
+}  // namespace tptdg::cli

@@ -1,0 +1,58 @@
+#pragma once
+// Frames of a played scenario for headless animation: at every frame the state moves along the
+// simulation, and the Apollonius circle, the barrier curve and the capture or attack point are
+// recomputed for the current positions.
+
+#include <memory>
+
+#include "game_play.hpp"
+#include "layers.hpp"
+#include "tptdg/render/figure.hpp"
+#include "tptdg/render/image.hpp"
+#include "tptdg/render/style.hpp"
+
+namespace tptdg::figures {
+
+struct AnimationTiming {
+  double fps = 30.0;              ///< frames per second of video
+  std::optional<double> duration; ///< seconds of video for the whole game
+  std::optional<double> speed;    ///< game time per second of video (default 1)
+};
+
+/// Frame count and game time per frame; throws tptdg::Error for fps <= 0, a duration or speed
+/// <= 0 or non-finite, both given, or a game that ends at t = 0 (nothing to animate).
+struct FrameClock {
+  int frames = 0;
+  double fps = 30.0;
+  double game_time_per_frame = 0.0;
+  double t_final = 0.0;
+  double time_of(int frame) const;
+};
+FrameClock make_frame_clock(const SimulationResult& simulation, const AnimationTiming& timing);
+
+/// Points on each frame's barrier curve.
+inline constexpr int k_frame_barrier_points = 400;
+
+/// Draws frame after frame. The plot bounds and the legend are fixed for the whole animation
+/// (the extent of every frame, the legend outside the plot), so nothing jumps between frames.
+class GameAnimation {
+ public:
+  GameAnimation(std::shared_ptr<const GamePlay> play, render::Style style, FrameClock clock, Layers layers,
+                int width, int height);
+
+  int frame_count() const { return clock_.frames; }
+  /// The figure of one frame (for tests and single-frame output).
+  render::Figure frame_figure(int index) const;
+  /// Draws frame `index` into `out` (resized as needed).
+  void draw(int index, render::Image& out) const;
+
+ private:
+  std::shared_ptr<const GamePlay> play_;
+  render::Style style_;
+  FrameClock clock_;
+  Layers layers_;
+  int width_, height_;
+  render::Rect bounds_;
+};
+
+}  // namespace tptdg::figures

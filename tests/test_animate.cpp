@@ -1,0 +1,246 @@
+#include <doctest/doctest.h>
+
+#include <signal.h>
+#include <sys/resource.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "cli_runner.hpp"
+#include "game_animation.hpp"
+#include "game_panel.hpp"
+#include "paper_figures.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/render/image.hpp"
+
+using namespace tptdg;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string k_capture = std::string(TPTDG_SOURCE_DIR) + "/examples/paper-capture.yaml";
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(TPTDG_BINARY_DIR) / "tests" / "animate" / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+// ffprobe's answer for one stream field.
+std::string probe(const fs::path& file, const std::string& entry) {
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=" + entry +
+                          " -of default=nw=1:nk=1 '" + file.string() + "'";
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buffer[256];
+  while (p && fgets(buffer, sizeof buffer, p)) out += buffer;
+  if (p) pclose(p);
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+// Frame `index` of a video decoded by FFmpeg into a PNG.
+render::Image decoded_frame(const fs::path& video, int index, const fs::path& png) {
+  const std::string cmd = "ffmpeg -v error -y -i '" + video.string() + "' -vf 'select=eq(n\\," + std::to_string(index) +
+                          ")' -frames:v 1 '" + png.string() + "'";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  return render::read_png(png.string());
+}
+
+// Mean absolute difference per channel, 0..255.
+double mean_error(const render::Image& a, const render::Image& b) {
+  REQUIRE(a.width == b.width);
+  REQUIRE(a.height == b.height);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    for (int shift = 0; shift < 24; shift += 8) {
+      sum += std::abs(int((a.pixels[i] >> shift) & 0xFF) - int((b.pixels[i] >> shift) & 0xFF));
+    }
+  }
+  return sum / (3.0 * static_cast<double>(a.pixels.size()));
+}
+
+bool only_entry_is(const fs::path& dir, const std::string& name) {
+  int n = 0;
+  bool found = false;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    ++n;
+    found |= e.path().filename() == name;
+  }
+  return n == 1 && found;
+}
+
+}  // namespace
+
+TEST_SUITE("animate") {
+  TEST_CASE("animate: MP4 and GIF decode to the PNG frames, with the right count, size and rate") {
+    const fs::path dir = scratch("formats");
+    const std::vector<std::string> common = {"animate", k_capture, "--width", "320", "--height", "180", "--fps",
+                                             "12", "--duration", "2", "--hold", "0", "--quiet"};
+    const auto with = [&](const std::string& out) {
+      std::vector<std::string> a = common;
+      a.push_back("-o");
+      a.push_back(out);
+      return a;
+    };
+    REQUIRE(run_cli(with((dir / "frames/").string())).status == 0);
+    REQUIRE(run_cli(with((dir / "a.mp4").string())).status == 0);
+    REQUIRE(run_cli(with((dir / "a.gif").string())).status == 0);
+    // 2 s at 12 fps: frames at t = 0, ..., t_final, 25 in all.
+    int pngs = 0;
+    for (const auto& e : fs::directory_iterator(dir / "frames")) pngs += e.path().extension() == ".png";
+    CHECK(pngs == 25);
+    CHECK(probe(dir / "a.mp4", "codec_name") == "h264");
+    CHECK(probe(dir / "a.mp4", "width") == "320");
+    CHECK(probe(dir / "a.mp4", "height") == "180");
+    CHECK(probe(dir / "a.mp4", "r_frame_rate") == "12/1");
+    CHECK(probe(dir / "a.mp4", "nb_read_frames") == "25");
+    CHECK(probe(dir / "a.mp4", "pix_fmt") == "yuv420p");
+    CHECK(probe(dir / "a.gif", "width") == "320");
+    for (const int i : {0, 12, 24}) {
+      CAPTURE(i);
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%06d.png", i + 1);
+      const render::Image png = render::read_png((dir / "frames" / name).string());
+      CHECK(mean_error(decoded_frame(dir / "a.mp4", i, dir / "mp4.png"), png) < 3.0);
+    }
+    // The GIF's frames merge where nothing changes, so compare its first and last pictures.
+    const render::Image first = render::read_png((dir / "frames" / "frame_000001.png").string());
+    CHECK(mean_error(decoded_frame(dir / "a.gif", 0, dir / "gif.png"), first) < 3.0);
+  }
+
+  TEST_CASE("animate: deterministic, PNG frames and MP4 byte-identical across runs") {
+    const fs::path dir = scratch("determinism");
+    for (const char* run : {"1", "2"}) {
+      REQUIRE(run_cli({"animate", k_capture, "--width", "320", "--height", "180", "--fps", "10", "--duration", "1",
+                       "--quiet", "-o", (dir / (std::string(run) + ".mp4")).string()})
+                  .status == 0);
+      REQUIRE(run_cli({"animate", k_capture, "--width", "320", "--height", "180", "--fps", "10", "--duration", "1",
+                       "--quiet", "-o", (dir / (std::string(run) + "/")).string()})
+                  .status == 0);
+    }
+    CHECK(read_file((dir / "1.mp4").string()) == read_file((dir / "2.mp4").string()));
+    for (const auto& e : fs::directory_iterator(dir / "1")) {
+      CHECK(read_file(e.path().string()) == read_file((dir / "2" / e.path().filename()).string()));
+    }
+  }
+
+  TEST_CASE("GameAnimation: the frames after the barrier crossing show it, the ones before do not") {
+    Scenario s = figures::paper_capture_scenario();
+    s.pursuer.strategy = "pure-pursuit";
+    const auto play = std::make_shared<const figures::GamePlay>(figures::play(s));
+    REQUIRE(play->simulation.t_switch);
+    const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {});
+    const render::Style style = render::find_style("slides", figures::game_roles());
+    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360);
+    int before = 0, after = 0;
+    while (clock.time_of(before + 1) < *play->simulation.t_switch) ++before;
+    after = before + 1;
+    const auto crossing_markers = [&](int frame) {
+      int n = 0;
+      const render::Figure fig = animation.frame_figure(frame);  // must outlive the loop
+      for (const auto& item : fig.panels.front().scene.items()) {
+        n += std::holds_alternative<render::MarkerShape>(item.shape) && item.options.legend == "Barrier crossed";
+      }
+      return n;
+    };
+    CHECK(crossing_markers(before) == 0);
+    CHECK(crossing_markers(after) == 1);
+    CHECK(crossing_markers(clock.frames - 1) == 1);
+    // And it is drawn: the crossing style's yellow appears in the picture only after it.
+    const auto yellow = [&](int frame) {
+      render::Image img;
+      animation.draw(frame, img);
+      int n = 0;
+      for (const auto p : img.pixels) n += ((p >> 16) & 0xFF) > 230 && ((p >> 8) & 0xFF) > 180 && (p & 0xFF) < 60;
+      return n;
+    };
+    CHECK(yellow(before) == 0);
+    CHECK(yellow(after) > 20);
+  }
+
+  TEST_CASE("animate: an interrupted run leaves no output and says so") {
+    const fs::path dir = scratch("interrupt");
+    const std::string out = (dir / "long.mp4").string();
+    const pid_t pid = fork();
+    if (pid == 0) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      dup2(null, STDOUT_FILENO);
+      const int err = ::open((dir / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(err, STDERR_FILENO);
+      execl(TPTDG_CLI, TPTDG_CLI, "animate", k_capture.c_str(), "--duration", "60", "--quiet", "-o", out.c_str(),
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    // Wait until the temporary output exists, so the run is mid-way.
+    bool started = false;
+    for (int k = 0; k < 200 && !started; ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      for (const auto& e : fs::directory_iterator(dir)) started |= e.path().filename().string().rfind(".long.mp4", 0) == 0;
+    }
+    CHECK(started);
+    kill(pid, SIGINT);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 130);
+    CHECK(!fs::exists(out));
+    CHECK(only_entry_is(dir, "stderr.txt"));  // no temporary left either
+    CHECK(read_file((dir / "stderr.txt").string()).find("interrupted") != std::string::npos);
+  }
+
+  TEST_CASE("animate: memory stays flat in the number of frames") {
+    const fs::path dir = scratch("memory");
+    const auto peak_kb = [&](const std::string& duration) {
+      const pid_t pid = fork();
+      if (pid == 0) {
+        const int null = ::open("/dev/null", O_WRONLY);
+        dup2(null, STDOUT_FILENO);
+        dup2(null, STDERR_FILENO);
+        execl(TPTDG_CLI, TPTDG_CLI, "animate", k_capture.c_str(), "--width", "640", "--height", "360", "--fps", "30",
+              "--duration", duration.c_str(), "--hold", "0", "--quiet", "-o", (dir / (duration + ".mp4")).c_str(),
+              static_cast<char*>(nullptr));
+        _exit(127);
+      }
+      int status = 0;
+      rusage usage{};
+      wait4(pid, &status, 0, &usage);
+      REQUIRE(WIFEXITED(status));
+      REQUIRE(WEXITSTATUS(status) == 0);
+      return static_cast<double>(usage.ru_maxrss);
+    };
+    const double small = peak_kb("3.3"), large = peak_kb("33.3");  // 100 and 1000 frames
+    MESSAGE("peak RSS: 100 frames " << small / 1024 << " MB, 1000 frames " << large / 1024 << " MB");
+    CHECK(large <= 1.2 * small);
+  }
+
+  TEST_CASE("animate: bad input, one line, exit 2, no output") {
+    const fs::path dir = scratch("bad");
+    const auto bad = [&](std::vector<std::string> extra, const std::string& message) {
+      std::vector<std::string> args = {"animate", k_capture};
+      args.insert(args.end(), extra.begin(), extra.end());
+      const CliResult r = run_cli(args);
+      CAPTURE(message);
+      CHECK(r.status == 2);
+      CHECK(r.error_lines() == 1);
+      CHECK(r.err.find(message) != std::string::npos);
+    };
+    const std::string mp4 = (dir / "a.mp4").string();
+    bad({"-o", (dir / "a.avi").string()}, "unknown extension '.avi'");
+    bad({"-o", mp4, "--width", "641"}, "even frame size");
+    bad({"-o", mp4, "--width", "0"}, "from 1 to 16384");
+    bad({"-o", mp4, "--fps", "0"}, "frame rate");
+    bad({"-o", mp4, "--fps", "-5"}, "frame rate");
+    bad({"-o", mp4, "--duration", "0"}, "--duration");
+    bad({"-o", mp4, "--duration", "2", "--speed", "1"}, "not both");
+    bad({"-o", "/nonexistent-dir/a.mp4"}, "does not exist");
+    bad({"-o", mp4, "--evader", "0.5,0.8"}, "nothing to animate");
+    bad({}, "no output");
+    CHECK(fs::is_empty(dir));
+  }
+}
