@@ -79,6 +79,9 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   render::AnimationOptions run;
   run.quiet = args.count("quiet") > 0;
   run.verbose = args.count("verbose") > 0;
+  // One x264 thread: drawing already keeps the other core busy, and a second encoder thread
+  // costs ~20 MB more at 720p for little gain in wall time here.
+  run.encoder.threads = 1;
   // Interrupted and EncodeError reach run(): 128 + signal, and 1.
   render::export_animation(spec, [&](int i, render::Image& frame) { animation.draw(i, frame); }, run);
   return k_exit_ok;
