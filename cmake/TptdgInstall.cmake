@@ -7,6 +7,7 @@ install(TARGETS tptdg_solver tptdg_render EXPORT tptdgTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/include/ ${PROJECT_SOURCE_DIR}/renderer/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tptdg/templates)
 install(EXPORT tptdgTargets NAMESPACE tptdg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tptdg)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/tptdgConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/tptdgConfig.cmake

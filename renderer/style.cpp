@@ -2,6 +2,8 @@
 
 #include <fontconfig/fontconfig.h>
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -380,6 +382,18 @@ Style load_style_text(const std::string& text, const std::string& source,
 std::string templates_dir() {
   const char* env = std::getenv("TPTDG_TEMPLATES");
   if (env != nullptr && env[0] != '\0') return env;
+  // The source tree's templates for a build tree; an installed tree has them next to the library.
+  std::error_code ec;
+  if (fs::is_directory(TPTDG_TEMPLATES_DIR, ec)) return TPTDG_TEMPLATES_DIR;
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<const void*>(&templates_dir), &info) != 0 && info.dli_fname != nullptr) {
+    // PREFIX/lib/libtptdg_render.so or PREFIX/lib/<multiarch>/libtptdg_render.so
+    fs::path prefix = fs::path(info.dli_fname).parent_path();
+    for (int up = 0; up < 3; ++up, prefix = prefix.parent_path()) {
+      const fs::path installed = prefix / "share" / "tptdg" / "templates";
+      if (fs::is_directory(installed, ec)) return installed.string();
+    }
+  }
   return TPTDG_TEMPLATES_DIR;
 }
 
