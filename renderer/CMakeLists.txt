@@ -17,3 +17,4 @@ target_link_libraries(tptdg_render
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # headless OpenGL for the 3-D canvas
 target_sources(tptdg_render PRIVATE gl_axes.cpp gl_camera.cpp gl_canvas.cpp gl_context.cpp gl_functions.cpp gl_mesh.cpp gl_scene.cpp gl_shaders.cpp)
 target_link_libraries(tptdg_render PRIVATE PkgConfig::OSMESA)
+include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)  # the report generator: templates -> HTML and PDF

@@ -12,6 +12,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   fonts-texgyre fonts-stix fonts-dejavu-core
   doctest-dev libbenchmark-dev
+  chromium poppler-utils  # the report: HTML printed to PDF and checked headless; pdftotext/pdfinfo in its tests
 )
 
 if [ "$(id -u)" -ne 0 ]; then

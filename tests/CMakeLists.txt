@@ -31,3 +31,5 @@ if(NOT TPTDG_SANITIZE)
                    ${CMAKE_CURRENT_BINARY_DIR}/downstream)
 endif()
 tptdg_add_test(gl_canvas tptdg::render)
+pkg_check_modules(REPORT_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)  # test_report draws its SVG/PNG fixtures with Cairo
+tptdg_add_test(report tptdg::report PkgConfig::REPORT_TEST_CAIRO)

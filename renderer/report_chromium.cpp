@@ -1,0 +1,292 @@
+#include "tptdg/render/report_chromium.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "report_util.hpp"
+#include "tptdg/error.hpp"
+
+extern char** environ;
+
+namespace tptdg::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool is_executable_file(const std::string& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec) && ::access(path.c_str(), X_OK) == 0;
+}
+
+std::string search_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return {};
+  std::istringstream dirs(path);
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    if (dir.empty()) continue;
+    const std::string candidate = dir + "/" + name;
+    if (is_executable_file(candidate)) return candidate;
+  }
+  return {};
+}
+
+std::string resolve_chromium(const ChromiumOptions& options, std::string* problem) {
+  auto explicit_path = [&](const std::string& path, const std::string& what) -> std::string {
+    const std::string found = path.find('/') == std::string::npos ? search_path(path) : path;
+    if (!found.empty() && is_executable_file(found)) return found;
+    *problem = what + " names '" + path + "', which is not an executable file";
+    return {};
+  };
+  if (!options.executable.empty()) return explicit_path(options.executable, "the Chromium option");
+  if (const char* env = std::getenv("TPTDG_CHROMIUM"); env != nullptr && *env != '\0') {
+    return explicit_path(env, "$TPTDG_CHROMIUM");
+  }
+  if (is_executable_file("/usr/bin/chromium")) return "/usr/bin/chromium";
+  for (const char* name : {"chromium", "chromium-browser", "google-chrome"}) {
+    if (std::string found = search_path(name); !found.empty()) return found;
+  }
+  *problem = "Chromium was not found (looked for /usr/bin/chromium and chromium on $PATH)";
+  return {};
+}
+
+// Chromium's stderr is full of harmless complaints (no D-Bus, no GPU, no Vulkan); the last line
+// that is none of those is the one worth quoting in an error.
+std::string last_meaningful_line(const std::string& log) {
+  std::istringstream in(log);
+  std::string best;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line.find("dbus") != std::string::npos ||
+        line.find("Floss") != std::string::npos || line.find("vaapi") != std::string::npos ||
+        line.find("vkCreateInstance") != std::string::npos ||
+        line.find("bytes written to file") != std::string::npos) {
+      continue;
+    }
+    best = line;
+  }
+  if (best.size() > 240) best = best.substr(0, 240) + "...";
+  return best.empty() ? "no message" : best;
+}
+
+std::string seconds_text(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", s);
+  return buffer;
+}
+
+// Waits for `pid` to end, at most until `deadline`. Returns false on a time-out. The child is
+// left a zombie (WNOWAIT) so that its pid, which is also its process group id, cannot be reused
+// before the caller has signalled the group.
+bool wait_until(pid_t pid, std::chrono::steady_clock::time_point deadline) {
+  for (;;) {
+    siginfo_t info{};
+    const int rc = ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT);
+    if (rc == 0 && info.si_pid == pid) return true;
+    if (rc != 0 && errno != EINTR) return true;  // nothing to wait for
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+int reap(pid_t pid) {
+  int raw = 0;
+  while (::waitpid(pid, &raw, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+}
+
+}  // namespace
+
+std::string find_chromium(const ChromiumOptions& options) {
+  std::string problem;
+  std::string path = resolve_chromium(options, &problem);
+  if (path.empty()) {
+    throw Error(problem +
+                "; install it with 'apt-get install chromium' (or set $TPTDG_CHROMIUM), or skip "
+                "the PDF");
+  }
+  return path;
+}
+
+bool chromium_available(const ChromiumOptions& options) {
+  std::string problem;
+  return !resolve_chromium(options, &problem).empty();
+}
+
+std::vector<std::string> chromium_base_flags() {
+  return {"--headless",
+          "--no-sandbox",
+          "--disable-gpu",
+          "--disable-quic",
+          "--no-first-run",
+          "--no-default-browser-check",
+          "--disable-background-networking",
+          "--disable-component-update",
+          "--disable-sync",
+          "--disable-extensions",
+          "--disable-crash-reporter",
+          "--disable-dev-shm-usage",
+          "--mute-audio",
+          "--hide-scrollbars",
+          "--force-device-scale-factor=1",
+          "--font-render-hinting=none"};
+}
+
+ChromiumRun run_chromium(const std::vector<std::string>& args, const ChromiumOptions& options) {
+  const std::string executable = find_chromium(options);
+  if (!(options.timeout_seconds > 0.0)) {
+    throw Error("Chromium time-out " + seconds_text(options.timeout_seconds) +
+                " s is not positive; give a time-out in seconds such as 60");
+  }
+  detail::TempDir scratch("tptdg-chromium-");
+  const std::string profile = scratch.path() + "/profile";
+  const std::string home = scratch.path() + "/home";
+  const std::string out_path = scratch.path() + "/stdout";
+  const std::string err_path = scratch.path() + "/stderr";
+  fs::create_directory(profile);
+  fs::create_directory(home);
+
+  std::vector<std::string> argv_text{executable};
+  for (auto& flag : chromium_base_flags()) argv_text.push_back(std::move(flag));
+  argv_text.push_back("--user-data-dir=" + profile);
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  // Chromium writes caches and a certificate store under $HOME: point it at the scratch folder.
+  std::vector<std::string> env_text;
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (std::strncmp(*e, "HOME=", 5) != 0) env_text.emplace_back(*e);
+  }
+  env_text.push_back("HOME=" + home);
+  std::vector<char*> envp;
+  for (auto& e : env_text) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  // Its own process group, so a time-out can end Chromium and every helper process it started.
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
+  posix_spawnattr_setpgroup(&attr, 0);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  sigaddset(&defaults, SIGPIPE);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+
+  const auto start = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  const int spawn_rc =
+      ::posix_spawn(&pid, executable.c_str(), &actions, &attr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  if (spawn_rc != 0) {
+    throw ChromiumFailure("cannot start Chromium '" + executable + "': " + std::strerror(spawn_rc));
+  }
+
+  const auto limit = std::chrono::duration<double>(options.timeout_seconds);
+  const bool finished =
+      wait_until(pid, start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(limit));
+  ::kill(-pid, SIGKILL);  // time-out: everything; normal exit: helpers that outlived the browser
+  const int status = reap(pid);
+
+  ChromiumRun run;
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.out = detail::read_whole_file(out_path);
+  run.err = detail::read_whole_file(err_path);
+  if (!finished) {
+    throw ChromiumFailure("Chromium did not finish within " +
+                          seconds_text(options.timeout_seconds) +
+                          " s and was killed; raise the time-out or check the page (last log line: " +
+                          last_meaningful_line(run.err) + ")");
+  }
+  if (status != 0) {
+    throw ChromiumFailure("Chromium exited with status " + std::to_string(status) + ": " +
+                          last_meaningful_line(run.err));
+  }
+  return run;
+}
+
+double print_to_pdf(const std::string& html_path, const std::string& pdf_path,
+                    const ChromiumOptions& options) {
+  std::error_code ec;
+  fs::remove(pdf_path, ec);
+  const ChromiumRun run = run_chromium(
+      {"--no-pdf-header-footer", "--generate-pdf-document-outline",
+       "--virtual-time-budget=" + std::to_string(options.virtual_time_budget_ms),
+       "--print-to-pdf=" + pdf_path, detail::file_url(html_path)},
+      options);
+  if (!fs::is_regular_file(pdf_path, ec) || fs::file_size(pdf_path, ec) == 0) {
+    throw ChromiumFailure("Chromium wrote no PDF for '" + html_path +
+                          "': " + last_meaningful_line(run.err));
+  }
+  std::string pdf = detail::read_whole_file(pdf_path);
+  if (pdf.rfind("%PDF", 0) != 0) {
+    throw ChromiumFailure("Chromium's output '" + pdf_path + "' is not a PDF");
+  }
+  normalize_pdf_dates(pdf);
+  detail::write_whole_file(pdf_path, pdf);
+  return run.seconds;
+}
+
+int normalize_pdf_dates(std::string& pdf) {
+  std::time_t epoch = 0;
+  if (const char* sde = std::getenv("SOURCE_DATE_EPOCH"); sde != nullptr && *sde != '\0') {
+    char* end = nullptr;
+    const long long value = std::strtoll(sde, &end, 10);
+    if (end != sde && *end == '\0' && value >= 0) epoch = static_cast<std::time_t>(value);
+  }
+  std::tm utc{};
+  gmtime_r(&epoch, &utc);
+  char digits[32];
+  std::strftime(digits, sizeof digits, "%Y%m%d%H%M%S", &utc);
+
+  int replaced = 0;
+  for (const std::string key : {"/CreationDate", "/ModDate"}) {
+    for (std::size_t at = pdf.find(key); at != std::string::npos; at = pdf.find(key, at + 1)) {
+      std::size_t p = at + key.size();
+      while (p < pdf.size() && pdf[p] == ' ') ++p;
+      if (pdf.compare(p, 3, "(D:") != 0) continue;
+      p += 3;
+      std::size_t n = 0;
+      while (n < 14 && p + n < pdf.size() && pdf[p + n] >= '0' && pdf[p + n] <= '9') ++n;
+      if (n != 14) continue;
+      pdf.replace(p, 14, digits, 14);
+      p += 14;
+      // Time zone: "Z", or "+HH'mm'" / "-HH'mm'": make it "+00'00'" in the same number of bytes.
+      if (p < pdf.size() && (pdf[p] == '+' || pdf[p] == '-')) {
+        pdf[p] = '+';
+        for (std::size_t q = p + 1; q < pdf.size() && pdf[q] != ')'; ++q) {
+          if (pdf[q] >= '0' && pdf[q] <= '9') pdf[q] = '0';
+        }
+      }
+      ++replaced;
+    }
+  }
+  return replaced;
+}
+
+}  // namespace tptdg::render
