@@ -8,3 +8,6 @@ function(tptdg_add_benchmark name)
 endfunction()
 tptdg_add_benchmark(solver tptdg::solver)
 tptdg_add_benchmark(gl tptdg::render)
+pkg_check_modules(REPORT_BENCH_CAIRO REQUIRED IMPORTED_TARGET cairo)  # bench_report draws its fixtures with Cairo
+tptdg_add_benchmark(report tptdg::report PkgConfig::REPORT_BENCH_CAIRO)
+target_include_directories(bench_report PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/report_fixtures.hpp

@@ -28,6 +28,7 @@ add_library(tptdg_report STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/report.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/report_check.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/report_chromium.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/report_devtools.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/report_html.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/report_template.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/report_util.cpp

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include <sstream>
 #include <thread>
 
+#include "report_process.hpp"
 #include "report_util.hpp"
 #include "tptdg/error.hpp"
 
@@ -64,51 +66,6 @@ std::string resolve_chromium(const ChromiumOptions& options, std::string* proble
   return {};
 }
 
-// Chromium's stderr is full of harmless complaints (no D-Bus, no GPU, no Vulkan); the last line
-// that is none of those is the one worth quoting in an error.
-std::string last_meaningful_line(const std::string& log) {
-  std::istringstream in(log);
-  std::string best;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line.find("dbus") != std::string::npos ||
-        line.find("Floss") != std::string::npos || line.find("vaapi") != std::string::npos ||
-        line.find("vkCreateInstance") != std::string::npos ||
-        line.find("bytes written to file") != std::string::npos) {
-      continue;
-    }
-    best = line;
-  }
-  if (best.size() > 240) best = best.substr(0, 240) + "...";
-  return best.empty() ? "no message" : best;
-}
-
-std::string seconds_text(double s) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", s);
-  return buffer;
-}
-
-// Waits for `pid` to end, at most until `deadline`. Returns false on a time-out. The child is
-// left a zombie (WNOWAIT) so that its pid, which is also its process group id, cannot be reused
-// before the caller has signalled the group.
-bool wait_until(pid_t pid, std::chrono::steady_clock::time_point deadline) {
-  for (;;) {
-    siginfo_t info{};
-    const int rc = ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT);
-    if (rc == 0 && info.si_pid == pid) return true;
-    if (rc != 0 && errno != EINTR) return true;  // nothing to wait for
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-}
-
-int reap(pid_t pid) {
-  int raw = 0;
-  while (::waitpid(pid, &raw, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-}
-
 }  // namespace
 
 std::string find_chromium(const ChromiumOptions& options) {
@@ -146,19 +103,50 @@ std::vector<std::string> chromium_base_flags() {
           "--font-render-hinting=none"};
 }
 
-ChromiumRun run_chromium(const std::vector<std::string>& args, const ChromiumOptions& options) {
+namespace detail {
+
+std::string last_log_line(const std::string& log) {
+  std::istringstream in(log);
+  std::string best;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line.find("dbus") != std::string::npos ||
+        line.find("Floss") != std::string::npos || line.find("vaapi") != std::string::npos ||
+        line.find("vkCreateInstance") != std::string::npos ||
+        line.find("bytes written to file") != std::string::npos) {
+      continue;
+    }
+    best = line;
+  }
+  if (best.size() > 240) best = best.substr(0, 240) + "...";
+  return best.empty() ? "no message" : best;
+}
+
+std::string seconds_text(double seconds) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", seconds);
+  return buffer;
+}
+
+Clock::duration timeout_of(const ChromiumOptions& options) {
+  return std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(options.timeout_seconds));
+}
+
+ChromiumChild spawn_chromium(const ChromiumOptions& options, const std::string& scratch,
+                             const std::vector<std::string>& args,
+                             const std::vector<std::pair<int, int>>& fds) {
   const std::string executable = find_chromium(options);
   if (!(options.timeout_seconds > 0.0)) {
     throw Error("Chromium time-out " + seconds_text(options.timeout_seconds) +
                 " s is not positive; give a time-out in seconds such as 60");
   }
-  detail::TempDir scratch("tptdg-chromium-");
-  const std::string profile = scratch.path() + "/profile";
-  const std::string home = scratch.path() + "/home";
-  const std::string out_path = scratch.path() + "/stdout";
-  const std::string err_path = scratch.path() + "/stderr";
-  fs::create_directory(profile);
-  fs::create_directory(home);
+  const std::string profile = scratch + "/profile";
+  const std::string home = scratch + "/home";
+  const std::string out_path = scratch + "/stdout";
+  const std::string err_path = scratch + "/stderr";
+  std::error_code ec;
+  fs::create_directory(profile, ec);
+  fs::create_directory(home, ec);
 
   std::vector<std::string> argv_text{executable};
   for (auto& flag : chromium_base_flags()) argv_text.push_back(std::move(flag));
@@ -185,6 +173,9 @@ ChromiumRun run_chromium(const std::vector<std::string>& args, const ChromiumOpt
                                    O_WRONLY | O_CREAT | O_TRUNC, 0600);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  for (const auto& [parent_fd, child_fd] : fds) {
+    posix_spawn_file_actions_adddup2(&actions, parent_fd, child_fd);
+  }
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
   // Its own process group, so a time-out can end Chromium and every helper process it started.
@@ -197,35 +188,59 @@ ChromiumRun run_chromium(const std::vector<std::string>& args, const ChromiumOpt
   sigaddset(&defaults, SIGPIPE);
   posix_spawnattr_setsigdefault(&attr, &defaults);
 
-  const auto start = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  const int spawn_rc =
-      ::posix_spawn(&pid, executable.c_str(), &actions, &attr, argv.data(), envp.data());
+  ChromiumChild child;
+  child.start = Clock::now();
+  const int rc =
+      ::posix_spawn(&child.pid, executable.c_str(), &actions, &attr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
-  if (spawn_rc != 0) {
-    throw ChromiumFailure("cannot start Chromium '" + executable + "': " + std::strerror(spawn_rc));
+  if (rc != 0) {
+    throw ChromiumFailure("cannot start Chromium '" + executable + "': " + std::strerror(rc));
   }
+  return child;
+}
 
-  const auto limit = std::chrono::duration<double>(options.timeout_seconds);
-  const bool finished =
-      wait_until(pid, start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(limit));
-  ::kill(-pid, SIGKILL);  // time-out: everything; normal exit: helpers that outlived the browser
-  const int status = reap(pid);
+bool wait_for_exit(const ChromiumChild& child, Clock::time_point deadline) {
+  for (;;) {
+    siginfo_t info{};
+    const int rc =
+        ::waitid(P_PID, static_cast<id_t>(child.pid), &info, WEXITED | WNOHANG | WNOWAIT);
+    if (rc == 0 && info.si_pid == child.pid) return true;
+    if (rc != 0 && errno != EINTR) return true;  // nothing to wait for
+    if (Clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+int end_process_group(const ChromiumChild& child) {
+  ::kill(-child.pid, SIGKILL);  // helpers that outlived the browser, or everything on a time-out
+  int raw = 0;
+  while (::waitpid(child.pid, &raw, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+}
+
+}  // namespace detail
+
+ChromiumRun run_chromium(const std::vector<std::string>& args, const ChromiumOptions& options) {
+  detail::TempDir scratch("tptdg-chromium-");
+  const detail::ChromiumChild child = detail::spawn_chromium(options, scratch.path(), args);
+  const bool finished = detail::wait_for_exit(child, child.start + detail::timeout_of(options));
+  const int status = detail::end_process_group(child);
 
   ChromiumRun run;
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  run.out = detail::read_whole_file(out_path);
-  run.err = detail::read_whole_file(err_path);
+  run.seconds = std::chrono::duration<double>(detail::Clock::now() - child.start).count();
+  run.out = detail::read_whole_file(scratch.path() + "/stdout");
+  run.err = detail::read_whole_file(scratch.path() + "/stderr");
   if (!finished) {
     throw ChromiumFailure("Chromium did not finish within " +
-                          seconds_text(options.timeout_seconds) +
+                          detail::seconds_text(options.timeout_seconds) +
                           " s and was killed; raise the time-out or check the page (last log line: " +
-                          last_meaningful_line(run.err) + ")");
+                          detail::last_log_line(run.err) + ")");
   }
   if (status != 0) {
     throw ChromiumFailure("Chromium exited with status " + std::to_string(status) + ": " +
-                          last_meaningful_line(run.err));
+                          detail::last_log_line(run.err));
   }
   return run;
 }
@@ -241,16 +256,18 @@ double print_to_pdf(const std::string& html_path, const std::string& pdf_path,
       options);
   if (!fs::is_regular_file(pdf_path, ec) || fs::file_size(pdf_path, ec) == 0) {
     throw ChromiumFailure("Chromium wrote no PDF for '" + html_path +
-                          "': " + last_meaningful_line(run.err));
+                          "': " + detail::last_log_line(run.err));
   }
   std::string pdf = detail::read_whole_file(pdf_path);
   if (pdf.rfind("%PDF", 0) != 0) {
     throw ChromiumFailure("Chromium's output '" + pdf_path + "' is not a PDF");
   }
-  normalize_pdf_dates(pdf);
+  normalize_pdf(pdf);
   detail::write_whole_file(pdf_path, pdf);
   return run.seconds;
 }
+
+namespace {
 
 int normalize_pdf_dates(std::string& pdf) {
   std::time_t epoch = 0;
@@ -287,6 +304,47 @@ int normalize_pdf_dates(std::string& pdf) {
     }
   }
   return replaced;
+}
+
+// "(node00000319)": Chromium's DOMNodeIds, counted across everything the renderer ever built.
+int normalize_pdf_node_ids(std::string& pdf) {
+  static const std::string k_open = "(node";
+  struct Hit {
+    std::size_t at;
+    std::size_t width;
+    unsigned long long value;
+  };
+  std::vector<Hit> hits;
+  for (std::size_t at = pdf.find(k_open); at != std::string::npos; at = pdf.find(k_open, at + 1)) {
+    const std::size_t digits = at + k_open.size();
+    std::size_t end = digits;
+    while (end < pdf.size() && pdf[end] >= '0' && pdf[end] <= '9') ++end;
+    if (end == digits || end >= pdf.size() || pdf[end] != ')' || end - digits > 18) continue;
+    hits.push_back({digits, end - digits, std::stoull(pdf.substr(digits, end - digits))});
+  }
+  std::vector<unsigned long long> values;
+  for (const Hit& h : hits) values.push_back(h.value);
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  for (const Hit& h : hits) {
+    // Distinct positive ids in increasing order: rank <= value, so the rank fits the width.
+    const auto rank = static_cast<unsigned long long>(
+        std::lower_bound(values.begin(), values.end(), h.value) - values.begin() + 1);
+    std::string text = std::to_string(rank);
+    if (text.size() > h.width) continue;
+    text.insert(0, h.width - text.size(), '0');
+    pdf.replace(h.at, h.width, text);
+  }
+  return static_cast<int>(hits.size());
+}
+
+}  // namespace
+
+PdfNormalization normalize_pdf(std::string& pdf) {
+  PdfNormalization n;
+  n.dates = normalize_pdf_dates(pdf);
+  n.node_ids = normalize_pdf_node_ids(pdf);
+  return n;
 }
 
 }  // namespace tptdg::render

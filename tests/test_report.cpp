@@ -380,16 +380,25 @@ TEST_SUITE("report") {
     CHECK(dir.entries() == std::vector<std::string>{"report.html"});
   }
 
-  TEST_CASE("normalize_pdf_dates: fixes both dates in place, same length") {
-    std::string pdf = "%PDF-1.4\n<</CreationDate (D:20261212065218+01'30') /ModDate (D:20261212065219Z)>>";
+  TEST_CASE("normalize_pdf: fixes the dates and renumbers node ids in place, same length") {
+    std::string pdf =
+        "%PDF-1.4\n<</CreationDate (D:20261212065218+01'30') /ModDate (D:20261212065219Z)>>\n"
+        "<</S /TH /ID (node00000319)>> <</S /TD /ID (node00000342)>> <</Names [(node00000319) 1 0 R "
+        "(node00000342) 2 0 R]>> (node7)";
     const std::size_t size = pdf.size();
     ::unsetenv("SOURCE_DATE_EPOCH");
-    CHECK(normalize_pdf_dates(pdf) == 2);
+    const PdfNormalization n = normalize_pdf(pdf);
+    CHECK(n.dates == 2);
+    CHECK(n.node_ids == 5);
     CHECK(pdf.size() == size);
     CHECK(pdf.find("/CreationDate (D:19700101000000+00'00')") != std::string::npos);
     CHECK(pdf.find("/ModDate (D:19700101000000Z)") != std::string::npos);
+    // Ranks, order kept: 7 -> 1, 319 -> 2, 342 -> 3.
+    CHECK(pdf.find("/ID (node00000002)>> <</S /TD /ID (node00000003)") != std::string::npos);
+    CHECK(pdf.find("[(node00000002) 1 0 R (node00000003) 2 0 R]") != std::string::npos);
+    CHECK(pdf.find("(node1)") != std::string::npos);
     ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
-    CHECK(normalize_pdf_dates(pdf) == 2);
+    CHECK(normalize_pdf(pdf).dates == 2);
     CHECK(pdf.find("(D:20231114221320+00'00')") != std::string::npos);
     ::unsetenv("SOURCE_DATE_EPOCH");
   }
@@ -425,6 +434,7 @@ TEST_SUITE("report") {
     REQUIRE(pdf.size() > 10000);
     CHECK(pdf.rfind("%PDF-", 0) == 0);
     CHECK(pdf.find("/CreationDate (D:19700101000000") != std::string::npos);
+    CHECK(pdf.find("(node00000001)") != std::string::npos);  // tagged; structure ids renumbered
     CHECK(read_text(a.html_path) == read_text(b.html_path));
     CHECK(pdf == read_text(b.pdf_path));  // byte-identical once the dates are fixed
 
@@ -512,7 +522,7 @@ TEST_SUITE("report") {
     };
     CHECK(has_error("console.error: something went wrong"));
     CHECK(has_error("undefined_function is not defined"));
-    // Chromium's own console log saw the uncaught error too; it is not counted twice.
+    // Reported once, although both the page and DevTools see it.
     CHECK(std::count_if(check.errors.begin(), check.errors.end(), [](const std::string& e) {
             return e.find("undefined_function") != std::string::npos;
           }) == 1);
@@ -522,15 +532,30 @@ TEST_SUITE("report") {
   TEST_CASE("check_page_in_browser: a request leaving the page is caught") {
     REQUIRE_MESSAGE(chromium_available(), "install Chromium: apt-get install chromium");
     ScratchDir dir;
-    std::ofstream(dir / "external.html")
-        << "<!DOCTYPE html><html><head><title>x</title>"
-        << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:\">"
-        << "</head><body><p>text</p><img alt=\"remote\" src=\"http://127.0.0.1:9/x.png\"></body></html>";
-    const BrowserCheck check = check_page_in_browser(dir / "external.html");
-    INFO(check.summary());
-    CHECK(check.completed);
-    CHECK(!check.ok());
-    CHECK(std::any_of(check.errors.begin(), check.errors.end(),
-                      [](const std::string& e) { return e.find("Content-Security-Policy") != std::string::npos; }));
+    const auto has_error = [](const BrowserCheck& check, const std::string& text) {
+      return std::any_of(check.errors.begin(), check.errors.end(),
+                         [&](const std::string& e) { return e.find(text) != std::string::npos; });
+    };
+    SUBCASE("blocked by the page's Content-Security-Policy") {
+      std::ofstream(dir / "csp.html")
+          << "<!DOCTYPE html><html><head><title>x</title>"
+          << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:\">"
+          << "</head><body><p>text</p><img alt=\"remote\" src=\"http://127.0.0.1:9/x.png\"></body></html>";
+      const BrowserCheck check = check_page_in_browser(dir / "csp.html");
+      INFO(check.summary());
+      CHECK(check.completed);
+      CHECK(!check.ok());
+      CHECK(has_error(check, "Content-Security-Policy"));
+    }
+    SUBCASE("sent (to a closed port on loopback)") {
+      std::ofstream(dir / "open.html")
+          << "<!DOCTYPE html><html><head><title>x</title></head><body><p>text</p>"
+          << "<img alt=\"remote\" src=\"http://127.0.0.1:9/x.png\"></body></html>";
+      const BrowserCheck check = check_page_in_browser(dir / "open.html");
+      INFO(check.summary());
+      CHECK(check.completed);
+      CHECK(!check.ok());
+      CHECK(has_error(check, "request: the page requested http://127.0.0.1:9/x.png"));
+    }
   }
 }

@@ -18,7 +18,7 @@ struct BrowserCheckOptions {
   int window_width = 1000;            ///< viewport width in CSS pixels
   int window_height = 1400;           ///< viewport height in CSS pixels
   std::string screenshot_path;        ///< where to write a PNG of the viewport; empty: none
-  int media_timeout_ms = 3000;        ///< virtual time an element may take to load before it fails
+  int media_timeout_ms = 10000;       ///< how long (real time, after load) an element may take
 };
 
 /// One image, SVG image, video or video poster of the page, and whether it loaded.
@@ -32,11 +32,12 @@ struct CheckedElement {
 /// What the browser saw.
 struct BrowserCheck {
   std::vector<CheckedElement> elements;
-  /// Script errors, console.error calls, failed resources, CSP violations, requests to anything
-  /// but data: URIs, and console messages Chromium logged that no console.log call explains.
+  /// Uncaught exceptions, console.error/assert calls, browser log entries of level error (a
+  /// blocked or failed load), failed resources, CSP violations, and requests for anything but
+  /// the page itself and data: URIs.
   std::vector<std::string> errors;
-  std::vector<std::string> console;  ///< every console message Chromium logged, in order
-  bool completed = false;            ///< the checking script finished within the time budget
+  std::vector<std::string> console;  ///< every console message and log entry, "level: text"
+  bool completed = false;            ///< the probe of the page's elements finished
   std::string screenshot_path;       ///< empty if none was asked for
   double seconds = 0.0;              ///< wall time of the Chromium run
 
@@ -46,10 +47,13 @@ struct BrowserCheck {
   std::string summary() const;
 };
 
-/// Loads a copy of the HTML file `html_path` with a checking script injected first in <head>,
-/// lets it settle (virtual time), reads the script's findings from the dumped DOM and Chromium's
-/// console log, and writes the screenshot if asked. Throws tptdg::Error if the page cannot be
-/// read or Chromium is missing, ChromiumFailure if Chromium fails or times out.
+/// Opens the HTML file `html_path` in headless Chromium driven over the DevTools pipe: a probe
+/// script is injected before the page's own, the check waits for the load event, then for the
+/// probe's promise (each element loads, fails or times out), records console and log events with
+/// their levels and every network request, and takes the screenshot if asked. No virtual time,
+/// so nothing races the browser's decoder threads; every wait is bounded by the Chromium
+/// time-out. Throws tptdg::Error if the file is missing or Chromium is not installed,
+/// ChromiumFailure if Chromium fails or times out.
 BrowserCheck check_page_in_browser(const std::string& html_path,
                                    const BrowserCheckOptions& options = {});
 

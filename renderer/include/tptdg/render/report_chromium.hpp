@@ -24,8 +24,8 @@ struct ChromiumOptions {
   /// Wall-clock limit for one Chromium run, in seconds; past it the whole process group is killed
   /// and ChromiumFailure thrown. Start-up alone takes about 2 s on a 2-core machine.
   double timeout_seconds = 60.0;
-  /// Virtual time the page gets to settle before printing, dumping or screenshotting, in ms.
-  /// Virtual time fast-forwards while the page is idle, so this costs little real time.
+  /// Virtual time the page gets to settle before print_to_pdf() prints, in ms. Virtual time
+  /// fast-forwards while the page is idle, so this costs little real time.
   int virtual_time_budget_ms = 5000;
 };
 
@@ -53,14 +53,23 @@ struct ChromiumRun {
 ChromiumRun run_chromium(const std::vector<std::string>& args, const ChromiumOptions& options = {});
 
 /// Prints the HTML file `html_path` to the PDF file `pdf_path` (A4 unless the page's CSS says
-/// otherwise, no header or footer from Chromium, a document outline from the headings), then
-/// fixes the PDF's dates with normalize_pdf_dates(). Returns the wall time in seconds.
+/// otherwise, no header or footer from Chromium, a document outline from the headings, tagged),
+/// then makes it reproducible with normalize_pdf(). Returns the wall time in seconds.
 double print_to_pdf(const std::string& html_path, const std::string& pdf_path,
                     const ChromiumOptions& options = {});
 
-/// Replaces the digits of every /CreationDate and /ModDate "D:YYYYMMDDHHmmSS" entry with a fixed
-/// date ($SOURCE_DATE_EPOCH if set, else 1970-01-01) and the time zone with UTC, byte for byte
-/// the same length so the cross-reference offsets stay valid. Returns how many it replaced.
-int normalize_pdf_dates(std::string& pdf);
+/// What normalize_pdf() replaced.
+struct PdfNormalization {
+  int dates = 0;     ///< /CreationDate and /ModDate entries
+  int node_ids = 0;  ///< "(nodeNNNNNNNN)" structure-element ids
+};
+
+/// Makes the bytes of a Chromium PDF depend only on the page: the digits of every /CreationDate
+/// and /ModDate "D:YYYYMMDDHHmmSS" become a fixed date ($SOURCE_DATE_EPOCH if set, else
+/// 1970-01-01) in UTC, and the tagged-PDF structure ids "(nodeN)", which are renderer-global DOM
+/// node counters, become their rank among the document's ids (order kept, so the sorted /IDTree
+/// stays sorted). Every replacement has the original's length, so the cross-reference offsets
+/// stay valid.
+PdfNormalization normalize_pdf(std::string& pdf);
 
 }  // namespace tptdg::render

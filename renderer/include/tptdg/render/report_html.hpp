@@ -16,6 +16,10 @@ std::string html_escape(std::string_view text);
 /// Standard base64 (RFC 4648, with padding) of `bytes`.
 std::string base64_encode(std::string_view bytes);
 
+/// The bytes encoded in base64 `text` (padding optional); throws tptdg::Error on a character
+/// outside the alphabet.
+std::string base64_decode(std::string_view text);
+
 /// A data: URI of `bytes` with the media type `mime`, e.g. "data:image/png;base64,iVBO...".
 std::string data_uri(std::string_view mime, std::string_view bytes);
 
