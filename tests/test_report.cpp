@@ -7,11 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
-#include <regex>
 #include <set>
 #include <string>
 
@@ -39,8 +40,8 @@ std::string error_of(const std::function<void()>& f) {
   return "(no tptdg::Error)";
 }
 
-// The values of every `name="..."` attribute in `html` (std::regex recurses per character and
-// overflows the stack on megabytes of base64, so this scans by hand).
+// The values of every `name="..."` attribute in `html` (by hand: std::regex recurses per
+// character and overflows the stack on megabytes of base64).
 std::vector<std::string> attribute_values(const std::string& html, const std::string& name) {
   std::vector<std::string> values;
   const std::string key = name + "=\"";
@@ -419,6 +420,7 @@ TEST_SUITE("report") {
   TEST_CASE("write_report: HTML and PDF of the same content, deterministic") {
     REQUIRE_MESSAGE(chromium_available(), "install Chromium: apt-get install chromium");
     ScratchDir dir;
+    ::unsetenv("SOURCE_DATE_EPOCH");  // the PDF dates become 1970-01-01
     const ReportModel model = two_section_model();
     fs::create_directory(dir / "a");
     fs::create_directory(dir / "b");
@@ -441,9 +443,9 @@ TEST_SUITE("report") {
     if (have_tool("pdfinfo") && have_tool("pdftotext")) {
       REQUIRE(shell("pdfinfo '" + a.pdf_path + "' > '" + (dir / "info.txt") + "'") == 0);
       const std::string info = read_text(dir / "info.txt");
-      std::smatch pages;
-      REQUIRE(std::regex_search(info, pages, std::regex(R"(Pages:\s+(\d+))")));
-      const int n = std::stoi(pages[1]);
+      const std::size_t pages = info.find("Pages:");
+      REQUIRE(pages != std::string::npos);
+      const int n = std::stoi(info.substr(pages + 6));
       CHECK(n >= 2);  // a page at least per section
       CHECK(n <= 8);
       CHECK(info.find("A4") != std::string::npos);
