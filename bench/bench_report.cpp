@@ -21,9 +21,12 @@ const ReportModel& model(int video) {
   static const ReportModel small = report_fixtures::two_section_model();
   static const ReportModel large = [] {
     ReportModel m = report_fixtures::two_section_model();
-    const std::string path = (std::filesystem::temp_directory_path() / "tptdg-bench-720p.mp4").string();
-    if (report_fixtures::shell("ffmpeg -nostdin -loglevel error -y -f lavfi -i testsrc2=size=1280x720:rate=30 "
-                               "-frames:v 150 -c:v libx264 -preset veryfast -pix_fmt yuv420p '" + path + "'") != 0) {
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "tptdg-bench-720p.mp4").string();
+    if (report_fixtures::shell(
+            "ffmpeg -nostdin -loglevel error -y -f lavfi -i testsrc2=size=1280x720:rate=30 "
+            "-frames:v 150 -c:v libx264 -preset veryfast -pix_fmt yuv420p '" +
+            path + "'") != 0) {
       throw std::runtime_error("ffmpeg failed");
     }
     const auto mp4 = report_fixtures::read_bytes(path);
@@ -37,7 +40,9 @@ const ReportModel& model(int video) {
   return video == 0 ? small : large;
 }
 
-std::size_t html_bytes(const ReportModel& m) { return render_report_html(m, builtin_report_templates()).size(); }
+std::size_t html_bytes(const ReportModel& m) {
+  return render_report_html(m, builtin_report_templates()).size();
+}
 
 void BM_render_html(benchmark::State& state) {
   const ReportModel& m = model(static_cast<int>(state.range(0)));
@@ -53,9 +58,15 @@ void BM_write_report_html_pdf(benchmark::State& state) {
   double chromium = 0;
   for (auto _ : state) chromium += write_report(m, "", dir.path).chromium_seconds;
   state.counters["chromium_s"] = chromium / static_cast<double>(state.iterations());
-  state.counters["pdf_kB"] = static_cast<double>(std::filesystem::file_size(dir / "report.pdf")) / 1e3;
+  state.counters["pdf_kB"] =
+      static_cast<double>(std::filesystem::file_size(dir / "report.pdf")) / 1e3;
 }
-BENCHMARK(BM_write_report_html_pdf)->Arg(0)->Arg(1)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_write_report_html_pdf)
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(3)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 void BM_check_page(benchmark::State& state) {
   const ReportModel& m = model(static_cast<int>(state.range(0)));
@@ -68,6 +79,11 @@ void BM_check_page(benchmark::State& state) {
     if (!check.ok()) state.SkipWithError(check.summary().c_str());
   }
 }
-BENCHMARK(BM_check_page)->Arg(0)->Arg(1)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_check_page)
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(3)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -129,8 +129,9 @@ Fields page_fields(const ReportModel& model, const std::string& stylesheet) {
       const ReportFigure& figure = section.figures[k];
       const std::string what = "figure " + std::to_string(k + 1) + " of " + where;
       if (figure.svg.empty() == figure.png.empty()) {
-        throw Error(what + (figure.svg.empty() ? " has neither SVG nor PNG content"
-                                               : " has both SVG and PNG content") +
+        throw Error(what +
+                    (figure.svg.empty() ? " has neither SVG nor PNG content"
+                                        : " has both SVG and PNG content") +
                     "; make it with svg_figure() or png_figure()");
       }
       if (figure.alt.empty()) {
@@ -218,7 +219,8 @@ void check_output_directory(const std::string& out_dir) {
   std::error_code ec;
   if (out_dir.empty()) throw Error("no output directory given; pass one with -o DIR");
   if (!fs::is_directory(out_dir, ec)) {
-    throw Error("output directory '" + out_dir + "' does not exist; create it or choose another -o");
+    throw Error("output directory '" + out_dir +
+                "' does not exist; create it or choose another -o");
   }
   if (::access(out_dir.c_str(), W_OK | X_OK) != 0) {
     throw Error("output directory '" + out_dir + "' is not writable; choose another -o");
@@ -296,7 +298,9 @@ std::string render_report_html(const ReportModel& model, const ReportTemplates& 
   // mstch's own escaping also turns '/' into "&#x2F;" ("m&#x2F;s"); ours escapes only what HTML
   // needs. The hook is global to mstch, which nothing else in the process uses; set it once.
   static std::once_flag escape_once;
-  std::call_once(escape_once, [] { mstch::config::escape = [](const std::string& s) { return html_escape(s); }; });
+  std::call_once(escape_once, [] {
+    mstch::config::escape = [](const std::string& s) { return html_escape(s); };
+  });
   check_report_templates(templates);
   Fields page = page_fields(model, templates.files.at(k_stylesheet));
   std::map<std::string, std::string> partials;

@@ -109,7 +109,9 @@ std::string console_text(const json& args) {
   return text;
 }
 
-std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+std::string first_line(const std::string& text) {
+  return text.substr(0, text.find('\n'));
+}
 
 }  // namespace
 
@@ -120,7 +122,8 @@ bool BrowserCheck::ok() const {
 
 std::string BrowserCheck::summary() const {
   if (!completed) {
-    return "the check did not complete: " + (errors.empty() ? std::string("no error recorded") : errors.front());
+    return "the check did not complete: " +
+           (errors.empty() ? std::string("no error recorded") : errors.front());
   }
   std::map<std::string, int> loaded;
   int failed = 0;
@@ -133,7 +136,8 @@ std::string BrowserCheck::summary() const {
     }
   }
   std::string counts;
-  for (const auto& [kind, n] : loaded) counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + kind;
+  for (const auto& [kind, n] : loaded)
+    counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + kind;
   std::string line = (counts.empty() ? "nothing" : counts) + " loaded";
   if (failed > 0) line += "; " + std::to_string(failed) + " failed, first: " + first_failure;
   if (errors.empty()) {
@@ -144,7 +148,8 @@ std::string BrowserCheck::summary() const {
   return line;
 }
 
-BrowserCheck check_page_in_browser(const std::string& html_path, const BrowserCheckOptions& options) {
+BrowserCheck check_page_in_browser(const std::string& html_path,
+                                   const BrowserCheckOptions& options) {
   std::error_code ec;
   if (!fs::is_regular_file(html_path, ec)) {
     throw Error("cannot check '" + html_path + "': no such file; write the report first");
@@ -152,13 +157,15 @@ BrowserCheck check_page_in_browser(const std::string& html_path, const BrowserCh
   if (options.window_width < 1 || options.window_height < 1 || options.window_width > 16384 ||
       options.window_height > 16384) {
     throw Error("browser check window " + std::to_string(options.window_width) + "x" +
-                std::to_string(options.window_height) + " is out of range; use 1 to 16384 pixels a side");
+                std::to_string(options.window_height) +
+                " is out of range; use 1 to 16384 pixels a side");
   }
   const std::string url = detail::file_url(html_path);
-  detail::DevToolsSession session(
-      options.chromium, {"--window-size=" + std::to_string(options.window_width) + "," +
-                             std::to_string(options.window_height)});
-  for (const char* domain : {"Page.enable", "Runtime.enable", "Log.enable", "Network.enable"}) session.call(domain);
+  detail::DevToolsSession session(options.chromium,
+                                  {"--window-size=" + std::to_string(options.window_width) + "," +
+                                   std::to_string(options.window_height)});
+  for (const char* domain : {"Page.enable", "Runtime.enable", "Log.enable", "Network.enable"})
+    session.call(domain);
   session.call("Emulation.setDeviceMetricsOverride", {{"width", options.window_width},
                                                       {"height", options.window_height},
                                                       {"deviceScaleFactor", 1},
@@ -166,37 +173,44 @@ BrowserCheck check_page_in_browser(const std::string& html_path, const BrowserCh
   session.call("Page.addScriptToEvaluateOnNewDocument", {{"source", k_check_script}});
   const json navigation = session.call("Page.navigate", {{"url", url}});
   if (navigation.contains("errorText")) {
-    throw ChromiumFailure("Chromium could not open '" + html_path + "': " + navigation["errorText"].get<std::string>());
+    throw ChromiumFailure("Chromium could not open '" + html_path +
+                          "': " + navigation["errorText"].get<std::string>());
   }
   session.wait_for_event("Page.loadEventFired");
 
   BrowserCheck check;
   const json evaluated = session.call(
-      "Runtime.evaluate", {{"expression", "window.__tptdgProbe(" + std::to_string(options.media_timeout_ms) + ")"},
-                           {"awaitPromise", true},
-                           {"returnByValue", true}});
+      "Runtime.evaluate",
+      {{"expression", "window.__tptdgProbe(" + std::to_string(options.media_timeout_ms) + ")"},
+       {"awaitPromise", true},
+       {"returnByValue", true}});
   if (evaluated.contains("exceptionDetails")) {
     const json& details = evaluated["exceptionDetails"];
-    check.errors.push_back("the checking script failed: " +
-                           first_line(details.contains("exception")
-                                          ? details["exception"].value("description", details.value("text", "?"))
-                                          : details.value("text", "?")));
+    check.errors.push_back(
+        "the checking script failed: " +
+        first_line(details.contains("exception")
+                       ? details["exception"].value("description", details.value("text", "?"))
+                       : details.value("text", "?")));
   } else {
     const json value = evaluated.value("result", json::object()).value("value", json::object());
     check.completed = value.contains("elements");
     for (const auto& e : value.value("elements", json::array())) {
-      check.elements.push_back({e.value("kind", ""), e.value("label", ""), e.value("loaded", false), e.value("detail", "")});
+      check.elements.push_back({e.value("kind", ""), e.value("label", ""), e.value("loaded", false),
+                                e.value("detail", "")});
     }
-    for (const auto& e : value.value("errors", json::array())) check.errors.push_back(e.get<std::string>());
+    for (const auto& e : value.value("errors", json::array()))
+      check.errors.push_back(e.get<std::string>());
   }
 
   if (!options.screenshot_path.empty()) {
-    const json shot = session.call("Page.captureScreenshot", {{"format", "png"}, {"fromSurface", true}});
+    const json shot =
+        session.call("Page.captureScreenshot", {{"format", "png"}, {"fromSurface", true}});
     const std::string png = base64_decode(shot.value("data", ""));
     try {
       detail::write_whole_file(options.screenshot_path, png);
     } catch (const Error&) {
-      throw Error("cannot write the screenshot '" + options.screenshot_path + "'; choose another path");
+      throw Error("cannot write the screenshot '" + options.screenshot_path +
+                  "'; choose another path");
     }
     check.screenshot_path = options.screenshot_path;
   }
@@ -210,12 +224,14 @@ BrowserCheck check_page_in_browser(const std::string& html_path, const BrowserCh
       const std::string type = params.value("type", "log");
       const std::string text = console_text(params.value("args", json::array()));
       check.console.push_back(type + ": " + text);
-      if (type == "error" || type == "assert") check.errors.push_back("console." + type + ": " + text);
+      if (type == "error" || type == "assert")
+        check.errors.push_back("console." + type + ": " + text);
     } else if (method == "Runtime.exceptionThrown") {
       const json details = params.value("exceptionDetails", json::object());
-      const std::string text = details.contains("exception")
-                                   ? details["exception"].value("description", details.value("text", "?"))
-                                   : details.value("text", "?");
+      const std::string text =
+          details.contains("exception")
+              ? details["exception"].value("description", details.value("text", "?"))
+              : details.value("text", "?");
       check.console.push_back("exception: " + first_line(text));
       check.errors.push_back("script: " + first_line(text) + " (line " +
                              std::to_string(details.value("lineNumber", -1) + 1) + ")");

@@ -233,10 +233,10 @@ ChromiumRun run_chromium(const std::vector<std::string>& args, const ChromiumOpt
   run.out = detail::read_whole_file(scratch.path() + "/stdout");
   run.err = detail::read_whole_file(scratch.path() + "/stderr");
   if (!finished) {
-    throw ChromiumFailure("Chromium did not finish within " +
-                          detail::seconds_text(options.timeout_seconds) +
-                          " s and was killed; raise the time-out or check the page (last log line: " +
-                          detail::last_log_line(run.err) + ")");
+    throw ChromiumFailure(
+        "Chromium did not finish within " + detail::seconds_text(options.timeout_seconds) +
+        " s and was killed; raise the time-out or check the page (last log line: " +
+        detail::last_log_line(run.err) + ")");
   }
   if (status != 0) {
     throw ChromiumFailure("Chromium exited with status " + std::to_string(status) + ": " +
@@ -249,11 +249,11 @@ double print_to_pdf(const std::string& html_path, const std::string& pdf_path,
                     const ChromiumOptions& options) {
   std::error_code ec;
   fs::remove(pdf_path, ec);
-  const ChromiumRun run = run_chromium(
-      {"--no-pdf-header-footer", "--generate-pdf-document-outline",
-       "--virtual-time-budget=" + std::to_string(options.virtual_time_budget_ms),
-       "--print-to-pdf=" + pdf_path, detail::file_url(html_path)},
-      options);
+  const ChromiumRun run =
+      run_chromium({"--no-pdf-header-footer", "--generate-pdf-document-outline",
+                    "--virtual-time-budget=" + std::to_string(options.virtual_time_budget_ms),
+                    "--print-to-pdf=" + pdf_path, detail::file_url(html_path)},
+                   options);
   if (!fs::is_regular_file(pdf_path, ec) || fs::file_size(pdf_path, ec) == 0) {
     throw ChromiumFailure("Chromium wrote no PDF for '" + html_path +
                           "': " + detail::last_log_line(run.err));

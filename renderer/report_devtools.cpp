@@ -18,7 +18,8 @@ DevToolsSession::DevToolsSession(const ChromiumOptions& options,
     : options_(options), scratch_("tptdg-devtools-") {
   int pair[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0) {
-    throw ChromiumFailure(std::string("cannot create the DevTools socket: ") + std::strerror(errno));
+    throw ChromiumFailure(std::string("cannot create the DevTools socket: ") +
+                          std::strerror(errno));
   }
   socket_ = pair[0];
   // Chromium reads commands from fd 3 and writes replies to fd 4; both are the child's end of
@@ -28,7 +29,8 @@ DevToolsSession::DevToolsSession(const ChromiumOptions& options,
   ::close(pair[1]);
   if (child_end < 0) {
     ::close(socket_);
-    throw ChromiumFailure(std::string("cannot set up the DevTools socket: ") + std::strerror(errno));
+    throw ChromiumFailure(std::string("cannot set up the DevTools socket: ") +
+                          std::strerror(errno));
   }
   std::vector<std::string> args = flags;
   args.push_back("--remote-debugging-pipe");
@@ -98,14 +100,16 @@ nlohmann::json DevToolsSession::read_message() {
       if (message.is_discarded()) fail("sent a DevTools message that is not JSON");
       return message;
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline_ - Clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline_ - Clock::now());
     if (left.count() <= 0) {
       fail("did not finish within " + seconds_text(options_.timeout_seconds) +
            " s and was killed; raise the time-out or check the page");
     }
     pollfd p{socket_, POLLIN, 0};
     const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
-    if (ready < 0 && errno != EINTR) fail(std::string("DevTools socket failed: ") + std::strerror(errno));
+    if (ready < 0 && errno != EINTR)
+      fail(std::string("DevTools socket failed: ") + std::strerror(errno));
     if (ready <= 0) continue;
     char chunk[65536];
     const ssize_t n = ::recv(socket_, chunk, sizeof chunk, 0);
@@ -139,7 +143,8 @@ nlohmann::json DevToolsSession::call(const std::string& method, nlohmann::json p
     if (message.contains("id")) {
       if (message["id"] != id) continue;
       if (message.contains("error")) {
-        fail("refused " + method + ": " + message["error"].value("message", message["error"].dump()));
+        fail("refused " + method + ": " +
+             message["error"].value("message", message["error"].dump()));
       }
       return message.value("result", nlohmann::json::object());
     }
@@ -163,7 +168,8 @@ nlohmann::json DevToolsSession::wait_for_event(const std::string& method) {
 
 void DevToolsSession::close() {
   if (closed_) return;
-  nlohmann::json command{{"id", next_id_++}, {"method", "Browser.close"}, {"params", nlohmann::json::object()}};
+  nlohmann::json command{
+      {"id", next_id_++}, {"method", "Browser.close"}, {"params", nlohmann::json::object()}};
   std::string bytes = command.dump();
   bytes.push_back('\0');
   const ssize_t ignored = ::send(socket_, bytes.data(), bytes.size(), MSG_NOSIGNAL);

@@ -7,7 +7,9 @@
 namespace tptdg::render {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f';
+}
 
 bool starts_with(std::string_view text, std::size_t at, std::string_view prefix) {
   return text.size() >= at + prefix.size() && text.compare(at, prefix.size(), prefix) == 0;
@@ -201,7 +203,8 @@ class SvgRewriter {
   std::string rewrite_value(std::string_view name, std::string_view value) {
     if (name == "id") return value.empty() ? std::string() : prefix_ + std::string(value);
     if (name == "href" || local_name(name) == "href") {
-      if (!value.empty() && value.front() == '#') return "#" + prefix_ + std::string(value.substr(1));
+      if (!value.empty() && value.front() == '#')
+        return "#" + prefix_ + std::string(value.substr(1));
       if (starts_with_nocase(value, 0, "data:")) return std::string(value);
       fail("refers to '" + std::string(value.substr(0, 80)) + "' in " + std::string(name));
     }
@@ -265,12 +268,23 @@ std::string html_escape(std::string_view text) {
   out.reserve(text.size() + text.size() / 8);
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -282,7 +296,9 @@ std::string base64_encode(std::string_view bytes) {
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   std::size_t i = 0;
-  const auto byte = [&](std::size_t k) { return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[k])); };
+  const auto byte = [&](std::size_t k) {
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[k]));
+  };
   for (; i + 3 <= bytes.size(); i += 3) {
     const std::uint32_t v = byte(i) << 16 | byte(i + 1) << 8 | byte(i + 2);
     out += k_alphabet[v >> 18];
@@ -307,13 +323,20 @@ std::string base64_decode(std::string_view text) {
   int count = 0;
   for (const char c : text) {
     int v;
-    if (c >= 'A' && c <= 'Z') v = c - 'A';
-    else if (c >= 'a' && c <= 'z') v = c - 'a' + 26;
-    else if (c >= '0' && c <= '9') v = c - '0' + 52;
-    else if (c == '+') v = 62;
-    else if (c == '/') v = 63;
-    else if (c == '=') break;
-    else throw Error("base64 text has the character '" + std::string(1, c) + "'; pass valid base64");
+    if (c >= 'A' && c <= 'Z')
+      v = c - 'A';
+    else if (c >= 'a' && c <= 'z')
+      v = c - 'a' + 26;
+    else if (c >= '0' && c <= '9')
+      v = c - '0' + 52;
+    else if (c == '+')
+      v = 62;
+    else if (c == '/')
+      v = 63;
+    else if (c == '=')
+      break;
+    else
+      throw Error("base64 text has the character '" + std::string(1, c) + "'; pass valid base64");
     bits = bits << 6 | static_cast<std::uint32_t>(v);
     if (++count == 4) {
       out += static_cast<char>(bits >> 16);

@@ -16,7 +16,8 @@ std::string trim(const std::string& s) {
 }
 
 int line_at(const std::string& text, std::size_t pos, std::size_t& counted_to, int& line) {
-  for (; counted_to < pos && counted_to < text.size(); ++counted_to) line += text[counted_to] == '\n';
+  for (; counted_to < pos && counted_to < text.size(); ++counted_to)
+    line += text[counted_to] == '\n';
   return line;
 }
 
@@ -28,12 +29,18 @@ std::string tag_text(const Tag& tag) {
 
 const char* kind_name(NameKind kind) {
   switch (kind) {
-    case NameKind::text: return "text";
-    case NameKind::markup: return "markup";
-    case NameKind::flag: return "a flag";
-    case NameKind::number: return "a number";
-    case NameKind::map: return "an object";
-    case NameKind::list: return "a list";
+    case NameKind::text:
+      return "text";
+    case NameKind::markup:
+      return "markup";
+    case NameKind::flag:
+      return "a flag";
+    case NameKind::number:
+      return "a number";
+    case NameKind::map:
+      return "an object";
+    case NameKind::list:
+      return "a list";
   }
   return "?";
 }
@@ -43,7 +50,7 @@ const char* kind_name(NameKind kind) {
 struct Frame {
   const Schema* schema = nullptr;  // null for a scalar frame
   NameKind scalar = NameKind::text;
-  std::string section;             // the name that opened it, empty for the root
+  std::string section;  // the name that opened it, empty for the root
   std::string file;
   int line = 0;
 };
@@ -62,12 +69,21 @@ class Checker {
       const std::string where = "template '" + file + "' line " + std::to_string(tag.line);
       switch (tag.type) {
         case 0:
-        case '&': check_variable(tag, where, stack); break;
+        case '&':
+          check_variable(tag, where, stack);
+          break;
         case '#':
-        case '^': open_section(tag, where, file, stack); break;
-        case '/': close_section(tag, where, stack, base); break;
-        case '>': include(tag, where, stack); break;
-        default: break;
+        case '^':
+          open_section(tag, where, file, stack);
+          break;
+        case '/':
+          close_section(tag, where, stack, base);
+          break;
+        case '>':
+          include(tag, where, stack);
+          break;
+        default:
+          break;
       }
     }
     if (stack.size() > base) {
@@ -85,7 +101,8 @@ class Checker {
     std::vector<std::string> parts;
     for (std::size_t start = 0;;) {
       const std::size_t dot = name.find('.', start);
-      parts.push_back(name.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+      parts.push_back(
+          name.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
       if (dot == std::string::npos) break;
       start = dot + 1;
     }
@@ -210,8 +227,9 @@ std::vector<Tag> scan_tags(const std::string& text, const std::string& file) {
     // "{{=<% %>=}}": the body ends with '=' before the closing delimiter.
     if (!triple && body < text.size() && text[body] == '=') end = text.find("=" + close, body + 1);
     if (end == std::string::npos) {
-      throw Error("template '" + file + "' line " + std::to_string(tag_line) + " opens a tag with '" +
-                  open + "' that is never closed with '" + close + "'; close it or remove it");
+      throw Error("template '" + file + "' line " + std::to_string(tag_line) +
+                  " opens a tag with '" + open + "' that is never closed with '" + close +
+                  "'; close it or remove it");
     }
     std::string inner = text.substr(body, end - body);
     pos = end + this_close.size();

@@ -126,10 +126,13 @@ inline const Bytes& test_mp4() {
   static const Bytes mp4 = [] {
     const std::string path = std::filesystem::temp_directory_path() /
                              ("tptdg-test-" + std::to_string(::getpid()) + ".mp4");
-    const int rc = shell("ffmpeg -nostdin -loglevel error -y -f lavfi -i testsrc2=size=320x240:rate=10 "
-                         "-frames:v 20 -c:v libx264 -pix_fmt yuv420p -movflags +faststart '" +
-                         path + "'");
-    if (rc != 0) throw std::runtime_error("ffmpeg could not make the test video (status " + std::to_string(rc) + ")");
+    const int rc = shell(
+        "ffmpeg -nostdin -loglevel error -y -f lavfi -i testsrc2=size=320x240:rate=10 "
+        "-frames:v 20 -c:v libx264 -pix_fmt yuv420p -movflags +faststart '" +
+        path + "'");
+    if (rc != 0)
+      throw std::runtime_error("ffmpeg could not make the test video (status " +
+                               std::to_string(rc) + ")");
     Bytes bytes = read_bytes(path);
     std::filesystem::remove(path);
     return bytes;
@@ -176,7 +179,8 @@ inline tptdg::render::ReportModel two_section_model() {
 struct ScratchDir {
   std::string path;
   ScratchDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "tptdg-report-test-XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "tptdg-report-test-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
     path = pattern;
   }
@@ -187,7 +191,8 @@ struct ScratchDir {
   std::string operator/(const std::string& name) const { return path + "/" + name; }
   std::vector<std::string> entries() const {
     std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(path)) names.push_back(e.path().filename().string());
+    for (const auto& e : std::filesystem::directory_iterator(path))
+      names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
   }

@@ -54,7 +54,9 @@ std::vector<std::string> attribute_values(const std::string& html, const std::st
   return values;
 }
 
-std::vector<std::string> ids_in(const std::string& html) { return attribute_values(html, "id"); }
+std::vector<std::string> ids_in(const std::string& html) {
+  return attribute_values(html, "id");
+}
 
 // Every local reference: href="#x", xlink:href="#x", url(#x).
 std::vector<std::string> references_in(const std::string& html) {
@@ -63,7 +65,8 @@ std::vector<std::string> references_in(const std::string& html) {
     const std::string k = key;
     for (std::size_t at = html.find(k); at != std::string::npos; at = html.find(k, at + 1)) {
       const std::size_t start = at + k.size();
-      refs.push_back(html.substr(start, html.find_first_of(k[0] == 'u' ? ")" : "\"", start) - start));
+      refs.push_back(
+          html.substr(start, html.find_first_of(k[0] == 'u' ? ")" : "\"", start) - start));
     }
   }
   return refs;
@@ -80,7 +83,8 @@ void write_templates(const std::string& dir, const std::string& file, const std:
   fs::create_directories(dir);
   for (const auto& e : fs::directory_iterator(k_templates)) {
     if (e.path().extension() == ".md") continue;
-    fs::copy_file(e.path(), fs::path(dir) / e.path().filename(), fs::copy_options::overwrite_existing);
+    fs::copy_file(e.path(), fs::path(dir) / e.path().filename(),
+                  fs::copy_options::overwrite_existing);
   }
   if (text.empty()) {
     fs::remove(fs::path(dir) / file);
@@ -106,7 +110,8 @@ std::string error_as_nobody(const std::function<void()>& f) {
   ::close(fds[1]);
   std::string message;
   char buffer[512];
-  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;) message.append(buffer, static_cast<std::size_t>(n));
+  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;)
+    message.append(buffer, static_cast<std::size_t>(n));
   ::close(fds[0]);
   int status = 0;
   ::waitpid(pid, &status, 0);
@@ -115,7 +120,9 @@ std::string error_as_nobody(const std::function<void()>& f) {
   return message;
 }
 
-bool have_tool(const std::string& name) { return shell("command -v " + name + " > /dev/null 2>&1") == 0; }
+bool have_tool(const std::string& name) {
+  return shell("command -v " + name + " > /dev/null 2>&1") == 0;
+}
 
 }  // namespace
 
@@ -139,13 +146,15 @@ TEST_SUITE("report") {
 
   TEST_CASE("inline_svg: drops the prolog and prefixes every id and reference") {
     const std::string svg =
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!DOCTYPE svg PUBLIC \"-//W3C//DTD SVG 1.1//EN\" "
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!DOCTYPE svg PUBLIC \"-//W3C//DTD SVG "
+        "1.1//EN\" "
         "\"http://www.w3.org/Graphics/SVG/1.1/DTD/svg11.dtd\" [ <!ENTITY x \"y\"> ]>\n<!-- c -->\n"
         "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
         "width=\"10pt\" height=\"10pt\" viewBox=\"0 0 10 10\">"
         "<defs><g id=\"glyph0-1\"><path d=\"M 0 0\"/></g><clipPath id='clip1'><rect/></clipPath>"
         "<style>.a { fill: url(#grad) }</style></defs>"
-        "<use xlink:href=\"#glyph0-1\" x=\"1\"/><g clip-path=\"url(#clip1)\" style=\"fill:url('#grad')\">"
+        "<use xlink:href=\"#glyph0-1\" x=\"1\"/><g clip-path=\"url(#clip1)\" "
+        "style=\"fill:url('#grad')\">"
         "<image href=\"data:image/png;base64,AAAA\"/></g><g aria-labelledby=\"t1 t2\"/></svg>\n";
     const std::string out = inline_svg(svg, "f7-", "figure 1");
     CHECK(out.rfind("<svg ", 0) == 0);
@@ -159,7 +168,8 @@ TEST_SUITE("report") {
     CHECK(out.find("url('#f7-grad')") != std::string::npos);
     CHECK(out.find("aria-labelledby=\"f7-t1 f7-t2\"") != std::string::npos);
     CHECK(out.find("href=\"data:image/png;base64,AAAA\"") != std::string::npos);
-    CHECK(out.find("xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);  // not a reference
+    CHECK(out.find("xmlns=\"http://www.w3.org/2000/svg\"") !=
+          std::string::npos);  // not a reference
 
     SUBCASE("a real Cairo SVG keeps its structure") {
       const std::string cairo = cairo_svg(0.3, "Label", true);
@@ -170,12 +180,15 @@ TEST_SUITE("report") {
       CHECK(!ids_in(inlined).empty());
     }
     SUBCASE("bad documents are errors naming the figure") {
-      CHECK(error_of([] { inline_svg("<html></html>", "p", "figure 2 of section 1"); })
-                .find("figure 2 of section 1 is not an SVG document") != std::string::npos);
-      CHECK(error_of([] { inline_svg("<svg><image href=\"http://x/y.png\"/></svg>", "p", "fig"); })
-                .find("refers to 'http://x/y.png'") != std::string::npos);
-      CHECK(error_of([] { inline_svg("<svg><g fill=\"url(other.svg#a)\"/></svg>", "p", "fig"); })
-                .find("refers to 'url(other.svg#a)'") != std::string::npos);
+      CHECK(error_of([] {
+              inline_svg("<html></html>", "p", "figure 2 of section 1");
+            }).find("figure 2 of section 1 is not an SVG document") != std::string::npos);
+      CHECK(error_of([] {
+              inline_svg("<svg><image href=\"http://x/y.png\"/></svg>", "p", "fig");
+            }).find("refers to 'http://x/y.png'") != std::string::npos);
+      CHECK(error_of([] {
+              inline_svg("<svg><g fill=\"url(other.svg#a)\"/></svg>", "p", "fig");
+            }).find("refers to 'url(other.svg#a)'") != std::string::npos);
       CHECK(error_of([] { inline_svg("<svg><g fill=\"red", "p", "fig"); }).find("unterminated") !=
             std::string::npos);
     }
@@ -186,11 +199,13 @@ TEST_SUITE("report") {
     const PixelSize size = png_size(as_chars(png), "p");
     CHECK(size.width == 37);
     CHECK(size.height == 21);
-    CHECK(error_of([] { png_size("GIF89a....................", "the poster"); })
-              .find("the poster is not a PNG file") != std::string::npos);
+    CHECK(error_of([] {
+            png_size("GIF89a....................", "the poster");
+          }).find("the poster is not a PNG file") != std::string::npos);
     check_mp4(as_chars(test_mp4()), "v");
-    CHECK(error_of([] { check_mp4("not a video at all", "the video"); }).find("is not an MP4 file") !=
-          std::string::npos);
+    CHECK(error_of([] {
+            check_mp4("not a video at all", "the video");
+          }).find("is not an MP4 file") != std::string::npos);
   }
 
   TEST_CASE("render_report_html: every table value appears and text is escaped") {
@@ -201,12 +216,14 @@ TEST_SUITE("report") {
       for (const ReportTable* table : {&section.parameters, &section.solution}) {
         for (const auto& row : table->rows) {
           INFO("row: " << row.label);
-          CHECK(html.find("<th scope=\"row\">" + html_escape(row.label) + "</th><td class=\"num\">" +
-                          html_escape(row.value) + "</td><td class=\"unit\">" +
-                          html_escape(row.unit) + "</td>") != std::string::npos);
+          CHECK(html.find("<th scope=\"row\">" + html_escape(row.label) +
+                          "</th><td class=\"num\">" + html_escape(row.value) +
+                          "</td><td class=\"unit\">" + html_escape(row.unit) + "</td>") !=
+                std::string::npos);
         }
       }
-      for (const auto& figure : section.figures) CHECK(html.find(html_escape(figure.caption)) != std::string::npos);
+      for (const auto& figure : section.figures)
+        CHECK(html.find(html_escape(figure.caption)) != std::string::npos);
     }
     // Text is escaped (mstch writes '/' as &#x2F; too), never inserted raw.
     CHECK(html.find("<b>") == std::string::npos);
@@ -267,22 +284,30 @@ TEST_SUITE("report") {
     ReportModel model = two_section_model();
     SUBCASE("no title") {
       model.title.clear();
-      CHECK(error_of([&] { render_report_html(model, builtin_report_templates()); }).find("no title") != std::string::npos);
+      CHECK(error_of([&] {
+              render_report_html(model, builtin_report_templates());
+            }).find("no title") != std::string::npos);
     }
     SUBCASE("a figure with both kinds of content") {
       model.sections[1].figures[0].png = cairo_png(4, 4, 0, "");
-      CHECK(error_of([&] { render_report_html(model, builtin_report_templates()); })
-                .find("figure 1 of section 2 ('Ellipse target <b>') has both SVG and PNG content") != std::string::npos);
+      CHECK(error_of([&] {
+              render_report_html(model, builtin_report_templates());
+            }).find("figure 1 of section 2 ('Ellipse target <b>') has both SVG and PNG content") !=
+            std::string::npos);
     }
     SUBCASE("a figure without alt text") {
       model.sections[0].figures[2].alt.clear();
-      CHECK(error_of([&] { render_report_html(model, builtin_report_templates()); })
-                .find("figure 3 of section 1 ('Circle target') has no alt text") != std::string::npos);
+      CHECK(error_of([&] {
+              render_report_html(model, builtin_report_templates());
+            }).find("figure 3 of section 1 ('Circle target') has no alt text") !=
+            std::string::npos);
     }
     SUBCASE("a video that is not an MP4") {
       model.sections[0].video->mp4 = cairo_png(4, 4, 0, "");
-      const std::string message = error_of([&] { render_report_html(model, builtin_report_templates()); });
-      CHECK(message.find("the video of section 1 ('Circle target') is not an MP4 file") != std::string::npos);
+      const std::string message =
+          error_of([&] { render_report_html(model, builtin_report_templates()); });
+      CHECK(message.find("the video of section 1 ('Circle target') is not an MP4 file") !=
+            std::string::npos);
       CHECK(message.find('\n') == std::string::npos);
     }
   }
@@ -292,16 +317,20 @@ TEST_SUITE("report") {
     const std::string templates = dir / "templates";
     write_templates(templates, "section.mustache",
                     "<section>\n{{#figures}}{{>figure}}{{/figures}}\n<p>{{foo}}</p>\n</section>\n");
-    const std::string message = error_of([&] { check_report_templates(load_report_templates(templates)); });
-    CHECK(message.find("template 'section.mustache' line 3 uses {{foo}}, which the report does not provide; "
-                       "the available names are ") == 0);
+    const std::string message =
+        error_of([&] { check_report_templates(load_report_templates(templates)); });
+    CHECK(message.find(
+              "template 'section.mustache' line 3 uses {{foo}}, which the report does not provide; "
+              "the available names are ") == 0);
     CHECK(message.find("heading") != std::string::npos);  // names of the section context
     CHECK(message.find("title") != std::string::npos);    // and of the page around it
     CHECK(message.find('\n') == std::string::npos);
     // write_report stops before writing anything.
     const std::string out = dir / "out";
     fs::create_directory(out);
-    CHECK(error_of([&] { write_report(two_section_model(), templates, out, {false, {}}); }) == message);
+    CHECK(error_of([&] {
+            write_report(two_section_model(), templates, out, {false, {}});
+          }) == message);
     CHECK(dir.entries() == std::vector<std::string>{"out", "templates"});
     CHECK(fs::is_empty(out));
   }
@@ -312,16 +341,28 @@ TEST_SUITE("report") {
       t.files["report.html.mustache"] = page;
       return error_of([&] { check_report_templates(t); });
     };
-    CHECK(error_for("{{{title}}}").find("inserts {{{title}}} unescaped, but it is text") != std::string::npos);
-    CHECK(error_for("{{stylesheet}}").find("escapes {{stylesheet}}, but it is markup; write {{{stylesheet}}}") != std::string::npos);
-    CHECK(error_for("{{sections}}").find("prints {{sections}}, but it is a list") != std::string::npos);
-    CHECK(error_for("{{#sections}}\n{{heading}}").find("line 1 opens {{#sections}} but never closes it") != std::string::npos);
-    CHECK(error_for("{{#sections}}{{/section}}").find("closes {{/section}}, but the open section is {{#sections}}") != std::string::npos);
-    CHECK(error_for("{{heading}}").find("uses {{heading}}, which the report does not provide") != std::string::npos);
-    CHECK(error_for("{{>nothing}}").find("includes {{>nothing}}, but the built-in templates has no 'nothing.mustache'") != std::string::npos);
+    CHECK(error_for("{{{title}}}").find("inserts {{{title}}} unescaped, but it is text") !=
+          std::string::npos);
+    CHECK(error_for("{{stylesheet}}")
+              .find("escapes {{stylesheet}}, but it is markup; write {{{stylesheet}}}") !=
+          std::string::npos);
+    CHECK(error_for("{{sections}}").find("prints {{sections}}, but it is a list") !=
+          std::string::npos);
+    CHECK(error_for("{{#sections}}\n{{heading}}")
+              .find("line 1 opens {{#sections}} but never closes it") != std::string::npos);
+    CHECK(error_for("{{#sections}}{{/section}}")
+              .find("closes {{/section}}, but the open section is {{#sections}}") !=
+          std::string::npos);
+    CHECK(error_for("{{heading}}").find("uses {{heading}}, which the report does not provide") !=
+          std::string::npos);
+    CHECK(
+        error_for("{{>nothing}}")
+            .find("includes {{>nothing}}, but the built-in templates has no 'nothing.mustache'") !=
+        std::string::npos);
     CHECK(error_for("{{title").find("never closed") != std::string::npos);
     // Valid uses: dotted names, {{.}} in a section over text, comments, delimiter changes.
-    CHECK(error_for("{{#sections}}{{parameters.caption}}{{#heading}}{{.}}{{/heading}}{{/sections}}{{! {{foo}} }}"
+    CHECK(error_for("{{#sections}}{{parameters.caption}}{{#heading}}{{.}}{{/heading}}{{/"
+                    "sections}}{{! {{foo}} }}"
                     "{{=<% %>=}}<%title%>") == "(no tptdg::Error)");
   }
 
@@ -331,31 +372,38 @@ TEST_SUITE("report") {
       write_templates(dir / "t", "figure.mustache", "");
       const std::string message = error_of([&] { load_report_templates(dir / "t"); });
       CHECK(message.find("template 'section.mustache' line ") == 0);
-      CHECK(message.find("includes {{>figure}}, but '" + dir.path + "/t/figure.mustache' does not exist") != std::string::npos);
+      CHECK(message.find("includes {{>figure}}, but '" + dir.path +
+                         "/t/figure.mustache' does not exist") != std::string::npos);
     }
     SUBCASE("the stylesheet") {
       write_templates(dir / "t", "report.css", "");
-      CHECK(error_of([&] { load_report_templates(dir / "t"); }).find("has no 'report.css'") != std::string::npos);
+      CHECK(error_of([&] { load_report_templates(dir / "t"); }).find("has no 'report.css'") !=
+            std::string::npos);
     }
     SUBCASE("the directory") {
-      CHECK(error_of([&] { load_report_templates(dir / "nothing"); }).find("does not exist") != std::string::npos);
+      CHECK(error_of([&] { load_report_templates(dir / "nothing"); }).find("does not exist") !=
+            std::string::npos);
     }
     SUBCASE("write_report leaves an earlier report alone") {
       write_templates(dir / "t", "table.mustache", "");
       fs::create_directory(dir / "out");
       std::ofstream(dir / "out/report.html") << "old";
-      CHECK(error_of([&] { write_report(two_section_model(), dir / "t", dir / "out", {false, {}}); })
-                .find("table.mustache") != std::string::npos);
+      CHECK(error_of([&] {
+              write_report(two_section_model(), dir / "t", dir / "out", {false, {}});
+            }).find("table.mustache") != std::string::npos);
       CHECK(read_text(dir / "out/report.html") == "old");
       CHECK(std::distance(fs::directory_iterator(dir / "out"), fs::directory_iterator()) == 1);
     }
   }
 
-  TEST_CASE("write_report: a missing or unwritable output directory is an error, nothing is written") {
+  TEST_CASE(
+      "write_report: a missing or unwritable output directory is an error, nothing is written") {
     ScratchDir dir;
     const ReportModel model = two_section_model();
-    CHECK(error_of([&] { write_report(model, "", dir / "missing", {false, {}}); }) ==
-          "output directory '" + (dir / "missing") + "' does not exist; create it or choose another -o");
+    CHECK(error_of([&] {
+            write_report(model, "", dir / "missing", {false, {}});
+          }) == "output directory '" + (dir / "missing") +
+                    "' does not exist; create it or choose another -o");
     CHECK(!fs::exists(dir / "missing"));
     const std::string locked = dir / "locked";
     fs::create_directory(locked);
@@ -371,7 +419,8 @@ TEST_SUITE("report") {
     ScratchDir dir;
     ReportOptions options;
     options.chromium.executable = dir / "no-such-chromium";
-    const std::string message = error_of([&] { write_report(two_section_model(), "", dir.path, options); });
+    const std::string message =
+        error_of([&] { write_report(two_section_model(), "", dir.path, options); });
     CHECK(message.find("install it with 'apt-get install chromium'") != std::string::npos);
     CHECK(message.find('\n') == std::string::npos);
     CHECK(dir.entries().empty());
@@ -384,7 +433,8 @@ TEST_SUITE("report") {
   TEST_CASE("normalize_pdf: fixes the dates and renumbers node ids in place, same length") {
     std::string pdf =
         "%PDF-1.4\n<</CreationDate (D:20261212065218+01'30') /ModDate (D:20261212065219Z)>>\n"
-        "<</S /TH /ID (node00000319)>> <</S /TD /ID (node00000342)>> <</Names [(node00000319) 1 0 R "
+        "<</S /TH /ID (node00000319)>> <</S /TD /ID (node00000342)>> <</Names [(node00000319) 1 0 "
+        "R "
         "(node00000342) 2 0 R]>> (node7)";
     const std::size_t size = pdf.size();
     ::unsetenv("SOURCE_DATE_EPOCH");
@@ -411,10 +461,12 @@ TEST_SUITE("report") {
     ChromiumOptions options;
     options.timeout_seconds = 0.4;
     const auto start = std::chrono::steady_clock::now();
-    CHECK_THROWS_AS(run_chromium({"--dump-dom", "file://" + (dir / "slow.html")}, options), ChromiumFailure);
+    CHECK_THROWS_AS(run_chromium({"--dump-dom", "file://" + (dir / "slow.html")}, options),
+                    ChromiumFailure);
     CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(5));
     options.timeout_seconds = -1;
-    CHECK(error_of([&] { run_chromium({}, options); }).find("is not positive") != std::string::npos);
+    CHECK(error_of([&] { run_chromium({}, options); }).find("is not positive") !=
+          std::string::npos);
   }
 
   TEST_CASE("write_report: HTML and PDF of the same content, deterministic") {
@@ -429,8 +481,12 @@ TEST_SUITE("report") {
     CHECK(fs::path(dir / "a").string() + "/report.pdf" == a.pdf_path);
     CHECK(fs::path(a.html_path).filename() == "report.html");
     // Only the two outputs: temporaries were renamed away.
-    CHECK(std::vector<std::string>{"report.html", "report.pdf"} ==
-          [&] { std::vector<std::string> n; for (auto& e : fs::directory_iterator(dir / "a")) n.push_back(e.path().filename()); std::sort(n.begin(), n.end()); return n; }());
+    CHECK(std::vector<std::string>{"report.html", "report.pdf"} == [&] {
+      std::vector<std::string> n;
+      for (auto& e : fs::directory_iterator(dir / "a")) n.push_back(e.path().filename());
+      std::sort(n.begin(), n.end());
+      return n;
+    }());
 
     const std::string pdf = read_text(a.pdf_path);
     REQUIRE(pdf.size() > 10000);
@@ -495,7 +551,8 @@ TEST_SUITE("report") {
     }
   }
 
-  TEST_CASE("check_page_in_browser: a broken image, video, script error or console error is caught") {
+  TEST_CASE(
+      "check_page_in_browser: a broken image, video, script error or console error is caught") {
     REQUIRE_MESSAGE(chromium_available(), "install Chromium: apt-get install chromium");
     ScratchDir dir;
     const std::string png = data_uri("image/png", as_chars(cairo_png(20, 20, 0.5, "")));
@@ -503,8 +560,10 @@ TEST_SUITE("report") {
         << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>bad</title></head><body>"
         << "<img alt=\"good\" src=\"" << png << "\">"
         << "<img alt=\"broken\" src=\"data:image/png;base64,iVBORw0KGgoAAAA\">"
-        << "<svg width=\"10\" height=\"10\"><image href=\"data:image/png;base64,AAAA\" width=\"10\" height=\"10\"/></svg>"
-        << "<video aria-label=\"broken video\"><source src=\"data:video/mp4;base64,AAAAIGZ0eXBpc29t\" type=\"video/mp4\"></video>"
+        << "<svg width=\"10\" height=\"10\"><image href=\"data:image/png;base64,AAAA\" "
+           "width=\"10\" height=\"10\"/></svg>"
+        << "<video aria-label=\"broken video\"><source "
+           "src=\"data:video/mp4;base64,AAAAIGZ0eXBpc29t\" type=\"video/mp4\"></video>"
         << "<script>console.error('something went wrong'); undefined_function();</script>"
         << "</body></html>";
     const BrowserCheck check = check_page_in_browser(dir / "bad.html");
@@ -539,10 +598,11 @@ TEST_SUITE("report") {
                          [&](const std::string& e) { return e.find(text) != std::string::npos; });
     };
     SUBCASE("blocked by the page's Content-Security-Policy") {
-      std::ofstream(dir / "csp.html")
-          << "<!DOCTYPE html><html><head><title>x</title>"
-          << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:\">"
-          << "</head><body><p>text</p><img alt=\"remote\" src=\"http://127.0.0.1:9/x.png\"></body></html>";
+      std::ofstream(dir / "csp.html") << "<!DOCTYPE html><html><head><title>x</title>"
+                                      << "<meta http-equiv=\"Content-Security-Policy\" "
+                                         "content=\"default-src 'none'; img-src data:\">"
+                                      << "</head><body><p>text</p><img alt=\"remote\" "
+                                         "src=\"http://127.0.0.1:9/x.png\"></body></html>";
       const BrowserCheck check = check_page_in_browser(dir / "csp.html");
       INFO(check.summary());
       CHECK(check.completed);

@@ -93,14 +93,14 @@ std::string render_report_html(const ReportModel& model, const ReportTemplates& 
 
 /// What write_report() writes besides report.html.
 struct ReportOptions {
-  bool pdf = true;          ///< also print report.pdf with headless Chromium
-  ChromiumOptions chromium; ///< which browser and how long to wait for it
+  bool pdf = true;           ///< also print report.pdf with headless Chromium
+  ChromiumOptions chromium;  ///< which browser and how long to wait for it
 };
 
 /// The files write_report() wrote, and what it measured.
 struct ReportOutputs {
   std::string html_path;
-  std::string pdf_path;       ///< empty when the PDF was skipped
+  std::string pdf_path;           ///< empty when the PDF was skipped
   double chromium_seconds = 0.0;  ///< wall time spent printing the PDF
 };
 

@@ -15,16 +15,16 @@ namespace tptdg::render {
 /// How to check a page.
 struct BrowserCheckOptions {
   ChromiumOptions chromium;
-  int window_width = 1000;            ///< viewport width in CSS pixels
-  int window_height = 1400;           ///< viewport height in CSS pixels
-  std::string screenshot_path;        ///< where to write a PNG of the viewport; empty: none
-  int media_timeout_ms = 10000;       ///< how long (real time, after load) an element may take
+  int window_width = 1000;       ///< viewport width in CSS pixels
+  int window_height = 1400;      ///< viewport height in CSS pixels
+  std::string screenshot_path;   ///< where to write a PNG of the viewport; empty: none
+  int media_timeout_ms = 10000;  ///< how long (real time, after load) an element may take
 };
 
 /// One image, SVG image, video or video poster of the page, and whether it loaded.
 struct CheckedElement {
-  std::string kind;    ///< "img", "svg image", "video" or "poster"
-  std::string label;   ///< its alt text, aria-label or id, or the start of its URL
+  std::string kind;   ///< "img", "svg image", "video" or "poster"
+  std::string label;  ///< its alt text, aria-label or id, or the start of its URL
   bool loaded = false;
   std::string detail;  ///< natural size or ready state, or why it failed
 };

@@ -42,9 +42,9 @@ std::vector<std::string> chromium_base_flags();
 
 /// What one Chromium run left behind.
 struct ChromiumRun {
-  double seconds = 0.0;     ///< wall time
-  std::string out;          ///< standard output (the DOM for --dump-dom)
-  std::string err;          ///< standard error (the log for --enable-logging=stderr)
+  double seconds = 0.0;  ///< wall time
+  std::string out;       ///< standard output (the DOM for --dump-dom)
+  std::string err;       ///< standard error (the log for --enable-logging=stderr)
 };
 
 /// Runs Chromium with chromium_base_flags(), a fresh temporary --user-data-dir (and $HOME), then
