@@ -430,6 +430,48 @@ TEST_SUITE("report") {
     CHECK(dir.entries() == std::vector<std::string>{"report.html"});
   }
 
+  TEST_CASE("write_report: a failing or hung Chromium is a ChromiumFailure and leaves no output") {
+    ScratchDir dir;
+    fs::create_directory(dir / "out");
+    const auto fake = [&](const std::string& name, const std::string& body) {
+      const std::string path = dir / name;
+      std::ofstream(path) << "#!/bin/sh\n" << body << "\n";
+      fs::permissions(path, fs::perms::owner_all);
+      return path;
+    };
+    ReportOptions options;
+    SUBCASE("exits with an error") {
+      options.chromium.executable = fake("failing", "echo 'ERROR: no display' >&2; exit 3");
+      try {
+        write_report(two_section_model(), "", dir / "out", options);
+        FAIL("no ChromiumFailure");
+      } catch (const ChromiumFailure& e) {
+        CHECK(std::string(e.what()) == "Chromium exited with status 3: ERROR: no display");
+      }
+    }
+    SUBCASE("hangs, with a helper process") {
+      // The helper runs in Chromium's process group; the time-out must end it too.
+      options.chromium.executable =
+          fake("hanging", "sleep 30 & echo $! > '" + (dir / "helper.pid") + "'; wait");
+      options.chromium.timeout_seconds = 0.5;
+      const auto start = std::chrono::steady_clock::now();
+      CHECK_THROWS_WITH_AS(write_report(two_section_model(), "", dir / "out", options),
+                           doctest::Contains("did not finish within 0.5 s and was killed"),
+                           ChromiumFailure);
+      CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(5));
+      const std::string pid = read_text(dir / "helper.pid");
+      REQUIRE(!pid.empty());
+      bool gone = false;
+      for (int k = 0; k < 200 && !gone; ++k) {
+        const std::string stat = read_text("/proc/" + pid.substr(0, pid.find('\n')) + "/stat");
+        gone = stat.empty() || stat.find(") Z ") != std::string::npos;  // reaped, or a zombie
+        if (!gone) ::usleep(10000);
+      }
+      CHECK(gone);
+    }
+    CHECK(fs::is_empty(dir / "out"));
+  }
+
   TEST_CASE("normalize_pdf: fixes the dates and renumbers node ids in place, same length") {
     std::string pdf =
         "%PDF-1.4\n<</CreationDate (D:20261212065218+01'30') /ModDate (D:20261212065219Z)>>\n"

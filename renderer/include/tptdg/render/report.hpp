@@ -107,8 +107,10 @@ struct ReportOutputs {
 /// Writes `out_dir`/report.html and (unless options.pdf is false) `out_dir`/report.pdf, both
 /// atomically: nothing is replaced unless both were written. `template_dir` empty means the
 /// built-in templates. Throws tptdg::Error if `out_dir` is missing or unwritable, a template is
-/// missing or uses an unknown name, the model is invalid, or Chromium is missing, fails or
-/// times out; no partial output is left behind.
+/// missing or uses an unknown name, the model is invalid, or Chromium is missing (all checked
+/// before anything is written), and ChromiumFailure if Chromium fails or times out; either way
+/// no partial output is left behind and earlier outputs stay as they were. Without the PDF, an
+/// earlier report.pdf is left alone.
 ReportOutputs write_report(const ReportModel& model, const std::string& template_dir,
                            const std::string& out_dir, const ReportOptions& options = {});
 
