@@ -14,3 +14,6 @@ tptdg_add_benchmark(figures tptdg_figures)
 tptdg_add_benchmark(animate)
 target_compile_definitions(bench_animate PRIVATE TPTDG_CLI="$<TARGET_FILE:tptdg_figure>" TPTDG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_animate tptdg_figure)
+pkg_check_modules(REPORT_BENCH_CAIRO REQUIRED IMPORTED_TARGET cairo)  # bench_report draws its fixtures with Cairo
+tptdg_add_benchmark(report tptdg::report PkgConfig::REPORT_BENCH_CAIRO)
+target_include_directories(bench_report PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/report_fixtures.hpp

@@ -31,3 +31,4 @@ pkg_check_modules(TPTDG_LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavc
 pkg_check_modules(TPTDG_GIF REQUIRED IMPORTED_TARGET GLOBAL libgif)
 target_sources(tptdg_render PRIVATE animation.cpp animation_spec.cpp frame_sink.cpp gif_sink.cpp mp4_sink.cpp palette.cpp png_frames_sink.cpp progress.cpp test_pattern.cpp)
 target_link_libraries(tptdg_render PRIVATE PkgConfig::TPTDG_LIBAV PkgConfig::TPTDG_GIF)
+include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)  # the report generator: templates -> HTML and PDF
