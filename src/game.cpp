@@ -99,4 +99,18 @@ double game_value(const Target& target, const GameState& state, double gamma) {
   return -solve_attack_point(target, state.pursuer, state.evader, gamma, AttackSolver::newton).objective;
 }
 
+HjiCheck hji_check(const Target& target, const GameState& state, const Speeds& speeds, double step) {
+  const double gamma = speeds.gamma();
+  HjiCheck c;
+  for (int k = 0; k < 2; ++k) {
+    const Vec2 d = k == 0 ? Vec2(step, 0.0) : Vec2(0.0, step);
+    c.gradient_pursuer[k] = (game_value(target, {state.pursuer + d, state.evader}, gamma) -
+                             game_value(target, {state.pursuer - d, state.evader}, gamma)) / (2.0 * step);
+    c.gradient_evader[k] = (game_value(target, {state.pursuer, state.evader + d}, gamma) -
+                            game_value(target, {state.pursuer, state.evader - d}, gamma)) / (2.0 * step);
+  }
+  c.residual = speeds.pursuer * c.gradient_pursuer.norm() - speeds.evader * c.gradient_evader.norm();
+  return c;
+}
+
 }  // namespace tptdg

@@ -135,6 +135,7 @@ TEST_SUITE("game") {
           const double residual = speeds.pursuer * gp.norm() - speeds.evader * ge.norm();
           worst = std::max(worst, std::abs(residual));
           CHECK(std::abs(residual) <= 1e-7);
+          CHECK(hji_check(*t, r.state, speeds).residual == doctest::Approx(residual).epsilon(1e-12));
           const GameSolution s = solve_game(*t, r.state, speeds, {AttackSolver::newton});
           const double sign = capture ? 1.0 : -1.0;
           CHECK((s.u_pursuer - sign * gp.normalized()).norm() < 1e-6);

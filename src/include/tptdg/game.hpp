@@ -71,4 +71,17 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
 /// newton attack solver.
 double game_value(const Target& target, const GameState& state, double gamma);
 
+/// The HJI equation checked by central differences of the value at a state (MATH.md, "Checks"):
+/// the gradients of V with respect to each player's position, and the residual
+/// vP |grad_P V| - vE |grad_E V|, which vanishes for the true value.
+struct HjiCheck {
+  Vec2 gradient_pursuer = Vec2::Zero();
+  Vec2 gradient_evader = Vec2::Zero();
+  double residual = 0.0;
+};
+
+/// Central differences with `step` (length units) of game_value(); meaningful away from the
+/// barrier (B = 0), where the value changes formula, and from the target's boundary.
+HjiCheck hji_check(const Target& target, const GameState& state, const Speeds& speeds, double step = 1e-5);
+
 }  // namespace tptdg
