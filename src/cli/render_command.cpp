@@ -1,38 +1,116 @@
+#include <cmath>
+#include <string>
+
 #include "figure_options.hpp"
 #include "game_panel.hpp"
+#include "landscape.hpp"
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/parse.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
+#include "tube.hpp"
 
 namespace tptdg::cli {
+namespace {
+
+double degrees(const cxxopts::ParseResult& args, const char* name) {
+  return parse_number_argument(args[name].as<std::string>(), std::string("--") + name);
+}
+
+int whole_number(const cxxopts::ParseResult& args, const char* name, int lo, int hi) {
+  const std::string text = args[name].as<std::string>();
+  const double v = parse_number_argument(text, std::string("--") + name);
+  if (v != std::floor(v) || v < lo || v > hi) {
+    throw Error(std::string("--") + name + " " + text + ": use a whole number from " +
+                std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  return static_cast<int>(v);
+}
+
+}  // namespace
 
 int render_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure render",
-                           "Draws a scenario: target, barrier curve, Apollonius circle, trajectories and the "
-                           "game's points, as PNG, SVG or PDF (by the extension of -o).");
+                           "Draws a scenario as PNG, SVG or PDF (by the extension of -o): the evader's plane "
+                           "(target, barrier curve, Apollonius circle, trajectories, the game's points), the "
+                           "value landscape, or the barrier tube.");
   add_scenario_options(options);
   add_simulation_options(options);
   add_figure_options(options);
   options.add_options()
       ("o,output", "output file: .png, .svg or .pdf", cxxopts::value<std::string>())
-      ("view", "plane (the evader's plane, pursuer fixed at its start)",
+      ("view", "plane (the evader's plane, pursuer fixed at its start), landscape (the value over the "
+               "evader's plane, 3-D) or tube (the barrier curve for the moving pursuer stacked in time, 3-D)",
        cxxopts::value<std::string>()->default_value("plane"));
+  options.add_options("3-D views")
+      ("azimuth", "camera azimuth, degrees counter-clockwise from +x (default -60)",
+       cxxopts::value<std::string>())
+      ("elevation", "camera elevation, degrees from -90 to 90 (default: landscape 28, tube 22)",
+       cxxopts::value<std::string>())
+      ("grid", "landscape: value grid nodes per side, " + std::to_string(figures::k_landscape_min_grid) + " to " +
+                   std::to_string(figures::k_landscape_max_grid) + " (default " +
+                   std::to_string(figures::k_landscape_default_grid) + ")",
+       cxxopts::value<std::string>());
   cxxopts::ParseResult args;
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
   if (!args.count("output")) throw Error("no output file: pass -o FILE.png, FILE.svg or FILE.pdf");
   const std::string path = args["output"].as<std::string>();
   render::format_from_path(path);  // an unknown extension fails before any work
   const std::string view = args["view"].as<std::string>();
-  if (view != "plane") throw Error("unknown --view '" + view + "'; use plane");
+  if (view != "plane" && view != "landscape" && view != "tube") {
+    throw Error("unknown --view '" + view + "'; use plane, landscape or tube");
+  }
+  const bool three_d = view != "plane";
+  for (const char* flag : {"azimuth", "elevation"}) {
+    if (!three_d && args.count(flag)) {
+      throw Error(std::string("--") + flag + " applies to --view landscape and tube, not plane");
+    }
+  }
+  if (view != "landscape" && args.count("grid")) throw Error("--grid applies to --view landscape only");
+  for (const char* flag : {"what", "legend"}) {
+    if (three_d && args.count(flag)) throw Error(std::string("--") + flag + " applies to --view plane only");
+  }
+
+  // Everything the flags can get wrong is checked before the game is played.
+  figures::View3dOptions view3d =
+      view == "tube" ? figures::tube_view_defaults() : figures::landscape_view_defaults();
+  if (args.count("azimuth")) view3d.azimuth_deg = degrees(args, "azimuth");
+  if (args.count("elevation")) view3d.elevation_deg = degrees(args, "elevation");
+  figures::validate(view3d);
+  const int grid = args.count("grid") ? whole_number(args, "grid", figures::k_landscape_min_grid,
+                                                     figures::k_landscape_max_grid)
+                                      : figures::k_landscape_default_grid;
 
   const Scenario scenario = scenario_from(args);
   figures::FigureSettings settings = figures::read_figure_settings(scenario);
   apply_figure_flags(args, settings);
   const render::Style style = render::find_style(settings.style, figures::game_roles());
+  if (!three_d) {
+    const figures::GamePlay play = figures::play(scenario);
+    print_warnings("render", play.target->warnings());
+    render::render_file(figures::scenario_figure(play, style, settings), style, path, settings.output);
+    return k_exit_ok;
+  }
+  view3d.title = settings.title;
+  view3d.caption = settings.caption;
+  view3d.size = settings.size;
+  const auto [width, height] = figures::view3d_pixel_size(style, settings.size, settings.output);
   const figures::GamePlay play = figures::play(scenario);
   print_warnings("render", play.target->warnings());
-  render::render_file(figures::scenario_figure(play, style, settings), style, path, settings.output);
+  figures::Figure3d figure;
+  if (view == "landscape") {
+    const figures::LandscapeData data = figures::compute_landscape(play, grid, settings.bounds);
+    if (data.failed_cells > 0) {
+      print_warnings("render", {std::to_string(data.failed_cells) +
+                                " grid nodes where the attack point did not converge are left out of the surface"});
+    }
+    figure = figures::landscape_figure(data, style, view3d, width, height);
+  } else {
+    const figures::TubeData data = figures::compute_tube(play);
+    figure = figures::tube_figure(data, style, view3d, width, height);
+  }
+  render::render_file(figure.figure, style, path, figure.output);
   return k_exit_ok;
 }
 

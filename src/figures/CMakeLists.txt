@@ -5,6 +5,9 @@ add_library(tptdg_figures STATIC
   layers.cpp
   game_panel.cpp
   figure_settings.cpp
+  view3d.cpp
+  landscape.cpp
+  tube.cpp
 )
 target_include_directories(tptdg_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render PRIVATE $<BUILD_INTERFACE:tptdg_warnings>)
