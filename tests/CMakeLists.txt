@@ -43,3 +43,6 @@ target_compile_definitions(test_animation PRIVATE TPTDG_ANIMATION_DRIVER="$<TARG
 add_dependencies(test_animation tptdg_animation_driver)
 tptdg_add_test(palette tptdg::render)
 tptdg_add_test(progress tptdg::render)
+tptdg_add_test(views3d tptdg_figures)
+target_compile_definitions(test_views3d PRIVATE TPTDG_CLI="$<TARGET_FILE:tptdg_figure>")
+add_dependencies(test_views3d tptdg_figure)

@@ -283,8 +283,8 @@ render::GlPolyline landscape_contours(const render::GlMesh& mesh, const std::vec
 
 View3dOptions landscape_view_defaults() {
   View3dOptions o;
-  o.azimuth_deg = -60.0;
-  o.elevation_deg = 28.0;
+  o.azimuth_deg = -125.0;
+  o.elevation_deg = 40.0;
   return o;
 }
 

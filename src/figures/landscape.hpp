@@ -76,7 +76,8 @@ std::vector<render::GlColorStop> landscape_colormap(double min_value, double max
 /// the surface exactly): one polyline whose pieces (two points each) are separated by NaN points.
 render::GlPolyline landscape_contours(const render::GlMesh& mesh, const std::vector<double>& levels);
 
-/// Camera defaults that show the landscape well (azimuth -60, elevation 28).
+/// Camera defaults that show the landscape well (azimuth -125, elevation 40: the
+/// attack set's bowl and the target's hole in it face the camera).
 View3dOptions landscape_view_defaults();
 
 /// The 3-D content: surface, barrier curve at height 0, target outline at the base, the players'

@@ -27,10 +27,37 @@ double signed_area(const std::vector<Vec2>& loop) {
   return 0.5 * a;
 }
 
-// The outer loop of a barrier curve, counter-clockwise, started where the ray from `centre` along
-// +x leaves it (the farthest crossing), resampled to `count` points at equal arc length. So the
-// rings of consecutive times are parametrised alike and the tube does not twist.
-std::vector<Vec2> normalised_ring(const BarrierCurve& curve, const Vec2& centre, int count) {
+// Where the ray from `centre` along +x leaves a closed loop (the crossing with the largest x):
+// segment index and fraction along it; if the loop misses the ray, its point of largest x.
+std::pair<std::size_t, double> ray_exit(const std::vector<Vec2>& loop, const Vec2& centre) {
+  const std::size_t n = loop.size();
+  std::pair<std::size_t, double> best{0, 0.0};
+  double best_x = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = loop[i];
+    const Vec2& b = loop[(i + 1) % n];
+    const double da = a.y() - centre.y();
+    const double db = b.y() - centre.y();
+    if ((da < 0.0) == (db < 0.0) || da == db) continue;
+    const double t = da / (da - db);
+    const double x = a.x() + t * (b.x() - a.x());
+    if (x > centre.x() && x > best_x) {
+      best_x = x;
+      best = {i, t};
+    }
+  }
+  if (std::isfinite(best_x)) return best;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (loop[i].x() > best_x) {
+      best_x = loop[i].x();
+      best = {i, 0.0};
+    }
+  }
+  return best;
+}
+
+// The outer loop (largest area) of a barrier curve, counter-clockwise.
+std::vector<Vec2> outer_loop(const BarrierCurve& curve) {
   const std::vector<Vec2>* outer = nullptr;
   double best = -1.0;
   for (const auto& loop : curve.loops) {
@@ -43,54 +70,47 @@ std::vector<Vec2> normalised_ring(const BarrierCurve& curve, const Vec2& centre,
   if (!outer) throw Error("tube: a barrier curve has no loop of 3 or more points");
   std::vector<Vec2> loop = *outer;
   if (signed_area(loop) < 0.0) std::reverse(loop.begin(), loop.end());
+  return loop;
+}
+
+// The barrier curve of a pursuer as a ring of `count` points, counter-clockwise, starting where
+// the ray from `centre` along +x leaves it, so the rings of consecutive times are parametrised
+// alike and the tube does not twist. A curve of one loop keeps barrier_curve's exact points
+// (equal arc length, |B| <= 1e-9), turned to start at the point nearest the ray's exit; the outer
+// loop of several is resampled at equal arc length from a denser curve.
+std::vector<Vec2> ring_of(const Target& target, const Vec2& pursuer, double gamma, int count,
+                          const Vec2& centre) {
+  const BarrierCurve exact = barrier_curve(target, pursuer, gamma, count);
+  if (exact.loops.size() == 1 && exact.loops[0].size() == static_cast<std::size_t>(count)) {
+    const std::vector<Vec2> loop = outer_loop(exact);
+    const auto [seg, t] = ray_exit(loop, centre);
+    const std::size_t start = t < 0.5 ? seg : (seg + 1) % loop.size();
+    std::vector<Vec2> out;
+    out.reserve(loop.size());
+    for (std::size_t k = 0; k < loop.size(); ++k) out.push_back(loop[(start + k) % loop.size()]);
+    return out;
+  }
+  const std::vector<Vec2> loop = outer_loop(barrier_curve(target, pursuer, gamma, 8 * count));
   const std::size_t n = loop.size();
-  // Start: the crossing of the ray with the largest x; if none (the loop misses the ray), the
-  // point with the largest x.
-  std::size_t start_seg = 0;
-  double start_t = 0.0;
-  double start_x = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& a = loop[i];
-    const Vec2& b = loop[(i + 1) % n];
-    const double da = a.y() - centre.y();
-    const double db = b.y() - centre.y();
-    if ((da < 0.0) == (db < 0.0) || da == db) continue;
-    const double t = da / (da - db);
-    const double x = a.x() + t * (b.x() - a.x());
-    if (x > centre.x() && x > start_x) {
-      start_x = x;
-      start_seg = i;
-      start_t = t;
-    }
-  }
-  if (!std::isfinite(start_x)) {
-    for (std::size_t i = 0; i < n; ++i) {
-      if (loop[i].x() > start_x) {
-        start_x = loop[i].x();
-        start_seg = i;
-        start_t = 0.0;
-      }
-    }
-  }
-  // The loop from the start point round to it again.
+  const auto [seg, t] = ray_exit(loop, centre);
   std::vector<Vec2> path;
   path.reserve(n + 2);
-  const Vec2 first = loop[start_seg] + start_t * (loop[(start_seg + 1) % n] - loop[start_seg]);
+  const Vec2 first = loop[seg] + t * (loop[(seg + 1) % n] - loop[seg]);
   path.push_back(first);
-  for (std::size_t k = 1; k <= n; ++k) path.push_back(loop[(start_seg + k) % n]);
+  for (std::size_t k = 1; k <= n; ++k) path.push_back(loop[(seg + k) % n]);
   path.push_back(first);
   std::vector<double> arc(path.size(), 0.0);
   for (std::size_t k = 1; k < path.size(); ++k) arc[k] = arc[k - 1] + (path[k] - path[k - 1]).norm();
   const double length = arc.back();
   std::vector<Vec2> out;
   out.reserve(static_cast<std::size_t>(count));
-  std::size_t seg = 1;
+  std::size_t j = 1;
   for (int i = 0; i < count; ++i) {
     const double s = length * i / count;
-    while (seg + 1 < arc.size() && arc[seg] < s) ++seg;
-    const double span = arc[seg] - arc[seg - 1];
-    const double f = span > 0.0 ? (s - arc[seg - 1]) / span : 0.0;
-    out.push_back(path[seg - 1] + f * (path[seg] - path[seg - 1]));
+    while (j + 1 < arc.size() && arc[j] < s) ++j;
+    const double span = arc[j] - arc[j - 1];
+    const double f = span > 0.0 ? (s - arc[j - 1]) / span : 0.0;
+    out.push_back(path[j - 1] + f * (path[j] - path[j - 1]));
   }
   return out;
 }
@@ -202,7 +222,6 @@ TubeData compute_tube(const GamePlay& play, int rings, int points, int threads) 
   const Target& target = *play.target;
   const Vec2 centre = target.interior_point();
   const double gamma = d.gamma;
-  const int dense = std::max(2 * points, 64);
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
@@ -210,7 +229,7 @@ TubeData compute_tube(const GamePlay& play, int rings, int points, int threads) 
     try {
       for (std::size_t k = next++; k < d.times.size(); k = next++) {
         const Vec2 xp = state_at(sim, d.times[k]).pursuer;
-        d.rings[k] = normalised_ring(barrier_curve(target, xp, gamma, dense), centre, points);
+        d.rings[k] = ring_of(target, xp, gamma, points, centre);
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(error_mutex);
@@ -323,14 +342,22 @@ View3dContent tube_content(const TubeData& d, const render::Style& style) {
   c.box_aspect = Vec3(xy.width(), xy.height(), 0.9 * std::max(xy.width(), xy.height()));
 
   // Lines and markers first in the list; the translucent tube goes last among the meshes.
+  // The target at the base (where the game starts) and, fainter, at the top (where it ends).
   const render::Look& target = style.role("target");
-  for (const auto& curve : d.target->boundary()) {
-    render::GlPolyline outline;
-    for (const auto& s : curve->reference()) outline.points.emplace_back(s.point.x(), s.point.y(), 0.0);
-    outline.closed = true;
-    outline.color = gl_color(target.stroke.value_or(render::Color{}));
-    outline.width_px = target.width_pt;
-    c.scene.lines.push_back(std::move(outline));
+  const render::GlColor target_gl = gl_color(target.stroke.value_or(render::Color{}));
+  for (const double z : {0.0, d.t_final}) {
+    for (const auto& curve : d.target->boundary()) {
+      render::GlPolyline outline;
+      for (const auto& s : curve->reference()) outline.points.emplace_back(s.point.x(), s.point.y(), z);
+      outline.closed = true;
+      outline.color = target_gl;
+      if (z > 0.0) outline.color.a = 0.45f;
+      outline.width_px = z > 0.0 ? 0.7 * target.width_pt : target.width_pt;
+      render::GlColor faded = outline.color;
+      faded.a *= 0.5f;
+      outline.hidden_color = faded;
+      c.scene.lines.push_back(std::move(outline));
+    }
   }
   auto ring_line = [&](std::size_t k, double width_pt, const render::GlColor& color) {
     render::GlPolyline line;
@@ -393,7 +420,7 @@ View3dContent tube_content(const TubeData& d, const render::Style& style) {
     c.legend.push_back({"Barrier crossed at <i>t</i><sub>s</sub>", sl, render::SampleKind::line});
     c.legend.push_back({"Barrier crossed at <i>t</i><sub>s</sub>", legend_marker(crossing), render::SampleKind::marker});
   }
-  c.legend.push_back({"Target (<i>t</i> = 0)", target, render::SampleKind::line});
+  c.legend.push_back({"Target (at <i>t</i> = 0)", target, render::SampleKind::line});
   c.caption = d.caption;
   return c;
 }

@@ -37,6 +37,9 @@ struct TextRef {
 struct Plan {
   double left = 0.0, right = 0.0, top = 0.0, bottom = 0.0;  // px between the plot and the box
   double strip = 0.0;                // px reserved right of the box (colour bar, legend)
+  double legend_w = 0.0, bar_w = 0.0;  // px each needs, measured
+  std::optional<double> legend_bottom;  // px, measured
+  bool bar_beside_legend = false;    // the colour bar left of the legend, not under it
   std::array<double, 3> step{};      // tick steps
   std::array<std::vector<double>, 3> hidden;  // tick values whose labels are left out
   std::array<double, 3> title_factor{1.0, 1.0, 1.0};
@@ -202,7 +205,7 @@ class Composer {
     Plan plan;
     const double m = o_.steady ? 2.0 * em_ : 0.4 * em_;
     plan.left = plan.right = plan.top = plan.bottom = m;
-    if (c_.colorbar) plan.strip = 5.0 * em_;
+    if (c_.colorbar) plan.strip = plan.bar_w = 5.0 * em_;
     const Vec3 span = c_.box.max - c_.box.min;
     for (int a = 0; a < 3; ++a) plan.step[a] = render::nice_step(span[a] / (a == 2 ? 4.5 : 5.5));
     if (c_.colorbar) plan.bar_step = render::nice_step((c_.colorbar->max - c_.colorbar->min) / 5.0);
@@ -299,9 +302,9 @@ class Composer {
     const double x0 = std::round(plot_.max.x() - plan.strip + 1.2 * em_);
     const double x1 = x0 + std::round(0.8 * em_);
     double top_limit = plot_.min.y() + 0.4 * em_;
-    if (legend_bottom_px_) top_limit = *legend_bottom_px_ + 0.8 * em_;
-    top_limit += plan.bar_top_label_h + 0.3 * em_;
-    const double bottom_limit = plot_.max.y() - 0.4 * em_ - plan.bar_bottom_label_h - 0.3 * em_;
+    if (plan.legend_bottom && !plan.bar_beside_legend) top_limit = *plan.legend_bottom + 0.8 * em_;
+    top_limit += plan.bar_top_label_h + 0.8 * em_;
+    const double bottom_limit = plot_.max.y() - 0.4 * em_ - plan.bar_bottom_label_h - 0.8 * em_;
     const double avail = bottom_limit - top_limit;
     const double height = std::min(0.62 * plot_.height(), avail);
     if (height < 3.0 * em_) {
@@ -325,11 +328,11 @@ class Composer {
     }
     const double label_pt = style_.page.tick_font_size_pt;
     if (!cb.top_label.empty()) {
-      add_text(pass, {x0, y0 - 0.3 * em_}, cb.top_label, Anchor::south_west, label_pt,
+      add_text(pass, {x0, y0 - 0.75 * em_}, cb.top_label, Anchor::south_west, label_pt,
                {TextKind::bar_end, 0, 1.0});
     }
     if (!cb.bottom_label.empty()) {
-      add_text(pass, {x0, y1 + 0.3 * em_}, cb.bottom_label, Anchor::north_west, label_pt,
+      add_text(pass, {x0, y1 + 0.75 * em_}, cb.bottom_label, Anchor::north_west, label_pt,
                {TextKind::bar_end, 0, -1.0});
     }
   }
@@ -345,19 +348,19 @@ class Composer {
     if (boxes.size() != pass.refs.size()) throw std::logic_error("3-D view: text count mismatch");
     bool changed = false;
 
-    // The right strip: as wide as the colour bar's labels and the legend need.
-    double strip = 0.0;
+    // The right strip: as wide as the colour bar's labels and the legend need; the bar goes under
+    // the legend, or beside it when under it would leave the bar too short (wide images).
     if (pl.legend) {
       const Rect lb = Rect::from_corners(pl.legend->box.min * s_, pl.legend->box.max * s_);
-      strip = std::max(strip, plot_.max.x() - lb.min.x() + 0.6 * em_);
-      const double bottom = lb.max.y();
-      if (!legend_bottom_px_ || std::abs(*legend_bottom_px_ - bottom) > 0.5) {
-        legend_bottom_px_ = bottom;
+      const double w = plot_.max.x() - lb.min.x() + 0.6 * em_;
+      if (std::abs(w - plan.legend_w) > 0.5 || !plan.legend_bottom ||
+          std::abs(*plan.legend_bottom - lb.max.y()) > 0.5) {
+        plan.legend_w = w;
+        plan.legend_bottom = lb.max.y();
         changed = true;
       }
     }
     if (c_.colorbar) {
-      const double strip_left = plot_.max.x() - plan.strip;
       double right = pass.bar.max.x();
       for (std::size_t i = 0; i < boxes.size(); ++i) {
         const TextRef& r = pass.refs[i];
@@ -371,8 +374,22 @@ class Composer {
           }
         }
       }
-      strip = std::max(strip, right - strip_left + 0.4 * em_);
+      const double w = right - pass.bar.min.x() + 1.6 * em_;
+      if (std::abs(w - plan.bar_w) > 0.5) {
+        plan.bar_w = w;
+        changed = true;
+      }
+      if (plan.legend_bottom && !plan.bar_beside_legend) {
+        const double under = (plot_.max.y() - 0.4 * em_ - plan.bar_bottom_label_h - 0.8 * em_) -
+                             (*plan.legend_bottom + 0.8 * em_ + plan.bar_top_label_h + 0.8 * em_);
+        if (under < 0.5 * plot_.height()) {
+          plan.bar_beside_legend = true;
+          changed = true;
+        }
+      }
     }
+    const double strip = plan.bar_beside_legend ? plan.legend_w + plan.bar_w
+                                                : std::max(plan.legend_w, plan.bar_w);
     if (std::abs(strip - plan.strip) > 0.5) {
       plan.strip = strip;
       changed = true;
@@ -510,7 +527,6 @@ class Composer {
   double s_ = 1.0;   // px per pt
   double em_ = 1.0;  // px
   Rect plot_;        // px, y down
-  std::optional<double> legend_bottom_px_;
 };
 
 }  // namespace
