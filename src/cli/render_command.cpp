@@ -44,9 +44,9 @@ int render_command(int argc, char** argv, std::ostream& out) {
                "evader's plane, 3-D) or tube (the barrier curve for the moving pursuer stacked in time, 3-D)",
        cxxopts::value<std::string>()->default_value("plane"));
   options.add_options("3-D views")
-      ("azimuth", "camera azimuth, degrees counter-clockwise from +x (default -60)",
+      ("azimuth", "camera azimuth, degrees counter-clockwise from +x (default: landscape -125, tube -60)",
        cxxopts::value<std::string>())
-      ("elevation", "camera elevation, degrees from -90 to 90 (default: landscape 28, tube 22)",
+      ("elevation", "camera elevation, degrees from -90 to 90 (default: landscape 40, tube 22)",
        cxxopts::value<std::string>())
       ("grid", "landscape: value grid nodes per side, " + std::to_string(figures::k_landscape_min_grid) + " to " +
                    std::to_string(figures::k_landscape_max_grid) + " (default " +

@@ -6,6 +6,7 @@ add_library(tptdg_figures STATIC
   game_panel.cpp
   figure_settings.cpp
   view3d.cpp
+  target3d.cpp
   landscape.cpp
   tube.cpp
 )

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "game_panel.hpp"
+#include "target3d.hpp"
 #include "tptdg/apollonius.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
@@ -26,6 +27,8 @@ constexpr render::GlColor k_attack_far = render::GlColor::rgb(0xB2182B);
 constexpr render::GlColor k_attack_near = render::GlColor::rgb(0xF4A582);
 constexpr render::GlColor k_capture_near = render::GlColor::rgb(0x92C5DE);
 constexpr render::GlColor k_capture_far = render::GlColor::rgb(0x2166AC);
+// The target seen through its hole in the surface, on the floor of the box.
+constexpr render::GlColor k_target_fill = render::GlColor::rgb(0xC8C8C8);
 
 render::GlMarkers marker(const Vec3& at, const render::Look& look) {
   render::GlMarkers m;
@@ -38,7 +41,8 @@ render::GlMarkers marker(const Vec3& at, const render::Look& look) {
     m.edge_color = gl_color(*look.stroke);
     m.edge_width_px = look.width_pt * 1.4;
   }
-  m.depth = render::GlDepth::tested;
+  // On top: a start marker sits on the surface, which would half hide it where it is steep.
+  m.depth = render::GlDepth::on_top;
   return m;
 }
 
@@ -355,14 +359,11 @@ View3dContent landscape_content(const LandscapeData& d, const render::Style& sty
     c.scene.lines.push_back(std::move(line));
   }
   const render::Look& target = style.role("target");
-  for (const auto& curve : d.target->boundary()) {
-    render::GlPolyline outline;
-    for (const auto& s : curve->reference()) outline.points.emplace_back(s.point.x(), s.point.y(), c.box.min.z());
-    outline.closed = true;
-    outline.color = gl_color(target.stroke.value_or(render::Color{}));
-    outline.width_px = target.width_pt;
-    c.scene.lines.push_back(std::move(outline));
+  for (auto& line : target_outlines(*d.target, c.box.min.z(), style)) {
+    line.hidden_color.reset();  // the surface is opaque: what it covers stays covered
+    c.scene.lines.push_back(std::move(line));
   }
+  c.scene.meshes.push_back(target_patch(*d.target, c.box.min.z(), k_target_fill));
   const render::Look& pursuer = style.role("pursuer_start");
   const render::Look& evader = style.role("evader_start");
   // The pursuer where the evader would stand on it (the tip of the value's cone there).

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "game_panel.hpp"
+#include "target3d.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
 
@@ -344,21 +345,14 @@ View3dContent tube_content(const TubeData& d, const render::Style& style) {
   // Lines and markers first in the list; the translucent tube goes last among the meshes.
   // The target at the base (where the game starts) and, fainter, at the top (where it ends).
   const render::Look& target = style.role("target");
-  const render::GlColor target_gl = gl_color(target.stroke.value_or(render::Color{}));
-  for (const double z : {0.0, d.t_final}) {
-    for (const auto& curve : d.target->boundary()) {
-      render::GlPolyline outline;
-      for (const auto& s : curve->reference()) outline.points.emplace_back(s.point.x(), s.point.y(), z);
-      outline.closed = true;
-      outline.color = target_gl;
-      if (z > 0.0) outline.color.a = 0.45f;
-      outline.width_px = z > 0.0 ? 0.7 * target.width_pt : target.width_pt;
-      render::GlColor faded = outline.color;
-      faded.a *= 0.5f;
-      outline.hidden_color = faded;
-      c.scene.lines.push_back(std::move(outline));
-    }
+  for (auto& line : target_outlines(*d.target, 0.0, style)) c.scene.lines.push_back(std::move(line));
+  for (auto& line : target_outlines(*d.target, d.t_final, style)) {
+    line.color.a = 0.45f;
+    line.width_px *= 0.7;
+    line.hidden_color->a = 0.25f;
+    c.scene.lines.push_back(std::move(line));
   }
+  c.scene.meshes.push_back(target_patch(*d.target, 0.0, render::GlColor::rgb(0xC8C8C8)));
   auto ring_line = [&](std::size_t k, double width_pt, const render::GlColor& color) {
     render::GlPolyline line;
     for (const Vec2& p : d.rings[k]) line.points.emplace_back(p.x(), p.y(), d.times[k]);
@@ -382,9 +376,10 @@ View3dContent tube_content(const TubeData& d, const render::Style& style) {
   const render::Look& evader_path = style.role("evader_path");
   c.scene.lines.push_back(path_line(d.pursuer, pursuer_path));
   c.scene.lines.push_back(path_line(d.evader, evader_path));
-  c.scene.markers.push_back(marker(d.pursuer.front(), style.role("pursuer_start"), render::GlDepth::tested));
-  c.scene.markers.push_back(marker(d.evader.front(), style.role("evader_start"), render::GlDepth::tested));
-  c.scene.markers.push_back(marker(d.pursuer.back(), style.role("pursuer_final"), render::GlDepth::tested));
+  // On top: the markers sit on lines inside the tube, which its near wall would hide.
+  c.scene.markers.push_back(marker(d.pursuer.front(), style.role("pursuer_start"), render::GlDepth::on_top));
+  c.scene.markers.push_back(marker(d.evader.front(), style.role("evader_start"), render::GlDepth::on_top));
+  c.scene.markers.push_back(marker(d.pursuer.back(), style.role("pursuer_final"), render::GlDepth::on_top));
   if (d.t_switch) {
     c.scene.markers.push_back(marker(Vec3(d.evader_at_switch.x(), d.evader_at_switch.y(), *d.t_switch),
                                      crossing, render::GlDepth::on_top));

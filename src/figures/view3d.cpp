@@ -382,7 +382,8 @@ class Composer {
       if (plan.legend_bottom && !plan.bar_beside_legend) {
         const double under = (plot_.max.y() - 0.4 * em_ - plan.bar_bottom_label_h - 0.8 * em_) -
                              (*plan.legend_bottom + 0.8 * em_ + plan.bar_top_label_h + 0.8 * em_);
-        if (under < 0.5 * plot_.height()) {
+        // Wide plots have room across, not down: there the bar goes beside the legend.
+        if (plot_.width() > 1.8 * plot_.height() || under < 5.0 * em_) {
           plan.bar_beside_legend = true;
           changed = true;
         }
@@ -434,8 +435,10 @@ class Composer {
       for (std::size_t j = i + 1; j < boxes.size(); ++j) {
         const TextRef& a = pass.refs[i];
         const TextRef& b = pass.refs[j];
-        if (!overlaps(boxes[i], boxes[j], 0.15 * em_)) continue;
-        if (a.kind == TextKind::title || b.kind == TextKind::title) {
+        const bool title = a.kind == TextKind::title || b.kind == TextKind::title;
+        // Titles keep more room, so they read as belonging to the axis, not to one tick.
+        if (!overlaps(boxes[i], boxes[j], (title ? 0.6 : 0.15) * em_)) continue;
+        if (title) {
           const TextRef& t = a.kind == TextKind::title ? a : b;
           double& f = plan.title_factor[static_cast<std::size_t>(t.axis)];
           if (f < 3.0) {
