@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -336,8 +337,11 @@ TEST_SUITE("views3d") {
       figures::View3dOptions o;
       o.azimuth_deg = az;
       o.elevation_deg = el;
-      for (const auto [w, h] : {std::array<int, 2>{1280, 720}, std::array<int, 2>{800, 800}}) {
+      for (const auto [w, h, steady] : {std::array<int, 3>{1280, 720, 0}, std::array<int, 3>{800, 800, 0},
+                                        std::array<int, 3>{1280, 720, 1}}) {
         CAPTURE(w);
+        CAPTURE(steady);
+        o.steady = steady != 0;
         const figures::Figure3d f = figures::landscape_figure(d, style, o, w, h);
         const auto [layout, size] = render::resolve_render(f.figure, style, f.output);
         const render::PanelLayout& pl = layout.panels.at(0);
@@ -360,6 +364,32 @@ TEST_SUITE("views3d") {
           }
         }
       }
+    }
+  }
+
+  TEST_CASE("landscape_figure: steady framing is the same at every azimuth") {
+    const figures::GamePlay& g = paper_play();
+    const auto d = figures::compute_landscape(g, 30);
+    const render::Style& style = paper_style();
+    const render::GlBox box = figures::landscape_content(d, style).box;
+    const Vec3 centre = 0.5 * (box.min + box.max);
+    const Vec3 top(centre.x(), centre.y(), box.max.z());
+    figures::View3dOptions o = figures::landscape_view_defaults();
+    o.steady = true;
+    std::optional<render::GlProjected> c0, t0;
+    for (double az : {-125.0, 0.0, 77.0, 200.0, 359.0}) {
+      CAPTURE(az);
+      o.azimuth_deg = az;
+      const figures::Figure3d f = figures::landscape_figure(d, style, o, 960, 540);
+      const auto c = f.view.project(centre);
+      const auto t = f.view.project(top);
+      if (!c0) {
+        c0 = c;
+        t0 = t;
+      }
+      CHECK(c.x == doctest::Approx(c0->x).epsilon(1e-9));
+      CHECK(c.y == doctest::Approx(c0->y).epsilon(1e-9));
+      CHECK(t.y == doctest::Approx(t0->y).epsilon(1e-9));  // the same scale
     }
   }
 

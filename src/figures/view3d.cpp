@@ -43,6 +43,7 @@ struct Plan {
   std::array<double, 3> step{};      // tick steps
   std::array<std::vector<double>, 3> hidden;  // tick values whose labels are left out
   std::array<double, 3> title_factor{1.0, 1.0, 1.0};
+  std::array<bool, 3> unlabelled{false, false, false};  // too crowded even with two ticks
   double bar_step = 0.0;
   double bar_top_label_h = 0.0, bar_bottom_label_h = 0.0;  // px, measured
 };
@@ -177,11 +178,24 @@ class Composer {
     }
     em_ = style_.page.font_size_pt * s_;
     Plan plan = initial_plan();
-    Pass pass;
-    for (int k = 0; k < k_max_passes; ++k) {
-      pass = build(plan);
-      if (!adjust(plan, pass)) break;
+    if (o_.steady) {
+      // Margins that hold the labels at every azimuth of this elevation (probed every 30
+      // degrees, whatever this frame's azimuth), so the framing is the same for every frame of
+      // a turning camera.
+      Plan widest = plan;
+      for (int k = 0; k < 12; ++k) {
+        const Plan probe = passes(plan, 30.0 * k, true).first;
+        widest.left = std::max(widest.left, probe.left);
+        widest.right = std::max(widest.right, probe.right);
+        widest.top = std::max(widest.top, probe.top);
+        widest.bottom = std::max(widest.bottom, probe.bottom);
+      }
+      plan.left = widest.left;
+      plan.right = widest.right;
+      plan.top = widest.top;
+      plan.bottom = widest.bottom;
     }
+    auto [final_plan, pass] = passes(plan, o_.azimuth_deg, !o_.steady);
     return finish(std::move(pass), canvas);
   }
 
@@ -201,9 +215,19 @@ class Composer {
   // Pixel (y down) to world (y up) coordinates of the 2-D scene.
   Vec2 world(double x, double y) const { return Vec2(x, h_ - y); }
 
+  // Layout passes from `plan` at `azimuth` until nothing changes; margins grow only if `grow`.
+  std::pair<Plan, Pass> passes(Plan plan, double azimuth, bool grow) {
+    Pass pass;
+    for (int k = 0; k < k_max_passes; ++k) {
+      pass = build(plan, azimuth);
+      if (!adjust(plan, pass, grow)) break;
+    }
+    return {plan, std::move(pass)};
+  }
+
   Plan initial_plan() const {
     Plan plan;
-    const double m = o_.steady ? 2.0 * em_ : 0.4 * em_;
+    const double m = 0.4 * em_;
     plan.left = plan.right = plan.top = plan.bottom = m;
     if (c_.colorbar) plan.strip = plan.bar_w = 5.0 * em_;
     const Vec3 span = c_.box.max - c_.box.min;
@@ -229,7 +253,7 @@ class Composer {
     pass.refs.push_back(ref);
   }
 
-  Pass build(const Plan& plan) const {
+  Pass build(const Plan& plan, double azimuth) const {
     Pass pass;
     pass.plot = plot_;
     pass.region = Rect::from_corners(plot_.min, Vec2(plot_.max.x() - plan.strip, plot_.max.y()));
@@ -243,7 +267,7 @@ class Composer {
                   "or a wider --size");
     }
     render::GlCamera camera;
-    camera.azimuth_deg = o_.azimuth_deg;
+    camera.azimuth_deg = azimuth;
     camera.elevation_deg = o_.elevation_deg;
     camera.projection = render::GlProjection::perspective;
     camera.fov_deg = 25.0;
@@ -271,7 +295,7 @@ class Composer {
       const auto p0 = pass.view.project(g.edge_start);
       const auto p1 = pass.view.project(g.edge_end);
       // An axis seen end-on (z from straight above) has all its labels on one spot.
-      if (std::hypot(p1.x - p0.x, p1.y - p0.y) < 3.0 * em_) {
+      if (plan.unlabelled[static_cast<std::size_t>(a)] || std::hypot(p1.x - p0.x, p1.y - p0.y) < 1.5 * em_) {
         pass.labelled[static_cast<std::size_t>(a)] = false;
         continue;
       }
@@ -338,7 +362,7 @@ class Composer {
   }
 
   // Lays the pass out, measures its texts and changes the plan; false when nothing needs to.
-  bool adjust(Plan& plan, Pass& pass) {
+  bool adjust(Plan& plan, Pass& pass, bool grow_margins) {
     figure_.panels = {pass.panel};
     auto [layout, size] = render::resolve_render(figure_, style_, output_);
     const render::PanelLayout& pl = layout.panels.at(0);
@@ -410,7 +434,7 @@ class Composer {
       }
     }
 
-    // Tick labels of one axis that collide: a coarser step (keeping at least two ticks).
+    // Tick labels of one axis that collide: a coarser step (down to one tick; then none).
     for (int a = 0; a < 3; ++a) {
       std::vector<const Rect*> labels;
       for (std::size_t i = 0; i < boxes.size(); ++i) {
@@ -420,11 +444,13 @@ class Composer {
       for (std::size_t k = 1; k < labels.size(); ++k) crowded |= overlaps(*labels[k - 1], *labels[k], 0.3 * em_);
       if (crowded) {
         const double step = next_step(plan.step[a]);
-        if (render::ticks_in(c_.box.min[a], c_.box.max[a], step).size() >= 2) {
+        if (!render::ticks_in(c_.box.min[a], c_.box.max[a], step).empty()) {
           plan.step[a] = step;
           plan.hidden[a].clear();
-          changed = true;
+        } else {
+          plan.unlabelled[a] = true;
         }
+        changed = true;
       }
     }
     if (changed) return true;
@@ -454,7 +480,7 @@ class Composer {
     }
 
     // Labels of the box outside their region: wider margins (the box shrinks).
-    if (!o_.steady) {
+    if (grow_margins) {
       const double pad = 0.25 * em_;
       double grow_l = 0, grow_r = 0, grow_t = 0, grow_b = 0;
       for (std::size_t i = 0; i < boxes.size(); ++i) {

@@ -26,9 +26,10 @@ struct View3dOptions {
   double azimuth_deg = -60.0;
   /// Camera elevation above the x-y plane, degrees, in [-90, 90] (90: straight down).
   double elevation_deg = 30.0;
-  /// Fit the box's bounding sphere with fixed label margins, so the scale and framing do not
-  /// change with the angle (for turning-camera animations). false: the box and its labels fill
-  /// the image as tightly as they fit at this angle.
+  /// Fit the box's bounding sphere, with label margins wide enough for every azimuth at this
+  /// elevation (probed every 30 degrees), so the scale and framing are the same for every
+  /// azimuth: for turning-camera animations. false: the box and its labels fill the image as
+  /// tightly as they fit at this angle.
   bool steady = false;
   /// Panel title (Pango markup); empty: none.
   std::string title;
