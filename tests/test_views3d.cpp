@@ -299,7 +299,7 @@ TEST_SUITE("views3d") {
     CHECK(target_dark >= target_total * 9 / 10);
   }
 
-  TEST_CASE("landscape_figure: renders are byte-identical; the size is the one asked for") {
+  TEST_CASE("landscape_figure: renders are byte-identical and of the size asked for") {
     const figures::GamePlay& g = paper_play();
     const auto d = figures::compute_landscape(g, 60);
     const render::Style& style = paper_style();
@@ -504,7 +504,7 @@ TEST_SUITE("views3d") {
     CHECK(mark.b < 100);
   }
 
-  TEST_CASE("tube_figure: renders are byte-identical; a game over at t = 0 is an error") {
+  TEST_CASE("tube_figure: renders are byte-identical, and a game over at t = 0 is an error") {
     const figures::GamePlay& g = paper_play(true);
     const figures::TubeData d = figures::compute_tube(g, 24, 64);
     const render::Style& style = paper_style();
