@@ -207,6 +207,29 @@ TEST_SUITE("views3d") {
                          doctest::Contains("no grid node lies outside the target"), Error);
   }
 
+  TEST_CASE("landscape_content: an extent that cuts the barrier and the target clips what is drawn") {
+    const figures::GamePlay& g = paper_play();
+    const auto d = figures::compute_landscape(g, 40, render::Rect::from_corners({-1.0, -1.0}, {2.5, 3.0}));
+    CHECK(d.grid.x_min == -1.0);
+    CHECK(d.grid.y_max == 3.0);
+    const figures::View3dContent c = figures::landscape_content(d, paper_style());
+    int finite = 0;
+    for (const auto& line : c.scene.lines) {
+      for (const Vec3& p : line.points) {
+        if (!std::isfinite(p.x())) continue;
+        ++finite;
+        CHECK(p.x() >= -1.0);
+        CHECK(p.x() <= 2.5);
+        CHECK(p.y() >= -1.0);
+        CHECK(p.y() <= 3.0);
+      }
+    }
+    CHECK(finite > 100);
+    CHECK(c.scene.markers.size() == 1u);  // the evader's start (3, 1) is outside, the pursuer's inside
+    CHECK(c.legend.size() == 3u);
+    CHECK_NOTHROW(figures::landscape_figure(d, paper_style(), figures::landscape_view_defaults(), 400, 300));
+  }
+
   TEST_CASE("landscape_mesh: the surface is cut on the target's boundary at -|xE - xP|") {
     const figures::GamePlay& g = paper_play();
     const auto d = figures::compute_landscape(g, 50);

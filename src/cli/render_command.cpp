@@ -43,7 +43,7 @@ int render_command(int argc, char** argv, std::ostream& out) {
       ("view", "plane (the evader's plane, pursuer fixed at its start), landscape (the value over the "
                "evader's plane, 3-D) or tube (the barrier curve for the moving pursuer stacked in time, 3-D)",
        cxxopts::value<std::string>()->default_value("plane"));
-  options.add_options("3-D views")
+  options.add_options("3-D view")
       ("azimuth", "camera azimuth, degrees counter-clockwise from +x (default: landscape -125, tube -60)",
        cxxopts::value<std::string>())
       ("elevation", "camera elevation, degrees from -90 to 90 (default: landscape 40, tube 22)",

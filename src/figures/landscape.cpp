@@ -46,6 +46,33 @@ render::GlMarkers marker(const Vec3& at, const render::Look& look) {
   return m;
 }
 
+bool in_box(const Vec3& p, const render::GlBox& box) {
+  return p.x() >= box.min.x() && p.x() <= box.max.x() && p.y() >= box.min.y() && p.y() <= box.max.y();
+}
+
+// Keeps what lies over the grid (a scenario's `figure: bounds` may cut the barrier or the
+// target): points outside break the line; false if nothing is left.
+bool clip_to_box(render::GlPolyline& line, const render::GlBox& box) {
+  bool any = false;
+  bool all = true;
+  for (Vec3& p : line.points) {
+    if (in_box(p, box)) {
+      any = true;
+    } else {
+      all = false;
+      p = Vec3::Constant(k_nan);
+    }
+  }
+  if (!all && line.closed) {
+    // An open line now: start it just after a gap so the pieces join up in order.
+    const auto gap = std::find_if(line.points.begin(), line.points.end(),
+                                  [](const Vec3& p) { return !std::isfinite(p.x()); });
+    std::rotate(line.points.begin(), gap, line.points.end());
+    line.closed = false;
+  }
+  return any;
+}
+
 render::Look scaled_marker(render::Look look) {
   look.marker_size_pt *= 1.4;
   look.width_pt *= 1.4;
@@ -356,23 +383,36 @@ View3dContent landscape_content(const LandscapeData& d, const render::Style& sty
     render::GlColor faded = line.color;
     faded.a = 0.35f;
     line.hidden_color = faded;
-    c.scene.lines.push_back(std::move(line));
+    if (clip_to_box(line, c.box)) c.scene.lines.push_back(std::move(line));
   }
   const render::Look& target = style.role("target");
   for (auto& line : target_outlines(*d.target, c.box.min.z(), style)) {
     line.hidden_color.reset();  // the surface is opaque: what it covers stays covered
-    c.scene.lines.push_back(std::move(line));
+    if (clip_to_box(line, c.box)) c.scene.lines.push_back(std::move(line));
   }
-  c.scene.meshes.push_back(target_patch(*d.target, c.box.min.z(), k_target_fill));
+  {
+    render::GlMesh patch = target_patch(*d.target, c.box.min.z(), k_target_fill);
+    std::vector<std::uint32_t> kept;
+    for (std::size_t t = 0; t + 2 < patch.triangles.size(); t += 3) {
+      if (in_box(patch.positions[patch.triangles[t]], c.box) && in_box(patch.positions[patch.triangles[t + 1]], c.box) &&
+          in_box(patch.positions[patch.triangles[t + 2]], c.box)) {
+        kept.insert(kept.end(), patch.triangles.begin() + static_cast<std::ptrdiff_t>(t),
+                    patch.triangles.begin() + static_cast<std::ptrdiff_t>(t + 3));
+      }
+    }
+    patch.triangles = std::move(kept);
+    if (!patch.triangles.empty()) c.scene.meshes.push_back(std::move(patch));
+  }
   const render::Look& pursuer = style.role("pursuer_start");
   const render::Look& evader = style.role("evader_start");
   // The pursuer where the evader would stand on it (the tip of the value's cone there).
   const double at_pursuer = signed_value(*d.target, d.pursuer, d.pursuer, d.gamma);
-  c.scene.markers.push_back(marker(
-      Vec3(d.pursuer.x(), d.pursuer.y(), std::isfinite(at_pursuer) ? at_pursuer : c.box.min.z()), pursuer));
-  if (std::isfinite(d.start_value)) {
-    c.scene.markers.push_back(marker(Vec3(d.evader.x(), d.evader.y(), d.start_value), evader));
-  }
+  const Vec3 pursuer_at(d.pursuer.x(), d.pursuer.y(), std::isfinite(at_pursuer) ? at_pursuer : c.box.min.z());
+  const bool show_pursuer = in_box(pursuer_at, c.box);
+  if (show_pursuer) c.scene.markers.push_back(marker(pursuer_at, pursuer));
+  const Vec3 evader_at(d.evader.x(), d.evader.y(), d.start_value);
+  const bool show_evader = std::isfinite(d.start_value) && in_box(evader_at, c.box);
+  if (show_evader) c.scene.markers.push_back(marker(evader_at, evader));
 
   c.axis_titles = {"<i>x</i>", "<i>y</i>", "±<i>V</i>"};
   ColorBar3d bar;
@@ -386,8 +426,8 @@ View3dContent landscape_content(const LandscapeData& d, const render::Style& sty
   const render::Look line_look = stroke_look(barrier.stroke, 1.4 * barrier.width_pt);
   c.legend.push_back({"Barrier (<i>B</i> = 0)", line_look, render::SampleKind::line});
   c.legend.push_back({"Target (at the base)", target, render::SampleKind::line});
-  c.legend.push_back({"<i>x</i><sub>P</sub>(0)", scaled_marker(pursuer), render::SampleKind::marker});
-  c.legend.push_back({"<i>x</i><sub>E</sub>(0)", scaled_marker(evader), render::SampleKind::marker});
+  if (show_pursuer) c.legend.push_back({"<i>x</i><sub>P</sub>(0)", scaled_marker(pursuer), render::SampleKind::marker});
+  if (show_evader) c.legend.push_back({"<i>x</i><sub>E</sub>(0)", scaled_marker(evader), render::SampleKind::marker});
   c.caption = d.caption;
   return c;
 }
