@@ -20,6 +20,8 @@ namespace {
 using render::Vec3;
 
 constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
+// On top: a start marker sits on the surface, which would half hide it where it is steep.
+constexpr render::GlDepth k_start_depth = render::GlDepth::on_top;
 
 // RdBu (ColorBrewer): deep colours far from the barrier, light ones next to it, so the sign step
 // at 0 stays a clear change of hue.
@@ -29,22 +31,6 @@ constexpr render::GlColor k_capture_near = render::GlColor::rgb(0x92C5DE);
 constexpr render::GlColor k_capture_far = render::GlColor::rgb(0x2166AC);
 // The target seen through its hole in the surface, on the floor of the box.
 constexpr render::GlColor k_target_fill = render::GlColor::rgb(0xC8C8C8);
-
-render::GlMarkers marker(const Vec3& at, const render::Look& look) {
-  render::GlMarkers m;
-  m.points = {at};
-  m.shape = look.marker == render::Marker::square ? render::GlMarkerShape::square
-                                                  : render::GlMarkerShape::disc;
-  m.size_px = look.marker_size_pt * 1.4;  // points here; compose_view3d scales to pixels
-  m.color = gl_color(look.fill.value_or(look.stroke.value_or(render::Color{})));
-  if (look.stroke) {
-    m.edge_color = gl_color(*look.stroke);
-    m.edge_width_px = look.width_pt * 1.4;
-  }
-  // On top: a start marker sits on the surface, which would half hide it where it is steep.
-  m.depth = render::GlDepth::on_top;
-  return m;
-}
 
 bool in_box(const Vec3& p, const render::GlBox& box) {
   return p.x() >= box.min.x() && p.x() <= box.max.x() && p.y() >= box.min.y() && p.y() <= box.max.y();
@@ -71,12 +57,6 @@ bool clip_to_box(render::GlPolyline& line, const render::GlBox& box) {
     line.closed = false;
   }
   return any;
-}
-
-render::Look scaled_marker(render::Look look) {
-  look.marker_size_pt *= 1.4;
-  look.width_pt *= 1.4;
-  return look;
 }
 
 }  // namespace
@@ -409,10 +389,10 @@ View3dContent landscape_content(const LandscapeData& d, const render::Style& sty
   const double at_pursuer = signed_value(*d.target, d.pursuer, d.pursuer, d.gamma);
   const Vec3 pursuer_at(d.pursuer.x(), d.pursuer.y(), std::isfinite(at_pursuer) ? at_pursuer : c.box.min.z());
   const bool show_pursuer = in_box(pursuer_at, c.box);
-  if (show_pursuer) c.scene.markers.push_back(marker(pursuer_at, pursuer));
+  if (show_pursuer) c.scene.markers.push_back(gl_marker(pursuer_at, pursuer, k_start_depth));
   const Vec3 evader_at(d.evader.x(), d.evader.y(), d.start_value);
   const bool show_evader = std::isfinite(d.start_value) && in_box(evader_at, c.box);
-  if (show_evader) c.scene.markers.push_back(marker(evader_at, evader));
+  if (show_evader) c.scene.markers.push_back(gl_marker(evader_at, evader, k_start_depth));
 
   c.axis_titles = {"<i>x</i>", "<i>y</i>", "±<i>V</i>"};
   ColorBar3d bar;
@@ -426,8 +406,8 @@ View3dContent landscape_content(const LandscapeData& d, const render::Style& sty
   const render::Look line_look = stroke_look(barrier.stroke, 1.4 * barrier.width_pt);
   c.legend.push_back({"Barrier (<i>B</i> = 0)", line_look, render::SampleKind::line});
   c.legend.push_back({"Target (at the base)", target, render::SampleKind::line});
-  if (show_pursuer) c.legend.push_back({"<i>x</i><sub>P</sub>(0)", scaled_marker(pursuer), render::SampleKind::marker});
-  if (show_evader) c.legend.push_back({"<i>x</i><sub>E</sub>(0)", scaled_marker(evader), render::SampleKind::marker});
+  if (show_pursuer) c.legend.push_back({"<i>x</i><sub>P</sub>(0)", legend_marker(pursuer), render::SampleKind::marker});
+  if (show_evader) c.legend.push_back({"<i>x</i><sub>E</sub>(0)", legend_marker(evader), render::SampleKind::marker});
   c.caption = d.caption;
   return c;
 }

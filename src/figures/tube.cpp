@@ -116,29 +116,6 @@ std::vector<Vec2> ring_of(const Target& target, const Vec2& pursuer, double gamm
   return out;
 }
 
-render::GlMarkers marker(const Vec3& at, const render::Look& look, render::GlDepth depth) {
-  render::GlMarkers m;
-  m.points = {at};
-  m.shape = look.marker == render::Marker::square ? render::GlMarkerShape::square
-                                                  : render::GlMarkerShape::disc;
-  m.size_px = look.marker_size_pt * 1.4;  // points here; compose_view3d scales to pixels
-  m.color = gl_color(look.fill.value_or(look.stroke.value_or(render::Color{})));
-  if (look.stroke) {
-    m.edge_color = gl_color(*look.stroke);
-    m.edge_width_px = look.width_pt * 1.4;
-  }
-  m.depth = depth;
-  return m;
-}
-
-// The legend shows GL markers as circles or squares, as drawn.
-render::Look legend_marker(render::Look look) {
-  if (look.marker != render::Marker::square) look.marker = render::Marker::circle;
-  look.marker_size_pt *= 1.4;
-  look.width_pt *= 1.4;
-  return look;
-}
-
 render::GlPolyline path_line(const std::vector<Vec3>& points, const render::Look& look) {
   render::GlPolyline line;
   line.points = points;
@@ -377,11 +354,11 @@ View3dContent tube_content(const TubeData& d, const render::Style& style) {
   c.scene.lines.push_back(path_line(d.pursuer, pursuer_path));
   c.scene.lines.push_back(path_line(d.evader, evader_path));
   // On top: the markers sit on lines inside the tube, which its near wall would hide.
-  c.scene.markers.push_back(marker(d.pursuer.front(), style.role("pursuer_start"), render::GlDepth::on_top));
-  c.scene.markers.push_back(marker(d.evader.front(), style.role("evader_start"), render::GlDepth::on_top));
-  c.scene.markers.push_back(marker(d.pursuer.back(), style.role("pursuer_final"), render::GlDepth::on_top));
+  c.scene.markers.push_back(gl_marker(d.pursuer.front(), style.role("pursuer_start"), render::GlDepth::on_top));
+  c.scene.markers.push_back(gl_marker(d.evader.front(), style.role("evader_start"), render::GlDepth::on_top));
+  c.scene.markers.push_back(gl_marker(d.pursuer.back(), style.role("pursuer_final"), render::GlDepth::on_top));
   if (d.t_switch) {
-    c.scene.markers.push_back(marker(Vec3(d.evader_at_switch.x(), d.evader_at_switch.y(), *d.t_switch),
+    c.scene.markers.push_back(gl_marker(Vec3(d.evader_at_switch.x(), d.evader_at_switch.y(), *d.t_switch),
                                      crossing, render::GlDepth::on_top));
   }
   c.scene.meshes.push_back(tube_mesh(d, tube_color));

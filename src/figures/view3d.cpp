@@ -567,6 +567,28 @@ void validate(const View3dOptions& o) {
   }
 }
 
+render::GlMarkers gl_marker(const render::Vec3& at, const render::Look& look, render::GlDepth depth) {
+  render::GlMarkers m;
+  m.points = {at};
+  m.shape = look.marker == render::Marker::square ? render::GlMarkerShape::square
+                                                  : render::GlMarkerShape::disc;
+  m.size_px = look.marker_size_pt * k_marker_scale_3d;
+  m.color = gl_color(look.fill.value_or(look.stroke.value_or(render::Color{})));
+  if (look.stroke) {
+    m.edge_color = gl_color(*look.stroke);
+    m.edge_width_px = look.width_pt * k_marker_scale_3d;
+  }
+  m.depth = depth;
+  return m;
+}
+
+render::Look legend_marker(render::Look look) {
+  if (look.marker != render::Marker::square) look.marker = render::Marker::circle;
+  look.marker_size_pt *= k_marker_scale_3d;
+  look.width_pt *= k_marker_scale_3d;
+  return look;
+}
+
 render::Look stroke_look(const std::optional<render::Color>& color, double width_pt) {
   render::Look look;
   look.stroke = color;

@@ -110,6 +110,17 @@ Figure3d compose_view3d(const View3dContent& content, const render::Style& style
 /// A 2-D look that strokes in `color` at `width_pt` and fills nothing.
 render::Look stroke_look(const std::optional<render::Color>& color, double width_pt);
 
+/// Markers drawn in 3-D are this much larger than the style's 2-D markers (they sit on busier
+/// ground); legend samples of them use the same factor.
+inline constexpr double k_marker_scale_3d = 1.4;
+
+/// A GL marker at `at` in a style's marker look (a circle, or a square for square looks; size and
+/// outline in points, as View3dContent wants).
+render::GlMarkers gl_marker(const render::Vec3& at, const render::Look& look, render::GlDepth depth);
+
+/// The legend look of a gl_marker: the shape as drawn (circle or square), the size as drawn.
+render::Look legend_marker(render::Look look);
+
 /// A style colour as a GL colour.
 render::GlColor gl_color(const render::Color& color);
 
