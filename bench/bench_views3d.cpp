@@ -70,6 +70,19 @@ void BM_LandscapeFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_LandscapeFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// A frame of a turning camera: steady framing (margins probed at 12 azimuths), azimuth moving.
+void BM_LandscapeOrbitFrame(benchmark::State& state) {
+  const auto data = figures::compute_landscape(capture_play(), 200);
+  render::GlCanvas canvas;
+  auto options = figures::landscape_view_defaults();
+  options.steady = true;
+  for (auto _ : state) {
+    options.azimuth_deg += 3.0;
+    benchmark::DoNotOptimize(figures::render_landscape(data, style(), options, 1280, 720, &canvas));
+  }
+}
+BENCHMARK(BM_LandscapeOrbitFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // What `render --view landscape --width 1280 --height 720 -o x.png` does after playing the game:
 // the 200x200 grid, the frame, and the PNG bytes, with a fresh canvas.
 void BM_LandscapeGridRenderPng(benchmark::State& state) {
