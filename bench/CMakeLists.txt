@@ -17,3 +17,4 @@ add_dependencies(bench_animate tptdg_figure)
 pkg_check_modules(REPORT_BENCH_CAIRO REQUIRED IMPORTED_TARGET cairo)  # bench_report draws its fixtures with Cairo
 tptdg_add_benchmark(report tptdg::report PkgConfig::REPORT_BENCH_CAIRO)
 target_include_directories(bench_report PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/report_fixtures.hpp
+tptdg_add_benchmark(views3d tptdg_figures)

@@ -49,3 +49,6 @@ target_compile_definitions(test_animate PRIVATE TPTDG_CLI="$<TARGET_FILE:tptdg_f
 add_dependencies(test_animate tptdg_figure)
 pkg_check_modules(REPORT_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)  # test_report draws its SVG/PNG fixtures with Cairo
 tptdg_add_test(report tptdg::report PkgConfig::REPORT_TEST_CAIRO)
+tptdg_add_test(views3d tptdg_figures)
+target_compile_definitions(test_views3d PRIVATE TPTDG_CLI="$<TARGET_FILE:tptdg_figure>")
+add_dependencies(test_views3d tptdg_figure)

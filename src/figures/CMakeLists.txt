@@ -10,6 +10,10 @@ add_library(tptdg_figures STATIC
   figure_build.cpp
   manifest.cpp
   game_animation.cpp
+  view3d.cpp
+  target3d.cpp
+  landscape.cpp
+  tube.cpp
 )
 target_include_directories(tptdg_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render
