@@ -315,13 +315,17 @@ std::string render_report_html(const ReportModel& model, const ReportTemplates& 
   return mstch::render(templates.files.at(k_page_template), page.data(), partials);
 }
 
+void check_report_output(const std::string& out_dir, const ReportOptions& options) {
+  check_output_directory(out_dir);
+  if (options.pdf) find_chromium(options.chromium);
+}
+
 ReportOutputs write_report(const ReportModel& model, const std::string& template_dir,
                            const std::string& out_dir, const ReportOptions& options) {
-  check_output_directory(out_dir);
   const ReportTemplates templates =
       template_dir.empty() ? builtin_report_templates() : load_report_templates(template_dir);
   const std::string html = render_report_html(model, templates);
-  if (options.pdf) find_chromium(options.chromium);  // fail before writing anything
+  check_report_output(out_dir, options);  // fail before writing anything
 
   ReportOutputs outputs;
   AtomicOutput html_out((fs::path(out_dir) / "report.html").string());

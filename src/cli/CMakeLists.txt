@@ -11,6 +11,7 @@ add_executable(tptdg_figure
   paper_command.cpp
   build_command.cpp
   animate_command.cpp
+  report_command.cpp
 )
 set_target_properties(tptdg_figure PROPERTIES OUTPUT_NAME tptdg-figure RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(tptdg_figure PRIVATE tptdg_figures cxxopts::cxxopts nlohmann_json::nlohmann_json

@@ -1,6 +1,7 @@
 #include "figure_options.hpp"
 #include "game_animation.hpp"
 #include "game_panel.hpp"
+#include "orbit_animation.hpp"
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "tptdg/error.hpp"
@@ -40,6 +41,11 @@ int animate_command(int argc, char** argv, std::ostream& out) {
       ("height", "frame height in pixels (even for MP4)", cxxopts::value<std::string>()->default_value("720"))
       ("style", "slides, web, paper, or a style file", cxxopts::value<std::string>()->default_value("slides"))
       ("what", "layers to draw (as for render)", cxxopts::value<std::string>()->default_value("all"))
+      ("view", "plane (the game played out), or landscape or tube with --orbit",
+       cxxopts::value<std::string>()->default_value("plane"))
+      ("orbit", "3-D views: one full turn of the camera (default 8 s)")
+      ("elevation", "3-D views: camera elevation in degrees", cxxopts::value<std::string>())
+      ("grid", "landscape: value grid size", cxxopts::value<std::string>()->default_value("200"))
       ("quiet", "no progress bar")
       ("verbose", "details: codec, size, rate, timings");
   cxxopts::ParseResult args;
@@ -67,15 +73,6 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   spec.frame_count = 1;
   render::check_animation_spec(spec);  // extension, sizes, fps, hold, directory: before any work
 
-  const Scenario scenario = scenario_from(args);
-  const render::Style style = render::find_style(args["style"].as<std::string>(), figures::game_roles());
-  const figures::Layers layers = figures::parse_layers(args["what"].as<std::string>());
-  auto play = std::make_shared<const figures::GamePlay>(figures::play(scenario));
-  print_warnings("animate", play->target->warnings());
-  const figures::FrameClock clock = figures::make_frame_clock(play->simulation, timing);
-  spec.frame_count = clock.frames;
-  const figures::GameAnimation animation(play, style, clock, layers, spec.width, spec.height);
-
   render::AnimationOptions run;
   run.quiet = args.count("quiet") > 0;
   run.verbose = args.count("verbose") > 0;
@@ -83,7 +80,31 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   // costs ~20 MB more at 720p for little gain in wall time here.
   run.encoder.threads = 1;
   // Interrupted and EncodeError reach run(): 128 + signal, and 1.
-  render::export_animation(spec, [&](int i, render::Image& frame) { animation.draw(i, frame); }, run);
+  const auto encode = [&](const render::DrawFrame& draw) { render::export_animation(spec, draw, run); };
+
+  const std::string view = args["view"].as<std::string>();
+  std::optional<figures::View3d> view3d;
+  if (view != "plane") view3d = figures::parse_view3d(view);
+  if (view3d && !args.count("orbit")) throw Error("--view " + view + " animates a turning camera: add --orbit");
+  if (!view3d && args.count("orbit")) throw Error("--orbit turns the camera of a 3-D view: add --view landscape or tube");
+  if (view3d && timing.speed) throw Error("--speed applies to --view plane; an orbit takes --duration (one turn)");
+
+  const Scenario scenario = scenario_from(args);
+  const render::Style style = render::find_style(args["style"].as<std::string>(), figures::game_roles());
+  auto play = std::make_shared<const figures::GamePlay>(figures::play(scenario));
+  print_warnings("animate", play->target->warnings());
+  if (view3d) {
+    spec.frame_count = std::max(2, static_cast<int>(std::lround(timing.duration.value_or(8.0) * timing.fps)));
+    figures::OrbitAnimation orbit(*view3d, *play, style, spec.frame_count, spec.width, spec.height,
+                                  given_number(args, "elevation"), static_cast<int>(number(args, "grid")));
+    encode([&](int i, render::Image& frame) { orbit.draw(i, frame); });
+    return k_exit_ok;
+  }
+  const figures::FrameClock clock = figures::make_frame_clock(play->simulation, timing);
+  spec.frame_count = clock.frames;
+  const figures::GameAnimation animation(play, style, clock, figures::parse_layers(args["what"].as<std::string>()),
+                                         spec.width, spec.height);
+  encode([&](int i, render::Image& frame) { animation.draw(i, frame); });
   return k_exit_ok;
 }
 

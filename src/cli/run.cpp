@@ -28,6 +28,7 @@ constexpr Subcommand k_subcommands[] = {
     {"paper", "regenerate the paper's Figures 1 and 2 (PNG, SVG, PDF)", paper_command},
     {"build", "render the figures a manifest lists; --check for stale ones", build_command},
     {"animate", "animate a simulated game: MP4, GIF or PNG frames", animate_command},
+    {"report", "compile an HTML and PDF report of one or more scenarios", report_command},
 };
 
 void print_usage(std::ostream& out) {

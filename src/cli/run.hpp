@@ -23,5 +23,6 @@ int render_command(int argc, char** argv, std::ostream& out);
 int paper_command(int argc, char** argv, std::ostream& out);
 int build_command(int argc, char** argv, std::ostream& out);
 int animate_command(int argc, char** argv, std::ostream& out);
+int report_command(int argc, char** argv, std::ostream& out);
 
 }  // namespace tptdg::cli

@@ -10,11 +10,13 @@ add_library(tptdg_figures STATIC
   figure_build.cpp
   manifest.cpp
   game_animation.cpp
+  orbit_animation.cpp
+  game_report.cpp
   view3d.cpp
   target3d.cpp
   landscape.cpp
   tube.cpp
 )
 target_include_directories(tptdg_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render
+target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render tptdg::report
                       PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)

@@ -104,6 +104,10 @@ struct ReportOutputs {
   double chromium_seconds = 0.0;  ///< wall time spent printing the PDF
 };
 
+/// Throws tptdg::Error unless `out_dir` is a writable directory and, when options.pdf, Chromium
+/// is installed: what write_report() checks first, for callers with slow work to do before it.
+void check_report_output(const std::string& out_dir, const ReportOptions& options = {});
+
 /// Writes `out_dir`/report.html and (unless options.pdf is false) `out_dir`/report.pdf, both
 /// atomically: nothing is replaced unless both were written. `template_dir` empty means the
 /// built-in templates. Throws tptdg::Error if `out_dir` is missing or unwritable, a template is

@@ -1,0 +1,27 @@
+#pragma once
+// A played scenario as a section of a report: its parameters, the solution table (B, winner,
+// value, points, strategies, end time, barrier-crossing time, HJI residual at the start), the
+// 2-D figure, the 3-D landscape and the animation.
+
+#include "game_play.hpp"
+#include "tptdg/render/report.hpp"
+#include "tptdg/render/style.hpp"
+
+namespace tptdg::figures {
+
+struct ReportSettings {
+  std::string style = "paper";  ///< for the 2-D figure and the landscape
+  bool landscape = true;        ///< the 3-D value landscape (PNG)
+  bool video = true;            ///< the animation (MP4, 640x360)
+  int grid = 120;               ///< landscape grid size
+};
+
+/// Numbers as the report prints them (6 significant digits, never "-0").
+std::string report_number(double v);
+/// Points as the report prints them: "(x, y)".
+std::string report_point(const Vec2& p);
+
+/// The section for one scenario. Throws tptdg::Error for bad settings.
+render::ReportSection report_section(const GamePlay& play, const ReportSettings& settings);
+
+}  // namespace tptdg::figures
