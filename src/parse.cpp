@@ -16,6 +16,14 @@ double parse_number_argument(const std::string& text, const std::string& what) {
   return v;
 }
 
+int parse_whole_argument(const std::string& text, const std::string& what, int lo, int hi) {
+  const double v = parse_number_argument(text, what);
+  if (v != std::floor(v) || v < lo || v > hi) {
+    throw Error(what + " " + text + ": use a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  return static_cast<int>(v);
+}
+
 Vec2 parse_point_argument(const std::string& text, const std::string& what) {
   const auto comma = text.find(',');
   const std::string expected = what + " '" + text + "': expected X,Y with two finite numbers, e.g. 1,-0.5";

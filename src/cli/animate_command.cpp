@@ -52,18 +52,10 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
   if (!args.count("output")) throw Error("no output: pass -o OUT.mp4, OUT.gif or a directory ending in /");
 
-  const auto whole_pixels = [&](const char* name) {
-    const double v = parse_number_argument(args[name].as<std::string>(), std::string("--") + name);
-    if (v != std::floor(v) || v < 1 || v > render::k_max_image_side) {
-      throw Error(std::string("--") + name + " " + args[name].as<std::string>() +
-                  ": use a whole number of pixels from 1 to " + std::to_string(render::k_max_image_side));
-    }
-    return static_cast<int>(v);
-  };
   render::AnimationSpec spec;
   spec.output = args["output"].as<std::string>();
-  spec.width = whole_pixels("width");
-  spec.height = whole_pixels("height");
+  spec.width = pixels(args, "width");
+  spec.height = pixels(args, "height");
   figures::AnimationTiming timing;
   timing.fps = number(args, "fps");
   timing.duration = given_number(args, "duration");
@@ -96,7 +88,9 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   if (view3d) {
     spec.frame_count = std::max(2, static_cast<int>(std::lround(timing.duration.value_or(8.0) * timing.fps)));
     figures::OrbitAnimation orbit(*view3d, *play, style, spec.frame_count, spec.width, spec.height,
-                                  given_number(args, "elevation"), static_cast<int>(number(args, "grid")));
+                                  given_number(args, "elevation"),
+                                  parse_whole_argument(args["grid"].as<std::string>(), "--grid", figures::k_landscape_min_grid,
+                                                       figures::k_landscape_max_grid));
     encode([&](int i, render::Image& frame) { orbit.draw(i, frame); });
     return k_exit_ok;
   }

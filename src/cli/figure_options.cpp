@@ -7,19 +7,10 @@
 #include "tptdg/render/image.hpp"
 
 namespace tptdg::cli {
-namespace {
 
 int pixels(const cxxopts::ParseResult& args, const char* name) {
-  const std::string text = args[name].as<std::string>();
-  const double v = parse_number_argument(text, std::string("--") + name);
-  if (v != std::floor(v) || v < 1 || v > render::k_max_image_side) {
-    throw Error(std::string("--") + name + " " + text + ": the size must be a whole number of pixels from 1 to " +
-                std::to_string(render::k_max_image_side));
-  }
-  return static_cast<int>(v);
+  return parse_whole_argument(args[name].as<std::string>(), std::string("--") + name, 1, render::k_max_image_side);
 }
-
-}  // namespace
 
 void add_figure_options(cxxopts::Options& options) {
   options.add_options("figure")

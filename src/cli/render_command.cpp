@@ -18,16 +18,6 @@ double degrees(const cxxopts::ParseResult& args, const char* name) {
   return parse_number_argument(args[name].as<std::string>(), std::string("--") + name);
 }
 
-int whole_number(const cxxopts::ParseResult& args, const char* name, int lo, int hi) {
-  const std::string text = args[name].as<std::string>();
-  const double v = parse_number_argument(text, std::string("--") + name);
-  if (v != std::floor(v) || v < lo || v > hi) {
-    throw Error(std::string("--") + name + " " + text + ": use a whole number from " +
-                std::to_string(lo) + " to " + std::to_string(hi));
-  }
-  return static_cast<int>(v);
-}
-
 }  // namespace
 
 int render_command(int argc, char** argv, std::ostream& out) {
@@ -78,8 +68,8 @@ int render_command(int argc, char** argv, std::ostream& out) {
   if (args.count("azimuth")) view3d.azimuth_deg = degrees(args, "azimuth");
   if (args.count("elevation")) view3d.elevation_deg = degrees(args, "elevation");
   figures::validate(view3d);
-  const int grid = args.count("grid") ? whole_number(args, "grid", figures::k_landscape_min_grid,
-                                                     figures::k_landscape_max_grid)
+  const int grid = args.count("grid") ? parse_whole_argument(args["grid"].as<std::string>(), "--grid",
+                                                             figures::k_landscape_min_grid, figures::k_landscape_max_grid)
                                       : figures::k_landscape_default_grid;
 
   const Scenario scenario = scenario_from(args);

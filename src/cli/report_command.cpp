@@ -1,5 +1,6 @@
 #include "figure_build.hpp"
 #include "game_report.hpp"
+#include "landscape.hpp"
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "tptdg/error.hpp"
@@ -31,14 +32,14 @@ int report_command(int argc, char** argv, std::ostream& out) {
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
   if (!args.count("scenarios")) throw Error("no scenario: pass one or more SCENARIO.yaml files");
   if (!args.count("output")) throw Error("no output directory: pass -o DIR");
-  const double grid = parse_number_argument(args["grid"].as<std::string>(), "--grid");
-  if (grid != std::floor(grid) || grid < 8 || grid > 2000) throw Error("--grid must be a whole number from 8 to 2000");
+  const int grid = parse_whole_argument(args["grid"].as<std::string>(), "--grid", figures::k_landscape_min_grid,
+                                        figures::k_landscape_max_grid);
 
   figures::ReportSettings settings;
   settings.style = args["style"].as<std::string>();
   settings.video = !args.count("no-video");
   settings.landscape = !args.count("no-landscape");
-  settings.grid = static_cast<int>(grid);
+  settings.grid = grid;
   const std::string template_dir = args.count("template") ? args["template"].as<std::string>() : "";
   const std::string out_dir = args["output"].as<std::string>();
   render::ReportOptions report;

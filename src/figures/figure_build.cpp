@@ -128,11 +128,7 @@ std::string job_fingerprint(const FigureJob& job) {
   return h.hex();
 }
 
-int parse_jobs(const std::string& text) {
-  const double v = parse_number_argument(text, "-j");
-  if (v != std::floor(v) || v < 1 || v > 64) throw Error("-j " + text + ": use a whole number of jobs from 1 to 64");
-  return static_cast<int>(v);
-}
+int parse_jobs(const std::string& text) { return parse_whole_argument(text, "-j", 1, 64); }
 
 std::pair<int, int> parse_shard(const std::string& text) {
   const auto slash = text.find('/');

@@ -14,4 +14,7 @@ Vec2 parse_point_argument(const std::string& text, const std::string& what);
 /// Parses one finite number; throws tptdg::Error naming `what` otherwise.
 double parse_number_argument(const std::string& text, const std::string& what);
 
+/// Parses a whole number from lo to hi; throws tptdg::Error naming `what` and the range otherwise.
+int parse_whole_argument(const std::string& text, const std::string& what, int lo, int hi);
+
 }  // namespace tptdg
