@@ -5,10 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
+
+#include "test_support.hpp"
 
 struct CliResult {
   int status = -1;
@@ -21,13 +21,6 @@ struct CliResult {
     return n;
   }
 };
-
-inline std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// Runs TPTDG_CLI with `args` (no shell), in `directory` if given.
 inline CliResult run_cli(const std::vector<std::string>& args, const std::string& directory = "") {

@@ -24,12 +24,7 @@ namespace {
 
 const std::string k_capture = std::string(TPTDG_SOURCE_DIR) + "/examples/paper-capture.yaml";
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::path(TPTDG_BINARY_DIR) / "tests" / "animate" / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return scratch_dir("animate", name); }
 
 // ffprobe's answer for one stream field.
 std::string probe(const fs::path& file, const std::string& entry) {

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "figure_build.hpp"
+#include "test_support.hpp"
 #include "game_panel.hpp"
 #include "manifest.hpp"
 #include "paper_figures.hpp"
@@ -19,19 +20,7 @@ namespace {
 
 const fs::path k_source(TPTDG_SOURCE_DIR);
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::path(TPTDG_BINARY_DIR) / "tests" / "figures" / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch(const std::string& name) { return scratch_dir("figures", name); }
 
 // The markers of a scene at a position, by look.
 bool has_marker_at(const render::Scene& scene, const render::Look& look, const Vec2& at) {

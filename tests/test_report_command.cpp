@@ -16,12 +16,7 @@ namespace {
 
 const std::string k_examples = std::string(TPTDG_SOURCE_DIR) + "/examples/";
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::path(TPTDG_BINARY_DIR) / "tests" / "report_command" / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return scratch_dir("report_command", name); }
 
 Vec2 point(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>()}; }
 
