@@ -15,6 +15,7 @@ add_library(tptdg_render SHARED
   scene.cpp style.cpp figure.cpp cairo_canvas.cpp detail/text_engine.cpp
   # 3-D: OSMesa canvas
   gl_axes.cpp gl_camera.cpp gl_canvas.cpp gl_context.cpp gl_functions.cpp gl_mesh.cpp gl_scene.cpp gl_shaders.cpp
+  osmesa_library.cpp
   # animation: frame pipeline and sinks
   animation.cpp animation_spec.cpp frame_sink.cpp gif_sink.cpp mp4_sink.cpp palette.cpp png_frames_sink.cpp
   progress.cpp test_pattern.cpp
@@ -24,11 +25,11 @@ set_target_properties(tptdg_render PROPERTIES EXPORT_NAME render OUTPUT_NAME tpt
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(tptdg_render
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OSMESA_INCLUDE_DIRS})  # OSMesa itself is loaded at run time
 target_compile_definitions(tptdg_render PRIVATE TPTDG_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/templates")
 target_link_libraries(tptdg_render
   PUBLIC tptdg::solver
-  PRIVATE PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::FONTCONFIG PkgConfig::OSMESA PkgConfig::TPTDG_LIBAV
+  PRIVATE PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::FONTCONFIG PkgConfig::TPTDG_LIBAV
           PkgConfig::TPTDG_GIF Threads::Threads ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:tptdg_warnings>)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)

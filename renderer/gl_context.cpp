@@ -1,13 +1,12 @@
 #include "gl_context.hpp"
 
-#include <GL/osmesa.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <string>
 #include <thread>
 
 #include "gl_functions.hpp"
+#include "osmesa_library.hpp"
 #include "tptdg/error.hpp"
 
 namespace tptdg::render::detail {
@@ -65,7 +64,7 @@ GlContext::GlContext() : dummy_buffer_(4, 0) {
                             OSMESA_CONTEXT_MINOR_VERSION,
                             k_min_minor,
                             0};
-  context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+  context_ = osmesa().create_context_attribs(attributes, nullptr);
   if (context_ == nullptr) {
     throw Error(
         "gl canvas: OSMesa cannot create an OpenGL 3.3 core-profile context; install Mesa's "
@@ -92,22 +91,22 @@ GlContext::GlContext() : dummy_buffer_(4, 0) {
     release();
   } catch (...) {
     release();
-    OSMesaDestroyContext(as_osmesa(context_));
+    osmesa().destroy_context(as_osmesa(context_));
     throw;
   }
 }
 
 GlContext::~GlContext() {
-  if (context_ != nullptr) OSMesaDestroyContext(as_osmesa(context_));
+  if (context_ != nullptr) osmesa().destroy_context(as_osmesa(context_));
 }
 
 void GlContext::make_current() {
-  if (OSMesaMakeCurrent(as_osmesa(context_), dummy_buffer_.data(), GL_UNSIGNED_BYTE, 1, 1) !=
+  if (osmesa().make_current(as_osmesa(context_), dummy_buffer_.data(), GL_UNSIGNED_BYTE, 1, 1) !=
       GL_TRUE) {
     throw Error("gl canvas: OSMesaMakeCurrent failed; the OSMesa context is unusable (out of memory?)");
   }
 }
 
-void GlContext::release() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
+void GlContext::release() { osmesa().make_current(nullptr, nullptr, 0, 0, 0); }
 
 }  // namespace tptdg::render::detail

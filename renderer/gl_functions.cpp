@@ -1,9 +1,8 @@
 #include "gl_functions.hpp"
 
-#include <GL/osmesa.h>
-
 #include <string>
 
+#include "osmesa_library.hpp"
 #include "tptdg/error.hpp"
 
 namespace tptdg::render::detail {
@@ -12,7 +11,7 @@ namespace {
 GlFunctions load_functions() {
   GlFunctions f;
 #define TPTDG_GL_LOAD(type, name)                                                               \
-  f.name = reinterpret_cast<type>(OSMesaGetProcAddress("gl" #name));                            \
+  f.name = reinterpret_cast<type>(osmesa().get_proc_address("gl" #name));                         \
   if (f.name == nullptr) {                                                                      \
     throw Error(std::string("gl canvas: OpenGL entry point gl" #name                            \
                             " is missing; install Mesa's OSMesa 22 or newer (libosmesa6-dev)")); \
