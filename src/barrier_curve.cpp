@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "curve_projection.hpp"
 #include "tptdg/apollonius.hpp"
 #include "tptdg/error.hpp"
 
@@ -47,18 +48,30 @@ class Builder {
 
   Candidate make(const Generator& g, bool check) const { return make(g, boundary(g), check); }
 
-  // A point of a convex curve is the nearest point of its own part to C = p + d n; it needs the
-  // global check only when another part might be nearer than d.
+  // p is on the barrier if it is the global nearest point of C = p + d n. A convex curve's own
+  // points are the nearest of their part, so only the other parts need looking at, and only those
+  // that could come within d of C (sample-based lower bound first, a projection if that fails).
+  // `check` forces the test for points of the own curve too (corner cones, sampled wide).
   Candidate make(const Generator& g, const BoundaryPoint& b, bool check) const {
     Candidate c{g, barrier_point(b.point, b.normal, pursuer_, gamma_), true};
     const ApolloniusCircle a = apollonius_circle(pursuer_, c.point, gamma_);
     const auto& curves = target_.boundary();
-    check = check || !curves[g.curve]->convex();
-    for (std::size_t k = 0; k < curves.size() && !check; ++k) {
-      const auto& [centre, radius] = curves[k]->bounding_disk();
-      check = static_cast<int>(k) != g.curve && (a.center - centre).norm() - radius <= a.radius;
+    // Inside another part, C is at distance 0 from the target: not on the barrier. (Tested first:
+    // projecting onto a curve assumes a point outside it.)
+    if (curves.size() > 1 && target_.h(a.center) <= 0.0) {
+      c.kept = false;
+      return c;
     }
-    if (check) c.kept = (target_.project(a.center).point - b.point).norm() <= tolerance_;
+    if (check || !curves[g.curve]->convex()) {
+      c.kept = (project_onto_curve(target_, *curves[g.curve], a.center).point - b.point).norm() <= tolerance_;
+    }
+    for (std::size_t k = 0; k < curves.size() && c.kept; ++k) {
+      if (static_cast<int>(k) == g.curve) continue;
+      const auto& [centre, radius] = curves[k]->bounding_disk();
+      if ((a.center - centre).norm() - radius > a.radius) continue;
+      if (curves[k]->distance_lower_bound(a.center) > a.radius) continue;
+      c.kept = project_onto_curve(target_, *curves[k], a.center).distance >= a.radius - tolerance_;
+    }
     return c;
   }
 
@@ -96,7 +109,7 @@ class Builder {
     double a = kept.gen.param, b = rejected.gen.param;
     if (kept.gen.corner < 0 && std::abs(b - a) > 0.5) b += (b < a ? 1.0 : -1.0);  // across s = 0
     Candidate best = kept;
-    for (int i = 0; i < 40; ++i) {
+    for (int i = 0; i < 32; ++i) {  // the gap shrinks to 2^-32 of a reference step
       Generator g = kept.gen;
       g.param = 0.5 * (a + b);
       const Candidate c = make(g, true);

@@ -1,6 +1,8 @@
 #include "tptdg/boundary.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace tptdg {
 
@@ -38,6 +40,16 @@ void BoundaryCurve::build(std::vector<Corner> corners) {
     sample_xs_.push_back(sample.point.x());
     sample_ys_.push_back(sample.point.y());
   }
+}
+
+double BoundaryCurve::distance_lower_bound(const Vec2& c) const {
+  double d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < sample_xs_.size(); ++i) {
+    const double dx = sample_xs_[i] - c.x(), dy = sample_ys_[i] - c.y();
+    d2 = std::min(d2, dx * dx + dy * dy);
+  }
+  // Samples are spaced evenly along the curve; the largest gap is a little over length / n.
+  return std::sqrt(d2) - 1.05 * length_ / static_cast<double>(sample_xs_.size());
 }
 
 double BoundaryCurve::parameter_at_length(double length) const {

@@ -58,6 +58,10 @@ class BoundaryCurve {
   /// A disk holding the whole curve: {centre, radius}.
   const std::pair<Vec2, double>& bounding_disk() const { return disk_; }
 
+  /// A lower bound on the distance from c to the curve: the nearest seed sample's distance less
+  /// the arc length between samples (every curve point is that close to some sample).
+  double distance_lower_bound(const Vec2& c) const;
+
   /// `count` points at nearly equal arc length (count >= 3), ascending in s.
   std::vector<BoundarySample> sample(int count) const;
   /// The parameter at arc length `length` from s = 0 (interpolated in the reference table).
