@@ -50,7 +50,7 @@ std::optional<double> RadialCurve::first_crossing(const Vec2& u, double step) co
   double t = 0.0;
   for (int k = 0;; ++k) {
     const Jet j = target_.jet(origin_ + t * u);
-    if (j.value >= 0.0) return refine(u, lo, t, 0.5 * (lo + t));
+    if (j.value >= 0.0) return refine(u, lo, t, 0.5 * (lo + t), nullptr);
     lo = t;
     const double distance = -j.value / j.gradient.norm();
     const double max_step = k < 64 ? step : step * std::pow(1.25, k - 64);  // far out: speed up
@@ -61,10 +61,11 @@ std::optional<double> RadialCurve::first_crossing(const Vec2& u, double step) co
 
 // Safeguarded Newton on g(t) = h(o + t u) in a bracket g(lo) < 0 <= g(hi): a Newton step when it
 // stays inside the bracket, bisection otherwise.
-double RadialCurve::refine(const Vec2& u, double lo, double hi, double guess) const {
+double RadialCurve::refine(const Vec2& u, double lo, double hi, double guess, Vec2* gradient) const {
   double t = (guess > lo && guess < hi) ? guess : 0.5 * (lo + hi);
   for (int iteration = 0; iteration < 200; ++iteration) {
     const Jet j = target_.jet(origin_ + t * u);
+    if (gradient != nullptr) *gradient = j.gradient;  // at the last iterate: within a step of the root
     if (j.value == 0.0) return t;
     if (j.value < 0.0) lo = t; else hi = t;
     const double slope = j.gradient.dot(u);
@@ -87,32 +88,41 @@ double RadialCurve::interpolated_radius(double s) const {
 // The crossing of the ray at s, bracketed from the reference rays on either side: start just
 // inside the nearer of their crossings and march out in steps finer than their difference, so
 // the first crossing is found even where the set is not star-shaped beyond it.
-double RadialCurve::crossing_near(double s) const {
+double RadialCurve::crossing_near(double s, Vec2* gradient) const {
   constexpr int m = k_reference_samples;
   const double x = wrap_parameter(s) * m;
   const int j = std::min(static_cast<int>(x), m - 1);
   const double r0 = radii_[j], r1 = radii_[(j + 1) % m];
   const Vec2 u = direction(k_two_pi * wrap_parameter(s));
   auto g = [&](double t) { return target_.h(origin_ + t * u); };
+  const double guess = interpolated_radius(s);
+  if (convex_) {
+    // A convex part is crossed once by every ray: any bracket will do, so grow one around the
+    // interpolated radius (usually two evaluations) instead of marching out to it.
+    for (double eps = 1e-6; eps < 5e-3; eps *= 16.0) {  // wider: march (below), as near a corner
+      const double lo = guess * (1.0 - eps), hi = guess * (1.0 + eps);
+      if (g(lo) < 0.0 && g(hi) >= 0.0) return refine(u, lo, hi, guess, gradient);
+    }
+  }
   double lo = std::min(r0, r1) * (1.0 - 1e-4);
   while (g(lo) >= 0.0) lo *= 0.5;  // only where the part bends inward between the rays
   double stride = (std::abs(r1 - r0) + 1e-4 * std::max(r0, r1)) / 4.0;
   double hi = lo + stride;
   for (int k = 0; g(hi) < 0.0; ++k) {
     // Construction proved the part bounded; the cap only guards against a NaN-valued h.
-    if (hi > k_max_radius) return interpolated_radius(s);
+    if (hi > k_max_radius) return guess;
     lo = hi;
     if (k > 64) stride *= 2.0;
     hi += stride;
   }
-  return refine(u, lo, hi, interpolated_radius(s));
+  return refine(u, lo, hi, guess, gradient);
 }
 
 BoundaryPoint RadialCurve::at(double s) const {
   s = wrap_parameter(s);
   const double theta = k_two_pi * s;
-  const Vec2 p = origin_ + crossing_near(s) * direction(theta);
-  const Vec2 g = target_.jet(p).gradient;
+  Vec2 g = Vec2::Zero();
+  const Vec2 p = origin_ + crossing_near(s, &g) * direction(theta);
   const double gn = g.norm();
   // At a singular point (grad h = 0) the radial direction stands in for the normal.
   return {p, gn > 0.0 ? Vec2(g / gn) : direction(theta)};

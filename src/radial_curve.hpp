@@ -28,8 +28,9 @@ class RadialCurve final : public BoundaryCurve {
 
  private:
   std::optional<double> first_crossing(const Vec2& u, double step) const;
-  double crossing_near(double s) const;
-  double refine(const Vec2& u, double lo, double hi, double guess) const;
+  // The crossing of the ray at s; *gradient receives grad h at the last Newton iterate.
+  double crossing_near(double s, Vec2* gradient) const;
+  double refine(const Vec2& u, double lo, double hi, double guess, Vec2* gradient) const;
   double interpolated_radius(double s) const;
   std::vector<Corner> find_corners() const;
 
