@@ -51,6 +51,18 @@ std::string add_pdf_date_prefix(std::string pdf);
 
 void set_color(cairo_t* cr, const Color& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 
+// A closed rectangle through its four corners. cairo_rectangle takes a width and a height and
+// rounds them to cairo's 1/256 grid on their own; a width computed as max - min carries the low
+// bits of min, so a box whose exact size sits on half a grid step (a legend of text heights)
+// would be drawn one step taller or shorter depending on where the data put it.
+void rectangle(cairo_t* cr, const Rect& r) {
+  cairo_move_to(cr, r.min.x(), r.min.y());
+  cairo_line_to(cr, r.max.x(), r.min.y());
+  cairo_line_to(cr, r.max.x(), r.max.y());
+  cairo_line_to(cr, r.min.x(), r.max.y());
+  cairo_close_path(cr);
+}
+
 class Painter {
  public:
   Painter(cairo_t* cr, const Style& style) : cr_(cr), style_(style) {}
@@ -71,7 +83,7 @@ class Painter {
   void panel(const Panel& panel, const PanelLayout& pl) {
     const AxesStyle& ax = style_.axes;
     cairo_save(cr_);
-    cairo_rectangle(cr_, pl.plot.min.x(), pl.plot.min.y(), pl.plot.width(), pl.plot.height());
+    rectangle(cr_, pl.plot);
     cairo_clip(cr_);
     if (panel.axes && ax.grid) grid(pl);
     const auto& items = panel.scene.items();
@@ -118,7 +130,7 @@ class Painter {
     cairo_set_line_width(cr_, ax.width_pt);
     cairo_set_line_join(cr_, CAIRO_LINE_JOIN_MITER);
     cairo_set_line_cap(cr_, CAIRO_LINE_CAP_BUTT);
-    cairo_rectangle(cr_, pl.plot.min.x(), pl.plot.min.y(), pl.plot.width(), pl.plot.height());
+    rectangle(cr_, pl.plot);
     cairo_stroke(cr_);
     const double len = ax.tick_length_pt;
     const double dir = ax.ticks_inward ? -1.0 : 1.0;  // page y grows downwards
@@ -317,7 +329,7 @@ class Painter {
   void legend(const LegendLayout& lg) {
     const LegendStyle& ls = style_.legend;
     cairo_save(cr_);
-    cairo_rectangle(cr_, lg.box.min.x(), lg.box.min.y(), lg.box.width(), lg.box.height());
+    rectangle(cr_, lg.box);
     Look box;
     box.fill = ls.background;
     box.stroke = ls.border_width_pt > 0.0 ? ls.border : std::nullopt;
@@ -332,7 +344,7 @@ class Painter {
           switch (kind) {
             case SampleKind::patch: {
               const double h = std::min(r.height(), style_.page.legend_font_size_pt * 0.8);
-              cairo_rectangle(cr_, r.min.x(), c.y() - h / 2.0, r.width(), h);
+              rectangle(cr_, Rect{Vec2(r.min.x(), c.y() - h / 2.0), Vec2(r.max.x(), c.y() + h / 2.0)});
               fill_and_stroke(sample.look, false);
               break;
             }

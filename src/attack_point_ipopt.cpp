@@ -13,8 +13,10 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-// One problem object is reused for every solve (its data change, its structure does not), so
-// Ipopt can re-solve with ReOptimizeTNLP and skip its set-up.
+// One problem object is reused for every solve (its data change, its structure does not). Every
+// solve is a fresh OptimizeTNLP: ReOptimizeTNLP would save ~0.1 ms but carry the previous
+// solve's internal state into this one, so results would depend on what was solved before (and
+// on thread timing when figures are built in parallel).
 class AttackProblem final : public Ipopt::TNLP {
  public:
   void set(const Target& target, const AttackObjective& f, const Vec2& start) {
@@ -120,7 +122,6 @@ std::mutex g_ipopt_mutex;
 struct Solver {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<AttackProblem> problem = new AttackProblem;
-  bool solved_once = false;
 };
 
 Solver& solver() {
@@ -164,9 +165,7 @@ IpoptOutcome solve_attack_with_ipopt(const Target& target, const AttackObjective
   Solver& s = solver();
   s.problem->set(target, f, start);
   const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = Ipopt::GetRawPtr(s.problem);
-  Ipopt::ApplicationReturnStatus status =
-      s.solved_once ? s.app->ReOptimizeTNLP(tnlp) : s.app->OptimizeTNLP(tnlp);
-  s.solved_once = true;
+  Ipopt::ApplicationReturnStatus status = s.app->OptimizeTNLP(tnlp);
   if (status != Ipopt::Solve_Succeeded) {
     // Rare: retry with Ipopt's own adaptive barrier strategy from the same start.
     s.app->Options()->SetStringValue("mu_strategy", "adaptive");

@@ -225,6 +225,7 @@ TEST_SUITE("cli") {
 
   TEST_CASE("build --check: exit 0 on the committed figures") {
     const CliResult r = run_cli({"build", k_examples + "paper.manifest.yaml", "--check"});
+    INFO(r.out, r.err);
     CHECK(r.status == 0);
     CHECK(r.out.find("stale") == std::string::npos);
   }

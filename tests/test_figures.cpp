@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -177,7 +178,9 @@ TEST_SUITE("figures") {
     render::write_png(png, (dir / "fig1b.png").string());
     const BuildReport r = build_figures(two, o);
     CHECK(r.stale == 2);
-    CHECK(r.lines[0].find("stale: fig1a (fig1a.svg differs)") != std::string::npos);
+    const auto changed_line = 1 + std::count(svg.begin(), svg.begin() + svg.size() / 2, '\n');
+    CHECK(r.lines[0].find("stale: fig1a (fig1a.svg differs from line " +
+                          std::to_string(changed_line) + " on)") != std::string::npos);
     CHECK(r.lines[1].find("stale: fig1b (fig1b.png: ") != std::string::npos);
     // A small change below the PNG tolerance is not stale.
     o.check = false;

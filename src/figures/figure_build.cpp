@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -80,6 +81,12 @@ bool same_png(const std::string& a_path, const std::string& b_path, const BuildO
   return true;
 }
 
+// Where two texts first differ, as "line N", so a stale SVG says where to look.
+std::string first_differing_line(const std::string& a, const std::string& b) {
+  const auto where = std::mismatch(a.begin(), a.end(), b.begin(), b.end()).first;
+  return "line " + std::to_string(1 + std::count(a.begin(), where, '\n'));
+}
+
 // --check for one job: what differs between the committed outputs and a fresh render.
 std::vector<std::string> stale_outputs(const FigureJob& job, const BuildOptions& o, PlayCache& cache,
                                        const fs::path& scratch) {
@@ -96,8 +103,8 @@ std::vector<std::string> stale_outputs(const FigureJob& job, const BuildOptions&
       render::write_file_atomically(fresh.string(), bytes[i]);
       std::string why;
       if (!same_png(fresh.string(), committed.string(), o, why)) stale.push_back(job.outputs[i] + ": " + why);
-    } else if (read_file(committed.string()) != bytes[i]) {
-      stale.push_back(job.outputs[i] + " differs");
+    } else if (const std::string old = read_file(committed.string()); old != bytes[i]) {
+      stale.push_back(job.outputs[i] + " differs from " + first_differing_line(old, bytes[i]) + " on");
     }
   }
   return stale;
