@@ -10,7 +10,7 @@ packages=(
   libcairo2-dev libpango1.0-dev libosmesa6-dev libgif-dev
   libgl-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
-  fonts-texgyre fonts-stix fonts-dejavu-core
+  fonts-texgyre fonts-stix fonts-dejavu-core fonts-dejavu-extra  # the styles' fonts, italics included
   doctest-dev libbenchmark-dev
   chromium poppler-utils  # the report: HTML printed to PDF and checked headless; pdftotext/pdfinfo in its tests
 )
