@@ -28,6 +28,7 @@ Expression Expression::parse(const std::string& text) {
     << "; d2h/dy2 = " << hyy;
   e.derivatives_ = d.str();
   e.value_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h}, c);
+  e.first_order_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h, hx, hy}, c);
   e.jet_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h, hx, hy, hxx, hxy, hyy}, c);
   return e;
 }
@@ -46,6 +47,12 @@ Jet Expression::jet(const Vec2& z) const {
   j.gradient = {v[1], v[2]};
   j.hessian << v[3], v[4], v[4], v[5];
   return j;
+}
+
+FirstOrderJet Expression::first_order_jet(const Vec2& z) const {
+  double v[3];
+  first_order_tape_->evaluate(z.x(), z.y(), v);
+  return {v[0], {v[1], v[2]}};
 }
 
 std::string Expression::derivatives_text() const { return derivatives_; }

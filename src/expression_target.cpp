@@ -125,6 +125,7 @@ class ExpressionTarget final : public Target {
 
   double h(const Vec2& z) const override { return e_.value(z); }
   Jet jet(const Vec2& z) const override { return e_.jet(z); }
+  FirstOrderJet first_order_jet(const Vec2& z) const override { return e_.first_order_jet(z); }
   std::string description() const override { return "h(x, y) = " + e_.text(); }
 
  private:

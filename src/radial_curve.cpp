@@ -49,7 +49,7 @@ std::optional<double> RadialCurve::first_crossing(const Vec2& u, double step) co
   double lo = 0.0;
   double t = 0.0;
   for (int k = 0;; ++k) {
-    const Jet j = target_.jet(origin_ + t * u);
+    const FirstOrderJet j = target_.first_order_jet(origin_ + t * u);
     if (j.value >= 0.0) return refine(u, lo, t, 0.5 * (lo + t), nullptr);
     lo = t;
     const double distance = -j.value / j.gradient.norm();
@@ -64,7 +64,7 @@ std::optional<double> RadialCurve::first_crossing(const Vec2& u, double step) co
 double RadialCurve::refine(const Vec2& u, double lo, double hi, double guess, Vec2* gradient) const {
   double t = (guess > lo && guess < hi) ? guess : 0.5 * (lo + hi);
   for (int iteration = 0; iteration < 200; ++iteration) {
-    const Jet j = target_.jet(origin_ + t * u);
+    const FirstOrderJet j = target_.first_order_jet(origin_ + t * u);
     if (gradient != nullptr) *gradient = j.gradient;  // at the last iterate: within a step of the root
     if (j.value == 0.0) return t;
     if (j.value < 0.0) lo = t; else hi = t;
@@ -145,7 +145,7 @@ std::vector<Corner> RadialCurve::find_corners() const {
   std::vector<double> grad(m);
   for (int j = 0; j < m; ++j) {
     points[j] = origin_ + radii_[j] * direction(k_two_pi * j / m);
-    grad[j] = target_.jet(points[j]).gradient.norm();
+    grad[j] = target_.first_order_jet(points[j]).gradient.norm();
   }
   std::vector<double> sorted = grad;
   std::nth_element(sorted.begin(), sorted.begin() + m / 2, sorted.end());

@@ -6,6 +6,11 @@ namespace tptdg {
 
 Target::~Target() = default;
 
+FirstOrderJet Target::first_order_jet(const Vec2& z) const {
+  const Jet j = jet(z);
+  return {j.value, j.gradient};
+}
+
 Projection Target::project(const Vec2& c) const { return project_onto_boundary(*this, c); }
 
 void Target::finish_construction() {

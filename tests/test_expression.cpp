@@ -34,6 +34,10 @@ TEST_SUITE("expression") {
       const Vec2 z(0.8, 0.4);
       const double h = 1e-5;
       const auto j = e.jet(z);
+      // The value-and-gradient evaluation is the same arithmetic, to the bit.
+      const auto first = e.first_order_jet(z);
+      CHECK(first.value == j.value);
+      CHECK(first.gradient == j.gradient);
       for (int k = 0; k < 2; ++k) {
         const Vec2 d = k == 0 ? Vec2(h, 0) : Vec2(0, h);
         const double fd = (e.value(z + d) - e.value(z - d)) / (2 * h);

@@ -26,6 +26,8 @@ class Expression {
   double value(const Vec2& z) const;
   /// h, its gradient and its Hessian at z (exact, from the symbolic derivatives).
   Jet jet(const Vec2& z) const;
+  /// h and its gradient at z, without the Hessian.
+  FirstOrderJet first_order_jet(const Vec2& z) const;
 
   /// The text as given.
   const std::string& text() const { return text_; }
@@ -37,6 +39,7 @@ class Expression {
   std::string text_;
   std::string derivatives_;
   std::shared_ptr<const Tape> value_tape_;
+  std::shared_ptr<const Tape> first_order_tape_;
   std::shared_ptr<const Tape> jet_tape_;
 };
 

@@ -13,4 +13,10 @@ struct Jet {
   Mat2 hessian = Mat2::Zero();
 };
 
+/// Value and gradient only: what root finding along a ray needs, at about half the cost of a Jet.
+struct FirstOrderJet {
+  double value = 0.0;
+  Vec2 gradient = Vec2::Zero();
+};
+
 }  // namespace tptdg

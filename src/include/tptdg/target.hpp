@@ -38,6 +38,8 @@ class Target {
   virtual double h(const Vec2& z) const = 0;
   /// h with its exact gradient and Hessian.
   virtual Jet jet(const Vec2& z) const = 0;
+  /// h with its gradient; a target whose Hessian costs extra overrides this.
+  virtual FirstOrderJet first_order_jet(const Vec2& z) const;
   /// The global nearest point of Omega to `c`, exact to about 1e-12 relative to the target size.
   virtual Projection project(const Vec2& c) const;
   /// One line saying what the target is ("circle centre (0, 0) radius 1", "h(x, y) = ...").
