@@ -21,6 +21,7 @@ using detail::TextSpec;
 constexpr double k_min_plot_pt = 12.0;     // a plot smaller than this is an error
 constexpr double k_min_plot_aspect = 0.2;  // flattest automatic plot (height / width)
 constexpr double k_legend_clearance_pt = 1.5;  // empty space kept between legend and data
+constexpr double k_label_clearance_pt = 0.5;   // and between a label placed by avoid_data and data
 constexpr double k_eps = 1e-9;
 
 // ------------------------------------------------------------------------------------------
@@ -355,6 +356,34 @@ LegendLayout place_legend(const LegendPlan& plan, const LegendStyle& ls, const L
   return out;
 }
 
+// Where a text may go, as (anchor, page offset with y down), first choice first. A label that
+// avoids data may take any of the eight places around its point: the eight anchors in a ring
+// (east puts the label left of the point, then round through below, right and above), at the
+// given offset's distance, tried nearest the given one first.
+std::vector<std::pair<Anchor, Vec2>> text_placements(const TextShape& t) {
+  const Vec2 given(t.offset_pt.x(), -t.offset_pt.y());
+  constexpr std::array<Anchor, 8> ring{Anchor::east, Anchor::north_east, Anchor::north,
+                                       Anchor::north_west, Anchor::west, Anchor::south_west,
+                                       Anchor::south, Anchor::south_east};
+  const auto first = std::find(ring.begin(), ring.end(), t.anchor);
+  if (!t.avoid_data || first == ring.end()) return {{t.anchor, given}};
+  const int k0 = static_cast<int>(first - ring.begin());
+  const double d = given.norm();
+  std::vector<std::pair<Anchor, Vec2>> out{{t.anchor, given}};
+  for (int step = 1; step <= 4; ++step) {
+    for (const int k : {k0 + step, k0 - step}) {
+      const int i = ((k % 8) + 8) % 8;
+      if (step == 4 && k == k0 - step) break;  // the opposite side, once
+      // Label direction from the point: left for east, then 45 degrees on for each ring step
+      // (page y down, so "below" is +y); diagonals a little closer, as their corner is nearest.
+      const double angle = M_PI + i * M_PI / 4.0;
+      const double r = i % 2 == 0 ? d : 0.8 * d * std::sqrt(2.0);
+      out.emplace_back(ring[i], Vec2(r * std::cos(angle), -r * std::sin(angle)));
+    }
+  }
+  return out;
+}
+
 // Which cells of the plot area the scene draws on, at a resolution of about a point.
 class Coverage {
  public:
@@ -412,17 +441,22 @@ class Coverage {
     }
   }
 
-  // True if any covered cell meets `r`.
-  bool any(const Rect& r) const {
+  // How many covered cells meet `r`, leaving out those centred within `radius` of `spared`.
+  int count(const Rect& r, const Vec2& spared = Vec2::Zero(), double radius = 0.0) const {
     const auto [i0, i1] = range_x(r.min.x(), r.max.x());
     const auto [j0, j1] = range_y(r.min.y(), r.max.y());
+    int n = 0;
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
-        if (covered_[static_cast<std::size_t>(j) * nx_ + i]) return true;
+        if (covered_[static_cast<std::size_t>(j) * nx_ + i] &&
+            (center(i, j) - spared).squaredNorm() >= radius * radius) {
+          ++n;
+        }
       }
     }
-    return false;
+    return n;
   }
+  bool any(const Rect& r) const { return count(r) > 0; }
 
  private:
   Vec2 center(int i, int j) const { return origin_ + Vec2((i + 0.5) * cell_, (j + 0.5) * cell_); }
@@ -458,7 +492,13 @@ std::vector<Vec2> circle_polygon(const Vec2& c, double r, double scale_pt) {
   return pts;
 }
 
-Coverage build_coverage(const Scene& scene, const PanelLayout& pl) {
+// What the scene draws on the plot: everything, or (for labels, which read well on a light fill
+// but not on a line) strokes, markers and arrows only.
+enum class CoverageOf { everything, lines };
+
+Coverage build_coverage(const Scene& scene, const PanelLayout& pl,
+                        CoverageOf what = CoverageOf::everything) {
+  const bool fills = what == CoverageOf::everything, texts = what == CoverageOf::everything;
   const Rect& plot = pl.plot;
   // Outside-plot geometry is clipped when drawn, so only the plot area matters.
   Coverage cov(plot, std::max(0.5, std::max(plot.width(), plot.height()) / 500.0));
@@ -473,7 +513,7 @@ Coverage build_coverage(const Scene& scene, const PanelLayout& pl) {
             std::vector<Vec2> page;
             page.reserve(s.points.size());
             for (const Vec2& p : s.points) page.push_back(pl.to_page(p));
-            if (s.closed && look.fill) cov.polygon(page);
+            if (fills && s.closed && look.fill) cov.polygon(page);
             if (look.stroke) {
               for (std::size_t k = 1; k < page.size(); ++k) cov.segment(page[k - 1], page[k], half);
               if (s.closed) cov.segment(page.back(), page.front(), half);
@@ -483,7 +523,7 @@ Coverage build_coverage(const Scene& scene, const PanelLayout& pl) {
             for (const Vec2& p : circle_polygon(s.center, s.radius, pl.scale)) {
               page.push_back(pl.to_page(p));
             }
-            if (look.fill) cov.polygon(page);
+            if (fills && look.fill) cov.polygon(page);
             if (look.stroke) {
               for (std::size_t k = 0; k < page.size(); ++k) {
                 cov.segment(page[k], page[(k + 1) % page.size()], half);
@@ -496,7 +536,8 @@ Coverage build_coverage(const Scene& scene, const PanelLayout& pl) {
             cov.box(Rect{pl.to_page(s.at), pl.to_page(s.at)}.expanded(
                 detail::arrow_head_length(s, look) * 0.6));
           } else if constexpr (std::is_same_v<T, TextShape>) {
-            cov.box(pl.scene_texts[text_index++].box);
+            if (texts) cov.box(pl.scene_texts[text_index].box);
+            ++text_index;
           }
           // Raster layers are backgrounds (a 3-D render under the labels): a legend may sit on one.
         },
@@ -864,17 +905,55 @@ class Layouter {
     pl.world = st.world;
     pl.scale = st.scale;
     // Scene texts at their final places (the legend must avoid them too).
+    std::vector<const TextShape*> shapes;
     for (const Item& item : st.panel->scene.items()) {
       const auto* t = std::get_if<TextShape>(&item.shape);
       if (!t) continue;
       const double size = t->size_pt > 0.0 ? t->size_pt : style_.page.font_size_pt;
       TextBlock b = texts_.block(t->markup, size, "scene text");
       b.color = t->color;
-      const Vec2 anchor = pl.to_page(t->at) + Vec2(t->offset_pt.x(), -t->offset_pt.y());
-      place(b, detail::anchored_top_left(anchor, block_width(b), block_height(b), t->anchor));
+      const auto& [anchor, offset] = text_placements(*t).front();
+      place(b, detail::anchored_top_left(pl.to_page(t->at) + offset, block_width(b), block_height(b), anchor));
       pl.scene_texts.push_back(std::move(b));
+      shapes.push_back(t);
+    }
+    if (std::any_of(shapes.begin(), shapes.end(), [](const TextShape* t) { return t->avoid_data; })) {
+      place_labels_off_data(*st.panel, shapes, pl);
     }
     return pl;
+  }
+
+  // Moves the texts that avoid data, in scene order, to their first place inside the plot that
+  // covers no line, marker or other text (else to the one that covers least).
+  void place_labels_off_data(const Panel& panel, const std::vector<const TextShape*>& shapes,
+                             PanelLayout& pl) const {
+    Coverage cov = build_coverage(panel.scene, pl, CoverageOf::lines);
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      if (!shapes[i]->avoid_data) cov.box(pl.scene_texts[i].box);
+    }
+    const Rect room = pl.plot.expanded(-(style_.axes.width_pt + k_label_clearance_pt));
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      if (!shapes[i]->avoid_data) continue;
+      TextBlock& b = pl.scene_texts[i];
+      const double w = block_width(b), h = block_height(b);
+      const Vec2 at = pl.to_page(shapes[i]->at);
+      std::optional<Vec2> best;
+      int best_count = 0;
+      for (const auto& [anchor, offset] : text_placements(*shapes[i])) {
+        const Vec2 tl = detail::anchored_top_left(at + offset, w, h, anchor);
+        const Rect box{tl, tl + Vec2(w, h)};
+        if (best && !room.contains(box)) continue;  // the first place is always a fallback
+        // The label's own point (and the marker drawn on it) lies within the offset's distance.
+        const int n = cov.count(box.expanded(k_label_clearance_pt), at, offset.norm());
+        if (!best || n < best_count) {
+          best = tl;
+          best_count = n;
+        }
+        if (n == 0) break;
+      }
+      place(b, *best);
+      cov.box(b.box);
+    }
   }
 
   // Inside candidate boxes for a legend of `size` in `plot`, in preference order.

@@ -316,6 +316,82 @@ TEST_SUITE("figure") {
     }
   }
 
+  TEST_CASE("layout_figure: a label that avoids data moves off a line, checked by pixels") {
+    const Style s = samples::style("paper");
+    // A marker at the origin and a thick vertical line just right of it, where a label anchored
+    // west (to the right of the point) would sit.
+    auto figure = [](bool avoid) {
+      Figure f;
+      f.size = "column";
+      Panel p;
+      p.bounds = Rect{Vec2(-2, -2), Vec2(2, 2)};
+      p.scene.add_marker(Vec2(0, 0), Look{});
+      p.scene.add_path({Vec2(0.25, -1.5), Vec2(0.25, 1.5)}, false, line_look(2.0));
+      TextShape label{Vec2(0, 0), "<i>x</i><sub>E</sub>(0)", Vec2(4, 0), Anchor::west};
+      label.avoid_data = avoid;
+      p.scene.add_text(label);
+      f.panels.push_back(p);
+      return f;
+    };
+    const auto label_box = [&](const Figure& f) { return layout_figure(f, s).panels[0].scene_texts.at(0).box; };
+    const Figure fixed = figure(false), moving = figure(true);
+    const FigureLayout fl = layout_figure(moving, s);
+    check_layout(fl);
+    const PanelLayout& p = fl.panels[0];
+    const Vec2 point = p.to_page(Vec2(0, 0));
+    const double line_x = p.to_page(Vec2(0.25, 0)).x();
+    // Without avoid_data the label covers the line; with it, the nearest free place is above the
+    // point (the two diagonals on the right still meet the line), centred over it.
+    CHECK(label_box(fixed).min.x() < line_x);
+    CHECK(label_box(fixed).max.x() > line_x);
+    const Rect moved = p.scene_texts.at(0).box;
+    CHECK(moved.center().x() == doctest::Approx(point.x()));
+    CHECK(moved.max.y() == doctest::Approx(point.y() - 4.0));
+    CHECK(moved.max.x() < line_x - 1.0);
+    // By pixels: the geometry drawn without the label leaves its box blank.
+    Style bare_style = s;
+    bare_style.axes.grid = false;
+    RenderOptions options;
+    options.dpi = 144.0;  // 2 px per pt
+    Figure bare = moving;
+    bare.panels[0].scene = Scene{};
+    bare.panels[0].scene.add_marker(Vec2(0, 0), Look{});
+    bare.panels[0].scene.add_path({Vec2(0.25, -1.5), Vec2(0.25, 1.5)}, false, line_look(2.0));
+    const Image image = render_image(bare, bare_style, options);
+    REQUIRE(layout_figure(bare, bare_style).panels[0].plot.min == p.plot.min);
+    const auto dirty_pixels = [&](const Rect& b) {
+      int dirty = 0;
+      for (int y = static_cast<int>(std::floor(b.min.y() * 2)); y < std::ceil(b.max.y() * 2); ++y) {
+        for (int x = static_cast<int>(std::floor(b.min.x() * 2)); x < std::ceil(b.max.x() * 2); ++x) {
+          if (image.at(x, y) != 0xFFFFFFFFu) ++dirty;
+        }
+      }
+      return dirty;
+    };
+    CHECK(dirty_pixels(label_box(fixed)) > 0);
+    CHECK(dirty_pixels(moved) == 0);
+  }
+
+  TEST_CASE("layout_figure: a label with no free place takes the one covering least") {
+    const Style s = samples::style("paper");
+    Figure f;
+    f.size = "column";
+    Panel p;
+    p.bounds = Rect{Vec2(-2, -2), Vec2(2, 2)};
+    // A grid of thin lines through every place, and one thick line right of the point: every
+    // place is covered, the right-hand ones most.
+    for (double v = -1.9; v <= 1.9; v += 0.1) {
+      p.scene.add_path({Vec2(v, -1.9), Vec2(v, 1.9)}, false, line_look(0.2));
+    }
+    p.scene.add_path({Vec2(0.2, -1.9), Vec2(0.2, 1.9)}, false, line_look(12.0));
+    TextShape label{Vec2(0, 0), "label", Vec2(4, 0), Anchor::west};
+    label.avoid_data = true;
+    p.scene.add_text(label);
+    f.panels.push_back(p);
+    const PanelLayout pl = layout_figure(f, s).panels[0];
+    CHECK(pl.scene_texts.at(0).box.max.x() < pl.to_page(Vec2(0, 0)).x());  // moved to the left
+  }
+
   TEST_CASE("layout_figure: with no free spot inside, the legend goes outside") {
     const Style paper = samples::style("paper");
     Figure f;

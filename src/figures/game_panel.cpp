@@ -91,13 +91,17 @@ render::Panel game_panel(const GamePlay& g, const render::Style& style, const La
     s.add_marker(g.start.evader, style.role("evader_start"), {moved ? "Evader" : "Evader start", 5});
   }
   if (has(layers, Layer::labels)) {
-    // Labels on the side away from the other player, so they do not sit on the paths.
+    // Labels first on the side away from the other player, so they do not sit on the paths; the
+    // layout moves one round its point where it would cover a curve.
     const Vec2 d = g.start.evader - g.start.pursuer;
     const bool evader_right = d.x() >= 0.0;
-    s.add_text({g.start.pursuer, "<i>x</i><sub>P</sub>(0)", {evader_right ? -4.0 : 4.0, 0.0},
-                evader_right ? Anchor::east : Anchor::west}, 6);
-    s.add_text({g.start.evader, "<i>x</i><sub>E</sub>(0)", {evader_right ? 4.0 : -4.0, 0.0},
-                evader_right ? Anchor::west : Anchor::east}, 6);
+    render::TextShape pursuer_label{g.start.pursuer, "<i>x</i><sub>P</sub>(0)",
+                                    {evader_right ? -4.0 : 4.0, 0.0}, evader_right ? Anchor::east : Anchor::west};
+    render::TextShape evader_label{g.start.evader, "<i>x</i><sub>E</sub>(0)",
+                                   {evader_right ? 4.0 : -4.0, 0.0}, evader_right ? Anchor::west : Anchor::east};
+    pursuer_label.avoid_data = evader_label.avoid_data = true;
+    s.add_text(std::move(pursuer_label), 6);
+    s.add_text(std::move(evader_label), 6);
   }
   if (has(layers, Layer::final_positions) && g.simulation.trajectory.size() >= 2) {
     s.add_marker(g.simulation.final_state.pursuer, style.role("pursuer_final"),

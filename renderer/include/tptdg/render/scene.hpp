@@ -129,6 +129,10 @@ struct TextShape {
   Anchor anchor = Anchor::center; ///< which point of the text box sits on the anchor
   double size_pt = 0.0;      ///< font size; 0 uses the style's base size
   Color color{};             ///< text colour
+  /// A label beside a point: the layout tries the eight places around `at` (as far from it as
+  /// `offset_pt` says, the one `anchor` and `offset_pt` give first, then its neighbours) and takes
+  /// the first inside the plot that covers no drawn geometry, else the one covering least.
+  bool avoid_data = false;
 };
 
 /// A raster image stretched over the world rectangle `where` (row 0 at the top, at max.y).
