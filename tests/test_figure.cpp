@@ -105,6 +105,17 @@ Panel legend_panel(int entries) {
   return p;
 }
 
+// Pixels of `image` (rendered at 2 px per pt) in the page box `b` that are not white.
+int non_background_pixels(const Image& image, const Rect& b) {
+  int dirty = 0;
+  for (int y = static_cast<int>(std::floor(b.min.y() * 2)); y < std::ceil(b.max.y() * 2); ++y) {
+    for (int x = static_cast<int>(std::floor(b.min.x() * 2)); x < std::ceil(b.max.x() * 2); ++x) {
+      if (image.at(x, y) != 0xFFFFFFFFu) ++dirty;
+    }
+  }
+  return dirty;
+}
+
 // Draws the panel's geometry without its legend, and checks the legend box of `layout` covers
 // only background pixels: an independent check of the placement, by pixels instead of geometry.
 void check_legend_clear_by_pixels(const Figure& with_labels, const Figure& without_labels,
@@ -124,18 +135,12 @@ void check_legend_clear_by_pixels(const Figure& with_labels, const Figure& witho
   const Image bare = render_image(without_labels, style, options);
   for (const PanelLayout& p : layout.panels) {
     if (!p.legend || !p.plot.contains(p.legend->box)) continue;
-    const Rect& b = p.legend->box;
-    int dirty = 0;
-    for (int y = static_cast<int>(std::floor(b.min.y() * 2)); y < std::ceil(b.max.y() * 2); ++y) {
-      for (int x = static_cast<int>(std::floor(b.min.x() * 2)); x < std::ceil(b.max.x() * 2); ++x) {
-        if (bare.at(x, y) != 0xFFFFFFFFu) ++dirty;
-      }
-    }
-    CHECK(dirty == 0);
+    CHECK(non_background_pixels(bare, p.legend->box) == 0);
   }
 }
 
-Figure strip_labels(Figure f) {
+// The figure without legend labels (and without scene texts, unless `keep_texts`).
+Figure strip_labels(Figure f, bool keep_texts = true) {
   for (Panel& p : f.panels) {
     Scene s;
     for (const Item& item : p.scene.items()) {
@@ -151,7 +156,7 @@ Figure strip_labels(Figure f) {
             } else if constexpr (std::is_same_v<T, ArrowShape>) {
               s.add_arrow(shape.at, shape.direction, item.look, shape.head_pt, {"", item.options.z});
             } else if constexpr (std::is_same_v<T, TextShape>) {
-              s.add_text(shape, item.options.z);
+              if (keep_texts) s.add_text(shape, item.options.z);
             }
           },
           item.shape);
@@ -353,23 +358,11 @@ TEST_SUITE("figure") {
     bare_style.axes.grid = false;
     RenderOptions options;
     options.dpi = 144.0;  // 2 px per pt
-    Figure bare = moving;
-    bare.panels[0].scene = Scene{};
-    bare.panels[0].scene.add_marker(Vec2(0, 0), Look{});
-    bare.panels[0].scene.add_path({Vec2(0.25, -1.5), Vec2(0.25, 1.5)}, false, line_look(2.0));
+    const Figure bare = strip_labels(moving, false);
     const Image image = render_image(bare, bare_style, options);
     REQUIRE(layout_figure(bare, bare_style).panels[0].plot.min == p.plot.min);
-    const auto dirty_pixels = [&](const Rect& b) {
-      int dirty = 0;
-      for (int y = static_cast<int>(std::floor(b.min.y() * 2)); y < std::ceil(b.max.y() * 2); ++y) {
-        for (int x = static_cast<int>(std::floor(b.min.x() * 2)); x < std::ceil(b.max.x() * 2); ++x) {
-          if (image.at(x, y) != 0xFFFFFFFFu) ++dirty;
-        }
-      }
-      return dirty;
-    };
-    CHECK(dirty_pixels(label_box(fixed)) > 0);
-    CHECK(dirty_pixels(moved) == 0);
+    CHECK(non_background_pixels(image, label_box(fixed)) > 0);
+    CHECK(non_background_pixels(image, moved) == 0);
   }
 
   TEST_CASE("layout_figure: a label with no free place takes the one covering least") {
