@@ -912,7 +912,7 @@ class Layouter {
       const double size = t->size_pt > 0.0 ? t->size_pt : style_.page.font_size_pt;
       TextBlock b = texts_.block(t->markup, size, "scene text");
       b.color = t->color;
-      const auto& [anchor, offset] = text_placements(*t).front();
+      const auto [anchor, offset] = text_placements(*t).front();  // a copy: the list is a temporary
       place(b, detail::anchored_top_left(pl.to_page(t->at) + offset, block_width(b), block_height(b), anchor));
       pl.scene_texts.push_back(std::move(b));
       shapes.push_back(t);
