@@ -49,22 +49,21 @@ class AttackProblem final : public Ipopt::TNLP {
   bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
                           Number*) override {
     if (!init_x || init_z || init_lambda) return false;
-    x[0] = start_.x();
-    x[1] = start_.y();
+    x[0] = x[1] = 0.0;
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& obj_value) override {
-    obj_value = f_.value({x[0], x[1]});
+    obj_value = f_.value(point(x));
     return std::isfinite(obj_value);
   }
   bool eval_grad_f(Index, const Number* x, bool, Number* grad_f) override {
-    const Jet j = f_.jet({x[0], x[1]});
+    const Jet j = f_.jet(point(x));
     grad_f[0] = j.gradient.x();
     grad_f[1] = j.gradient.y();
     return is_finite(j.gradient);
   }
   bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
-    const Vec2 z(x[0], x[1]);
+    const Vec2 z = point(x);
     g[0] = target_->h(z);
     g[1] = (z - f_.evader).squaredNorm() - f_.gamma * f_.gamma * (z - f_.pursuer).squaredNorm();
     return std::isfinite(g[0]);
@@ -79,7 +78,7 @@ class AttackProblem final : public Ipopt::TNLP {
       }
       return true;
     }
-    const Vec2 z(x[0], x[1]);
+    const Vec2 z = point(x);
     const Vec2 gh = target_->jet(z).gradient;
     const Vec2 gc = 2.0 * (z - f_.evader) - 2.0 * f_.gamma * f_.gamma * (z - f_.pursuer);
     values[0] = gh.x();
@@ -96,7 +95,7 @@ class AttackProblem final : public Ipopt::TNLP {
       i_row[2] = 1; j_col[2] = 1;
       return true;
     }
-    const Vec2 z(x[0], x[1]);
+    const Vec2 z = point(x);
     const Mat2 H = obj_factor * f_.jet(z).hessian + lambda[0] * target_->jet(z).hessian +
                    lambda[1] * 2.0 * (1.0 - f_.gamma * f_.gamma) * Mat2::Identity();
     values[0] = H(0, 0);
@@ -107,11 +106,15 @@ class AttackProblem final : public Ipopt::TNLP {
   void finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
-    solution = {x[0], x[1]};
+    solution = point(x);
     have_solution = true;
   }
 
  private:
+  // Ipopt's variables are the offset from the start: near zero whatever the coordinates, so its
+  // absolute tolerances and step tests mean the same for a target at (1e6, 0) as at the origin.
+  Vec2 point(const Number* x) const { return start_ + Vec2(x[0], x[1]); }
+
   const Target* target_ = nullptr;
   AttackObjective f_{};
   Vec2 start_ = Vec2::Zero();

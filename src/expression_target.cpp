@@ -70,7 +70,8 @@ InteriorSearch find_interior_point(const Expression& e) {
     throw Error("target is empty: h(x, y) = " + e.text() + " is >= 0 at every point searched " +
                 "(|x|, |y| <= 1024); its smallest value found is " + format_number(std::min(v, best_value)) +
                 " at " + format_point(v <= best_value ? deepest : best, 4) +
-                "; h must be negative inside the target");
+                "; h must be negative inside the target (if it lies farther out, give a point "
+                "inside it with --interior-point X,Y or interior_point in the scenario)");
   }
   return {deepest, half_width};
 }

@@ -50,12 +50,17 @@ std::optional<double> RadialCurve::first_crossing(const Vec2& u, double step) co
   double t = 0.0;
   for (int k = 0;; ++k) {
     const FirstOrderJet j = target_.first_order_jet(origin_ + t * u);
-    if (j.value >= 0.0) return refine(u, lo, t, 0.5 * (lo + t), nullptr);
+    // Where h is undefined (NaN: log or sqrt of a negative number) the point is not in the set.
+    if (!(j.value < 0.0)) return refine(u, lo, t, 0.5 * (lo + t), nullptr);
     lo = t;
-    const double distance = -j.value / j.gradient.norm();
+    double distance = -j.value / j.gradient.norm();
+    if (!std::isfinite(distance)) distance = 0.0;  // grad h is 0 or undefined here: a short step
     const double max_step = k < 64 ? step : step * std::pow(1.25, k - 64);  // far out: speed up
-    t += std::clamp(0.5 * distance, min_step, max_step);
-    if (t > k_max_radius) return std::nullopt;
+    // At least 1e-5 of the way travelled: no change near the target (min_step is 1e-4 of the last
+    // radius), but a ray along which h never rises (an unbounded set, h constant along the ray)
+    // still reaches k_max_radius, in under a million steps.
+    t += std::clamp(0.5 * distance, std::max(min_step, 1e-5 * t), std::max(max_step, 1e-5 * t));
+    if (!(t <= k_max_radius)) return std::nullopt;
   }
 }
 

@@ -167,6 +167,50 @@ TEST_SUITE("game") {
     }
   }
 
+  TEST_CASE("solve_attack_point: at a kink of a non-smooth boundary Ipopt's failure is not returned") {
+    // The diamond |x| + |y| <= 1: from this state the attack point is the corner (0, 1) (a dense
+    // search of the four edges agrees), where Ipopt, with no gradient of h, does not converge.
+    const auto diamond = make_expression_target("abs(x) + abs(y) - 1");
+    const Vec2 xp(3, 0), xe(0, 2);
+    const auto f = [&](const Vec2& z) { return -(z - xp).norm() + (z - xe).norm() / 0.5; };
+    const Vec2 corners[] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 0}};
+    Vec2 brute(0, 0);
+    double brute_f = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 400000; ++k) {
+      const double s = 4.0 * k / 400000, u = s - std::floor(s);
+      const int e = static_cast<int>(s);
+      const Vec2 z = (1 - u) * corners[e] + u * corners[e + 1];
+      if (f(z) <= 0 && f(z) < brute_f) {
+        brute = z;
+        brute_f = f(z);
+      }
+    }
+    REQUIRE(std::isfinite(brute_f));
+    const AttackPoint a = solve_attack_point(*diamond, xp, xe, 0.5, AttackSolver::ipopt);
+    CAPTURE(a.status);
+    CHECK((a.point - brute).norm() < 1e-4);
+    CHECK(a.objective <= brute_f + 1e-12);
+    if (!a.converged) CHECK(a.status.find("the best point of the boundary scan") != std::string::npos);
+  }
+
+  TEST_CASE("solve_attack_point: a target far from the origin is solved as well as one at it") {
+    // The game is translation invariant: the answer is the one at the origin, moved.
+    const auto at_origin = make_expression_target("x^2 + y^2 - 1");
+    const Vec2 reference = solve_attack_point(*at_origin, {-10, 0}, {0, 5}, 0.5, AttackSolver::newton).point;
+    for (const double offset : {1e3, 1e6}) {
+      CAPTURE(offset);
+      TargetOptions options;
+      options.interior_point = Vec2(offset, 0);
+      const auto t = make_expression_target("(x - " + std::to_string(offset) + ")^2 + y^2 - 1", options);
+      const Vec2 xp(offset - 10, 0), xe(offset, 5);
+      const AttackPoint ip = solve_attack_point(*t, xp, xe, 0.5, AttackSolver::ipopt);
+      const AttackPoint nt = solve_attack_point(*t, xp, xe, 0.5, AttackSolver::newton);
+      CHECK(ip.converged);  // Ipopt works in offsets from its start, not in absolute coordinates
+      CHECK((ip.point - nt.point).norm() < 1e-9);
+      CHECK((nt.point - (reference + Vec2(offset, 0))).norm() < 1e-9);
+    }
+  }
+
   TEST_CASE("solve_attack_point: Ipopt and the Newton fast path agree to 1e-9") {
     const auto paper = make_expression_target(k_paper);
     const auto ellipse = make_ellipse_target({1, 0}, {2, 1}, -20);

@@ -132,9 +132,24 @@ TEST_SUITE("target") {
     CHECK_THROWS_WITH_AS(make_expression_target("x^2 + y^2 + 1"), doctest::Contains("target is empty"), Error);
     CHECK_THROWS_WITH_AS(make_expression_target("x - y"), doctest::Contains("target is unbounded"), Error);
     CHECK_THROWS_WITH_AS(make_expression_target("x^2 - y"), doctest::Contains("target is unbounded"), Error);
+    // h constant along some rays, and undefined (NaN) for x <= 0: an error, not an endless march.
+    CHECK_THROWS_WITH_AS(make_expression_target("log(x)"), doctest::Contains("target is unbounded"), Error);
     TargetOptions outside;
     outside.interior_point = Vec2(5, 5);
     CHECK_THROWS_WITH_AS(make_expression_target("x^2 + y^2 - 1", outside), doctest::Contains("not inside"), Error);
+  }
+
+  TEST_CASE("make_expression_target: h undefined or its gradient singular at the centre") {
+    // sqrt(x^2 + y^2) has no gradient at the origin, where the boundary march starts: the unit
+    // circle all the same, with exact boundary points and normals.
+    const auto t = make_expression_target("sqrt(x^2 + y^2) - 1");
+    for (const auto& r : t->boundary().front()->reference()) {
+      CHECK(r.point.norm() == doctest::Approx(1.0).epsilon(1e-12));
+      CHECK((r.normal - r.point).norm() < 1e-9);
+    }
+    // A target defined only on part of the plane: outside x > -1 the logarithm is NaN.
+    const auto half = make_expression_target("x^2 + y^2 - 1 + 0*log(x + 1)");
+    CHECK(half->project({3, 0}).point.x() == doctest::Approx(1.0).epsilon(1e-12));
   }
 
   TEST_CASE("make_circle_target / make_ellipse_target: invalid sizes are errors") {

@@ -33,7 +33,8 @@ struct AttackPoint {
 
 /// Solves for x+ globally: scans every boundary curve (k_scan_points per curve, plus corners),
 /// refines every sampled local minimum of f with Newton's method, and, for AttackSolver::ipopt,
-/// solves again with Ipopt from the best scan point and returns Ipopt's answer. Needs a state in
+/// solves again with Ipopt from the best scan point and returns Ipopt's answer (or, when Ipopt
+/// fails or ends worse or off the boundary, the scan's best, with converged false and why). Needs a state in
 /// the attack set (some boundary point with f <= 0); otherwise status says so and converged is
 /// false. Ipopt calls are serialised internally (Ipopt is not thread-safe); the newton solver is
 /// safe to call from several threads.
