@@ -93,7 +93,12 @@ class Builder {
         }
         ++next_corner;
       }
-      out.push_back(make({k, -1, ref[j].s}, {ref[j].point, ref[j].normal}, false));
+      // A reference ray through a corner (a vertex on the ray at s = 0) has one of the cone's
+      // normals, taken arbitrarily: the cone's sweep stands for it.
+      const bool on_corner = std::any_of(c.corners().begin(), c.corners().end(), [&](const Corner& q) {
+        return (q.point - ref[j].point).norm() <= tolerance_;
+      });
+      if (!on_corner) out.push_back(make({k, -1, ref[j].s}, {ref[j].point, ref[j].normal}, false));
     }
     for (; next_corner < c.corners().size(); ++next_corner) {
       for (int i = 0; i <= k_cone_steps; ++i) {

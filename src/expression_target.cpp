@@ -280,8 +280,13 @@ class ExpressionTarget final : public Target {
         const bool explained = std::any_of(touching_points_.begin(), touching_points_.end(),
                                            [&](const Vec2& t) { return (t - corner.point).norm() < 1e-6 * size; });
         if (!explained) {
+          const bool singular = e_.first_order_jet(corner.point).gradient.norm() < 1e-6 * mean_gradient(c);
+          const double degrees = std::atan2(std::abs(cross(corner.normal_before, corner.normal_after)),
+                                            corner.normal_before.dot(corner.normal_after)) * 180.0 / M_PI;
           warnings_.push_back("target boundary is not smooth at " + format_point(corner.point, 3, 1e-9 * size) +
-                              ": grad h = 0 there");
+                              (singular ? ": grad h = 0 there"
+                                        : ": a corner, where the normal turns by " +
+                                              format_number(std::round(degrees)) + " degrees"));
         }
       }
     }

@@ -181,8 +181,52 @@ std::vector<Corner> RadialCurve::find_corners() const {
     corners.push_back({wrap_parameter(theta / k_two_pi), z, at((j - 2.0) / m).normal,
                        at((j + 2.0) / m).normal});
   }
+  const std::vector<Corner> kinks = find_kinks(corners);
+  corners.insert(corners.end(), kinks.begin(), kinks.end());
   std::sort(corners.begin(), corners.end(), [](const Corner& x, const Corner& y) { return x.s < y.s; });
   return corners;
+}
+
+// Kinks: where grad h jumps without vanishing (the vertices of abs(x) + abs(y) - 1). Between
+// neighbouring rays a smooth curve's normal turns by its curvature times the spacing, so halving
+// the interval halves the turn; at a kink the whole turn stays in whichever half holds it. An
+// interval turning by more than a few degrees is bisected towards the larger turn, and is a kink
+// if, 2^-40 of a ray spacing wide, it still holds most of its turn.
+std::vector<Corner> RadialCurve::find_kinks(const std::vector<Corner>& singular) const {
+  constexpr int m = k_reference_samples;
+  constexpr double k_min_turn = 0.05;  // radians; a smooth part turns by ~2 pi / m between rays
+  const auto turn = [](const Vec2& a, const Vec2& b) { return std::atan2(std::abs(cross(a, b)), a.dot(b)); };
+  std::vector<Vec2> normals(m);
+  for (int j = 0; j < m; ++j) normals[j] = at(static_cast<double>(j) / m).normal;
+  std::vector<Corner> kinks;
+  for (int j = 0; j < m; ++j) {
+    const double whole = turn(normals[j], normals[(j + 1) % m]);
+    if (!(whole > k_min_turn)) continue;
+    const double s0 = static_cast<double>(j) / m;
+    // A singular point (grad h = 0) turns the normal too, and is a corner already.
+    const bool known = std::any_of(singular.begin(), singular.end(), [&](const Corner& c) {
+      const double d = std::abs(wrap_parameter(c.s - s0 + 0.5) - 0.5);
+      return d < 3.0 / m;
+    });
+    if (known) continue;
+    double a = s0, b = s0 + 1.0 / m;
+    Vec2 na = normals[j], nb = normals[(j + 1) % m];
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (a + b);
+      const Vec2 nm = at(mid).normal;
+      if (turn(na, nm) >= turn(nm, nb)) {
+        b = mid;
+        nb = nm;
+      } else {
+        a = mid;
+        na = nm;
+      }
+    }
+    if (!(turn(na, nb) > 0.5 * whole)) continue;  // the turn spread out: smooth, just curved
+    const double s = wrap_parameter(b);
+    kinks.push_back({s, at(s).point, at(s - 2.0 / m).normal, at(s + 2.0 / m).normal});
+  }
+  return kinks;
 }
 
 }  // namespace tptdg

@@ -33,6 +33,7 @@ class RadialCurve final : public BoundaryCurve {
   double refine(const Vec2& u, double lo, double hi, double guess, Vec2* gradient) const;
   double interpolated_radius(double s) const;
   std::vector<Corner> find_corners() const;
+  std::vector<Corner> find_kinks(const std::vector<Corner>& singular) const;
 
   const Target& target_;
   Vec2 origin_;

@@ -66,6 +66,7 @@ TEST_SUITE("barrier_curve") {
     const auto paper = make_expression_target(k_paper);
     const auto ellipse = make_ellipse_target({1, 0.5}, {1.5, 0.7}, -40);
     const auto circle = make_circle_target({0, 0}, 1);
+    const auto diamond = make_expression_target("abs(x) + abs(y) - 1");  // four corners
     struct Case {
       const Target* target;
       Vec2 pursuer;
@@ -73,7 +74,7 @@ TEST_SUITE("barrier_curve") {
     };
     for (const Case& c : {Case{paper.get(), {1, -0.5}, 0.7}, Case{paper.get(), {-1.5, 0.5}, 0.5},
                           Case{ellipse.get(), {3, 3}, 0.8}, Case{circle.get(), {0, -2}, 0.6},
-                          Case{circle.get(), {0.2, 0.3}, 0.6}}) {
+                          Case{circle.get(), {0.2, 0.3}, 0.6}, Case{diamond.get(), {3, 0}, 0.5}}) {
       CAPTURE(c.target->description());
       const BarrierCurve curve = barrier_curve(*c.target, c.pursuer, c.gamma, 1000);
       CHECK(curve.points().size() == 1000);
@@ -94,6 +95,20 @@ TEST_SUITE("barrier_curve") {
   }
 
   TEST_CASE("barrier_curve: agrees with a grid contour of B") {
+    const auto diamond = make_expression_target("abs(x) + abs(y) - 1");
+    {
+      // Corners: each sweeps its normal cone into an arc, and no chord jumps across it.
+      const BarrierCurve curve = barrier_curve(*diamond, {3, 0}, 0.5, 2000);
+      const std::vector<Vec2> zeros = grid_contour(*diamond, {3, 0}, 0.5, {-4, -4}, {4, 4}, 60);
+      REQUIRE(zeros.size() > 50);
+      double worst = 0.0;
+      for (const Vec2& z : zeros) worst = std::max(worst, distance_to_polyline(z, curve.loops));
+      CHECK(worst < 1e-4);
+      const auto& loop = curve.loops.front();
+      double longest = 0.0;
+      for (std::size_t i = 0; i < loop.size(); ++i) longest = std::max(longest, (loop[(i + 1) % loop.size()] - loop[i]).norm());
+      CHECK(longest < 0.05);
+    }
     const auto paper = make_expression_target(k_paper);
     const Vec2 xP(1, -0.5);
     const BarrierCurve curve = barrier_curve(*paper, xP, 0.7, 2000);

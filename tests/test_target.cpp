@@ -152,6 +152,25 @@ TEST_SUITE("target") {
     CHECK(half->project({3, 0}).point.x() == doctest::Approx(1.0).epsilon(1e-12));
   }
 
+  TEST_CASE("make_expression_target: corners where grad h jumps are found and named") {
+    const auto diamond = make_expression_target("abs(x) + abs(y) - 1");
+    const auto& corners = diamond->boundary().front()->corners();
+    REQUIRE(corners.size() == 4);
+    for (const Corner& c : corners) {
+      CAPTURE(c.point);
+      CHECK(std::abs(std::abs(c.point.x()) + std::abs(c.point.y()) - 1.0) < 1e-12);
+      CHECK(std::min(std::abs(c.point.x()), std::abs(c.point.y())) < 1e-9);  // a vertex
+      // The cone's normals are the two edges' normals, 90 degrees apart.
+      CHECK(std::abs(c.normal_before.dot(c.normal_after)) < 1e-9);
+    }
+    REQUIRE(diamond->warnings().size() == 4);
+    CHECK(diamond->warnings().front().find("a corner, where the normal turns by 90 degrees") != std::string::npos);
+    // A smooth but sharply curved boundary (an ellipse of aspect 20) has none.
+    const auto thin = make_expression_target("x^2 + 400*y^2 - 1");
+    CHECK(thin->boundary().front()->corners().empty());
+    CHECK(thin->warnings().empty());
+  }
+
   TEST_CASE("make_circle_target / make_ellipse_target: invalid sizes are errors") {
     CHECK_THROWS_AS(make_circle_target({0, 0}, 0.0), Error);
     CHECK_THROWS_AS(make_circle_target({0, 0}, -1.0), Error);
