@@ -108,8 +108,10 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
       out.objective = best.objective;
       out.converged = false;
       out.iterations = ipopt.iterations;
-      out.status = ipopt.status + (ipopt.converged ? " at a worse point" : "") +
-                   "; the best point of the boundary scan and Newton is returned";
+      const std::string why = !ipopt.converged ? ipopt.status
+                              : !feasible      ? "Ipopt converged off the boundary"
+                                               : "Ipopt converged to a worse point than its start";
+      out.status = why + "; the best point of the boundary scan and Newton is returned";
     }
   } else {
     out.point = best.point;
