@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir.hpp"
 #include "tptdg/render/report.hpp"
 
 namespace report_fixtures {
@@ -176,26 +177,8 @@ inline tptdg::render::ReportModel two_section_model() {
 }
 
 // A scratch directory removed at scope exit.
-struct ScratchDir {
-  std::string path;
-  ScratchDir() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "tptdg-report-test-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path = pattern;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return path + "/" + name; }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(path))
-      names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
+struct ScratchDir : TempDir {
+  ScratchDir() : TempDir("report-test") {}
 };
 
 }  // namespace report_fixtures

@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "temp_dir.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/animation.hpp"
 #include "tptdg/render/test_pattern.hpp"
@@ -35,26 +36,9 @@ using namespace std::chrono_literals;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const fs::path root = fs::path(TPTDG_BINARY_DIR) / "test-tmp";
-    fs::create_directories(root);
-    std::string pattern = (root / "animation-XXXXXX").string();
-    REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-    path = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path))
-      names.push_back(e.path().filename().string());
-    return names;
-  }
+// A fresh directory, removed at the end of the test.
+struct SuiteDir : TempDir {
+  SuiteDir() : TempDir("animation") {}
 };
 
 using Clock = std::chrono::steady_clock;
@@ -165,7 +149,7 @@ Child run_driver(const std::vector<std::string>& args, const std::string& err_pa
 }
 
 // Waits until `dir` has an entry (the sink's temporary), then a little longer so frames flow.
-void wait_for_output_to_start(const TempDir& dir) {
+void wait_for_output_to_start(const SuiteDir& dir) {
   const auto deadline = Clock::now() + 20s;
   while (dir.entries().empty() && Clock::now() < deadline) std::this_thread::sleep_for(10ms);
   REQUIRE_FALSE(dir.entries().empty());
@@ -338,7 +322,7 @@ TEST_SUITE("animation") {
   }
 
   TEST_CASE("export_animation: the call the animate command makes") {
-    TempDir dir;
+    SuiteDir dir;
     std::ostringstream log;
     const std::string out = dir / "game.mp4";
     const AnimationSpec spec{.output = out,
@@ -370,7 +354,7 @@ TEST_SUITE("animation") {
   }
 
   TEST_CASE("driver: a progress bar on a terminal, none on a file") {
-    TempDir dir, logs;
+    SuiteDir dir, logs;
     {
       const Child child =
           run_driver({dir / "a.gif", "--frames", "20", "--size", "128x72"}, logs / "err");
@@ -410,7 +394,7 @@ TEST_SUITE("animation") {
       for (const int sig : {SIGINT, SIGTERM}) {
         CAPTURE(name);
         CAPTURE(sig);
-        TempDir dir, logs;
+        SuiteDir dir, logs;
         Child child;
         child.start({dir / name, "--frames", "1000", "--delay-ms", "20", "--size", "640x360"},
                     logs / "err");
@@ -427,7 +411,7 @@ TEST_SUITE("animation") {
   TEST_CASE("driver: a second signal ends the run at once and still leaves no output") {
     for (const std::string name : {"run.mp4", "run.gif", "frames"}) {
       CAPTURE(name);
-      TempDir dir, logs;
+      SuiteDir dir, logs;
       Child child;
       // Slow frames: the second signal arrives while the first is still unnoticed, so it takes the
       // signal handler's immediate path (which must empty a frame directory itself).
@@ -448,7 +432,7 @@ TEST_SUITE("animation") {
   TEST_CASE("driver: a drawing failure or a full disk mid-run leaves no output") {
     for (const std::string name : {"run.mp4", "run.gif", "frames"}) {
       CAPTURE(name);
-      TempDir dir, logs;
+      SuiteDir dir, logs;
       const Child failed = run_driver(
           {dir / name, "--frames", "60", "--fail-at", "40", "--size", "640x360"}, logs / "err");
       CHECK(failed.exit_code() == 1);
@@ -469,7 +453,7 @@ TEST_SUITE("animation") {
   }
 
   TEST_CASE("driver: bad input exits 2 with one line before anything is written") {
-    TempDir dir, logs;
+    SuiteDir dir, logs;
     const Child child = run_driver({dir / "odd.mp4", "--size", "641x360"}, logs / "err");
     CHECK(child.exit_code() == 2);
     CHECK(child.stderr_text.find("needs an even frame size") != std::string::npos);
@@ -487,7 +471,7 @@ TEST_SUITE("animation") {
             doctest::skip(k_sanitized)) {
     for (const std::string name : {"mem.mp4", "mem.gif"}) {
       CAPTURE(name);
-      TempDir dir, logs;
+      SuiteDir dir, logs;
       const Child short_run = run_driver({dir / name, "--frames", "100", "--quiet"}, logs / "a");
       const Child long_run = run_driver({dir / name, "--frames", "1000", "--quiet"}, logs / "b");
       REQUIRE(short_run.exit_code() == 0);

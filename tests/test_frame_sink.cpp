@@ -25,6 +25,7 @@ extern "C" {
 #include <string>
 #include <vector>
 
+#include "temp_dir.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/animation.hpp"
 #include "tptdg/render/frame_sink.hpp"
@@ -36,27 +37,9 @@ using namespace tptdg::render;
 
 namespace {
 
-// A fresh directory under the build tree, removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const fs::path root = fs::path(TPTDG_BINARY_DIR) / "test-tmp";
-    fs::create_directories(root);
-    std::string pattern = (root / "frame_sink-XXXXXX").string();
-    REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-    path = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path))
-      names.push_back(e.path().filename().string());
-    return names;
-  }
+// A fresh directory, removed at the end of the test.
+struct SuiteDir : TempDir {
+  SuiteDir() : TempDir("frame_sink") {}
 };
 
 std::vector<Image> test_frames(int count, int width, int height) {
@@ -301,7 +284,7 @@ AnimationSpec valid_spec(const std::string& output) {
 
 TEST_SUITE("frame_sink") {
   TEST_CASE("make_frame_sink: MP4 decodes to the PNG frames with the right count, size and rate") {
-    TempDir dir;
+    SuiteDir dir;
     const auto frames = test_frames(60, 640, 360);
     export_frames(dir / "a.mp4", frames, 30.0);
     export_frames(dir / "png", frames, 30.0);
@@ -338,7 +321,7 @@ TEST_SUITE("frame_sink") {
 
   TEST_CASE(
       "make_frame_sink: MP4 keeps colours, channel order and premultiplied alpha over white") {
-    TempDir dir;
+    SuiteDir dir;
     const std::vector<Image> frames(3, colour_blocks(192, 64));
     export_frames(dir / "c.mp4", frames, 10.0);
     const auto decoded = decode_video(dir / "c.mp4");
@@ -351,7 +334,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: MP4 frame rate and duration at fractional rates") {
-    TempDir dir;
+    SuiteDir dir;
     const auto frames = test_frames(12, 128, 72);
     struct Case {
       double fps;
@@ -372,7 +355,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: MP4 hold repeats the last frame for the hold time") {
-    TempDir dir;
+    SuiteDir dir;
     const auto frames = test_frames(10, 160, 90);
     const AnimationSummary summary = export_frames(dir / "h.mp4", frames, 10.0, 1.0);
     CHECK(summary.frames_written == 20);
@@ -387,7 +370,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: MP4 is deterministic") {
-    TempDir dir;
+    SuiteDir dir;
     const auto frames = test_frames(30, 320, 180);
     export_frames(dir / "a.mp4", frames, 30.0);
     export_frames(dir / "b.mp4", frames, 30.0);
@@ -400,7 +383,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: GIF decodes to the PNG frames, loops forever, delays add up") {
-    TempDir dir;
+    SuiteDir dir;
     const auto frames = test_frames(45, 640, 360);
     export_frames(dir / "a.gif", frames, 30.0);
     export_frames(dir / "png", frames, 30.0);
@@ -437,7 +420,7 @@ TEST_SUITE("frame_sink") {
 
   TEST_CASE(
       "make_frame_sink: GIF keeps colours, channel order and premultiplied alpha over white") {
-    TempDir dir;
+    SuiteDir dir;
     const std::vector<Image> frames(2, colour_blocks(192, 64));
     export_frames(dir / "c.gif", frames, 10.0);
     const DecodedGif gif = decode_gif(dir / "c.gif");
@@ -449,7 +432,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: GIF delays stay exact at rates that are not whole centiseconds") {
-    TempDir dir;
+    SuiteDir dir;
     const auto frames = test_frames(20, 96, 64);
     for (const double fps : {7.0, 24.0, 50.0, 0.7}) {
       CAPTURE(fps);
@@ -470,7 +453,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: GIF hold and repeated frames lengthen the last delay") {
-    TempDir dir;
+    SuiteDir dir;
     auto frames = test_frames(5, 96, 64);
     frames[3] = frames[2];  // a still moment mid-animation
     export_frames(dir / "h.gif", frames, 10.0, 1.0);
@@ -491,7 +474,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: GIF is deterministic") {
-    TempDir dir;
+    SuiteDir dir;
     const auto frames = test_frames(20, 320, 180);
     export_frames(dir / "a.gif", frames, 20.0);
     export_frames(dir / "b.gif", frames, 20.0);
@@ -499,7 +482,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: outputs get the mode of a normal file under the umask") {
-    TempDir dir;
+    SuiteDir dir;
     const auto frames = test_frames(2, 64, 48);
     const mode_t old = ::umask(027);
     export_frames(dir / "m.gif", frames, 10.0);
@@ -519,7 +502,7 @@ TEST_SUITE("frame_sink") {
 
   TEST_CASE(
       "make_frame_sink: PNG frames are numbered from 1, exact, hold-linked and byte-identical") {
-    TempDir dir;
+    SuiteDir dir;
     const auto frames = test_frames(4, 160, 90);
     const AnimationSummary summary = export_frames(dir / "f/", frames, 10.0, 0.3);
     CHECK(summary.frames_written == 7);
@@ -546,7 +529,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: PNG frame names widen past 999999 frames") {
-    TempDir dir;
+    SuiteDir dir;
     AnimationSpec spec = valid_spec(dir / "wide");
     spec.frame_count = 1;
     spec.fps = 1.0;
@@ -556,7 +539,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: PNG frames replace an earlier frame directory as a whole") {
-    TempDir dir;
+    SuiteDir dir;
     export_frames(dir / "f", test_frames(5, 64, 48), 10.0);
     export_frames(dir / "f", test_frames(2, 64, 48), 10.0);
     std::vector<std::string> names;
@@ -572,7 +555,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: a failure mid-run leaves no output and says so") {
-    TempDir dir;
+    SuiteDir dir;
     for (const std::string name : {"x.mp4", "x.gif", "x"}) {
       CAPTURE(name);
       AnimationSpec spec = valid_spec(dir / name);
@@ -592,7 +575,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("make_frame_sink: an unwritable output is rejected before drawing") {
-    TempDir dir;
+    SuiteDir dir;
     // Root may write anywhere access() asks about, but not under /sys; /proc/1 is read-only for
     // all.
     if (::geteuid() == 0) {
@@ -613,7 +596,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("check_animation_spec: rejects bad input with one-line messages") {
-    TempDir dir;
+    SuiteDir dir;
     const auto with = [&](auto change, const std::string& output = "") {
       AnimationSpec spec = valid_spec(output.empty() ? dir / "a.mp4" : output);
       change(spec);
@@ -711,7 +694,7 @@ TEST_SUITE("frame_sink") {
   }
 
   TEST_CASE("write_frame: rejects a frame of the wrong size") {
-    TempDir dir;
+    SuiteDir dir;
     for (const std::string name : {"s.mp4", "s.gif", "s"}) {
       const auto sink = make_frame_sink(valid_spec(dir / name));
       CHECK_THROWS_WITH_AS(sink->write_frame(Image(32, 32)), doctest::Contains("expected 64x48"),
