@@ -1,7 +1,6 @@
 #include "tptdg/expression.hpp"
 
 #include <mutex>
-#include <sstream>
 
 #include "expression_parser.hpp"
 #include "tape.hpp"
@@ -13,9 +12,7 @@ Expression Expression::parse(const std::string& text) {
   // happens here, under one lock. The compiled tapes are plain data, free to share.
   static std::mutex ginac;
   std::lock_guard lock(ginac);
-  // One pair of symbols for the whole process: GiNaC orders the terms of sums and products by
-  // hashes that depend on symbol serial numbers, so fresh symbols per parse could reorder the
-  // arithmetic and change results in the last bit from one parse of the same text to the next.
+  // One pair of symbols for the whole process, shared by the parser and the tape compiler.
   static const detail::Coordinates c;
   const GiNaC::ex h = detail::parse_expression(text, c);
   const GiNaC::ex hx = h.diff(c.x), hy = h.diff(c.y);
@@ -23,10 +20,6 @@ Expression Expression::parse(const std::string& text) {
 
   Expression e;
   e.text_ = text;
-  std::ostringstream d;
-  d << "dh/dx = " << hx << "; dh/dy = " << hy << "; d2h/dx2 = " << hxx << "; d2h/dxdy = " << hxy
-    << "; d2h/dy2 = " << hyy;
-  e.derivatives_ = d.str();
   e.value_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h}, c);
   e.first_order_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h, hx, hy}, c);
   e.jet_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h, hx, hy, hxx, hxy, hyy}, c);
@@ -54,7 +47,5 @@ FirstOrderJet Expression::first_order_jet(const Vec2& z) const {
   first_order_tape_->evaluate(z.x(), z.y(), v);
   return {v[0], {v[1], v[2]}};
 }
-
-std::string Expression::derivatives_text() const { return derivatives_; }
 
 }  // namespace tptdg

@@ -1,7 +1,10 @@
 #include "tape.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
+#include <utility>
 
 #include "tptdg/error.hpp"
 
@@ -13,6 +16,7 @@ Tape::Tape(const std::vector<GiNaC::ex>& roots, const detail::Coordinates& coord
   memo_[coordinates.y] = 1;
   for (const auto& r : roots) roots_.push_back(emit(r));
   memo_.clear();  // only needed while compiling
+  keys_.clear();
   place_constants_first();
 }
 
@@ -86,9 +90,10 @@ std::uint32_t Tape::emit(const GiNaC::ex& e) {
     out = constant(GiNaC::ex_to<GiNaC::numeric>(v).to_double());
   } else if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
     const bool is_add = GiNaC::is_a<GiNaC::add>(e);
-    out = emit(e.op(0));
-    for (std::size_t i = 1; i < e.nops(); ++i) {
-      const GiNaC::ex term = e.op(i);
+    const std::vector<GiNaC::ex> terms = operands_in_canonical_order(e);
+    out = emit(terms[0]);
+    for (std::size_t i = 1; i < terms.size(); ++i) {
+      const GiNaC::ex& term = terms[i];
       // a - b and a / b read better and round once less than a + (-1 * b) or a * b^-1.
       if (is_add && GiNaC::is_a<GiNaC::mul>(term) && term.nops() >= 2 &&
           GiNaC::is_a<GiNaC::numeric>(term.op(term.nops() - 1)) &&
@@ -134,6 +139,47 @@ std::uint32_t Tape::emit(const GiNaC::ex& e) {
   }
   memo_[e] = out;
   return out;
+}
+
+// GiNaC orders the operands of sums and products by hashes seeded from the addresses of type
+// names, which move with address randomisation: emitted in GiNaC's order, the same text would
+// round differently from one process to the next. The key depends on structure alone.
+const std::string& Tape::canonical_key(const GiNaC::ex& e) {
+  if (auto it = keys_.find(e); it != keys_.end()) return it->second;
+  std::string key;
+  if (GiNaC::is_a<GiNaC::numeric>(e)) {
+    std::ostringstream text;
+    text << e;  // exact rationals (CLN's printing does not depend on addresses)
+    key = "n" + text.str();
+  } else if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::constant>(e)) {
+    std::ostringstream text;
+    text << e;
+    key = "s" + text.str();
+  } else if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+    std::vector<std::string> parts;
+    for (std::size_t i = 0; i < e.nops(); ++i) parts.push_back(canonical_key(e.op(i)));
+    std::sort(parts.begin(), parts.end());
+    key = GiNaC::is_a<GiNaC::add>(e) ? "+(" : "*(";
+    for (const auto& p : parts) key += p + ",";
+    key += ")";
+  } else {
+    key = GiNaC::is_a<GiNaC::function>(e) ? GiNaC::ex_to<GiNaC::function>(e).get_name()
+                                         : GiNaC::ex_to<GiNaC::basic>(e).class_name();
+    key += "(";
+    for (std::size_t i = 0; i < e.nops(); ++i) key += canonical_key(e.op(i)) + ",";
+    key += ")";
+  }
+  return keys_.emplace(e, std::move(key)).first->second;
+}
+
+std::vector<GiNaC::ex> Tape::operands_in_canonical_order(const GiNaC::ex& e) {
+  std::vector<std::pair<std::string, GiNaC::ex>> keyed;
+  for (std::size_t i = 0; i < e.nops(); ++i) keyed.emplace_back(canonical_key(e.op(i)), e.op(i));
+  std::stable_sort(keyed.begin(), keyed.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<GiNaC::ex> terms;
+  for (auto& [key, term] : keyed) terms.push_back(term);
+  return terms;
 }
 
 void Tape::evaluate(double x, double y, double* out) const {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "expression_parser.hpp"
@@ -35,6 +36,8 @@ class Tape {
   std::uint32_t constant(double v);
 
   void place_constants_first();
+  const std::string& canonical_key(const GiNaC::ex& e);
+  std::vector<GiNaC::ex> operands_in_canonical_order(const GiNaC::ex& e);
 
   // Slots 0 and 1 hold x and y, then the constants, then the results of code_ in order, so an
   // evaluation copies only the constants.
@@ -43,7 +46,8 @@ class Tape {
   std::vector<Instruction> code_;
   std::size_t slot_count_ = 0;
   std::vector<std::uint32_t> roots_;
-  std::map<GiNaC::ex, std::uint32_t, GiNaC::ex_is_less> memo_;
+  std::map<GiNaC::ex, std::uint32_t, GiNaC::ex_is_less> memo_;   // while compiling
+  std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> keys_;    // while compiling
 };
 
 }  // namespace tptdg

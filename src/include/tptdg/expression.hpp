@@ -31,13 +31,10 @@ class Expression {
 
   /// The text as given.
   const std::string& text() const { return text_; }
-  /// The derivatives as GiNaC prints them, for diagnostics: "dh/dx = ...".
-  std::string derivatives_text() const;
 
  private:
   Expression() = default;
   std::string text_;
-  std::string derivatives_;
   std::shared_ptr<const Tape> value_tape_;
   std::shared_ptr<const Tape> first_order_tape_;
   std::shared_ptr<const Tape> jet_tape_;
