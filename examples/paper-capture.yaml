@@ -2,7 +2,7 @@
 title: "Paper scenario, capture set"
 target:
   # Not convex: {h <= 0} also has a small lobe touching the main one at (0, 0), where
-  # grad h = 0 (see MATH.md). The tool warns; the scenario never comes near it.
+  # grad h = 0 (see docs/math.md). The tool warns; the scenario never comes near it.
   expression: "x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4"
 pursuer:
   position: [1, -0.5]

@@ -39,7 +39,7 @@ double barrier(const Target& target, const GameState& state, double gamma) {
 
 namespace {
 
-// The capture game (MATH.md): x* = C + R (P - C) / |P - C|, Vc = |P - C| - R.
+// The capture game (docs/math.md): x* = C + R (P - C) / |P - C|, Vc = |P - C| - R.
 void solve_capture(GameSolution& s, const GameState& state, const Speeds& speeds) {
   const Vec2 toward = s.projection.point - s.apollonius.center;
   s.game = GameKind::capture;

@@ -67,7 +67,7 @@ Vec2 brute_force_attack_point(const Target& t, const GameState& s, double gamma)
 }  // namespace
 
 TEST_SUITE("game") {
-  TEST_CASE("solve_game: the paper's reference values (MATH.md)") {
+  TEST_CASE("solve_game: the paper's reference values (docs/math.md)") {
     const auto t = make_expression_target(k_paper);
     const GameSolution s = solve_game(*t, {{1, -0.5}, {3, 1}}, {1.0, 0.7});
     CHECK(s.gamma == doctest::Approx(0.7));
@@ -118,7 +118,7 @@ TEST_SUITE("game") {
 
   TEST_CASE("game_value: HJI residual and strategy directions from central differences") {
     // vP |grad_P V| = vE |grad_E V|; capture set: uP = grad_P V/|.|, uE = -grad_E V/|.|;
-    // attack set: both signs flip (MATH.md, "Checks").
+    // attack set: both signs flip (docs/math.md, "Checks").
     const Speeds speeds{1.0, 0.7};
     const double gamma = speeds.gamma();
     const auto paper = make_expression_target(k_paper);

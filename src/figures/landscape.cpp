@@ -65,7 +65,7 @@ double signed_value(const Target& target, const Vec2& pursuer, const Vec2& evade
                     bool* converged) {
   if (converged) *converged = true;
   if (!(target.h(evader) > 0.0)) return k_nan;
-  // MATH.md: B = dist(C, Omega) - R; Vc = B in the capture set, Va = -f(x+) in the attack set.
+  // docs/math.md: B = dist(C, Omega) - R; Vc = B in the capture set, Va = -f(x+) in the attack set.
   const ApolloniusCircle a = apollonius_circle(pursuer, evader, gamma);
   const double b = target.project(a.center).distance - a.radius;
   if (b > 0.0) return b;

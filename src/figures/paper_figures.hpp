@@ -12,7 +12,7 @@ namespace tptdg::figures {
 /// xE0 = (3, 1), vP = 1, vE = 0.7: in the capture set (B = 0.140).
 Scenario paper_capture_scenario();
 /// The paper gives no attack-set state for Figure 2; this one moves the evader to (2.5, 1),
-/// B = -0.305 (MATH.md), and says so in the caption.
+/// B = -0.305 (docs/math.md), and says so in the caption.
 Scenario paper_attack_scenario();
 
 /// Figure 2(b)'s evader runs straight to this point on the target's boundary.

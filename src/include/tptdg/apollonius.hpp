@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The Apollonius circle of a pursuer and a slower evader (MATH.md, "Apollonius circle").
+/// The Apollonius circle of a pursuer and a slower evader (docs/math.md, "Apollonius circle").
 
 #include "tptdg/vec2.hpp"
 

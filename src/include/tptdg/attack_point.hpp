@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The optimal attack point x+ (MATH.md, "Attack game of degree"): the global minimiser of
+/// The optimal attack point x+ (docs/math.md, "Attack game of degree"): the global minimiser of
 ///   f(z) = -|z - xP| + |z - xE| / gamma   subject to   h(z) = 0,  |z - xE| <= gamma |z - xP|.
 
 #include <string>

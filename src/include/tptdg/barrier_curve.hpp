@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The barrier curve for a fixed pursuer: the evader positions with B = 0, from the closed form of
-/// MATH.md ("Barrier curve for a fixed pursuer: closed form").
+/// docs/math.md ("Barrier curve for a fixed pursuer: closed form").
 
 #include <vector>
 
@@ -25,7 +25,7 @@ struct BarrierCurve {
 /// `points` (>= 8) points in all, spaced at nearly equal arc length along the curve, each exactly
 /// on B = 0. Every boundary point p (and every normal of a corner's normal cone) maps to one
 /// curve point; for a non-convex target, only those p that are the global nearest point of their
-/// Apollonius centre are kept (MATH.md, "Where the paper is silent or wrong"), and the kept
+/// Apollonius centre are kept (docs/math.md, "Where the paper is silent or wrong"), and the kept
 /// pieces are joined where two parts of the target are equally near.
 BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points);
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The game of kind (barrier B, winner) and the games of degree (capture and attack: value,
-/// terminal point, optimal strategies), MATH.md "Game of kind" to "Attack game of degree".
+/// terminal point, optimal strategies), docs/math.md "Game of kind" to "Attack game of degree".
 
 #include <string>
 #include <vector>
@@ -35,7 +35,7 @@ void validate_speeds(const Speeds& speeds);
 /// Throws tptdg::Error unless both positions are finite and distinct.
 void validate_state(const GameState& state);
 
-/// B(x) = dist(C, Omega) - R (MATH.md): > 0 in the capture set, <= 0 in the attack set.
+/// B(x) = dist(C, Omega) - R (docs/math.md): > 0 in the capture set, <= 0 in the attack set.
 double barrier(const Target& target, const GameState& state, double gamma);
 
 /// The solution of the game at one state.
@@ -71,7 +71,7 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
 /// newton attack solver.
 double game_value(const Target& target, const GameState& state, double gamma);
 
-/// The HJI equation checked by central differences of the value at a state (MATH.md, "Checks"):
+/// The HJI equation checked by central differences of the value at a state (docs/math.md, "Checks"):
 /// the gradients of V with respect to each player's position, and the residual
 /// vP |grad_P V| - vE |grad_E V|, which vanishes for the true value.
 struct HjiCheck {
