@@ -31,8 +31,8 @@ figures:
       - {scenario: paper-attack.yaml, evader_strategy: "straight:0.75,0.44", title: "(b) Nonoptimal play by evader"}
     caption: >-
       Fig. 2. Two different outcomes of TPTDGs with <b><i>x</i></b><sub>0</sub> ∈ ℛ<sub>a</sub>:
-      <i>x</i><sub>P</sub>(0) = (1, −0.5), <i>x</i><sub>E</sub>(0) = (2.5, 1) (the paper states no
-      attack-set state), <i>v</i><sub>P</sub> = 1, <i>v</i><sub>E</sub> = 0.7. (a) Both players optimal:
+      <i>x</i><sub>P</sub>(0) = (1, −0.5), <i>x</i><sub>E</sub>(0) = (2.5, 1), <i>v</i><sub>P</sub> = 1,
+      <i>v</i><sub>E</sub> = 0.7 (γ = 0.7). (a) Both players optimal:
       the evader reaches <i>x</i><sup>†</sup>. (b) The evader runs straight to (0.75, 0.44) on the boundary:
       the state retreats into the capture set and the evader is captured.
     outputs: [fig2.png, fig2.svg, fig2.pdf]

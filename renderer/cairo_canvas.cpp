@@ -93,7 +93,7 @@ class Painter {
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (std::holds_alternative<TextShape>(items[i].shape)) text_index[i] = next_text++;
     }
-    for (const std::size_t i : panel.scene.draw_order()) item(items[i], pl, text_index[i]);
+    for (const std::size_t i : panel.scene.draw_order()) item(items[i], pl, text_index[i], i);
     cairo_restore(cr_);
     if (panel.axes) frame(pl);
     for (const Tick& t : pl.x_ticks) text(t.label);
@@ -169,7 +169,7 @@ class Painter {
     cairo_new_path(cr_);
   }
 
-  void item(const Item& item, const PanelLayout& pl, std::size_t text_index) {
+  void item(const Item& item, const PanelLayout& pl, std::size_t text_index, std::size_t index) {
     const Look& look = item.look;
     std::visit(
         [&](const auto& s) {
@@ -192,7 +192,9 @@ class Painter {
             cairo_close_path(cr_);
             fill_and_stroke(look, true);
           } else if constexpr (std::is_same_v<T, MarkerShape>) {
-            marker(pl.to_page(s.at), look);
+            Look nested = look;
+            nested.marker_size_pt = pl.marker_sizes_pt.at(index);
+            marker(pl.to_page(s.at), nested);
           } else if constexpr (std::is_same_v<T, ArrowShape>) {
             arrow(pl.to_page(s.at), Vec2(s.direction.x(), -s.direction.y()),
                   detail::arrow_head_length(s, look), look);
@@ -314,14 +316,21 @@ class Painter {
     const detail::LayoutPtr layout = detail::make_layout(spec);
     const detail::TextExtent e = detail::extent_of(layout.get());
     cairo_save(cr_);
-    set_color(cr_, b.color);
     if (b.rotated) {
       cairo_translate(cr_, b.box.min.x(), b.box.max.y());
       cairo_rotate(cr_, -M_PI / 2.0);
-      cairo_move_to(cr_, -e.x, -e.y);
-    } else {
-      cairo_move_to(cr_, b.box.min.x() - e.x, b.box.min.y() - e.y);
     }
+    const Vec2 origin = b.rotated ? Vec2(-e.x, -e.y) : Vec2(b.box.min.x() - e.x, b.box.min.y() - e.y);
+    if (b.halo_pt > 0.0) {
+      cairo_move_to(cr_, origin.x(), origin.y());
+      pango_cairo_layout_path(cr_, layout.get());
+      set_color(cr_, style_.page.background.value_or(Color{1, 1, 1, 1}));
+      cairo_set_line_width(cr_, 2.0 * b.halo_pt);
+      cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
+      cairo_stroke(cr_);
+    }
+    set_color(cr_, b.color);
+    cairo_move_to(cr_, origin.x(), origin.y());
     pango_cairo_show_layout(cr_, layout.get());
     cairo_restore(cr_);
   }

@@ -21,6 +21,7 @@ using detail::TextSpec;
 constexpr double k_min_plot_pt = 12.0;     // a plot smaller than this is an error
 constexpr double k_min_plot_aspect = 0.2;  // flattest automatic plot (height / width)
 constexpr double k_legend_clearance_pt = 1.5;  // empty space kept between legend and data
+constexpr double k_label_halo_pt = 1.2;        // the outline under a label that crosses data
 constexpr double k_label_clearance_pt = 0.5;   // and between a label placed by avoid_data and data
 constexpr double k_eps = 1e-9;
 
@@ -492,6 +493,35 @@ std::vector<Vec2> circle_polygon(const Vec2& c, double r, double scale_pt) {
   return pts;
 }
 
+// Markers at (nearly) one place, such as the pursuer's final position on the capture point, would
+// hide each other: each marker whose centre lies inside one drawn before it is drawn at
+// k_nested_marker_ratio of that one's size, so every marker stays visible as a ring round the next.
+constexpr double k_nested_marker_ratio = 0.6;
+
+std::vector<double> nested_marker_sizes(const Scene& scene, const PanelLayout& pl) {
+  const auto& items = scene.items();
+  std::vector<double> sizes(items.size(), 0.0);
+  std::vector<std::size_t> drawn;  // markers, in drawing order
+  for (const std::size_t i : scene.draw_order()) {
+    const auto* m = std::get_if<MarkerShape>(&items[i].shape);
+    if (!m) continue;
+    double size = items[i].look.marker_size_pt;
+    const Vec2 at = pl.to_page(m->at);
+    for (const std::size_t j : drawn) {
+      Look under = items[j].look;
+      under.marker_size_pt = sizes[j];
+      const double reach = marker_half_extent(under);
+      const Vec2 d = at - pl.to_page(std::get<MarkerShape>(items[j].shape).at);
+      if (std::max(std::abs(d.x()), std::abs(d.y())) < reach) {
+        size = std::min(size, k_nested_marker_ratio * sizes[j]);
+      }
+    }
+    sizes[i] = size;
+    drawn.push_back(i);
+  }
+  return sizes;
+}
+
 // What the scene draws on the plot: everything, or (for labels, which read well on a light fill
 // but not on a line) strokes, markers and arrows only.
 enum class CoverageOf { everything, lines };
@@ -920,6 +950,7 @@ class Layouter {
     if (std::any_of(shapes.begin(), shapes.end(), [](const TextShape* t) { return t->avoid_data; })) {
       place_labels_off_data(*st.panel, shapes, pl);
     }
+    pl.marker_sizes_pt = nested_marker_sizes(st.panel->scene, pl);
     return pl;
   }
 
@@ -952,6 +983,7 @@ class Layouter {
         if (n == 0) break;
       }
       place(b, *best);
+      if (best_count > 0) b.halo_pt = k_label_halo_pt;
       cov.box(b.box);
     }
   }

@@ -383,6 +383,35 @@ TEST_SUITE("figure") {
     f.panels.push_back(p);
     const PanelLayout pl = layout_figure(f, s).panels[0];
     CHECK(pl.scene_texts.at(0).box.max.x() < pl.to_page(Vec2(0, 0)).x());  // moved to the left
+    // It crosses lines, so it gets an outline of the background to stay legible; a label in free
+    // space does not.
+    CHECK(pl.scene_texts.at(0).halo_pt > 0.0);
+    Figure free = f;
+    free.panels[0].scene = Scene{};
+    free.panels[0].scene.add_text(label);
+    CHECK(layout_figure(free, s).panels[0].scene_texts.at(0).halo_pt == 0.0);
+  }
+
+  TEST_CASE("layout_figure: markers on one point are drawn nested, each later one smaller") {
+    const Style s = samples::style("paper");
+    Figure f;
+    f.size = "column";
+    Panel p;
+    p.bounds = Rect{Vec2(-2, -2), Vec2(2, 2)};
+    Look square;
+    square.marker = Marker::square;
+    square.marker_size_pt = 4.0;
+    p.scene.add_marker(Vec2(0, 0), square, {"", 1});
+    p.scene.add_marker(Vec2(0, 0), square, {"", 3});       // drawn last: smallest
+    p.scene.add_marker(Vec2(0.001, 0), square, {"", 2});   // on the first, under the second
+    p.scene.add_marker(Vec2(1.5, 1.5), square, {"", 4});   // apart: its own size
+    f.panels.push_back(p);
+    const PanelLayout pl = layout_figure(f, s).panels[0];
+    REQUIRE(pl.marker_sizes_pt.size() == 4);
+    CHECK(pl.marker_sizes_pt[0] == 4.0);
+    CHECK(pl.marker_sizes_pt[2] == doctest::Approx(0.6 * 4.0));
+    CHECK(pl.marker_sizes_pt[1] == doctest::Approx(0.6 * 0.6 * 4.0));
+    CHECK(pl.marker_sizes_pt[3] == 4.0);
   }
 
   TEST_CASE("layout_figure: with no free spot inside, the legend goes outside") {

@@ -77,6 +77,45 @@ TEST_SUITE("figures") {
                         state_at(g.simulation, *g.simulation.t_switch).evader));
   }
 
+  TEST_CASE("paper figures: every marker stays visible and no start label sits on a marker") {
+    // Markers on one point (the pursuer's final position on x*, the projection under x-dagger) are
+    // drawn nested: a later one whose centre lies inside an earlier one is smaller, so the
+    // earlier one shows round it.
+    PlayCache cache;
+    for (const FigureJob& job : paper_figure_jobs("paper", {"png"})) {
+      CAPTURE(job.name);
+      const render::Style style = render::find_style(job.style, game_roles());
+      const render::Figure figure = make_figure(job, style, cache);
+      const render::FigureLayout layout = render::layout_figure(figure, style);
+      for (std::size_t p = 0; p < figure.panels.size(); ++p) {
+        const auto& items = figure.panels[p].scene.items();
+        const render::PanelLayout& pl = layout.panels[p];
+        const auto order = figure.panels[p].scene.draw_order();
+        std::vector<std::size_t> markers;
+        for (const std::size_t i : order) {
+          if (std::holds_alternative<render::MarkerShape>(items[i].shape)) markers.push_back(i);
+        }
+        for (std::size_t a = 0; a < markers.size(); ++a) {
+          const std::size_t lower = markers[a];
+          render::Look drawn = items[lower].look;
+          drawn.marker_size_pt = pl.marker_sizes_pt.at(lower);
+          const double reach = render::marker_half_extent(drawn);
+          const Vec2 at = pl.to_page(std::get<render::MarkerShape>(items[lower].shape).at);
+          for (std::size_t b = a + 1; b < markers.size(); ++b) {
+            const std::size_t upper = markers[b];
+            const Vec2 d = pl.to_page(std::get<render::MarkerShape>(items[upper].shape).at) - at;
+            if (std::max(std::abs(d.x()), std::abs(d.y())) < reach) {
+              CHECK(pl.marker_sizes_pt.at(upper) <= 0.6 * pl.marker_sizes_pt.at(lower) + 1e-12);
+            }
+          }
+          // No start label on a marker.
+          const render::Rect box = render::Rect{at, at}.expanded(reach);
+          for (const auto& text : pl.scene_texts) CHECK_FALSE(text.box.intersects(box));
+        }
+      }
+    }
+  }
+
   TEST_CASE("parse_layers: lists, removals and errors") {
     CHECK(parse_layers("all") == all_layers());
     const Layers no_disk = parse_layers("-dominance");

@@ -48,7 +48,7 @@ std::pair<Vec2, Vec2> value_gradients(const Target& t, const GameState& s, doubl
   return {gp, ge};
 }
 
-// Brute force for x+: the best of a dense boundary sampling under the constraint f <= 0.
+// Brute force for x†: the best of a dense boundary sampling under the constraint f <= 0.
 Vec2 brute_force_attack_point(const Target& t, const GameState& s, double gamma) {
   double best = std::numeric_limits<double>::infinity();
   Vec2 best_point;

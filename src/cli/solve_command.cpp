@@ -48,8 +48,8 @@ void print_text(std::ostream& out, const Scenario& sc, const Target& target, con
   t.row("game", std::string(to_string(s.game)) + " game");
   t.row(capture ? "value Vc" : "value Va",
         format_number(s.value) + (capture ? " (distance from the target at capture)"
-                                          : " (pursuer's distance to x+ when the evader arrives)"));
-  t.row(capture ? "capture point x*" : "attack point x+", format_point(s.point));
+                                          : " (pursuer's distance to x† when the evader arrives)"));
+  t.row(capture ? "capture point x*" : "attack point x†", format_point(s.point));
   t.row("time to terminal point", format_number(s.terminal_time) + " (time units)");
   t.row("pursuer heading", format_point(s.u_pursuer));
   t.row("evader heading", format_point(s.u_evader));

@@ -65,7 +65,7 @@ double signed_value(const Target& target, const Vec2& pursuer, const Vec2& evade
                     bool* converged) {
   if (converged) *converged = true;
   if (!(target.h(evader) > 0.0)) return k_nan;
-  // docs/math.md: B = dist(C, Omega) - R; Vc = B in the capture set, Va = -f(x+) in the attack set.
+  // docs/math.md: B = dist(C, Omega) - R; Vc = B in the capture set, Va = -f(x†) in the attack set.
   const ApolloniusCircle a = apollonius_circle(pursuer, evader, gamma);
   const double b = target.project(a.center).distance - a.radius;
   if (b > 0.0) return b;
@@ -204,8 +204,8 @@ render::GlMesh landscape_mesh(const LandscapeData& d) {
   };
   const Target& target = *d.target;
   // The boundary between an inside node a and an outside node b, by bisection on h along the
-  // edge; the evader there has reached the target, so the value is -|xE - xP| (Va = |x+ - xP|
-  // with x+ = xE).
+  // edge; the evader there has reached the target, so the value is -|xE - xP| (Va = |x† - xP|
+  // with x† = xE).
   auto cut_of = [&](std::size_t a, std::size_t b) {
     const std::size_t lo = std::min(a, b);
     const std::size_t hi = std::max(a, b);

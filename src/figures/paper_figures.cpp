@@ -73,8 +73,8 @@ std::vector<FigureJob> paper_figure_jobs(const std::string& style, const std::ve
             "(b) The pursuer plays pure pursuit: the state crosses the barrier and the evader reaches the target.");
   composite("fig2", a2, b2,
             "Fig. 2. Two different outcomes of TPTDGs with <b><i>x</i></b><sub>0</sub> ∈ ℛ<sub>a</sub>: "
-            "<i>x</i><sub>P</sub>(0) = (1, −0.5), <i>x</i><sub>E</sub>(0) = (2.5, 1) (the paper states no "
-            "attack-set state), <i>v</i><sub>P</sub> = 1, <i>v</i><sub>E</sub> = 0.7. (a) Both players optimal: "
+            "<i>x</i><sub>P</sub>(0) = (1, −0.5), <i>x</i><sub>E</sub>(0) = (2.5, 1), "
+            "<i>v</i><sub>P</sub> = 1, <i>v</i><sub>E</sub> = 0.7 (γ = 0.7). (a) Both players optimal: "
             "the evader reaches <i>x</i><sup>†</sup>. (b) The evader runs straight to (0.75, 0.44) on the boundary: "
             "the state retreats into the capture set and the evader is captured.");
   return jobs;

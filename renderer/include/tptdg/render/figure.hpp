@@ -61,6 +61,9 @@ struct TextBlock {
   double wrap_width_pt = 0.0;  ///< > 0: wrapped at this width (the caption)
   bool centered = false;  ///< lines centred in the box (else left-aligned)
   Color color{};          ///< text colour
+  /// > 0: an outline of the page background this wide is drawn under the glyphs, so a label
+  /// that no place keeps clear of lines stays legible where it crosses one.
+  double halo_pt = 0.0;
 };
 
 /// A placed legend: the box, and per entry the sample rectangle and the label.
@@ -95,6 +98,9 @@ struct PanelLayout {
   std::optional<TextBlock> y_label;  ///< left of the y tick labels
   std::optional<TextBlock> title;    ///< above or below, per the style
   std::vector<TextBlock> scene_texts;  ///< the scene's text items, in items() order
+  /// The size each marker item is drawn at (items() order; 0 for other items): a marker whose
+  /// centre lies on a marker drawn before it is drawn smaller, so the one under it shows round it.
+  std::vector<double> marker_sizes_pt;
   std::optional<LegendLayout> legend;  ///< this panel's legend, if it has one
 
   /// World point to page point (y flips).
