@@ -7,30 +7,126 @@
 #include "attack_objective.hpp"
 #include "attack_point_ipopt.hpp"
 #include "boundary_newton.hpp"
+#include "golden_section.hpp"
+#include "tptdg/apollonius.hpp"
 #include "tptdg/error.hpp"
 
 namespace tptdg {
 namespace {
 
-struct Candidate {
-  Vec2 point;
-  double objective;
-  int iterations;
-  bool refined;
+// How a candidate was refined.
+enum class Refinement {
+  newton,  // Newton's method, its answer certified a local minimum
+  golden,  // golden section on the curve parameter, within a bracket of the scan
+  corner,  // a corner of the boundary, as it is
+  none,    // the seed itself: neither refinement improved on it
 };
 
-// Newton from one sampled local minimum, kept only if it improves on the sample (so a step
-// that wandered to another stationary point, a maximum say, is rejected).
-Candidate refine(const Target& target, const AttackObjective& f, const Vec2& seed, double max_step,
-                 double tolerance) {
+struct Candidate {
+  Vec2 point;
+  double objective = std::numeric_limits<double>::infinity();
+  int iterations = 0;
+  Refinement refinement = Refinement::none;
+};
+
+// A piece of one boundary curve, [lo, hi] in its parameter (hi may exceed 1), holding a minimum.
+struct Bracket {
+  const BoundaryCurve* curve;
+  double lo, hi;
+};
+
+// The reference samples j - 1 and j + 1 around sample j of a curve.
+Bracket bracket_at(const BoundaryCurve& curve, int j) {
+  const auto& ref = curve.reference();
+  const int n = static_cast<int>(ref.size());
+  const double lo = ref[(j + n - 1) % n].s, hi = ref[(j + 1) % n].s;
+  return {&curve, lo, hi <= lo ? hi + 1.0 : hi};
+}
+
+// The bracket around the reference sample nearest to z, over every curve.
+Bracket bracket_around(const Target& target, const Vec2& z) {
+  Bracket best{target.boundary().front().get(), 0.0, 1.0};
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& curve : target.boundary()) {
+    const auto& ref = curve->reference();
+    for (int j = 0; j < static_cast<int>(ref.size()); ++j) {
+      const double d = (ref[j].point - z).squaredNorm();
+      if (d < nearest) {
+        nearest = d;
+        best = bracket_at(*curve, j);
+      }
+    }
+  }
+  return best;
+}
+
+// Newton's answer is kept only if the true derivatives there show a local minimum of f on the
+// boundary: h = 0, the tangential derivative of f zero, the reduced Hessian of the Lagrangian
+// finite and >= 0. At a point of infinite curvature (abs(x)^1.2 + abs(y)^1.2 - 1 at x = 0) the
+// Newton step shrinks to nothing while the point is not stationary: this is what catches it.
+bool is_certified_minimum(const Target& target, const AttackObjective& f, const Vec2& z, double tolerance) {
+  const Jet h = target.jet(z);
+  const Jet j = f.jet(z);
+  const double gh = h.gradient.norm(), gf = j.gradient.norm();
+  if (!(gh > 0.0) || !std::isfinite(gh) || !std::isfinite(gf)) return false;
+  const Vec2 n = h.gradient / gh, t(-n.y(), n.x());
+  const double lambda = j.gradient.dot(n) / gh;
+  const Mat2 lagrangian = j.hessian - lambda * h.hessian;
+  const double curvature_norm = lagrangian.norm();
+  if (!std::isfinite(curvature_norm) || std::abs(h.value) / gh > tolerance) return false;
+  // Rounding z to ~1e-16 of the problem's scale (tolerance is 1e-11 of it) moves the gradient
+  // by the Hessian times that.
+  const double rounding = 1e-4 * tolerance * curvature_norm;
+  return std::abs(t.dot(j.gradient)) <= 1e-8 * gf + rounding &&
+         t.dot(lagrangian * t) >= -1e-6 * curvature_norm;
+}
+
+// Refines a seed: Newton's method if its answer is certified, otherwise
+// golden section on the curve parameter in the bracket (a bracket of the scan around the seed,
+// where f is continuous even when the curvature is not); the seed itself if neither improves.
+Candidate refine(const Target& target, const AttackObjective& f, const Vec2& seed, const Bracket& bracket,
+                 double max_step, double tolerance) {
   const double seed_value = f.value(seed);
   const auto phi = [&f](const Vec2& z) { return f.jet(z); };
   const auto result = boundary_newton(target, phi, seed, max_step, tolerance);
   if (result) {
     const double v = f.value(result->point);
-    if (v <= seed_value + tolerance && v <= 0.0) return {result->point, v, result->iterations, true};
+    if (v <= seed_value + tolerance && is_certified_minimum(target, f, result->point, tolerance)) {
+      return {result->point, v, result->iterations, Refinement::newton};
+    }
   }
-  return {seed, seed_value, 0, false};
+  // Golden section finds the minimum of its bracket: the seed too, when it is that minimum
+  // already (to rounding). Only a bracket where f is not unimodal leaves it worse.
+  const auto along = [&](double s) { return f.value(bracket.curve->at(s).point); };
+  const Vec2 z = bracket.curve->at(golden_section_minimum(along, bracket.lo, bracket.hi)).point;
+  const double v = f.value(z);
+  if (v <= seed_value) return {z, v, 0, Refinement::golden};
+  return {seed, seed_value, 0, v <= seed_value + tolerance ? Refinement::golden : Refinement::none};
+}
+
+// A boundary point in the Apollonius disk whenever B <= 0, however thin the feasible arc: the
+// target's point nearest to C (|p - C| = B + R <= R), or, with C inside the target, the
+// crossing of the boundary on the segment from C to the evader (both ends in the disk).
+Vec2 apollonius_seed(const Target& target, const Projection& nearest_to_centre, const Vec2& centre,
+                     const Vec2& evader) {
+  if (!nearest_to_centre.inside) return nearest_to_centre.point;
+  Vec2 in = centre, out = evader;
+  for (int k = 0; k < 200; ++k) {
+    const Vec2 mid = 0.5 * (in + out);
+    if (mid == in || mid == out) break;
+    (target.h(mid) <= 0.0 ? in : out) = mid;
+  }
+  return in;
+}
+
+const char* describe(Refinement r) {
+  switch (r) {
+    case Refinement::newton: return "optimal";
+    case Refinement::golden: return "optimal (golden section along the boundary; Newton's answer was not certified)";
+    case Refinement::corner: return "optimal (at a corner of the boundary)";
+    case Refinement::none: break;
+  }
+  return "not refined: Newton and golden section did not improve on the best scanned point";
 }
 
 }  // namespace
@@ -54,7 +150,14 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
 
   AttackPoint out;
   out.solver = solver;
-  Candidate best{evader, std::numeric_limits<double>::infinity(), 0, false};
+  Candidate best;
+  double best_max_step = 0.0;
+  const auto consider = [&](const Candidate& c, double max_step) {
+    if (c.objective < best.objective) {
+      best = c;
+      best_max_step = max_step;
+    }
+  };
   // Every feasible (f <= 0) sampled local minimum of f along every curve is refined; corners,
   // where f can have a kink minimum, are candidates as they are.
   for (const auto& curve : target.boundary()) {
@@ -67,21 +170,27 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
       const double v = values[i];
       if (!(v <= 0.0 && v <= values[(i + n - 1) % n] && v < values[(i + 1) % n])) continue;
       ++out.local_minima;
-      const Candidate c = refine(target, f, ref[i].point, max_step, tolerance);
-      if (c.objective < best.objective) best = c;
+      consider(refine(target, f, ref[i].point, bracket_at(*curve, i), max_step, tolerance), max_step);
     }
     for (const auto& corner : curve->corners()) {
       const double v = f.value(corner.point);
-      if (v <= 0.0 && v < best.objective) best = {corner.point, v, 0, true};
+      if (v <= 0.0) consider({corner.point, v, 0, Refinement::corner}, max_step);
     }
   }
-  // Near the boundary f has a sharp minimum close to the evader's own nearest boundary point,
-  // narrower than the scan's spacing: seed from that point too.
+  // Two minima can be narrower than the scan's spacing. Near the boundary f has a sharp minimum
+  // close to the evader's own nearest boundary point. Just inside the barrier (B slightly below
+  // 0) the feasible arc is tiny, and the point nearest the Apollonius centre C lies on it.
+  const double seed_step = 1e-3 * target.size();
   const Projection near = target.project(evader);
   if (!near.inside && f.value(near.point) <= 0.0) {
-    const double step = std::max(near.distance, 1e-3 * target.size());
-    const Candidate c = refine(target, f, near.point, step, tolerance);
-    if (c.objective < best.objective) best = c;
+    const double step = std::max(near.distance, seed_step);
+    consider(refine(target, f, near.point, bracket_around(target, near.point), step, tolerance), step);
+  }
+  const ApolloniusCircle disk = apollonius_circle(pursuer, evader, gamma);
+  const Projection nearest_to_centre = target.project(disk.center);
+  if (nearest_to_centre.distance <= disk.radius) {  // B <= 0, computed as barrier() does
+    const Vec2 seed = apollonius_seed(target, nearest_to_centre, disk.center, evader);
+    consider(refine(target, f, seed, bracket_around(target, seed), seed_step, tolerance), seed_step);
   }
   if (!std::isfinite(best.objective)) {
     out.point = evader;
@@ -91,7 +200,7 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
   }
 
   if (solver == AttackSolver::ipopt) {
-    const IpoptOutcome ipopt = solve_attack_with_ipopt(target, f, best.point);
+    const IpoptOutcome ipopt = solve_attack_with_ipopt(target, f, best.point, best_max_step);
     const double v = f.value(ipopt.point);
     // Ipopt is local and starts from the global scan's best: an answer that is not converged,
     // not on the boundary or worse than that start (a kink of a non-smooth boundary can send it
@@ -116,9 +225,9 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
   } else {
     out.point = best.point;
     out.objective = best.objective;
-    out.converged = best.refined;
+    out.converged = best.refinement != Refinement::none;
     out.iterations = best.iterations;
-    out.status = best.refined ? "optimal" : "Newton did not converge; best scanned point returned";
+    out.status = describe(best.refinement);
   }
   return out;
 }

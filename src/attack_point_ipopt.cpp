@@ -4,6 +4,8 @@
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <mutex>
 #include <sstream>
 
@@ -17,14 +19,28 @@ using Ipopt::Number;
 // solve is a fresh OptimizeTNLP: ReOptimizeTNLP would save ~0.1 ms but carry the previous
 // solve's internal state into this one, so results would depend on what was solved before (and
 // on thread timing when figures are built in parallel).
+//
+// Scaling: Ipopt's variables u are the offset from the start in units of L = min(|start - xE|,
+// target size), the length over which f bends, so z = start + L u; the objective is
+// gamma f / L, whose gradient in u has a norm between 1 - gamma and 1 + gamma whatever gamma is
+// (f itself has 1/gamma: 100 for gamma = 0.01); h is divided by L |grad h(start)|, so its
+// gradient in u is a unit vector at the start. The Apollonius disk is the same scaled f <= 0: a
+// constraint that is a monotone function of the objective leaves the barrier problem's
+// minimiser where the objective's is, so Ipopt's barrier term does not pull the answer inwards
+// even when the disk barely meets the target (B just below 0).
 class AttackProblem final : public Ipopt::TNLP {
  public:
-  void set(const Target& target, const AttackObjective& f, const Vec2& start) {
+  void set(const Target& target, const AttackObjective& f, const Vec2& start, double reach) {
     target_ = &target;
     f_ = f;
     start_ = start;
+    length_ = std::min((start - f.evader).norm(), target.size());
+    reach_ = reach / length_;
+    constraint_scale_ = 1.0 / (length_ * target.jet(start).gradient.norm());
     have_solution = false;
   }
+  /// False when the start gives no usable scaling (grad h = 0 there, or on the evader).
+  bool well_posed() const { return length_ > 0.0 && std::isfinite(constraint_scale_) && std::isfinite(reach_); }
 
   Vec2 solution = Vec2::Zero();
   bool have_solution = false;
@@ -39,10 +55,11 @@ class AttackProblem final : public Ipopt::TNLP {
     return true;
   }
   bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
-    x_l[0] = x_l[1] = -1e20;
-    x_u[0] = x_u[1] = 1e20;
+    // A box of the scan's spacing keeps Ipopt in the certified start's basin.
+    x_l[0] = x_l[1] = -reach_;
+    x_u[0] = x_u[1] = reach_;
     g_l[0] = g_u[0] = 0.0;  // h(z) = 0
-    g_l[1] = -1e20;         // |z - xE|^2 - gamma^2 |z - xP|^2 <= 0
+    g_l[1] = -1e20;         // gamma f(z) / L <= 0
     g_u[1] = 0.0;
     return true;
   }
@@ -53,20 +70,20 @@ class AttackProblem final : public Ipopt::TNLP {
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& obj_value) override {
-    obj_value = f_.value(point(x));
+    obj_value = objective_scale() * f_.value(point(x));
     return std::isfinite(obj_value);
   }
   bool eval_grad_f(Index, const Number* x, bool, Number* grad_f) override {
-    const Jet j = f_.jet(point(x));
-    grad_f[0] = j.gradient.x();
-    grad_f[1] = j.gradient.y();
-    return is_finite(j.gradient);
+    const Vec2 g = f_.gamma * f_.jet(point(x)).gradient;
+    grad_f[0] = g.x();
+    grad_f[1] = g.y();
+    return is_finite(g);
   }
   bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
     const Vec2 z = point(x);
-    g[0] = target_->h(z);
-    g[1] = (z - f_.evader).squaredNorm() - f_.gamma * f_.gamma * (z - f_.pursuer).squaredNorm();
-    return std::isfinite(g[0]);
+    g[0] = constraint_scale_ * target_->h(z);
+    g[1] = objective_scale() * f_.value(z);
+    return std::isfinite(g[0]) && std::isfinite(g[1]);
   }
   bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* i_row, Index* j_col,
                   Number* values) override {
@@ -79,13 +96,13 @@ class AttackProblem final : public Ipopt::TNLP {
       return true;
     }
     const Vec2 z = point(x);
-    const Vec2 gh = target_->jet(z).gradient;
-    const Vec2 gc = 2.0 * (z - f_.evader) - 2.0 * f_.gamma * f_.gamma * (z - f_.pursuer);
+    const Vec2 gh = constraint_scale_ * length_ * target_->jet(z).gradient;
+    const Vec2 gf = f_.gamma * f_.jet(z).gradient;
     values[0] = gh.x();
     values[1] = gh.y();
-    values[2] = gc.x();
-    values[3] = gc.y();
-    return is_finite(gh);
+    values[2] = gf.x();
+    values[3] = gf.y();
+    return is_finite(gh) && is_finite(gf);
   }
   bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
               Index, Index* i_row, Index* j_col, Number* values) override {
@@ -95,9 +112,10 @@ class AttackProblem final : public Ipopt::TNLP {
       i_row[2] = 1; j_col[2] = 1;
       return true;
     }
+    // d^2/du^2 of (gamma f / L) is gamma L H_f; of (h / (L |grad h0|)) it is L H_h / |grad h0|.
     const Vec2 z = point(x);
-    const Mat2 H = obj_factor * f_.jet(z).hessian + lambda[0] * target_->jet(z).hessian +
-                   lambda[1] * 2.0 * (1.0 - f_.gamma * f_.gamma) * Mat2::Identity();
+    const Mat2 H = (obj_factor + lambda[1]) * f_.gamma * length_ * f_.jet(z).hessian +
+                   lambda[0] * constraint_scale_ * length_ * length_ * target_->jet(z).hessian;
     values[0] = H(0, 0);
     values[1] = H(1, 0);
     values[2] = H(1, 1);
@@ -111,13 +129,13 @@ class AttackProblem final : public Ipopt::TNLP {
   }
 
  private:
-  // Ipopt's variables are the offset from the start: near zero whatever the coordinates, so its
-  // absolute tolerances and step tests mean the same for a target at (1e6, 0) as at the origin.
-  Vec2 point(const Number* x) const { return start_ + Vec2(x[0], x[1]); }
+  Vec2 point(const Number* x) const { return start_ + length_ * Vec2(x[0], x[1]); }
+  double objective_scale() const { return f_.gamma / length_; }
 
   const Target* target_ = nullptr;
   AttackObjective f_{};
   Vec2 start_ = Vec2::Zero();
+  double length_ = 1.0, reach_ = 1.0, constraint_scale_ = 1.0;
 };
 
 std::mutex g_ipopt_mutex;
@@ -163,27 +181,23 @@ const char* describe(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
-IpoptOutcome solve_attack_with_ipopt(const Target& target, const AttackObjective& f, const Vec2& start) {
+IpoptOutcome solve_attack_with_ipopt(const Target& target, const AttackObjective& f, const Vec2& start,
+                                     double reach) {
   std::lock_guard lock(g_ipopt_mutex);
   Solver& s = solver();
-  s.problem->set(target, f, start);
-  const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = Ipopt::GetRawPtr(s.problem);
-  Ipopt::ApplicationReturnStatus status = s.app->OptimizeTNLP(tnlp);
-  if (status != Ipopt::Solve_Succeeded) {
-    // Rare: retry with Ipopt's own adaptive barrier strategy from the same start.
-    s.app->Options()->SetStringValue("mu_strategy", "adaptive");
-    s.app->Options()->SetNumericValue("mu_init", 0.1);
-    s.problem->set(target, f, start);
-    status = s.app->OptimizeTNLP(tnlp);
-    s.app->Options()->SetStringValue("mu_strategy", "monotone");
-    s.app->Options()->SetNumericValue("mu_init", 1e-6);
-  }
-  Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = s.app;
+  s.problem->set(target, f, start, reach);
   IpoptOutcome out;
-  out.point = s.problem->have_solution ? s.problem->solution : start;
+  out.point = start;
+  if (!s.problem->well_posed()) {
+    out.status = "Ipopt not run: grad h vanishes at the start (a corner)";
+    return out;
+  }
+  const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = Ipopt::GetRawPtr(s.problem);
+  const Ipopt::ApplicationReturnStatus status = s.app->OptimizeTNLP(tnlp);
+  if (s.problem->have_solution) out.point = s.problem->solution;
   out.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   out.status = describe(status);
-  if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
+  if (Ipopt::IsValid(s.app->Statistics())) out.iterations = s.app->Statistics()->IterationCount();
   return out;
 }
 

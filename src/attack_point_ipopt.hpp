@@ -1,5 +1,6 @@
 #pragma once
-// The attack-point problem solved by Ipopt: min f(z) s.t. h(z) = 0, |z - xE|^2 - gamma^2 |z - xP|^2 <= 0.
+// The attack-point problem solved by Ipopt: min f(z) s.t. h(z) = 0, f(z) <= 0 (the Apollonius
+// disk |z - xE| <= gamma |z - xP|), scaled so that every quantity Ipopt sees is of order one.
 
 #include "attack_objective.hpp"
 #include "tptdg/target.hpp"
@@ -13,8 +14,10 @@ struct IpoptOutcome {
   std::string status;
 };
 
-/// Solves from `start` with exact derivatives. Ipopt (with MUMPS) is not thread-safe, so every
-/// call is serialised on one process-wide application, which also keeps its set-up warm.
-IpoptOutcome solve_attack_with_ipopt(const Target& target, const AttackObjective& f, const Vec2& start);
+/// Solves from `start` with exact derivatives, within `reach` of it in each coordinate. Ipopt
+/// (with MUMPS) is not thread-safe, so every call is serialised on one process-wide
+/// application, which also keeps its set-up warm.
+IpoptOutcome solve_attack_with_ipopt(const Target& target, const AttackObjective& f, const Vec2& start,
+                                     double reach);
 
 }  // namespace tptdg
