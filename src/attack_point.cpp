@@ -60,10 +60,14 @@ Bracket bracket_around(const Target& target, const Vec2& z) {
   return best;
 }
 
-// Newton's answer is kept only if the true derivatives there show a local minimum of f on the
+// Newton's answer z is kept only if the true derivatives at z show a local minimum of f on the
 // boundary: h = 0, the tangential derivative of f zero, the reduced Hessian of the Lagrangian
 // finite and >= 0. At a point of infinite curvature (abs(x)^1.2 + abs(y)^1.2 - 1 at x = 0) the
 // Newton step shrinks to nothing while the point is not stationary: this is what catches it.
+// Rounding z (to ~1e-16 of the problem's scale; tolerance is 1e-11 of it) moves grad f by up
+// to H_f times that, which is allowed for (f is sharp near a close evader); where the boundary
+// bends so sharply that rounding alone would turn the normal by the whole allowance, nothing is
+// certified.
 bool is_certified_minimum(const Target& target, const AttackObjective& f, const Vec2& z, double tolerance) {
   const Jet h = target.jet(z);
   const Jet j = f.jet(z);
@@ -71,20 +75,19 @@ bool is_certified_minimum(const Target& target, const AttackObjective& f, const 
   if (!(gh > 0.0) || !std::isfinite(gh) || !std::isfinite(gf)) return false;
   const Vec2 n = h.gradient / gh, t(-n.y(), n.x());
   const double lambda = j.gradient.dot(n) / gh;
+  const double rounding = 1e-5 * tolerance, allowance = 1e-8 * gf;
+  const double bend = std::abs(lambda) * (h.hessian * t).norm();  // d(lambda grad h)/ds
+  if (!std::isfinite(bend) || rounding * bend > allowance || std::abs(h.value) / gh > tolerance) return false;
   const Mat2 lagrangian = j.hessian - lambda * h.hessian;
-  const double curvature_norm = lagrangian.norm();
-  if (!std::isfinite(curvature_norm) || std::abs(h.value) / gh > tolerance) return false;
-  // Rounding z to ~1e-16 of the problem's scale (tolerance is 1e-11 of it) moves the gradient
-  // by the Hessian times that.
-  const double rounding = 1e-4 * tolerance * curvature_norm;
-  return std::abs(t.dot(j.gradient)) <= 1e-8 * gf + rounding &&
-         t.dot(lagrangian * t) >= -1e-6 * curvature_norm;
+  return std::abs(t.dot(j.gradient)) <= allowance + rounding * j.hessian.norm() &&
+         t.dot(lagrangian * t) >= -1e-6 * (j.hessian.norm() + bend);
 }
 
-// Refines a seed: Newton's method if its answer is certified, otherwise
-// golden section on the curve parameter in the bracket (a bracket of the scan around the seed,
-// where f is continuous even when the curvature is not); the seed itself if neither improves.
-Candidate refine(const Target& target, const AttackObjective& f, const Vec2& seed, const Bracket& bracket,
+// Refines a seed: Newton's method if its answer is certified, otherwise golden section on the
+// curve parameter in the bracket (a bracket of the scan around the seed, where f is continuous
+// even when the curvature is not; made only when needed); the seed itself if neither improves.
+template <class MakeBracket>
+Candidate refine(const Target& target, const AttackObjective& f, const Vec2& seed, MakeBracket&& make_bracket,
                  double max_step, double tolerance) {
   const double seed_value = f.value(seed);
   const auto phi = [&f](const Vec2& z) { return f.jet(z); };
@@ -97,6 +100,7 @@ Candidate refine(const Target& target, const AttackObjective& f, const Vec2& see
   }
   // Golden section finds the minimum of its bracket: the seed too, when it is that minimum
   // already (to rounding). Only a bracket where f is not unimodal leaves it worse.
+  const Bracket bracket = make_bracket();
   const auto along = [&](double s) { return f.value(bracket.curve->at(s).point); };
   const Vec2 z = bracket.curve->at(golden_section_minimum(along, bracket.lo, bracket.hi)).point;
   const double v = f.value(z);
@@ -160,17 +164,21 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
   };
   // Every feasible (f <= 0) sampled local minimum of f along every curve is refined; corners,
   // where f can have a kink minimum, are candidates as they are.
+  double widest_gap = 0.0;  // the longest arc between neighbouring samples
   for (const auto& curve : target.boundary()) {
     const auto& ref = curve->reference();
     const int n = static_cast<int>(ref.size());
-    std::vector<double> values(n);
-    for (int i = 0; i < n; ++i) values[i] = f.value(ref[i].point);
+    const auto& arc = curve->reference_arc_length();
+    for (int i = 0; i < n; ++i) widest_gap = std::max(widest_gap, arc[i + 1] - arc[i]);
+    std::vector<double> values(n);  // gamma f: the same minima and sign, without a division
+    for (int i = 0; i < n; ++i) values[i] = (ref[i].point - evader).norm() - gamma * (ref[i].point - pursuer).norm();
     const double max_step = 2.0 * curve->length() / n;
     for (int i = 0; i < n; ++i) {
       const double v = values[i];
       if (!(v <= 0.0 && v <= values[(i + n - 1) % n] && v < values[(i + 1) % n])) continue;
       ++out.local_minima;
-      consider(refine(target, f, ref[i].point, bracket_at(*curve, i), max_step, tolerance), max_step);
+      const auto bracket = [&curve, i] { return bracket_at(*curve, i); };
+      consider(refine(target, f, ref[i].point, bracket, max_step, tolerance), max_step);
     }
     for (const auto& corner : curve->corners()) {
       const double v = f.value(corner.point);
@@ -179,18 +187,25 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
   }
   // Two minima can be narrower than the scan's spacing. Near the boundary f has a sharp minimum
   // close to the evader's own nearest boundary point. Just inside the barrier (B slightly below
-  // 0) the feasible arc is tiny, and the point nearest the Apollonius centre C lies on it.
+  // 0) the feasible arc can fall between two samples, and the point nearest the Apollonius
+  // centre C lies on it. f is Lipschitz along the boundary with constant 1 + 1/gamma, so
+  // between two infeasible samples (f > 0) it stays above -(1 + 1/gamma) gap / 2: once the
+  // scan has found a lower value, no such arc can hold the minimum and the seed is not needed.
   const double seed_step = 1e-3 * target.size();
   const Projection near = target.project(evader);
   if (!near.inside && f.value(near.point) <= 0.0) {
     const double step = std::max(near.distance, seed_step);
-    consider(refine(target, f, near.point, bracket_around(target, near.point), step, tolerance), step);
+    const auto bracket = [&] { return bracket_around(target, near.point); };
+    consider(refine(target, f, near.point, bracket, step, tolerance), step);
   }
-  const ApolloniusCircle disk = apollonius_circle(pursuer, evader, gamma);
-  const Projection nearest_to_centre = target.project(disk.center);
-  if (nearest_to_centre.distance <= disk.radius) {  // B <= 0, computed as barrier() does
-    const Vec2 seed = apollonius_seed(target, nearest_to_centre, disk.center, evader);
-    consider(refine(target, f, seed, bracket_around(target, seed), seed_step, tolerance), seed_step);
+  if (!(best.objective < -(1.0 + 1.0 / gamma) * widest_gap)) {
+    const ApolloniusCircle disk = apollonius_circle(pursuer, evader, gamma);
+    const Projection nearest_to_centre = target.project(disk.center);
+    if (nearest_to_centre.distance <= disk.radius) {  // B <= 0, computed as barrier() does
+      const Vec2 seed = apollonius_seed(target, nearest_to_centre, disk.center, evader);
+      const auto bracket = [&] { return bracket_around(target, seed); };
+      consider(refine(target, f, seed, bracket, seed_step, tolerance), seed_step);
+    }
   }
   if (!std::isfinite(best.objective)) {
     out.point = evader;
