@@ -15,7 +15,7 @@ using namespace tptdg;
 namespace {
 
 // Where the test's rays start inside one part of a target, and their march step (below the
-// part's thinnest width).
+// part's thinnest width; for a convex part, past its far side: one bisection from the origin).
 struct Part {
   Vec2 origin;
   double step;
@@ -32,12 +32,12 @@ struct Shape {
 
 double sq(double v) { return v * v; }
 
-Shape circle() { return {"x^2 + y^2 - 1", [](const Vec2& z) { return z.squaredNorm() - 1.0; }, {{{0, 0}, 0.05}}, true}; }
+Shape circle() { return {"x^2 + y^2 - 1", [](const Vec2& z) { return z.squaredNorm() - 1.0; }, {{{0, 0}, 2.5}}, true}; }
 // A 10:3 ellipse rotated by atan(3/4).
 Shape ellipse() {
   return {"((0.8*x + 0.6*y)/2)^2 + ((-0.6*x + 0.8*y)/0.6)^2 - 1",
           [](const Vec2& z) { return sq((0.8 * z.x() + 0.6 * z.y()) / 2) + sq((-0.6 * z.x() + 0.8 * z.y()) / 0.6) - 1; },
-          {{{0, 0}, 0.05}}, true};
+          {{{0, 0}, 2.5}}, true};
 }
 // The paper's quartic: a main part and a small second one below it, touching at the origin (a
 // singular point, where neither is convex; the states below stay away from it).
@@ -52,13 +52,13 @@ Shape quartic() {
 // |x|^p + |y|^p <= 1: infinite curvature at the axis points for p < 2, nearly a square for p = 50.
 Shape superellipse(double p) {
   return {"abs(x)^" + std::to_string(p) + " + abs(y)^" + std::to_string(p) + " - 1",
-          [p](const Vec2& z) { return std::pow(std::abs(z.x()), p) + std::pow(std::abs(z.y()), p) - 1; }, {{{0, 0}, 0.05}},
+          [p](const Vec2& z) { return std::pow(std::abs(z.x()), p) + std::pow(std::abs(z.y()), p) - 1; }, {{{0, 0}, 2.5}},
           p >= 2.0};
 }
 // A hexagon (a zonotope): |x| + |y| + |x - y| <= 2.
 Shape hexagon() {
   return {"abs(x) + abs(y) + abs(x - y) - 2",
-          [](const Vec2& z) { return std::abs(z.x()) + std::abs(z.y()) + std::abs(z.x() - z.y()) - 2; }, {{{0, 0}, 0.05}},
+          [](const Vec2& z) { return std::abs(z.x()) + std::abs(z.y()) + std::abs(z.x() - z.y()) - 2; }, {{{0, 0}, 2.5}},
           false};
 }
 
