@@ -155,12 +155,8 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
   AttackPoint out;
   out.solver = solver;
   Candidate best;
-  double best_max_step = 0.0;
-  const auto consider = [&](const Candidate& c, double max_step) {
-    if (c.objective < best.objective) {
-      best = c;
-      best_max_step = max_step;
-    }
+  const auto consider = [&best](const Candidate& c) {
+    if (c.objective < best.objective) best = c;
   };
   // Every feasible (f <= 0) sampled local minimum of f along every curve is refined; corners,
   // where f can have a kink minimum, are candidates as they are.
@@ -178,11 +174,11 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
       if (!(v <= 0.0 && v <= values[(i + n - 1) % n] && v < values[(i + 1) % n])) continue;
       ++out.local_minima;
       const auto bracket = [&curve, i] { return bracket_at(*curve, i); };
-      consider(refine(target, f, ref[i].point, bracket, max_step, tolerance), max_step);
+      consider(refine(target, f, ref[i].point, bracket, max_step, tolerance));
     }
     for (const auto& corner : curve->corners()) {
       const double v = f.value(corner.point);
-      if (v <= 0.0) consider({corner.point, v, 0, Refinement::corner}, max_step);
+      if (v <= 0.0) consider({corner.point, v, 0, Refinement::corner});
     }
   }
   // Two minima can be narrower than the scan's spacing. Near the boundary f has a sharp minimum
@@ -196,7 +192,7 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
   if (!near.inside && f.value(near.point) <= 0.0) {
     const double step = std::max(near.distance, seed_step);
     const auto bracket = [&] { return bracket_around(target, near.point); };
-    consider(refine(target, f, near.point, bracket, step, tolerance), step);
+    consider(refine(target, f, near.point, bracket, step, tolerance));
   }
   if (!(best.objective < -(1.0 + 1.0 / gamma) * widest_gap)) {
     const ApolloniusCircle disk = apollonius_circle(pursuer, evader, gamma);
@@ -204,7 +200,7 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
     if (nearest_to_centre.distance <= disk.radius) {  // B <= 0, computed as barrier() does
       const Vec2 seed = apollonius_seed(target, nearest_to_centre, disk.center, evader);
       const auto bracket = [&] { return bracket_around(target, seed); };
-      consider(refine(target, f, seed, bracket, seed_step, tolerance), seed_step);
+      consider(refine(target, f, seed, bracket, seed_step, tolerance));
     }
   }
   if (!std::isfinite(best.objective)) {
@@ -215,7 +211,7 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
   }
 
   if (solver == AttackSolver::ipopt) {
-    const IpoptOutcome ipopt = solve_attack_with_ipopt(target, f, best.point, best_max_step);
+    const IpoptOutcome ipopt = solve_attack_with_ipopt(target, f, best.point);
     const double v = f.value(ipopt.point);
     // Ipopt is local and starts from the global scan's best: an answer that is not converged,
     // not on the boundary or worse than that start (a kink of a non-smooth boundary can send it

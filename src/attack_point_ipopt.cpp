@@ -30,17 +30,16 @@ using Ipopt::Number;
 // even when the disk barely meets the target (B just below 0).
 class AttackProblem final : public Ipopt::TNLP {
  public:
-  void set(const Target& target, const AttackObjective& f, const Vec2& start, double reach) {
+  void set(const Target& target, const AttackObjective& f, const Vec2& start) {
     target_ = &target;
     f_ = f;
     start_ = start;
     length_ = std::min((start - f.evader).norm(), target.size());
-    reach_ = reach / length_;
     constraint_scale_ = 1.0 / (length_ * target.jet(start).gradient.norm());
     have_solution = false;
   }
   /// False when the start gives no usable scaling (grad h = 0 there, or on the evader).
-  bool well_posed() const { return length_ > 0.0 && std::isfinite(constraint_scale_) && std::isfinite(reach_); }
+  bool well_posed() const { return length_ > 0.0 && std::isfinite(constraint_scale_); }
 
   Vec2 solution = Vec2::Zero();
   bool have_solution = false;
@@ -55,9 +54,10 @@ class AttackProblem final : public Ipopt::TNLP {
     return true;
   }
   bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
-    // A box of the scan's spacing keeps Ipopt in the certified start's basin.
-    x_l[0] = x_l[1] = -reach_;
-    x_u[0] = x_u[1] = reach_;
+    // No bounds on u: a box around the start changed no answer on the test families and made
+    // each solve ~35% slower (Ipopt's bound multipliers).
+    x_l[0] = x_l[1] = -1e20;
+    x_u[0] = x_u[1] = 1e20;
     g_l[0] = g_u[0] = 0.0;  // h(z) = 0
     g_l[1] = -1e20;         // gamma f(z) / L <= 0
     g_u[1] = 0.0;
@@ -135,7 +135,7 @@ class AttackProblem final : public Ipopt::TNLP {
   const Target* target_ = nullptr;
   AttackObjective f_{};
   Vec2 start_ = Vec2::Zero();
-  double length_ = 1.0, reach_ = 1.0, constraint_scale_ = 1.0;
+  double length_ = 1.0, constraint_scale_ = 1.0;
 };
 
 std::mutex g_ipopt_mutex;
@@ -181,11 +181,10 @@ const char* describe(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
-IpoptOutcome solve_attack_with_ipopt(const Target& target, const AttackObjective& f, const Vec2& start,
-                                     double reach) {
+IpoptOutcome solve_attack_with_ipopt(const Target& target, const AttackObjective& f, const Vec2& start) {
   std::lock_guard lock(g_ipopt_mutex);
   Solver& s = solver();
-  s.problem->set(target, f, start, reach);
+  s.problem->set(target, f, start);
   IpoptOutcome out;
   out.point = start;
   if (!s.problem->well_posed()) {

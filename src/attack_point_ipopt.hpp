@@ -14,10 +14,8 @@ struct IpoptOutcome {
   std::string status;
 };
 
-/// Solves from `start` with exact derivatives, within `reach` of it in each coordinate. Ipopt
-/// (with MUMPS) is not thread-safe, so every call is serialised on one process-wide
-/// application, which also keeps its set-up warm.
-IpoptOutcome solve_attack_with_ipopt(const Target& target, const AttackObjective& f, const Vec2& start,
-                                     double reach);
+/// Solves from `start` with exact derivatives. Ipopt (with MUMPS) is not thread-safe, so every
+/// call is serialised on one process-wide application, which also keeps its set-up warm.
+IpoptOutcome solve_attack_with_ipopt(const Target& target, const AttackObjective& f, const Vec2& start);
 
 }  // namespace tptdg
