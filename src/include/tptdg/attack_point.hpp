@@ -31,8 +31,10 @@ struct AttackPoint {
   std::string status;         ///< "optimal", or what went wrong
 };
 
-/// Solves for x+ globally: scans every boundary curve (k_scan_points per curve, plus corners),
-/// refines every sampled local minimum of f with Newton's method, and, for AttackSolver::ipopt,
+/// Solves for x+ globally: scans every boundary curve (plus corners, the evader's nearest boundary
+/// point and, near the barrier, the target's point nearest the Apollonius centre), refines every
+/// sampled local minimum of f with Newton's method (its answer certified by first- and
+/// second-order conditions, else golden section along the curve), and, for AttackSolver::ipopt,
 /// solves again with Ipopt from the best scan point and returns Ipopt's answer (or, when Ipopt
 /// fails or ends worse or off the boundary, the scan's best, with converged false and why). Needs a state in
 /// the attack set (some boundary point with f <= 0); otherwise status says so and converged is
