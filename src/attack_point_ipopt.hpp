@@ -1,5 +1,6 @@
 #pragma once
-// The attack-point problem solved by Ipopt: min f(z) s.t. h(z) = 0, |z - xE|^2 - gamma^2 |z - xP|^2 <= 0.
+// The attack-point problem solved by Ipopt: min f(z) s.t. h(z) = 0, f(z) <= 0 (the Apollonius
+// disk |z - xE| <= gamma |z - xP|), scaled so that every quantity Ipopt sees is of order one.
 
 #include "attack_objective.hpp"
 #include "tptdg/target.hpp"
