@@ -26,6 +26,18 @@ struct Candidate {
   bool kept = true;
 };
 
+// The generator a fraction f of the way from a to b (of one kind), across s = 0 the short way.
+Generator between(const Generator& a, const Generator& b, double f) {
+  double pb = b.param;
+  if (a.corner < 0 && std::abs(pb - a.param) > 0.5) pb += (pb < a.param ? 1.0 : -1.0);
+  Generator g = a;
+  g.param = a.param + f * (pb - a.param);
+  if (a.corner < 0) g.param = wrap_parameter(g.param);
+  return g;
+}
+
+bool same_kind(const Generator& a, const Generator& b) { return a.curve == b.curve && a.corner == b.corner; }
+
 Vec2 rotate_towards(const Vec2& from, const Vec2& to, double t) {
   double angle = std::atan2(cross(from, to), from.dot(to));
   if (angle < 0.0) angle += 2.0 * std::numbers::pi;  // the cone turns counter-clockwise
@@ -108,21 +120,51 @@ class Builder {
     return out;
   }
 
+  // The candidates with more generators between neighbouring kept ones, halving each step
+  // until the barrier points are at most `max_gap` apart: placed by the barrier's own length,
+  // not the boundary's parameter (a tip of the target where the normal turns fast spreads into
+  // a long arc of the barrier). At most k_max_depth halvings of a step, and `budget` new
+  // candidates in all.
+  std::vector<Candidate> refined(const std::vector<Candidate>& base, double max_gap, int& budget) const {
+    std::vector<Candidate> out;
+    out.reserve(base.size());
+    for (std::size_t i = 0; i < base.size(); ++i) {
+      out.push_back(base[i]);
+      fill(base[i], base[(i + 1) % base.size()], max_gap, 0, budget, out);
+    }
+    return out;
+  }
+
+  void fill(const Candidate& a, const Candidate& b, double max_gap, int depth, int& budget,
+            std::vector<Candidate>& out) const {
+    if (!a.kept || !b.kept || a.gen.curve != b.gen.curve || depth == BoundaryCurve::k_max_depth || budget == 0) return;
+    if ((b.point - a.point).norm() <= max_gap) return;
+    // Next to a corner's cone, the smooth side is halved towards the corner's parameter.
+    const auto smooth = [&](const Generator& g) {
+      return g.corner < 0 ? g : Generator{g.curve, -1, target_.boundary()[g.curve]->corners()[g.corner].s};
+    };
+    if (!same_kind(a.gen, b.gen) && a.gen.corner >= 0 && b.gen.corner >= 0) return;  // cone to cone
+    const Generator g = same_kind(a.gen, b.gen) ? between(a.gen, b.gen, 0.5) : between(smooth(a.gen), smooth(b.gen), 0.5);
+    const Candidate mid = make(g, g.corner >= 0);
+    --budget;
+    fill(a, mid, max_gap, depth + 1, budget, out);
+    out.push_back(mid);
+    fill(mid, b, max_gap, depth + 1, budget, out);
+  }
+
   // Bisection between a kept and a rejected generator of the same kind for the last kept one.
   Candidate junction(const Candidate& kept, const Candidate& rejected) const {
-    if (kept.gen.corner != rejected.gen.corner) return kept;
-    double a = kept.gen.param, b = rejected.gen.param;
-    if (kept.gen.corner < 0 && std::abs(b - a) > 0.5) b += (b < a ? 1.0 : -1.0);  // across s = 0
+    if (!same_kind(kept.gen, rejected.gen)) return kept;
+    Generator a = kept.gen, b = rejected.gen;
     Candidate best = kept;
     for (int i = 0; i < 32; ++i) {  // the gap shrinks to 2^-32 of a reference step
-      Generator g = kept.gen;
-      g.param = 0.5 * (a + b);
+      const Generator g = between(a, b, 0.5);
       const Candidate c = make(g, true);
       if (c.kept) {
-        a = g.param;
+        a = g;
         best = c;
       } else {
-        b = g.param;
+        b = g;
       }
     }
     return best;
@@ -133,6 +175,8 @@ class Builder {
   double gamma_;
   double tolerance_;
 };
+
+constexpr double k_gap_factor = 1.0;
 
 struct Piece {
   std::vector<Candidate> run;
@@ -222,16 +266,11 @@ std::vector<Vec2> resample(const Builder& b, const std::vector<Candidate>& loop,
     const Candidate& c = loop[(i + 1) % n];
     const double span = arc[i + 1] - arc[i];
     const double f = span > 0.0 ? (target_length - arc[i]) / span : 0.0;
-    if (f == 0.0 || a.gen.curve != c.gen.curve || a.gen.corner != c.gen.corner) {
+    if (f == 0.0 || !same_kind(a.gen, c.gen)) {
       out.push_back(f < 0.5 ? a.point : c.point);
       continue;
     }
-    double pa = a.gen.param, pc = c.gen.param;
-    if (a.gen.corner < 0 && std::abs(pc - pa) > 0.5) pc += (pc < pa ? 1.0 : -1.0);
-    Generator g = a.gen;
-    g.param = pa + f * (pc - pa);
-    const Candidate m = b.make(g, false);
-    out.push_back(m.point);
+    out.push_back(b.make(between(a.gen, c.gen, f), false).point);
   }
   return out;
 }
@@ -255,10 +294,22 @@ std::vector<Vec2> BarrierCurve::points() const {
 BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points) {
   if (points < 8) throw Error("barrier curve needs at least 8 points, got " + std::to_string(points));
   const Builder b(target, pursuer, gamma);
-  std::vector<Piece> pieces;
+  std::vector<std::vector<Candidate>> candidates;
+  double length = 0.0;  // of the kept candidates' polylines: short of the curve's, never over
   for (int k = 0; k < static_cast<int>(target.boundary().size()); ++k) {
-    cut_into_pieces(b, b.curve_candidates(k), pieces);
+    candidates.push_back(b.curve_candidates(k));
+    const auto& c = candidates.back();
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const Candidate& next = c[(i + 1) % c.size()];
+      if (c[i].kept && next.kept) length += (next.point - c[i].point).norm();
+    }
   }
+  // Neighbouring candidates at most k_gap_factor output spacings apart (docs/math.md, "Barrier
+  // curve sampling"); the common case, a smooth target sampled evenly, needs few new ones.
+  const double max_gap = k_gap_factor * length / points;
+  int budget = 8 * points;
+  std::vector<Piece> pieces;
+  for (const auto& c : candidates) cut_into_pieces(b, b.refined(c, max_gap, budget), pieces);
   const std::vector<std::vector<Candidate>> loops = stitch(std::move(pieces));
   double total = 0.0;
   for (const auto& l : loops) total += loop_length(l);

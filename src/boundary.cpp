@@ -9,20 +9,36 @@ namespace tptdg {
 void BoundaryCurve::build(std::vector<Corner> corners) {
   corners_ = std::move(corners);
   constexpr int m = k_reference_samples;
-  reference_.resize(m);
+  std::vector<BoundarySample> even(m + 1);
   for (int j = 0; j < m; ++j) {
     const double s = static_cast<double>(j) / m;
     const BoundaryPoint b = at(s);
-    reference_[j] = {s, b.point, b.normal};
+    even[j] = {s, b.point, b.normal};
   }
-  arc_.assign(m + 1, 0.0);
-  double max_chord = 0.0;
+  even[m] = {1.0, even[0].point, even[0].normal};
+  double even_length = 0.0;
+  for (int j = 0; j < m; ++j) even_length += (even[j + 1].point - even[j].point).norm();
+  // Equal steps of s are fine where the curve is gently curved; where it bends sharply between
+  // two of them (the tip of a thin ellipse between two rays) each step is halved until the
+  // normal's turn and the chord are bounded.
+  const double max_chord = 4.0 * even_length / m;
+  int budget = k_max_reference_samples - m;
+  reference_.clear();
+  reference_.reserve(m);
   for (int j = 0; j < m; ++j) {
-    const double chord = (reference_[(j + 1) % m].point - reference_[j].point).norm();
-    max_chord = std::max(max_chord, chord);
+    reference_.push_back(even[j]);
+    refine(even[j], even[j + 1], max_chord, 0, budget);
+  }
+  std::sort(corners_.begin(), corners_.end(), [](const Corner& x, const Corner& y) { return x.s < y.s; });
+  const int n = static_cast<int>(reference_.size());
+  arc_.assign(n + 1, 0.0);
+  double longest_chord = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double chord = (reference_[(j + 1) % n].point - reference_[j].point).norm();
+    longest_chord = std::max(longest_chord, chord);
     arc_[j + 1] = arc_[j] + chord;
   }
-  length_ = arc_[m];
+  length_ = arc_[n];
 
   Vec2 lo = reference_[0].point, hi = lo;
   for (const auto& r : reference_) {
@@ -33,7 +49,7 @@ void BoundaryCurve::build(std::vector<Corner> corners) {
   double radius = 0.0;
   for (const auto& r : reference_) radius = std::max(radius, (r.point - centre).norm());
   // Between reference points the curve strays at most about a chord from them.
-  disk_ = {centre, radius + max_chord};
+  disk_ = {centre, radius + longest_chord};
 
   samples_ = sample(k_seed_samples);
   for (const auto& sample : samples_) {
@@ -52,14 +68,42 @@ double BoundaryCurve::distance_lower_bound(const Vec2& c) const {
   return std::sqrt(d2) - 1.05 * length_ / static_cast<double>(sample_xs_.size());
 }
 
+void BoundaryCurve::refine(const BoundarySample& a, const BoundarySample& b, double max_chord, int depth,
+                           int& budget) {
+  if (budget == 0 || corner_between(a.s, b.s)) return;
+  const double turn = turn_angle(a.normal, b.normal);
+  if (turn <= k_max_turn && (b.point - a.point).norm() <= max_chord) return;
+  if (depth == k_max_depth) {
+    // The points are ~1e-10 of the size apart: the turn between them is a cone at one point. (A
+    // clockwise turn bends inward, where a cone would not be the set's normals: left as it is.)
+    if (turn > k_max_turn && cross(a.normal, b.normal) > 0.0) corners_.push_back({a.s, a.point, a.normal, b.normal, true});
+    return;
+  }
+  const double s = 0.5 * (a.s + b.s);
+  const BoundaryPoint p = at(s);
+  const BoundarySample mid{s, p.point, p.normal};
+  --budget;
+  refine(a, mid, max_chord, depth + 1, budget);
+  reference_.push_back(mid);
+  refine(mid, b, max_chord, depth + 1, budget);
+}
+
+// A corner turns the normal however short the step: its cone, not more points, covers the turn.
+bool BoundaryCurve::corner_between(double s0, double s1) const {
+  return std::any_of(corners_.begin(), corners_.end(), [&](const Corner& c) {
+    return (c.s >= s0 && c.s <= s1) || (c.s + 1.0 >= s0 && c.s + 1.0 <= s1);
+  });
+}
+
 double BoundaryCurve::parameter_at_length(double length) const {
-  constexpr int m = k_reference_samples;
+  const int n = static_cast<int>(reference_.size());
   length -= std::floor(length / length_) * length_;
   const auto it = std::upper_bound(arc_.begin(), arc_.end(), length);
-  const int j = std::clamp(static_cast<int>(it - arc_.begin()) - 1, 0, m - 1);
+  const int j = std::clamp(static_cast<int>(it - arc_.begin()) - 1, 0, n - 1);
   const double span = arc_[j + 1] - arc_[j];
   const double f = span > 0.0 ? (length - arc_[j]) / span : 0.0;
-  return (j + f) / m;
+  const double s0 = reference_[j].s, s1 = j + 1 < n ? reference_[j + 1].s : 1.0;
+  return wrap_parameter(s0 + f * (s1 - s0));
 }
 
 std::vector<BoundarySample> BoundaryCurve::sample(int count) const {

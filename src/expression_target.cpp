@@ -277,6 +277,7 @@ class ExpressionTarget final : public Target {
                             format_point(worst_at, 3));
       }
       for (const auto& corner : c.corners()) {
+        if (corner.sharp_bend) continue;  // smooth, just beyond what sampling resolves
         const bool explained = std::any_of(touching_points_.begin(), touching_points_.end(),
                                            [&](const Vec2& t) { return (t - corner.point).norm() < 1e-6 * size; });
         if (!explained) {

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -133,11 +134,32 @@ BoundaryPoint RadialCurve::at(double s) const {
   return {p, gn > 0.0 ? Vec2(g / gn) : direction(theta)};
 }
 
+// For a convex part the two reference points around q's direction bound the crossing of its ray:
+// it lies beyond their chord and within both tangent lines. Only between the two bounds is the
+// crossing found by root finding (near the boundary, and near a tip or corner between the points).
 bool RadialCurve::contains(const Vec2& q, double tolerance) const {
   const Vec2 d = q - origin_;
+  const double r = d.norm();
+  if (r == 0.0) return true;
+  const Vec2 u = d / r;
   double theta = std::atan2(d.y(), d.x());
   if (theta < 0.0) theta += k_two_pi;
-  return d.norm() <= interpolated_radius(theta / k_two_pi) * (1.0 + tolerance);
+  const double s = wrap_parameter(theta / k_two_pi);
+  const auto& ref = reference();
+  const auto after = std::upper_bound(ref.begin(), ref.end(), s, [](double v, const BoundarySample& b) { return v < b.s; });
+  const BoundarySample& a = *(after - 1);
+  const BoundarySample& b = after == ref.end() ? ref.front() : *after;
+  const Vec2 chord = b.point - a.point;
+  const double across = cross(u, chord);
+  const double lower = across != 0.0 ? cross(a.point - origin_, chord) / across : 0.0;
+  if (r <= lower * (1.0 + tolerance)) return true;
+  double upper = std::numeric_limits<double>::infinity();
+  for (const BoundarySample* p : {&a, &b}) {
+    const double facing = p->normal.dot(u);
+    if (facing > 0.0) upper = std::min(upper, p->normal.dot(p->point - origin_) / facing);
+  }
+  if (r > upper * (1.0 + tolerance)) return false;
+  return r <= crossing_near(s, nullptr) * (1.0 + tolerance);
 }
 
 // Singular points: where |grad h| along the boundary drops to (near) zero. The sampled minimum
@@ -184,7 +206,20 @@ std::vector<Corner> RadialCurve::find_corners() const {
   const std::vector<Corner> kinks = find_kinks(corners);
   corners.insert(corners.end(), kinks.begin(), kinks.end());
   std::sort(corners.begin(), corners.end(), [](const Corner& x, const Corner& y) { return x.s < y.s; });
-  return corners;
+  // One corner can be found from two neighbouring rays: keep it once, with the whole cone.
+  std::vector<Corner> distinct;
+  for (const Corner& c : corners) {
+    if (!distinct.empty() && (distinct.back().point - c.point).norm() <= 1e-9 * typical_radius_) {
+      distinct.back().normal_after = c.normal_after;
+    } else {
+      distinct.push_back(c);
+    }
+  }
+  if (distinct.size() > 1 && (distinct.back().point - distinct.front().point).norm() <= 1e-9 * typical_radius_) {
+    distinct.front().normal_before = distinct.back().normal_before;
+    distinct.pop_back();
+  }
+  return distinct;
 }
 
 // Kinks: where grad h jumps without vanishing (the vertices of abs(x) + abs(y) - 1). Between
@@ -195,12 +230,11 @@ std::vector<Corner> RadialCurve::find_corners() const {
 std::vector<Corner> RadialCurve::find_kinks(const std::vector<Corner>& singular) const {
   constexpr int m = k_reference_samples;
   constexpr double k_min_turn = 0.05;  // radians; a smooth part turns by ~2 pi / m between rays
-  const auto turn = [](const Vec2& a, const Vec2& b) { return std::atan2(std::abs(cross(a, b)), a.dot(b)); };
   std::vector<Vec2> normals(m);
   for (int j = 0; j < m; ++j) normals[j] = at(static_cast<double>(j) / m).normal;
   std::vector<Corner> kinks;
   for (int j = 0; j < m; ++j) {
-    const double whole = turn(normals[j], normals[(j + 1) % m]);
+    const double whole = turn_angle(normals[j], normals[(j + 1) % m]);
     if (!(whole > k_min_turn)) continue;
     const double s0 = static_cast<double>(j) / m;
     // A singular point (grad h = 0) turns the normal too, and is a corner already.
@@ -214,7 +248,7 @@ std::vector<Corner> RadialCurve::find_kinks(const std::vector<Corner>& singular)
     for (int i = 0; i < 40; ++i) {
       const double mid = 0.5 * (a + b);
       const Vec2 nm = at(mid).normal;
-      if (turn(na, nm) >= turn(nm, nb)) {
+      if (turn_angle(na, nm) >= turn_angle(nm, nb)) {
         b = mid;
         nb = nm;
       } else {
@@ -222,7 +256,7 @@ std::vector<Corner> RadialCurve::find_kinks(const std::vector<Corner>& singular)
         na = nm;
       }
     }
-    if (!(turn(na, nb) > 0.5 * whole)) continue;  // the turn spread out: smooth, just curved
+    if (!(turn_angle(na, nb) > 0.5 * whole)) continue;  // the turn spread out: smooth, just curved
     const double s = wrap_parameter(b);
     kinks.push_back({s, at(s).point, at(s - 2.0 / m).normal, at(s + 2.0 / m).normal});
   }

@@ -3,27 +3,17 @@
 #include <cmath>
 #include <limits>
 
+#include "brute_force_curve.hpp"
 #include "tptdg/barrier_curve.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/game.hpp"
 
 using namespace tptdg;
+using brute_force::distance_to_polyline;
 
 namespace {
 
 constexpr const char* k_paper = "x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4";
-
-double distance_to_polyline(const Vec2& p, const std::vector<std::vector<Vec2>>& loops) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& loop : loops) {
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-      const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
-      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-      best = std::min(best, (a + t * (b - a) - p).norm());
-    }
-  }
-  return best;
-}
 
 // Zeros of B on the edges of a grid over the evader's plane, each located by bisection.
 std::vector<Vec2> grid_contour(const Target& t, const Vec2& pursuer, double gamma, Vec2 lo, Vec2 hi, int n) {
@@ -49,9 +39,84 @@ std::vector<Vec2> grid_contour(const Target& t, const Vec2& pursuer, double gamm
   return zeros;
 }
 
+double loop_length(const std::vector<Vec2>& loop) {
+  double length = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i) length += (loop[(i + 1) % loop.size()] - loop[i]).norm();
+  return length;
+}
+
+double longest_step(const std::vector<Vec2>& loop) {
+  double longest = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i) longest = std::max(longest, (loop[(i + 1) % loop.size()] - loop[i]).norm());
+  return longest;
+}
+
+// One loop, on B = 0, no step over twice the mean spacing (the bound of docs/math.md), missing
+// no arc of the dense reference (each of its points within a spacing of the polyline), enclosing
+// the reference's area.
+void check_against_dense(const Target& t, const Vec2& pursuer, double gamma, const brute_force::DenseBoundary& dense,
+                         int points) {
+  const BarrierCurve curve = barrier_curve(t, pursuer, gamma, points);
+  REQUIRE(curve.loops.size() == 1);
+  const auto& loop = curve.loops.front();
+  double worst_b = 0.0;
+  for (const Vec2& e : loop) worst_b = std::max(worst_b, std::abs(barrier(t, {pursuer, e}, gamma)));
+  CHECK(worst_b <= 1e-9);
+  const std::vector<Vec2> reference = brute_force::barrier_curve(dense, pursuer, gamma);
+  const double spacing = loop_length(reference) / points;
+  CHECK(longest_step(loop) <= 2.0 * spacing);
+  const double gap = brute_force::largest_gap(reference, curve.loops);
+  CHECK(gap <= spacing);
+  CHECK(brute_force::area(loop) == doctest::Approx(brute_force::area(reference)).epsilon(1e-3));
+}
+
 }  // namespace
 
 TEST_SUITE("barrier_curve") {
+  TEST_CASE("barrier_curve: thin expression ellipses enclose the built-in ellipse's barrier") {
+    // x^2 + 1e6 y^2 - 1 and its rotations: the normal turns through pi within 1e-6 of each tip,
+    // which the curve must sweep into a long arc of the barrier.
+    for (const double aspect : {10.0, 100.0, 1000.0}) {
+      for (const double degrees : {0.0, 30.0, 100.0}) {
+        const double a = 1.0, b = a / aspect;
+        const std::string text = brute_force::ellipse_expression(a, b, degrees);
+        CAPTURE(text);
+        const auto t = make_expression_target(text);
+        const auto builtin = make_ellipse_target({0, 0}, {a, b}, degrees);
+        const Vec2 pursuer(0.4, -2.0);
+        check_against_dense(*t, pursuer, 0.6, brute_force::ellipse(a, b, degrees, 8000), 1000);
+        const double want = brute_force::area(barrier_curve(*builtin, pursuer, 0.6, 1000).loops.front());
+        CHECK(brute_force::area(barrier_curve(*t, pursuer, 0.6, 1000).loops.front()) == doctest::Approx(want).epsilon(1e-3));
+      }
+    }
+  }
+
+  TEST_CASE("barrier_curve: superellipses from p = 1.1 to 50 leave no arc out") {
+    // p < 2: infinite curvature at the axis points; p large: nearly sharp corners. (Rotated, an
+    // even p >= 20 is left out: h evaluates to NaN there, a fault of the expression evaluator.)
+    for (const double p : {1.1, 1.2, 1.5, 3.0, 10.0, 49.5, 50.0}) {
+      for (const double degrees : {0.0, 25.0}) {
+        if (p == 50.0 && degrees != 0.0) continue;
+        const std::string text = brute_force::superellipse_expression(p, degrees);
+        CAPTURE(text);
+        const auto t = make_expression_target(text);
+        check_against_dense(*t, {0.3, -2.5}, 0.7, brute_force::superellipse(p, degrees, 8000), 1000);
+      }
+    }
+  }
+
+  TEST_CASE("barrier_curve: polygons in nested abs give one loop with the right area") {
+    std::vector<Vec2> hexagon;
+    for (int i = 0; i < 6; ++i) hexagon.push_back(brute_force::rotated({1.2, 0}, 60.0 * i + 10.0));
+    for (const auto& vertices : {hexagon, std::vector<Vec2>{{-2, -0.1}, {2, -0.1}, {0, 0.15}},
+                                 std::vector<Vec2>{{-1, -0.3}, {3, 0.1}, {-0.8, 0.05}}}) {
+      const std::string text = brute_force::polygon_expression(vertices);
+      CAPTURE(text);
+      const auto t = make_expression_target(text);
+      check_against_dense(*t, {0.5, -3.0}, 0.6, brute_force::polygon(vertices, 1500), 1000);
+    }
+  }
+
   TEST_CASE("barrier_point: the closed form lands on B = 0 with C projecting onto p") {
     const auto t = make_ellipse_target({0, 0}, {2, 1}, 15);
     const Vec2 xP(0.5, -3);

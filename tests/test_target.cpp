@@ -6,6 +6,8 @@
 #include <random>
 #include <thread>
 
+#include "brute_force_curve.hpp"
+#include "tptdg/attack_point.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/target.hpp"
 
@@ -32,6 +34,44 @@ Vec2 brute_force_projection(const Target& t, const Vec2& c) {
 }
 
 std::string first_warning(const Target& t) { return t.warnings().empty() ? "" : t.warnings().front(); }
+
+TargetOptions strict_options() {
+  TargetOptions o;
+  o.strict = true;
+  return o;
+}
+
+// Thin ellipses as expressions: aspect a/b from 10 to 1000 at several rotations, a = 2.
+struct ThinEllipse {
+  double aspect;
+  double degrees;
+  double a() const { return 2.0; }
+  double b() const { return 2.0 / aspect; }
+  std::string expression() const { return brute_force::ellipse_expression(a(), b(), degrees); }
+};
+std::vector<ThinEllipse> thin_ellipses() {
+  std::vector<ThinEllipse> out;
+  for (const double aspect : {10.0, 30.0, 100.0, 300.0, 1000.0}) {
+    for (const double degrees : {0.0, 20.0, 45.0, 77.0, 135.0}) out.push_back({aspect, degrees});
+  }
+  return out;
+}
+
+// Convex polygons, counter-clockwise, as nested abs: hexagon, octagon, thin triangles, a tilted
+// square.
+std::vector<std::vector<Vec2>> polygons() {
+  std::vector<std::vector<Vec2>> out;
+  std::vector<Vec2> hexagon, octagon;
+  for (int i = 0; i < 6; ++i) hexagon.push_back(brute_force::rotated({1.2, 0}, 60.0 * i + 10.0));
+  for (int i = 0; i < 8; ++i) octagon.push_back(brute_force::rotated({1.0, 0}, 45.0 * i + 22.5));
+  out.push_back(hexagon);
+  out.push_back(octagon);
+  out.push_back({{-2, -0.1}, {2, -0.1}, {0, 0.15}});
+  out.push_back({{-1, -0.3}, {3, 0.1}, {-0.8, 0.05}});
+  out.push_back({brute_force::rotated({1, 0}, 30), brute_force::rotated({0, 1}, 30),
+                 brute_force::rotated({-1, 0}, 30), brute_force::rotated({0, -1}, 30)});
+  return out;
+}
 
 }  // namespace
 
@@ -169,6 +209,79 @@ TEST_SUITE("target") {
     const auto thin = make_expression_target("x^2 + 400*y^2 - 1");
     CHECK(thin->boundary().front()->corners().empty());
     CHECK(thin->warnings().empty());
+  }
+
+  TEST_CASE("make_expression_target: rotated thin ellipses are convex, smooth and sampled round the tips") {
+    for (const ThinEllipse& e : thin_ellipses()) {
+      CAPTURE(e.expression());
+      std::shared_ptr<const Target> t;
+      REQUIRE_NOTHROW(t = make_expression_target(e.expression(), strict_options()));  // no warning
+      REQUIRE(t->boundary().size() == 1);
+      const BoundaryCurve& c = *t->boundary().front();
+      CHECK(c.corners().empty());
+      const auto& ref = c.reference();
+      double worst_turn = 0.0;
+      for (std::size_t i = 0; i < ref.size(); ++i) {
+        CHECK(std::abs(t->h(ref[i].point)) < 1e-12);
+        worst_turn = std::max(worst_turn, turn_angle(ref[i].normal, ref[(i + 1) % ref.size()].normal));
+      }
+      CHECK(worst_turn <= BoundaryCurve::k_max_turn);
+      // A reference point at each tip, to within the turn bound times the tip's radius b^2 / a.
+      for (const double side : {1.0, -1.0}) {
+        const Vec2 tip = brute_force::rotated({side * e.a(), 0}, e.degrees);
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const auto& r : ref) nearest = std::min(nearest, (r.point - tip).norm());
+        CHECK(nearest <= BoundaryCurve::k_max_turn * e.b() * e.b() / e.a());
+      }
+      const auto builtin = make_ellipse_target({0, 0}, {e.a(), e.b()}, e.degrees);
+      CHECK(c.length() == doctest::Approx(builtin->boundary().front()->length()).epsilon(1e-4));
+    }
+  }
+
+  TEST_CASE("solve_attack_point: an expression ellipse gives the built-in ellipse's attack point") {
+    // Random attack-set states round each ellipse; where the built-in ellipse's answer is
+    // certified (Newton converged), the expression's must equal it. Evaders near the boundary
+    // are left out (their sharp minimum is the attack point's own concern, not sampling's).
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (const ThinEllipse& e : thin_ellipses()) {
+      CAPTURE(e.expression());
+      const auto expr = make_expression_target(e.expression());
+      const auto builtin = make_ellipse_target({0, 0}, {e.a(), e.b()}, e.degrees);
+      int compared = 0;
+      for (int i = 0; i < 40; ++i) {
+        const Vec2 pursuer(3.0 * u(rng), 3.0 * u(rng)), evader(3.0 * u(rng), 1.5 * u(rng));
+        const double gamma = 0.725 + 0.225 * u(rng);
+        const AttackPoint want = solve_attack_point(*builtin, pursuer, evader, gamma, AttackSolver::newton);
+        if (builtin->project(evader).distance < 0.05 || !want.converged || !(want.objective <= 0.0)) continue;
+        CAPTURE(pursuer);
+        CAPTURE(evader);
+        const AttackPoint got = solve_attack_point(*expr, pursuer, evader, gamma, AttackSolver::newton);
+        CHECK(got.objective == doctest::Approx(want.objective).epsilon(1e-9));
+        CHECK((got.point - want.point).norm() < 1e-6);
+        ++compared;
+      }
+      CHECK(compared >= 10);
+    }
+  }
+
+  TEST_CASE("make_expression_target: polygons in nested abs are one part with each corner once") {
+    for (const auto& vertices : polygons()) {
+      const std::string text = brute_force::polygon_expression(vertices);
+      CAPTURE(text);
+      const auto t = make_expression_target(text);
+      REQUIRE(t->boundary().size() == 1);
+      const auto& corners = t->boundary().front()->corners();
+      CHECK(corners.size() == vertices.size());
+      for (const Vec2& v : vertices) {
+        const auto at_v = std::count_if(corners.begin(), corners.end(), [&](const Corner& c) { return (c.point - v).norm() < 1e-9; });
+        CHECK(at_v == 1);
+      }
+      // One warning per corner, and no other: nothing about convexity.
+      CHECK(t->warnings().size() == vertices.size());
+      for (const std::string& w : t->warnings()) CHECK(w.find("a corner, where the normal turns by") != std::string::npos);
+      CHECK_THROWS_WITH_AS(make_expression_target(text, strict_options()), doctest::Contains("not smooth"), Error);
+    }
   }
 
   TEST_CASE("make_circle_target / make_ellipse_target: invalid sizes are errors") {

@@ -29,6 +29,11 @@ struct Corner {
   Vec2 point;
   Vec2 normal_before;
   Vec2 normal_after;
+  /// Not a corner of the set but a smooth point of infinite curvature (the axis points of
+  /// |x|^1.1 + |y|^1.1 = 1), where the normal still turns by more than k_max_turn between
+  /// boundary points 2^-k_max_depth of a sampling step apart: treated as a corner whose cone is
+  /// that turn, and not reported as one.
+  bool sharp_bend = false;
 };
 
 /// One closed boundary curve, counter-clockwise, parametrised by s in [0, 1) (periodic).
@@ -45,12 +50,17 @@ class BoundaryCurve {
   /// The coordinates of samples() as two arrays, for fast nearest-sample scans.
   const std::vector<double>& sample_xs() const { return sample_xs_; }
   const std::vector<double>& sample_ys() const { return sample_ys_; }
-  /// Points where the normal jumps, ascending in s.
+  /// Points where the normal jumps (or turns faster than sampling can follow), ascending in s.
   const std::vector<Corner>& corners() const { return corners_; }
   /// Length of the curve (from the samples), in length units.
   double length() const { return length_; }
 
-  /// k_reference_samples points at equal steps of s, with the arc length from s = 0 to each.
+  /// Points ascending in s: k_reference_samples at equal steps of s, and more in between where
+  /// the curve bends sharply, so that between neighbours the outward normal turns by at most
+  /// k_max_turn and the chord is at most 4 / k_reference_samples of the length (docs/math.md,
+  /// "Boundary sampling"); an interval holding a corner is left to the corner's cone, and one
+  /// still turning more after k_max_depth halvings becomes a sharp-bend corner. With the arc
+  /// length from s = 0 to each.
   const std::vector<BoundarySample>& reference() const { return reference_; }
   const std::vector<double>& reference_arc_length() const { return arc_; }
   /// False if the curve bends inward somewhere (then the part it bounds is not convex).
@@ -69,6 +79,9 @@ class BoundaryCurve {
 
   static constexpr int k_seed_samples = 128;
   static constexpr int k_reference_samples = 1024;
+  static constexpr double k_max_turn = 0.05;  // radians, about 3 degrees
+  static constexpr int k_max_depth = 24;      // halvings of one 1 / k_reference_samples step
+  static constexpr int k_max_reference_samples = 16 * k_reference_samples;  // memory bound
 
  protected:
   /// Fills the tables from at(); called once, at the end of a subclass constructor.
@@ -77,8 +90,12 @@ class BoundaryCurve {
   bool convex_ = true;
 
  private:
+  // Appends to reference_ the points strictly between a and b (b.s may be 1: s = 0 again).
+  void refine(const BoundarySample& a, const BoundarySample& b, double max_chord, int depth, int& budget);
+  bool corner_between(double s0, double s1) const;
+
   std::vector<BoundarySample> reference_;
-  std::vector<double> arc_;  // k_reference_samples + 1 entries, the last is length()
+  std::vector<double> arc_;  // reference_.size() + 1 entries, the last is length()
   std::vector<BoundarySample> samples_;
   std::vector<double> sample_xs_, sample_ys_;
   std::vector<Corner> corners_;
@@ -91,5 +108,8 @@ inline double wrap_parameter(double s) {
   s -= std::floor(s);
   return s >= 1.0 ? 0.0 : s;
 }
+
+/// The angle between two directions, in [0, pi].
+inline double turn_angle(const Vec2& a, const Vec2& b) { return std::atan2(std::abs(cross(a, b)), a.dot(b)); }
 
 }  // namespace tptdg
