@@ -106,9 +106,10 @@ class Builder {
         ++next_corner;
       }
       // A reference ray through a corner (a vertex on the ray at s = 0) has one of the cone's
-      // normals, taken arbitrarily: the cone's sweep stands for it.
+      // normals, taken arbitrarily: the cone's sweep stands for it. (A sharp bend's next
+      // reference point is as near, but has its own normal, the cone's last.)
       const bool on_corner = std::any_of(c.corners().begin(), c.corners().end(), [&](const Corner& q) {
-        return (q.point - ref[j].point).norm() <= tolerance_;
+        return q.s == ref[j].s || (!q.sharp_bend && (q.point - ref[j].point).norm() <= tolerance_);
       });
       if (!on_corner) out.push_back(make({k, -1, ref[j].s}, {ref[j].point, ref[j].normal}, false));
     }
@@ -120,36 +121,53 @@ class Builder {
     return out;
   }
 
-  // The candidates with more generators between neighbouring kept ones, halving each step
-  // until the barrier points are at most `max_gap` apart: placed by the barrier's own length,
-  // not the boundary's parameter (a tip of the target where the normal turns fast spreads into
-  // a long arc of the barrier). At most k_max_depth halvings of a step, and `budget` new
-  // candidates in all.
-  std::vector<Candidate> refined(const std::vector<Candidate>& base, double max_gap, int& budget) const {
+  // The candidates with more generators between neighbouring kept ones: placed by the
+  // barrier's own length, not the boundary's parameter (a tip of the target where the normal
+  // turns fast spreads into a long arc of the barrier). A step whose barrier points are more
+  // than `spacing` (the output spacing) times k_stretched apart is halved, and its halves
+  // until they are at most k_fine spacings apart: there the generator moves unevenly, and
+  // points interpolated in it would bunch. At most k_max_depth halvings of a step, `budget`
+  // new candidates in all.
+  static constexpr double k_stretched = 4.0;
+  static constexpr double k_fine = 0.5;
+
+  std::vector<Candidate> refined(const std::vector<Candidate>& base, double spacing, int& budget) const {
+    const std::size_t n = base.size();
     std::vector<Candidate> out;
-    out.reserve(base.size());
-    for (std::size_t i = 0; i < base.size(); ++i) {
+    out.reserve(n);
+    const auto rejected_cone = [&](std::size_t i) { return !base[i].kept && base[i].gen.corner >= 0; };
+    for (std::size_t i = 0; i < n; ++i) {
       out.push_back(base[i]);
-      fill(base[i], base[(i + 1) % base.size()], max_gap, 0, budget, out);
+      std::size_t a = i, b = (i + 1) % n;
+      // Across the rejected normals at the edge of a cone (sampled wider than the true cone),
+      // from the smooth side to the cone's first or last kept normal.
+      if (base[a].kept && base[a].gen.corner < 0 && rejected_cone(b)) {
+        for (std::size_t k = 0; k < n && rejected_cone(b) && same_kind(base[b].gen, base[(i + 1) % n].gen); ++k) b = (b + 1) % n;
+        if (!same_kind(base[b].gen, base[(i + 1) % n].gen)) b = (i + 1) % n;  // the whole cone is rejected
+      } else if (rejected_cone(a) && base[b].kept && base[b].gen.corner < 0) {
+        for (std::size_t k = 0; k < n && rejected_cone(a) && same_kind(base[a].gen, base[i].gen); ++k) a = (a + n - 1) % n;
+        if (!same_kind(base[a].gen, base[i].gen)) a = i;
+      }
+      fill(base[a], base[b], k_stretched * spacing, k_fine * spacing, 0, budget, out);
     }
     return out;
   }
 
-  void fill(const Candidate& a, const Candidate& b, double max_gap, int depth, int& budget,
+  void fill(const Candidate& a, const Candidate& b, double max_gap, double fine_gap, int depth, int& budget,
             std::vector<Candidate>& out) const {
     if (!a.kept || !b.kept || a.gen.curve != b.gen.curve || depth == BoundaryCurve::k_max_depth || budget == 0) return;
     if ((b.point - a.point).norm() <= max_gap) return;
-    // Next to a corner's cone, the smooth side is halved towards the corner's parameter.
-    const auto smooth = [&](const Generator& g) {
-      return g.corner < 0 ? g : Generator{g.curve, -1, target_.boundary()[g.curve]->corners()[g.corner].s};
-    };
-    if (!same_kind(a.gen, b.gen) && a.gen.corner >= 0 && b.gen.corner >= 0) return;  // cone to cone
+    // Next to a corner's cone, the smooth side is halved towards the corner's parameter. (After
+    // a sharp bend's cone comes the step the cone stands for: nothing to halve there.)
+    const auto& corners = target_.boundary()[a.gen.curve]->corners();
+    const auto smooth = [&](const Generator& g) { return g.corner < 0 ? g : Generator{g.curve, -1, corners[g.corner].s}; };
+    if (!same_kind(a.gen, b.gen) && (a.gen.corner >= 0 ? b.gen.corner >= 0 || corners[a.gen.corner].sharp_bend : false)) return;
     const Generator g = same_kind(a.gen, b.gen) ? between(a.gen, b.gen, 0.5) : between(smooth(a.gen), smooth(b.gen), 0.5);
     const Candidate mid = make(g, g.corner >= 0);
     --budget;
-    fill(a, mid, max_gap, depth + 1, budget, out);
+    fill(a, mid, fine_gap, fine_gap, depth + 1, budget, out);
     out.push_back(mid);
-    fill(mid, b, max_gap, depth + 1, budget, out);
+    fill(mid, b, fine_gap, fine_gap, depth + 1, budget, out);
   }
 
   // Bisection between a kept and a rejected generator of the same kind for the last kept one.
@@ -175,8 +193,6 @@ class Builder {
   double gamma_;
   double tolerance_;
 };
-
-constexpr double k_gap_factor = 1.0;
 
 struct Piece {
   std::vector<Candidate> run;
@@ -304,12 +320,11 @@ BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gam
       if (c[i].kept && next.kept) length += (next.point - c[i].point).norm();
     }
   }
-  // Neighbouring candidates at most k_gap_factor output spacings apart (docs/math.md, "Barrier
-  // curve sampling"); the common case, a smooth target sampled evenly, needs few new ones.
-  const double max_gap = k_gap_factor * length / points;
+  // docs/math-boundary.md, "The barrier curve's sampling and gap bound"; the common case, a
+  // smooth target sampled evenly, needs few new candidates.
   int budget = 8 * points;
   std::vector<Piece> pieces;
-  for (const auto& c : candidates) cut_into_pieces(b, b.refined(c, max_gap, budget), pieces);
+  for (const auto& c : candidates) cut_into_pieces(b, b.refined(c, length / points, budget), pieces);
   const std::vector<std::vector<Candidate>> loops = stitch(std::move(pieces));
   double total = 0.0;
   for (const auto& l : loops) total += loop_length(l);

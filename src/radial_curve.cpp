@@ -40,6 +40,12 @@ RadialCurve::RadialCurve(const Target& target, const Vec2& origin, double typica
     step = *r / 32.0;
   }
   build(find_corners());
+  // The reference holds the even steps j / m, refined in between: where each step starts.
+  step_start_.resize(m);
+  for (std::size_t i = 0; i < reference().size(); ++i) {
+    const double x = reference()[i].s * m;
+    if (x == std::floor(x)) step_start_[static_cast<int>(x)] = i;
+  }
 }
 
 // The first root of g(t) = h(o + t u). The march steps by half the first-order distance to the
@@ -141,14 +147,17 @@ bool RadialCurve::contains(const Vec2& q, double tolerance) const {
   const Vec2 d = q - origin_;
   const double r = d.norm();
   if (r == 0.0) return true;
+  // Farther than tolerance * r outside the bounding disk: farther than that from every point.
+  if ((q - bounding_disk().first).norm() > bounding_disk().second + std::abs(tolerance) * r) return false;
   const Vec2 u = d / r;
   double theta = std::atan2(d.y(), d.x());
   if (theta < 0.0) theta += k_two_pi;
   const double s = wrap_parameter(theta / k_two_pi);
   const auto& ref = reference();
-  const auto after = std::upper_bound(ref.begin(), ref.end(), s, [](double v, const BoundarySample& b) { return v < b.s; });
-  const BoundarySample& a = *(after - 1);
-  const BoundarySample& b = after == ref.end() ? ref.front() : *after;
+  std::size_t i = step_start_[std::min(static_cast<int>(s * k_reference_samples), k_reference_samples - 1)];
+  while (i + 1 < ref.size() && ref[i + 1].s <= s) ++i;
+  const BoundarySample& a = ref[i];
+  const BoundarySample& b = ref[(i + 1) % ref.size()];
   const Vec2 chord = b.point - a.point;
   const double across = cross(u, chord);
   const double lower = across != 0.0 ? cross(a.point - origin_, chord) / across : 0.0;

@@ -21,7 +21,8 @@ class RadialCurve final : public BoundaryCurve {
   const Vec2& origin() const { return origin_; }
   /// Records what the target's curvature check found.
   void set_convex(bool convex) { convex_ = convex; }
-  /// True when q lies inside this part, within `tolerance` (relative) of its boundary.
+  /// True when q lies inside this part, within `tolerance` (relative) of its boundary: exact
+  /// for a convex part (reference bounds, then the crossing of q's ray where they do not decide).
   bool contains(const Vec2& q, double tolerance) const;
 
   static constexpr double k_max_radius = 1e7;
@@ -39,6 +40,7 @@ class RadialCurve final : public BoundaryCurve {
   Vec2 origin_;
   double typical_radius_;
   std::vector<double> radii_;  // at theta = 2 pi j / k_reference_samples, for hints
+  std::vector<std::size_t> step_start_;  // index in reference() of s = j / k_reference_samples
 };
 
 }  // namespace tptdg
