@@ -129,7 +129,7 @@ class Builder {
   // points interpolated in it would bunch. At most k_max_depth halvings of a step, `budget`
   // new candidates in all.
   static constexpr double k_stretched = 4.0;
-  static constexpr double k_fine = 0.5;
+  static constexpr double k_fine = 1.0;
 
   std::vector<Candidate> refined(const std::vector<Candidate>& base, double spacing, int& budget) const {
     const std::size_t n = base.size();

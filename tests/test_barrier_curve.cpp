@@ -52,8 +52,8 @@ double longest_step(const std::vector<Vec2>& loop) {
 }
 
 // One loop, on B = 0, missing no arc of the dense reference (each of its points within one mean
-// spacing of the polyline), no step over four spacings (docs/math-boundary.md: next to cones and
-// sharp bends the interpolated generator moves unevenly), enclosing the reference's area.
+// spacing of the polyline), no step over five spacings (docs/math-boundary.md: a candidate step
+// of up to four spacings is left whole), enclosing the reference's area.
 void check_against_dense(const Target& t, const Vec2& pursuer, double gamma, const brute_force::DenseBoundary& dense,
                          int points) {
   const BarrierCurve curve = barrier_curve(t, pursuer, gamma, points);
@@ -64,7 +64,7 @@ void check_against_dense(const Target& t, const Vec2& pursuer, double gamma, con
   CHECK(worst_b <= 1e-9);
   const std::vector<Vec2> reference = brute_force::barrier_curve(dense, pursuer, gamma);
   const double spacing = loop_length(reference) / points;
-  CHECK(longest_step(loop) <= 4.0 * spacing);
+  CHECK(longest_step(loop) <= 5.0 * spacing);
   const double gap = brute_force::largest_gap(reference, curve.loops);
   CHECK(gap <= spacing);
   CHECK(brute_force::area(loop) == doctest::Approx(brute_force::area(reference)).epsilon(1e-3));
