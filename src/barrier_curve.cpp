@@ -26,6 +26,18 @@ struct Candidate {
   bool kept = true;
 };
 
+// The generator a fraction f of the way from a to b (of one kind), across s = 0 the short way.
+Generator between(const Generator& a, const Generator& b, double f) {
+  double pb = b.param;
+  if (a.corner < 0 && std::abs(pb - a.param) > 0.5) pb += (pb < a.param ? 1.0 : -1.0);
+  Generator g = a;
+  g.param = a.param + f * (pb - a.param);
+  if (a.corner < 0) g.param = wrap_parameter(g.param);
+  return g;
+}
+
+bool same_kind(const Generator& a, const Generator& b) { return a.curve == b.curve && a.corner == b.corner; }
+
 Vec2 rotate_towards(const Vec2& from, const Vec2& to, double t) {
   double angle = std::atan2(cross(from, to), from.dot(to));
   if (angle < 0.0) angle += 2.0 * std::numbers::pi;  // the cone turns counter-clockwise
@@ -94,9 +106,10 @@ class Builder {
         ++next_corner;
       }
       // A reference ray through a corner (a vertex on the ray at s = 0) has one of the cone's
-      // normals, taken arbitrarily: the cone's sweep stands for it.
+      // normals, taken arbitrarily: the cone's sweep stands for it. (A sharp bend's next
+      // reference point is as near, but has its own normal, the cone's last.)
       const bool on_corner = std::any_of(c.corners().begin(), c.corners().end(), [&](const Corner& q) {
-        return (q.point - ref[j].point).norm() <= tolerance_;
+        return q.s == ref[j].s || (!q.sharp_bend && (q.point - ref[j].point).norm() <= tolerance_);
       });
       if (!on_corner) out.push_back(make({k, -1, ref[j].s}, {ref[j].point, ref[j].normal}, false));
     }
@@ -108,21 +121,68 @@ class Builder {
     return out;
   }
 
+  // The candidates with more generators between neighbouring kept ones: placed by the
+  // barrier's own length, not the boundary's parameter (a tip of the target where the normal
+  // turns fast spreads into a long arc of the barrier). A step whose barrier points are more
+  // than `spacing` (the output spacing) times k_stretched apart is halved, and its halves
+  // until they are at most k_fine spacings apart: there the generator moves unevenly, and
+  // points interpolated in it would bunch. At most k_max_depth halvings of a step, `budget`
+  // new candidates in all.
+  static constexpr double k_stretched = 4.0;
+  static constexpr double k_fine = 1.0;
+
+  std::vector<Candidate> refined(const std::vector<Candidate>& base, double spacing, int& budget) const {
+    const std::size_t n = base.size();
+    std::vector<Candidate> out;
+    out.reserve(n);
+    const auto rejected_cone = [&](std::size_t i) { return !base[i].kept && base[i].gen.corner >= 0; };
+    for (std::size_t i = 0; i < n; ++i) {
+      out.push_back(base[i]);
+      std::size_t a = i, b = (i + 1) % n;
+      // Across the rejected normals at the edge of a cone (sampled wider than the true cone),
+      // from the smooth side to the cone's first or last kept normal.
+      if (base[a].kept && base[a].gen.corner < 0 && rejected_cone(b)) {
+        for (std::size_t k = 0; k < n && rejected_cone(b) && same_kind(base[b].gen, base[(i + 1) % n].gen); ++k) b = (b + 1) % n;
+        if (!same_kind(base[b].gen, base[(i + 1) % n].gen)) b = (i + 1) % n;  // the whole cone is rejected
+      } else if (rejected_cone(a) && base[b].kept && base[b].gen.corner < 0) {
+        for (std::size_t k = 0; k < n && rejected_cone(a) && same_kind(base[a].gen, base[i].gen); ++k) a = (a + n - 1) % n;
+        if (!same_kind(base[a].gen, base[i].gen)) a = i;
+      }
+      fill(base[a], base[b], k_stretched * spacing, k_fine * spacing, 0, budget, out);
+    }
+    return out;
+  }
+
+  void fill(const Candidate& a, const Candidate& b, double max_gap, double fine_gap, int depth, int& budget,
+            std::vector<Candidate>& out) const {
+    if (!a.kept || !b.kept || a.gen.curve != b.gen.curve || depth == BoundaryCurve::k_max_depth || budget == 0) return;
+    if ((b.point - a.point).norm() <= max_gap) return;
+    // Next to a corner's cone, the smooth side is halved towards the corner's parameter. (After
+    // a sharp bend's cone comes the step the cone stands for: nothing to halve there.)
+    const auto& corners = target_.boundary()[a.gen.curve]->corners();
+    const auto smooth = [&](const Generator& g) { return g.corner < 0 ? g : Generator{g.curve, -1, corners[g.corner].s}; };
+    if (!same_kind(a.gen, b.gen) && (a.gen.corner >= 0 ? b.gen.corner >= 0 || corners[a.gen.corner].sharp_bend : false)) return;
+    const Generator g = same_kind(a.gen, b.gen) ? between(a.gen, b.gen, 0.5) : between(smooth(a.gen), smooth(b.gen), 0.5);
+    const Candidate mid = make(g, g.corner >= 0);
+    --budget;
+    fill(a, mid, fine_gap, fine_gap, depth + 1, budget, out);
+    out.push_back(mid);
+    fill(mid, b, fine_gap, fine_gap, depth + 1, budget, out);
+  }
+
   // Bisection between a kept and a rejected generator of the same kind for the last kept one.
   Candidate junction(const Candidate& kept, const Candidate& rejected) const {
-    if (kept.gen.corner != rejected.gen.corner) return kept;
-    double a = kept.gen.param, b = rejected.gen.param;
-    if (kept.gen.corner < 0 && std::abs(b - a) > 0.5) b += (b < a ? 1.0 : -1.0);  // across s = 0
+    if (!same_kind(kept.gen, rejected.gen)) return kept;
+    Generator a = kept.gen, b = rejected.gen;
     Candidate best = kept;
     for (int i = 0; i < 32; ++i) {  // the gap shrinks to 2^-32 of a reference step
-      Generator g = kept.gen;
-      g.param = 0.5 * (a + b);
+      const Generator g = between(a, b, 0.5);
       const Candidate c = make(g, true);
       if (c.kept) {
-        a = g.param;
+        a = g;
         best = c;
       } else {
-        b = g.param;
+        b = g;
       }
     }
     return best;
@@ -222,16 +282,11 @@ std::vector<Vec2> resample(const Builder& b, const std::vector<Candidate>& loop,
     const Candidate& c = loop[(i + 1) % n];
     const double span = arc[i + 1] - arc[i];
     const double f = span > 0.0 ? (target_length - arc[i]) / span : 0.0;
-    if (f == 0.0 || a.gen.curve != c.gen.curve || a.gen.corner != c.gen.corner) {
+    if (f == 0.0 || !same_kind(a.gen, c.gen)) {
       out.push_back(f < 0.5 ? a.point : c.point);
       continue;
     }
-    double pa = a.gen.param, pc = c.gen.param;
-    if (a.gen.corner < 0 && std::abs(pc - pa) > 0.5) pc += (pc < pa ? 1.0 : -1.0);
-    Generator g = a.gen;
-    g.param = pa + f * (pc - pa);
-    const Candidate m = b.make(g, false);
-    out.push_back(m.point);
+    out.push_back(b.make(between(a.gen, c.gen, f), false).point);
   }
   return out;
 }
@@ -255,10 +310,21 @@ std::vector<Vec2> BarrierCurve::points() const {
 BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points) {
   if (points < 8) throw Error("barrier curve needs at least 8 points, got " + std::to_string(points));
   const Builder b(target, pursuer, gamma);
-  std::vector<Piece> pieces;
+  std::vector<std::vector<Candidate>> candidates;
+  double length = 0.0;  // of the kept candidates' polylines: short of the curve's, never over
   for (int k = 0; k < static_cast<int>(target.boundary().size()); ++k) {
-    cut_into_pieces(b, b.curve_candidates(k), pieces);
+    candidates.push_back(b.curve_candidates(k));
+    const auto& c = candidates.back();
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const Candidate& next = c[(i + 1) % c.size()];
+      if (c[i].kept && next.kept) length += (next.point - c[i].point).norm();
+    }
   }
+  // docs/math-boundary.md, "The barrier curve's sampling and gap bound"; the common case, a
+  // smooth target sampled evenly, needs few new candidates.
+  int budget = 8 * points;
+  std::vector<Piece> pieces;
+  for (const auto& c : candidates) cut_into_pieces(b, b.refined(c, length / points, budget), pieces);
   const std::vector<std::vector<Candidate>> loops = stitch(std::move(pieces));
   double total = 0.0;
   for (const auto& l : loops) total += loop_length(l);
