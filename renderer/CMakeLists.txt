@@ -18,7 +18,7 @@ add_library(tptdg_render SHARED
   osmesa_library.cpp
   # animation: frame pipeline and sinks
   animation.cpp animation_spec.cpp frame_sink.cpp gif_sink.cpp mp4_sink.cpp palette.cpp png_frames_sink.cpp
-  progress.cpp test_pattern.cpp
+  progress.cpp
 )
 add_library(tptdg::render ALIAS tptdg_render)
 set_target_properties(tptdg_render PROPERTIES EXPORT_NAME render OUTPUT_NAME tptdg_render
@@ -26,10 +26,19 @@ set_target_properties(tptdg_render PROPERTIES EXPORT_NAME render OUTPUT_NAME tpt
 target_include_directories(tptdg_render
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OSMESA_INCLUDE_DIRS})  # OSMesa itself is loaded at run time
-target_compile_definitions(tptdg_render PRIVATE TPTDG_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/templates")
+# Where an installed library finds its data, relative to itself: lib/ -> ../share/tptdg/templates.
+file(RELATIVE_PATH tptdg_templates_from_libdir ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/tptdg/templates)
+target_compile_definitions(tptdg_render PRIVATE TPTDG_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/templates"
+                           TPTDG_INSTALLED_TEMPLATES_FROM_LIBDIR="${tptdg_templates_from_libdir}")
+target_compile_features(tptdg_render PUBLIC cxx_std_20)
 target_link_libraries(tptdg_render
   PUBLIC tptdg::solver
   PRIVATE PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::FONTCONFIG PkgConfig::TPTDG_LIBAV
           PkgConfig::TPTDG_GIF Threads::Threads ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:tptdg_warnings>)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)
+
+# A test helper, not installed: a synthetic animation for the encoder tests and benchmarks.
+add_library(tptdg_test_pattern STATIC test_pattern.cpp)
+target_include_directories(tptdg_test_pattern PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testing)
+target_link_libraries(tptdg_test_pattern PUBLIC tptdg::render PRIVATE PkgConfig::CAIRO $<BUILD_INTERFACE:tptdg_warnings>)

@@ -34,7 +34,9 @@ add_library(tptdg_report STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/report_util.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_builtin_templates.cpp)
 add_library(tptdg::report ALIAS tptdg_report)
+set_target_properties(tptdg_report PROPERTIES EXPORT_NAME report)
 target_include_directories(tptdg_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_features(tptdg_report PUBLIC cxx_std_20)
 target_link_libraries(tptdg_report
   PUBLIC tptdg::render
   PRIVATE mstch::mstch nlohmann_json::nlohmann_json $<BUILD_INTERFACE:tptdg_warnings>)

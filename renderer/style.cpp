@@ -13,8 +13,8 @@
 #include "tptdg/error.hpp"
 #include "tptdg/yaml_reader.hpp"
 
-#ifndef TPTDG_TEMPLATES_DIR
-#error "TPTDG_TEMPLATES_DIR must be defined by the build (renderer/CMakeLists.txt)"
+#if !defined(TPTDG_TEMPLATES_DIR) || !defined(TPTDG_INSTALLED_TEMPLATES_FROM_LIBDIR)
+#error "TPTDG_TEMPLATES_DIR and TPTDG_INSTALLED_TEMPLATES_FROM_LIBDIR must be defined by the build (renderer/CMakeLists.txt)"
 #endif
 
 namespace tptdg::render {
@@ -382,17 +382,14 @@ Style load_style_text(const std::string& text, const std::string& source,
 std::string templates_dir() {
   const char* env = std::getenv("TPTDG_TEMPLATES");
   if (env != nullptr && env[0] != '\0') return env;
-  // The source tree's templates for a build tree; an installed tree has them next to the library.
-  std::error_code ec;
-  if (fs::is_directory(TPTDG_TEMPLATES_DIR, ec)) return TPTDG_TEMPLATES_DIR;
+  // An installed library reads the data installed beside it (PREFIX/share/tptdg/templates), even
+  // when the source tree it was built from still exists; a build tree has none there and reads
+  // the source tree's.
   Dl_info info{};
   if (dladdr(reinterpret_cast<const void*>(&templates_dir), &info) != 0 && info.dli_fname != nullptr) {
-    // PREFIX/lib/libtptdg_render.so or PREFIX/lib/<multiarch>/libtptdg_render.so
-    fs::path prefix = fs::path(info.dli_fname).parent_path();
-    for (int up = 0; up < 3; ++up, prefix = prefix.parent_path()) {
-      const fs::path installed = prefix / "share" / "tptdg" / "templates";
-      if (fs::is_directory(installed, ec)) return installed.string();
-    }
+    const fs::path installed = fs::path(info.dli_fname).parent_path() / TPTDG_INSTALLED_TEMPLATES_FROM_LIBDIR;
+    std::error_code ec;
+    if (fs::is_directory(installed, ec)) return installed.lexically_normal().string();
   }
   return TPTDG_TEMPLATES_DIR;
 }

@@ -30,6 +30,7 @@ target_include_directories(tptdg_solver PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(tptdg_solver PRIVATE TPTDG_VERSION="${PROJECT_VERSION}")
+target_compile_features(tptdg_solver PUBLIC cxx_std_20)  # the headers need C++20: so do their users
 target_link_libraries(tptdg_solver
   PUBLIC Eigen3::Eigen
   PUBLIC yaml-cpp

@@ -83,11 +83,11 @@ Scenario load_scenario(const std::string& path) {
   return s;
 }
 
-void Scenario::require_complete() const {
+void Scenario::require_complete(EvaderPosition evader_position) const {
   const std::string in = source == "command line" ? "" : " (scenario " + source + ")";
   if (!target) throw Error("no target" + in + ": pass --target EXPR or a scenario file with a 'target' section");
   if (!pursuer.position) throw Error("no pursuer position" + in + ": pass --pursuer X,Y");
-  if (!evader.position) throw Error("no evader position" + in + ": pass --evader X,Y");
+  if (!evader.position && evader_position == EvaderPosition::required) throw Error("no evader position" + in + ": pass --evader X,Y");
   if (!pursuer.speed) throw Error("no pursuer speed" + in + ": pass --vp V");
   if (!evader.speed) throw Error("no evader speed" + in + ": pass --ve V");
 }

@@ -21,6 +21,7 @@ function(tptdg_add_cli_test name)
 endfunction()
 
 # The solver.
+tptdg_add_test(format tptdg::solver)
 tptdg_add_test(expression tptdg::solver)
 tptdg_add_test(target tptdg::solver)
 tptdg_add_test(game tptdg::solver)
@@ -34,10 +35,10 @@ tptdg_add_test(style tptdg::render)
 tptdg_add_test(figure tptdg::render)
 tptdg_add_test(cairo_canvas tptdg::render)
 tptdg_add_test(gl_canvas tptdg::render)
-tptdg_add_test(frame_sink tptdg::render PkgConfig::TPTDG_LIBAV PkgConfig::TPTDG_GIF)
+tptdg_add_test(frame_sink tptdg_test_pattern PkgConfig::TPTDG_LIBAV PkgConfig::TPTDG_GIF)
 add_executable(tptdg_animation_driver animation_driver.cpp)
-target_link_libraries(tptdg_animation_driver PRIVATE tptdg::render $<BUILD_INTERFACE:tptdg_warnings>)
-tptdg_add_test(animation tptdg::render)
+target_link_libraries(tptdg_animation_driver PRIVATE tptdg_test_pattern $<BUILD_INTERFACE:tptdg_warnings>)
+tptdg_add_test(animation tptdg_test_pattern)
 target_compile_definitions(test_animation PRIVATE TPTDG_ANIMATION_DRIVER="$<TARGET_FILE:tptdg_animation_driver>")
 add_dependencies(test_animation tptdg_animation_driver)
 tptdg_add_test(palette tptdg::render)
@@ -52,10 +53,11 @@ tptdg_add_cli_test(animate tptdg_figures)
 tptdg_add_cli_test(views3d tptdg_figures)
 tptdg_add_cli_test(report_command tptdg_figures nlohmann_json::nlohmann_json)
 
-# find_package(tptdg) works for a downstream project against an installed tree. Not under the
+# The installed package: a downstream CMake project (find_package) and a pkg-config build use the
+# solver, a figure and a report; the installed tool reads its installed data. Not under the
 # sanitizers: the downstream program is built without them and cannot load instrumented libraries.
 if(NOT TPTDG_SANITIZE)
-  add_test(NAME "install: a downstream project finds and links tptdg"
+  add_test(NAME "install: downstream CMake and pkg-config consumers, the installed tool's data"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/downstream_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/downstream)
 endif()

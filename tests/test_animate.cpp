@@ -159,6 +159,55 @@ TEST_SUITE("animate") {
     CHECK(yellow(after) > 20);
   }
 
+  TEST_CASE("GameAnimation: given bounds are what every frame shows, padded only to the frame's aspect") {
+    const auto play = std::make_shared<const figures::GamePlay>(figures::play(figures::paper_capture_scenario()));
+    const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {});
+    const render::Style style = render::find_style("slides", figures::game_roles());
+    const render::Rect wanted = render::Rect::from_corners({-0.5, -1.0}, {3.5, 1.5});
+    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360, wanted);
+    const figures::GameAnimation fitted(play, style, clock, figures::all_layers(), 640, 360);
+    for (const int frame : {0, clock.frames / 2, clock.frames - 1}) {
+      CAPTURE(frame);
+      const std::optional<render::Rect> shown = animation.frame_figure(frame).panels.front().bounds;
+      REQUIRE(shown);
+      CHECK(shown->contains(wanted, 1e-12));
+      CHECK((shown->center() - wanted.center()).norm() < 1e-12);
+      // Padded on one axis only: the other is exactly the one asked for.
+      CHECK(std::min(std::abs(shown->width() - wanted.width()), std::abs(shown->height() - wanted.height())) < 1e-12);
+      CHECK(fitted.frame_figure(frame).panels.front().bounds->width() > shown->width());
+    }
+  }
+
+  TEST_CASE("animate --bounds: the frames show the rectangle; a bad one is an error before any frame") {
+    const fs::path dir = scratch("bounds");
+    const auto frames = [&](const std::string& name, const std::vector<std::string>& extra) {
+      std::vector<std::string> args = {"animate", k_capture, "-o", (dir / name).string() + "/", "--width", "320",
+                                       "--height", "180", "--fps", "4", "--duration", "0.5", "--quiet"};
+      args.insert(args.end(), extra.begin(), extra.end());
+      const CliResult r = run_cli(args);
+      INFO(r.err);
+      REQUIRE(r.status == 0);
+      return read_file(dir / name / "frame_000001.png");
+    };
+    const std::string bounded = frames("bounded", {"--bounds", "-0.5,-1,3.5,1.5"});
+    CHECK(!bounded.empty());
+    CHECK(bounded != frames("fitted", {}));
+
+    const std::string mp4 = (dir / "bad.mp4").string();
+    for (const auto& [bounds, message] : std::vector<std::pair<std::string, std::string>>{
+             {"3,0,1,1", "the rectangle is empty"}, {"0,0,1,nan", "four finite numbers"}, {"0,0,1", "four finite numbers"}}) {
+      CAPTURE(bounds);
+      const CliResult r = run_cli({"animate", k_capture, "-o", mp4, "--bounds", bounds});
+      CHECK(r.status == 2);
+      CHECK(r.error_lines() == 1);
+      CHECK(r.err.find(message) != std::string::npos);
+    }
+    const CliResult orbit = run_cli({"animate", k_capture, "-o", mp4, "--view", "landscape", "--orbit", "--bounds", "0,0,1,1"});
+    CHECK(orbit.status == 2);
+    CHECK(orbit.err.find("--bounds applies to --view plane") != std::string::npos);
+    CHECK(!fs::exists(mp4));
+  }
+
   TEST_CASE("animate: an interrupted run leaves no output and says so") {
     const fs::path dir = scratch("interrupt");
     const std::string out = (dir / "long.mp4").string();

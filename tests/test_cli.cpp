@@ -3,8 +3,12 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <utility>
+#include <vector>
 
 #include "cli_runner.hpp"
 
@@ -22,6 +26,54 @@ std::vector<std::string> with(std::vector<std::string> base, const std::vector<s
 // `command` on the circle state, then `more` flags.
 std::vector<std::string> circle(const std::string& command, const std::vector<std::string>& more = {}) {
   return with(with({command}, k_circle_state), more);
+}
+
+// The number tokens of `text` outside double-quoted strings.
+std::vector<std::string> number_tokens(const std::string& text) {
+  std::vector<std::string> tokens;
+  bool in_string = false;
+  std::string token;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    const char c = i < text.size() ? text[i] : ' ';
+    if (c == '"' && (i == 0 || text[i - 1] != '\\')) in_string = !in_string;
+    const bool part = !in_string && ((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e');
+    if (part) {
+      token += c;
+    } else if (!token.empty()) {
+      if (token.find_first_of("0123456789") != std::string::npos) tokens.push_back(token);
+      token.clear();
+    }
+  }
+  return tokens;
+}
+
+// Every number in `text` is written with no more digits than it needs to read back exactly.
+void check_shortest_numbers(const std::string& text) {
+  const std::vector<std::string> tokens = number_tokens(text);
+  CHECK(tokens.size() > 10);
+  for (const auto& t : tokens) {
+    CAPTURE(t);
+    char* end = nullptr;
+    const double v = std::strtod(t.c_str(), &end);
+    REQUIRE(end == t.c_str() + t.size());
+    REQUIRE(significant_digits(t) <= fewest_round_trip_digits(v));
+  }
+}
+
+// Each line indented by two spaces per level of the brackets still open before it.
+void check_json_layout(const std::string& text) {
+  std::istringstream in(text);
+  int depth = 0, lines = 0;
+  for (std::string line; std::getline(in, line); ++lines) {
+    CAPTURE(line);
+    const std::size_t indent = line.find_first_not_of(' ');
+    REQUIRE(indent != std::string::npos);
+    if (line[indent] == '}' || line[indent] == ']') --depth;
+    CHECK(indent == static_cast<std::size_t>(2 * depth));
+    if (line.back() == '{' || line.back() == '[') ++depth;
+  }
+  CHECK(depth == 0);
+  CHECK(lines > 5);
 }
 
 void check_bad_input(const std::vector<std::string>& args, const std::string& message) {
@@ -143,7 +195,9 @@ TEST_SUITE("cli") {
     check_bad_input(circle("simulate", {"--pursuer-strategy", "greedy"}), "unknown pursuer strategy");
     check_bad_input(circle("solve", {"--format", "xml"}), "unknown --format");
     check_bad_input(circle("barrier", {"--points", "2"}), "--points");
-    check_bad_input(circle("solve", {"--no-such-flag"}), "no-such-flag");
+    check_bad_input(circle("solve", {"--no-such-flag"}), "Option 'no-such-flag' does not exist; see tptdg-figure help solve");
+    check_bad_input(circle("solve", {"--format"}), "Option 'format' is missing an argument");
+    CHECK(run_cli(circle("solve", {"--no-such-flag"})).err.find("\u2018") == std::string::npos);  // no typographic quotes
     check_bad_input({"solve", "--pursuer", "0,0"}, "no target");
     check_bad_input({"frobnicate"}, "unknown command");
     check_bad_input({"solve", "/nonexistent.yaml"}, "cannot open file");
@@ -161,6 +215,152 @@ TEST_SUITE("cli") {
     bad("cli_strict", "target: {expression: \"x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4\", strict: true}\n"
                       "pursuer: {position: [1, -0.5], speed: 1}\nevader: {position: [3, 1], speed: 0.7}\n",
         "--strict");
+  }
+
+  TEST_CASE("barrier: the evader's position is not needed, and changes nothing when given") {
+    const std::vector<std::string> no_evader = {"barrier", "--target", "x^2 + y^2 - 1", "--pursuer", "0,-2",
+                                                "--vp", "1", "--ve", "0.5", "--points", "64"};
+    const CliResult r = run_cli(with(no_evader, {"--format", "json"}));
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["inputs"]["evader"]["position"].is_null());
+    CHECK(j["inputs"]["evader"]["speed"].get<double>() == 0.5);
+    REQUIRE(j["points"].size() == 64);
+    // On the closed-form barrier of the unit disk (Garcia et al.): |C| - 1 - R = 0.
+    const double g = 0.5;
+    for (const auto& p : j["points"]) {
+      const double ex = p[0].get<double>(), ey = p[1].get<double>();
+      const double cx = ex / (1 - g * g), cy = (ey + 2 * g * g) / (1 - g * g);
+      const double radius = g * std::hypot(ex, ey + 2) / (1 - g * g);
+      CHECK(std::abs(std::hypot(cx, cy) - 1 - radius) < 1e-9);
+    }
+    const CliResult given = run_cli(circle("barrier", {"--points", "64", "--format", "json"}));
+    REQUIRE(given.status == 0);
+    CHECK(nlohmann::json::parse(given.out)["points"] == j["points"]);
+    const CliResult csv = run_cli(with(no_evader, {"--format", "csv"}));
+    CHECK(csv.status == 0);
+    CHECK(csv.out.rfind("x,y\n", 0) == 0);
+    CHECK(run_cli(with(no_evader, {"--format", "text"})).status == 0);
+  }
+
+  TEST_CASE("--format json: one layout for every command, with the version and the inputs") {
+    std::string version = run_cli({"--version"}).out.substr(std::string("tptdg-figure ").size());
+    version.pop_back();  // the newline
+    for (const auto& [command, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+             {"solve", {}}, {"barrier", {"--points", "16"}}, {"simulate", {"--dt", "0.05"}}}) {
+      CAPTURE(command);
+      const CliResult r = run_cli(circle(command, with(extra, {"--format", "json"})));
+      REQUIRE(r.status == 0);
+      CHECK(r.out.rfind("{\n  \"tptdg\": \"" + version + "\",\n  \"command\": \"" +
+                            command + "\",\n  \"inputs\": {\n    \"source\": \"command line\",\n",
+                        0) == 0);
+      check_json_layout(r.out);
+      const auto j = nlohmann::json::parse(r.out);
+      CHECK(j["inputs"]["target"]["expression"] == "x^2 + y^2 - 1");
+      CHECK(j["inputs"]["pursuer"]["position"] == nlohmann::json::array({0, -2}));
+      CHECK(j["inputs"]["pursuer"]["speed"].get<double>() == 1.0);
+      CHECK(j["inputs"]["evader"]["position"] == nlohmann::json::array({3, 2}));
+      CHECK(j["inputs"]["evader"]["speed"].get<double>() == 0.5);
+      CHECK(j["warnings"].is_array());
+    }
+    // A scenario file's built-in shape is echoed as the file spells it.
+    const CliResult e = run_cli({"solve", k_examples + "ellipse.yaml", "--format", "json"});
+    REQUIRE(e.status == 0);
+    const auto inputs = nlohmann::json::parse(e.out)["inputs"];
+    CHECK(inputs["source"] == k_examples + "ellipse.yaml");
+    CHECK(inputs["target"]["ellipse"]["semi_axes"].size() == 2);
+    CHECK(inputs["target"]["ellipse"].contains("rotation_deg"));
+  }
+
+  TEST_CASE("numbers: the shortest text that reads back exactly, in JSON, CSV and text") {
+    const std::vector<std::string> state = {"--target", "x^2 + y^2 - 1", "--pursuer", "3.204,-0.1", "--evader",
+                                            "-2.7,2.9", "--vp", "1.1", "--ve", "0.7"};
+    const CliResult solve = run_cli(with(with({"solve"}, state), {"--format", "json"}));
+    REQUIRE(solve.status == 0);
+    CHECK(solve.out.find("\"position\": [3.204, -0.1]") != std::string::npos);
+    CHECK(solve.out.find("\"speed\": 1.1") != std::string::npos);
+    check_shortest_numbers(solve.out);
+    const CliResult text = run_cli(with(with({"solve"}, state), {"--format", "text"}));
+    CHECK(text.out.find("(3.204, -0.1), speed 1.1") != std::string::npos);
+
+    // The barrier's CSV and text give the very numbers of its JSON, each as short as it can be.
+    const auto barrier = [&](const std::string& format) {
+      const CliResult r = run_cli(with(with({"barrier"}, state), {"--points", "32", "--format", format}));
+      REQUIRE(r.status == 0);
+      check_shortest_numbers(r.out);
+      return r.out;
+    };
+    const auto json = nlohmann::json::parse(barrier("json"));
+    std::istringstream csv(barrier("csv"));
+    std::string line;
+    std::getline(csv, line);
+    std::vector<double> from_csv;
+    while (std::getline(csv, line)) {
+      if (line.empty()) continue;
+      const auto comma = line.find(',');
+      from_csv.push_back(std::strtod(line.substr(0, comma).c_str(), nullptr));
+      from_csv.push_back(std::strtod(line.substr(comma + 1).c_str(), nullptr));
+    }
+    std::vector<double> from_json;
+    for (const auto& p : json["points"]) {
+      from_json.push_back(p[0].get<double>());
+      from_json.push_back(p[1].get<double>());
+    }
+    CHECK(from_csv == from_json);
+    barrier("text");
+
+    const CliResult sim = run_cli(with(with({"simulate"}, state), {"--dt", "0.01", "--format", "csv"}));
+    REQUIRE(sim.status == 0);
+    check_shortest_numbers(sim.out);
+    check_shortest_numbers(run_cli(with(with({"simulate"}, state), {"--dt", "0.01", "--format", "json"})).out);
+  }
+
+  TEST_CASE("help COMMAND: the command's help, as COMMAND --help prints it") {
+    for (const char* command : {"solve", "barrier", "simulate", "render", "paper", "build", "animate", "report"}) {
+      CAPTURE(command);
+      const CliResult r = run_cli({"help", command});
+      CHECK(r.status == 0);
+      CHECK(r.out.find(std::string("tptdg-figure ") + command) != std::string::npos);
+      CHECK(r.out.find("--help") != std::string::npos);
+      CHECK(r.out == run_cli({command, "--help"}).out);
+    }
+    CHECK(run_cli({"help", "barrier"}).out.find("--points") != std::string::npos);
+    CHECK(run_cli({"help"}).out.find("help COMMAND") != std::string::npos);
+    check_bad_input({"help", "frobnicate"}, "unknown command 'frobnicate'");
+    check_bad_input({"help", "solve", "barrier"}, "unexpected argument 'barrier'");
+  }
+
+  TEST_CASE("render --bounds: the rectangle shown, as a scenario file's figure: bounds gives it") {
+    const std::filesystem::path dir = scratch_dir("cli", "bounds");
+    const std::string bounded = (dir / "bounded.yaml").string();
+    std::ofstream(bounded) << read_file(k_examples + "circle.yaml") << "figure: {bounds: [-2.5, -3, 4, 3.5]}\n";
+    const auto render = [&](const std::vector<std::string>& args, const std::string& name) {
+      const std::string out = (dir / name).string();
+      const CliResult r = run_cli(with(with({"render"}, args), {"-o", out, "--style", "web"}));
+      INFO(r.err);
+      REQUIRE(r.status == 0);
+      return read_file(out);
+    };
+    const std::string flag = render({k_examples + "circle.yaml", "--bounds", "-2.5,-3,4,3.5"}, "flag.png");
+    CHECK(flag == render({bounded}, "file.png"));
+    CHECK(flag != render({k_examples + "circle.yaml"}, "fit.png"));
+    CHECK(flag == render({bounded, "--bounds", "-2.5,-3,4,3.5"}, "both.png"));
+    CHECK(flag != render({bounded, "--bounds", "-3,-3,4,3.5"}, "override.png"));  // the flag wins
+  }
+
+  TEST_CASE("render --bounds: an empty, non-finite or malformed rectangle is an error, nothing written") {
+    const std::filesystem::path dir = scratch_dir("cli", "bounds_bad");
+    const std::string png = (dir / "x.png").string();
+    const std::string scenario = k_examples + "circle.yaml";
+    for (const char* empty : {"1,0,0,1", "0,1,1,0", "0,0,0,1", "0,1,1,1"}) {
+      check_bad_input({"render", scenario, "-o", png, "--bounds", empty}, "the rectangle is empty");
+    }
+    for (const char* malformed : {"0,0,nan,1", "0,0,inf,1", "-inf,0,1,1", "0,0,1", "0,0,1,1,", "0,0,1,1,2", "a,b,c,d", ""}) {
+      check_bad_input({"render", scenario, "-o", png, "--bounds", malformed}, "four finite numbers");
+    }
+    check_bad_input({"render", scenario, "-o", png, "--view", "tube", "--bounds", "0,0,1,1"}, "not tube");
+    CHECK(std::filesystem::is_empty(dir));
   }
 
   TEST_CASE("render, paper, build: write their files") {

@@ -1,6 +1,9 @@
 #pragma once
-// Small helpers the test suites share: scratch directories under the build tree, whole files.
+// Small helpers the test suites share: scratch directories under the build tree, whole files,
+// the digits of printed numbers.
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,4 +23,27 @@ inline std::string read_file(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// The fewest significant digits (1 to 17) with which printf's "%.*e" writes `v` so that it reads
+/// back exactly: an independent bound on what the shortest round-trip text of `v` may have.
+inline int fewest_round_trip_digits(double v) {
+  for (int digits = 1; digits < 17; ++digits) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.*e", digits - 1, v);
+    if (std::strtod(text, nullptr) == v) return digits;
+  }
+  return 17;
+}
+
+/// The significant digits of a number's text, trailing zeros not counted: "-0.03200e5" has 2.
+inline int significant_digits(std::string text) {
+  if (const auto e = text.find_first_of("eE"); e != std::string::npos) text.resize(e);
+  std::string digits;
+  for (const char c : text) {
+    if (c >= '0' && c <= '9') digits += c;
+  }
+  const auto first = digits.find_first_not_of('0');
+  if (first == std::string::npos) return 1;  // zero
+  return static_cast<int>(digits.find_last_not_of('0') - first + 1);
 }

@@ -6,6 +6,7 @@ add_executable(tptdg_figure
   solve_command.cpp
   barrier_command.cpp
   simulate_command.cpp
+  json_output.cpp
   figure_options.cpp
   render_command.cpp
   paper_command.cpp

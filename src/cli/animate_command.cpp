@@ -48,6 +48,7 @@ int animate_command(int argc, char** argv, std::ostream& out) {
       ("grid", "landscape: value grid size", cxxopts::value<std::string>()->default_value("200"))
       ("quiet", "no progress bar")
       ("verbose", "details: codec, size, rate, timings");
+  add_bounds_option(options, "animation");
   cxxopts::ParseResult args;
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
   if (!args.count("output")) throw Error("no output: pass -o OUT.mp4, OUT.gif or a directory ending in /");
@@ -80,6 +81,8 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   if (view3d && !args.count("orbit")) throw Error("--view " + view + " animates a turning camera: add --orbit");
   if (!view3d && args.count("orbit")) throw Error("--orbit turns the camera of a 3-D view: add --view landscape or tube");
   if (view3d && timing.speed) throw Error("--speed applies to --view plane; an orbit takes --duration (one turn)");
+  const std::optional<render::Rect> bounds = bounds_from(args);
+  if (view3d && bounds) throw Error("--bounds applies to --view plane; an orbit frames the whole view");
 
   const Scenario scenario = scenario_from(args);
   const render::Style style = render::find_style(args["style"].as<std::string>(), figures::game_roles());
@@ -97,7 +100,7 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   const figures::FrameClock clock = figures::make_frame_clock(play->simulation, timing);
   spec.frame_count = clock.frames;
   const figures::GameAnimation animation(play, style, clock, figures::parse_layers(args["what"].as<std::string>()),
-                                         spec.width, spec.height);
+                                         spec.width, spec.height, bounds);
   encode([&](int i, render::Image& frame) { animation.draw(i, frame); });
   return k_exit_ok;
 }

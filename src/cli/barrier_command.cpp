@@ -1,5 +1,4 @@
-#include <nlohmann/json.hpp>
-
+#include "json_output.hpp"
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "text_table.hpp"
@@ -29,42 +28,40 @@ int barrier_command(int argc, char** argv, std::ostream& out) {
     throw Error("--points must be a whole number from 8 to 1000000, got " + args["points"].as<std::string>());
   }
   const int points = static_cast<int>(requested);
-  const Scenario sc = scenario_from(args);
+  // The curve is where every evader start has B = 0: the evader's position is not an input.
+  const Scenario sc = scenario_from(args, Scenario::EvaderPosition::not_needed);
   const auto target = sc.target->build();
   validate_speeds(sc.speeds());
-  validate_state(sc.state());
   print_warnings("barrier", target->warnings());
   const BarrierCurve curve = barrier_curve(*target, *sc.pursuer.position, sc.speeds().gamma(), points);
 
   if (format == "json") {
-    nlohmann::json j;
-    j["pursuer"] = {sc.pursuer.position->x(), sc.pursuer.position->y()};
+    Json j = json_document("barrier", sc);
     j["gamma"] = sc.speeds().gamma();
     const auto to_array = [](const std::vector<Vec2>& ps) {
-      nlohmann::json a = nlohmann::json::array();
-      for (const auto& p : ps) a.push_back({p.x(), p.y()});
+      Json a = Json::array();
+      for (const auto& p : ps) a.push_back(json_point(p));
       return a;
     };
     j["points"] = to_array(curve.points());
-    j["loops"] = nlohmann::json::array();
+    j["loops"] = Json::array();
     for (const auto& l : curve.loops) j["loops"].push_back(to_array(l));
     j["warnings"] = target->warnings();
-    out << j.dump(1) << "\n";
+    write_json(out, j);
   } else if (format == "csv") {
-    out.precision(17);
     out << "x,y\n";
     for (std::size_t i = 0; i < curve.loops.size(); ++i) {
       if (i > 0) out << "\n";
-      for (const auto& p : curve.loops[i]) out << p.x() << "," << p.y() << "\n";
+      for (const auto& p : curve.loops[i]) out << format_shortest(p.x()) << "," << format_shortest(p.y()) << "\n";
     }
   } else {
     TextTable t;
-    t.row("pursuer (fixed)", format_point(*sc.pursuer.position));
+    t.row("pursuer (fixed)", format_shortest_point(*sc.pursuer.position));
     t.row("gamma = vE/vP", format_number(sc.speeds().gamma()));
     t.row("closed loops", std::to_string(curve.loops.size()));
     t.row("points", std::to_string(curve.points().size()));
     t.print(out);
-    for (const auto& p : curve.points()) out << "  " << format_point(p, 8) << "\n";
+    for (const auto& p : curve.points()) out << "  " << format_shortest_point(p) << "\n";
   }
   return k_exit_ok;
 }

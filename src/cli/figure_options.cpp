@@ -1,6 +1,8 @@
 #include "figure_options.hpp"
 
 #include <cmath>
+#include <sstream>
+#include <vector>
 
 #include "tptdg/error.hpp"
 #include "tptdg/parse.hpp"
@@ -26,6 +28,34 @@ void add_figure_options(cxxopts::Options& options) {
        cxxopts::value<std::string>())
       ("legend", "legend position: automatic, none, upper_right, ..., outside_below",
        cxxopts::value<std::string>());
+  add_bounds_option(options, "figure");
+}
+
+void add_bounds_option(cxxopts::Options& options, const std::string& group) {
+  options.add_options(group)("bounds", "world rectangle to show, XMIN,YMIN,XMAX,YMAX (default: fit everything)",
+                             cxxopts::value<std::string>());
+}
+
+std::optional<render::Rect> bounds_from(const cxxopts::ParseResult& args) {
+  if (!args.count("bounds")) return std::nullopt;
+  const std::string text = args["bounds"].as<std::string>();
+  std::vector<double> v;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    try {
+      v.push_back(parse_number_argument(item, "--bounds"));
+    } catch (const Error&) {
+      v.clear();
+      break;
+    }
+  }
+  if (v.size() != 4 || text.back() == ',') {
+    throw Error("--bounds '" + text + "': expected XMIN,YMIN,XMAX,YMAX, four finite numbers, e.g. -1,-1.5,5,3");
+  }
+  if (!(v[0] < v[2] && v[1] < v[3])) {
+    throw Error("--bounds '" + text + "': the rectangle is empty; give XMIN < XMAX and YMIN < YMAX");
+  }
+  return render::Rect::from_corners({v[0], v[1]}, {v[2], v[3]});
 }
 
 void apply_figure_flags(const cxxopts::ParseResult& args, figures::FigureSettings& s) {
@@ -43,6 +73,7 @@ void apply_figure_flags(const cxxopts::ParseResult& args, figures::FigureSetting
   if (given("title")) s.title = args["title"].as<std::string>();
   if (given("caption")) s.caption = args["caption"].as<std::string>();
   if (given("legend")) s.legend = figures::parse_legend_position(args["legend"].as<std::string>());
+  if (given("bounds")) s.bounds = bounds_from(args);
 }
 
 }  // namespace tptdg::cli

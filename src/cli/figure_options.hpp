@@ -4,12 +4,22 @@
 
 #include <cxxopts.hpp>
 
+#include <optional>
+#include <string>
+
 #include "figure_settings.hpp"
 
 namespace tptdg::cli {
 
-/// Adds --style, --size, --width, --height, --dpi, --what, --title, --caption, --legend.
+/// Adds --style, --size, --width, --height, --dpi, --what, --title, --caption, --legend, --bounds.
 void add_figure_options(cxxopts::Options& options);
+
+/// Adds --bounds XMIN,YMIN,XMAX,YMAX (the world rectangle to show) to `group`.
+void add_bounds_option(cxxopts::Options& options, const std::string& group);
+
+/// The --bounds rectangle if given; throws tptdg::Error unless it is four finite numbers with
+/// XMIN < XMAX and YMIN < YMAX.
+std::optional<render::Rect> bounds_from(const cxxopts::ParseResult& args);
 
 /// A --width/--height style flag: whole pixels from 1 to render::k_max_image_side.
 int pixels(const cxxopts::ParseResult& args, const char* name);

@@ -58,6 +58,7 @@ int render_command(int argc, char** argv, std::ostream& out) {
     }
   }
   if (view != "landscape" && args.count("grid")) throw Error("--grid applies to --view landscape only");
+  if (view == "tube" && args.count("bounds")) throw Error("--bounds applies to --view plane and landscape, not tube");
   for (const char* flag : {"what", "legend"}) {
     if (three_d && args.count(flag)) throw Error(std::string("--") + flag + " applies to --view plane only");
   }

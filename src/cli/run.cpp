@@ -31,10 +31,57 @@ constexpr Subcommand k_subcommands[] = {
     {"report", "compile an HTML and PDF report of one or more scenarios", report_command},
 };
 
+// cxxopts quotes names with typographic quotes; every other message uses plain ones.
+std::string plain_quotes(std::string message) {
+  for (const std::string fancy : {"\u2018", "\u2019"}) {
+    for (auto at = message.find(fancy); at != std::string::npos; at = message.find(fancy, at + 1)) {
+      message.replace(at, fancy.size(), "'");
+    }
+  }
+  return message;
+}
+
+const Subcommand* find_subcommand(const std::string& name) {
+  for (const auto& c : k_subcommands) {
+    if (name == c.name) return &c;
+  }
+  return nullptr;
+}
+
+int unknown_command(const std::string& name) {
+  std::cerr << "tptdg-figure: error: unknown command '" << name << "'; run tptdg-figure --help for the list\n";
+  return k_exit_usage;
+}
+
+// Runs a subcommand (argv[0] its name). Results are buffered and printed only on success, so a
+// failure prints nothing but the one-line error.
+int run_subcommand(const Subcommand& c, int argc, char** argv) {
+  std::ostringstream out;
+  try {
+    const int status = c.run(argc, argv, out);
+    std::cout << out.str() << std::flush;
+    return status;
+  } catch (const render::Interrupted& e) {  // SIGINT/SIGTERM between frames; nothing was written
+    std::cerr << "tptdg-figure " << c.name << ": " << e.what() << "\n";
+    return 128 + e.signal();
+  } catch (const Error& e) {
+    std::cerr << "tptdg-figure " << c.name << ": error: " << e.what() << "\n";
+    return k_exit_usage;
+  } catch (const cxxopts::exceptions::exception& e) {
+    std::cerr << "tptdg-figure " << c.name << ": error: " << plain_quotes(e.what()) << "; see tptdg-figure help "
+              << c.name << "\n";
+    return k_exit_usage;
+  } catch (const std::exception& e) {
+    std::cerr << "tptdg-figure " << c.name << ": failed: " << e.what() << "\n";
+    return k_exit_failure;
+  }
+}
+
 void print_usage(std::ostream& out) {
   out << "usage: tptdg-figure COMMAND [SCENARIO.yaml] [options]\n\ncommands:\n";
   for (const auto& c : k_subcommands) out << "  " << c.name << std::string(10 - std::strlen(c.name), ' ') << c.summary << "\n";
-  out << "\n`tptdg-figure COMMAND --help` lists a command's options; `tptdg-figure --version` the version.\n";
+  out << "\n`tptdg-figure help COMMAND` (or `tptdg-figure COMMAND --help`) lists a command's options; "
+         "`tptdg-figure --version` the version.\n";
 }
 
 }  // namespace
@@ -45,6 +92,17 @@ int run(int argc, char** argv) {
     return k_exit_usage;
   }
   const std::string name = argv[1];
+  if (name == "help" && argc > 2) {  // `help CMD` is `CMD --help`
+    if (argc > 3) {
+      std::cerr << "tptdg-figure help: error: unexpected argument '" << argv[3] << "'; use tptdg-figure help COMMAND\n";
+      return k_exit_usage;
+    }
+    const Subcommand* c = find_subcommand(argv[2]);
+    if (c == nullptr) return unknown_command(argv[2]);
+    char help_flag[] = "--help";
+    char* help_argv[] = {argv[2], help_flag, nullptr};
+    return run_subcommand(*c, 2, help_argv);
+  }
   if (name == "--help" || name == "-h" || name == "help") {
     print_usage(std::cout);
     return k_exit_ok;
@@ -53,31 +111,8 @@ int run(int argc, char** argv) {
     std::cout << "tptdg-figure " << version() << "\n";
     return k_exit_ok;
   }
-  for (const auto& c : k_subcommands) {
-    if (name != c.name) continue;
-    // Results are buffered and printed only on success, so a failure prints nothing but the
-    // one-line error.
-    std::ostringstream out;
-    try {
-      const int status = c.run(argc - 1, argv + 1, out);
-      std::cout << out.str() << std::flush;
-      return status;
-    } catch (const render::Interrupted& e) {  // SIGINT/SIGTERM between frames; nothing was written
-      std::cerr << "tptdg-figure " << name << ": " << e.what() << "\n";
-      return 128 + e.signal();
-    } catch (const Error& e) {
-      std::cerr << "tptdg-figure " << name << ": error: " << e.what() << "\n";
-      return k_exit_usage;
-    } catch (const cxxopts::exceptions::exception& e) {
-      std::cerr << "tptdg-figure " << name << ": error: " << e.what() << "; see tptdg-figure " << name << " --help\n";
-      return k_exit_usage;
-    } catch (const std::exception& e) {
-      std::cerr << "tptdg-figure " << name << ": failed: " << e.what() << "\n";
-      return k_exit_failure;
-    }
-  }
-  std::cerr << "tptdg-figure: error: unknown command '" << name << "'; run tptdg-figure --help for the list\n";
-  return k_exit_usage;
+  const Subcommand* c = find_subcommand(name);
+  return c != nullptr ? run_subcommand(*c, argc - 1, argv + 1) : unknown_command(name);
 }
 
 }  // namespace tptdg::cli

@@ -46,7 +46,7 @@ bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::Pa
   return false;
 }
 
-Scenario scenario_from(const cxxopts::ParseResult& args) {
+Scenario scenario_from(const cxxopts::ParseResult& args, Scenario::EvaderPosition evader_position) {
   Scenario s;
   s.source = "command line";
   if (args.count("scenario")) s = load_scenario(args["scenario"].as<std::string>());
@@ -77,7 +77,7 @@ Scenario scenario_from(const cxxopts::ParseResult& args) {
   if (auto v = flag("dt")) s.simulation.dt = parse_number_argument(*v, "--dt");
   if (auto v = flag("t-max")) s.simulation.t_max = parse_number_argument(*v, "--t-max");
   if (auto v = flag("capture-radius")) s.simulation.capture_radius = parse_number_argument(*v, "--capture-radius");
-  s.require_complete();
+  s.require_complete(evader_position);
   return s;
 }
 

@@ -13,8 +13,10 @@ void add_scenario_options(cxxopts::Options& options);
 /// Also --pursuer-strategy, --evader-strategy, --dt, --t-max, --capture-radius.
 void add_simulation_options(cxxopts::Options& options);
 
-/// Loads the scenario file (if given) and applies the flags on top.
-Scenario scenario_from(const cxxopts::ParseResult& args);
+/// Loads the scenario file (if given), applies the flags on top and checks that nothing the
+/// command needs is missing.
+Scenario scenario_from(const cxxopts::ParseResult& args,
+                       Scenario::EvaderPosition evader_position = Scenario::EvaderPosition::required);
 
 /// Parses argv, turning --help into a printed help text (returns true then).
 bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::ParseResult& out,

@@ -1,5 +1,4 @@
-#include <nlohmann/json.hpp>
-
+#include "json_output.hpp"
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "text_table.hpp"
@@ -7,11 +6,6 @@
 #include "tptdg/simulate.hpp"
 
 namespace tptdg::cli {
-namespace {
-
-nlohmann::json point(const Vec2& p) { return {p.x(), p.y()}; }
-
-}  // namespace
 
 int simulate_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure simulate",
@@ -34,40 +28,41 @@ int simulate_command(int argc, char** argv, std::ostream& out) {
   const SimulationResult r = simulate(*target, sc.state(), sc.speeds(), *pursuer, *evader, sc.simulation);
 
   if (format == "json") {
-    nlohmann::json j;
+    Json j = json_document("simulate", sc);
     j["outcome"] = to_string(r.outcome);
     j["t_final"] = r.t_final;
-    j["t_switch"] = r.t_switch ? nlohmann::json(*r.t_switch) : nlohmann::json(nullptr);
-    j["final"] = {{"pursuer", point(r.final_state.pursuer)}, {"evader", point(r.final_state.evader)}};
+    j["t_switch"] = r.t_switch ? Json(*r.t_switch) : Json(nullptr);
+    j["final"] = {{"pursuer", json_point(r.final_state.pursuer)}, {"evader", json_point(r.final_state.evader)}};
     j["capture_radius"] = r.capture_radius;
     j["dt"] = sc.simulation.dt;
     j["strategies"] = {{"pursuer", pursuer->name()}, {"evader", evader->name()}};
-    nlohmann::json rows = nlohmann::json::array();
+    Json rows = Json::array();
     for (const auto& s : r.trajectory) {
       rows.push_back({s.t, s.state.pursuer.x(), s.state.pursuer.y(), s.state.evader.x(), s.state.evader.y(), s.barrier});
     }
     j["trajectory"] = std::move(rows);
     j["warnings"] = target->warnings();
-    out << j.dump() << "\n";
+    write_json(out, j);
   } else if (format == "csv") {
-    out.precision(17);
-    out << "# outcome=" << to_string(r.outcome) << " t_final=" << r.t_final
-        << " t_switch=" << (r.t_switch ? format_number(*r.t_switch, 17) : "none") << "\n";
+    out << "# outcome=" << to_string(r.outcome) << " t_final=" << format_shortest(r.t_final)
+        << " t_switch=" << (r.t_switch ? format_shortest(*r.t_switch) : "none") << "\n";
     out << "t,xP,yP,xE,yE,B\n";
     for (const auto& s : r.trajectory) {
-      out << s.t << "," << s.state.pursuer.x() << "," << s.state.pursuer.y() << "," << s.state.evader.x() << ","
-          << s.state.evader.y() << "," << s.barrier << "\n";
+      for (const double v : {s.t, s.state.pursuer.x(), s.state.pursuer.y(), s.state.evader.x(), s.state.evader.y()}) {
+        out << format_shortest(v) << ",";
+      }
+      out << format_shortest(s.barrier) << "\n";
     }
   } else {
     TextTable t;
     t.row("strategies", "pursuer " + pursuer->name() + ", evader " + evader->name());
     t.row("outcome", to_string(r.outcome));
-    t.row("final time", format_number(r.t_final) + " (time units)");
-    t.row("barrier crossing", r.t_switch ? "t = " + format_number(*r.t_switch) : "none");
+    t.row("final time", format_format_shortest(r.t_final) + " (time units)");
+    t.row("barrier crossing", r.t_switch ? "t = " + format_format_shortest(*r.t_switch) : "none");
     t.row("pursuer ends at", format_point(r.final_state.pursuer));
     t.row("evader ends at", format_point(r.final_state.evader));
-    t.row("capture radius", format_number(r.capture_radius) + " (length units)");
-    t.row("steps", std::to_string(r.trajectory.size() - 1) + " of dt = " + format_number(sc.simulation.dt));
+    t.row("capture radius", format_format_shortest(r.capture_radius) + " (length units)");
+    t.row("steps", std::to_string(r.trajectory.size() - 1) + " of dt = " + format_format_shortest(sc.simulation.dt));
     t.print(out);
   }
   return k_exit_ok;

@@ -1,5 +1,4 @@
-#include <nlohmann/json.hpp>
-
+#include "json_output.hpp"
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "text_table.hpp"
@@ -9,20 +8,18 @@
 namespace tptdg::cli {
 namespace {
 
-nlohmann::json point(const Vec2& p) { return {p.x(), p.y()}; }
-
-nlohmann::json to_json(const GameSolution& s, const std::vector<std::string>& warnings) {
-  nlohmann::json j;
+Json to_json(const Scenario& sc, const GameSolution& s, const std::vector<std::string>& warnings) {
+  Json j = json_document("solve", sc);
   j["gamma"] = s.gamma;
-  j["apollonius"] = {{"center", point(s.apollonius.center)}, {"radius", s.apollonius.radius}};
-  j["projection"] = point(s.projection.point);
+  j["apollonius"] = {{"center", json_point(s.apollonius.center)}, {"radius", s.apollonius.radius}};
+  j["projection"] = json_point(s.projection.point);
   j["barrier"] = s.barrier;
   j["winner"] = to_string(s.winner);
   j["game"] = to_string(s.game);
   j["value"] = s.value;
-  j[s.game == GameKind::capture ? "capture_point" : "attack_point"] = point(s.point);
-  j["u_pursuer"] = point(s.u_pursuer);
-  j["u_evader"] = point(s.u_evader);
+  j[s.game == GameKind::capture ? "capture_point" : "attack_point"] = json_point(s.point);
+  j["u_pursuer"] = json_point(s.u_pursuer);
+  j["u_evader"] = json_point(s.u_evader);
   j["terminal_time"] = s.terminal_time;
   if (s.game == GameKind::attack) {
     j["attack_solver"] = {{"solver", to_string(s.attack.solver)}, {"converged", s.attack.converged},
@@ -36,8 +33,8 @@ nlohmann::json to_json(const GameSolution& s, const std::vector<std::string>& wa
 void print_text(std::ostream& out, const Scenario& sc, const Target& target, const GameSolution& s) {
   TextTable t;
   t.row("target", target.description());
-  t.row("pursuer", format_point(*sc.pursuer.position) + ", speed " + format_number(*sc.pursuer.speed));
-  t.row("evader", format_point(*sc.evader.position) + ", speed " + format_number(*sc.evader.speed));
+  t.row("pursuer", format_shortest_point(*sc.pursuer.position) + ", speed " + format_shortest(*sc.pursuer.speed));
+  t.row("evader", format_shortest_point(*sc.evader.position) + ", speed " + format_shortest(*sc.evader.speed));
   t.row("gamma = vE/vP", format_number(s.gamma));
   t.row("Apollonius circle", "centre " + format_point(s.apollonius.center) + ", radius " +
                                  format_number(s.apollonius.radius) + " (length units)");
@@ -75,7 +72,7 @@ int solve_command(int argc, char** argv, std::ostream& out) {
   std::vector<std::string> warnings = target->warnings();
   warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
   print_warnings("solve", warnings);
-  if (format == "json") out << to_json(s, warnings).dump(2) << "\n";
+  if (format == "json") write_json(out, to_json(sc, s, warnings));
   else print_text(out, sc, *target, s);
   return k_exit_ok;
 }

@@ -1,5 +1,6 @@
 # Figure builders: the one place where games meet drawing. Turns played scenarios into figures,
-# and runs figure manifests. Used by the command line and the tests; not installed.
+# and runs figure manifests. Static (it links the static tptdg::report); installed as
+# tptdg::figures with its headers under include/tptdg/figures/.
 add_library(tptdg_figures STATIC
   game_play.cpp
   layers.cpp
@@ -17,6 +18,9 @@ add_library(tptdg_figures STATIC
   landscape.cpp
   tube.cpp
 )
-target_include_directories(tptdg_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(tptdg::figures ALIAS tptdg_figures)
+set_target_properties(tptdg_figures PROPERTIES EXPORT_NAME figures)
+target_include_directories(tptdg_figures PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_compile_features(tptdg_figures PUBLIC cxx_std_20)
 target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render tptdg::report
                       PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)

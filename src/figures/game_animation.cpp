@@ -85,21 +85,25 @@ FrameClock make_frame_clock(const SimulationResult& simulation, const AnimationT
 }
 
 GameAnimation::GameAnimation(std::shared_ptr<const GamePlay> play, render::Style style, FrameClock clock,
-                             Layers layers, int width, int height)
+                             Layers layers, int width, int height, std::optional<render::Rect> bounds)
     : play_(std::move(play)), style_(std::move(style)), clock_(clock), layers_(layers), width_(width), height_(height) {
-  // Steady bounds: everything any frame draws. The barrier curve and the Apollonius circle move
-  // with the players, so take them at several times (they are largest early on).
-  render::Rect box = game_panel(*play_, style_, layers_).scene.bounds();
-  for (int k = 1; k <= 8; ++k) {
-    const GameState s = state_at(play_->simulation, clock_.t_final * k / 8.0);
-    if (has(layers_, Layer::barrier)) {
-      for (const auto& loop : barrier_curve(*play_->target, s.pursuer, play_->speeds.gamma(), 100).loops) {
-        for (const Vec2& p : loop) box.add(p);
+  if (bounds) {
+    bounds_ = *bounds;
+  } else {
+    // Steady bounds: everything any frame draws. The barrier curve and the Apollonius circle move
+    // with the players, so take them at several times (they are largest early on).
+    render::Rect box = game_panel(*play_, style_, layers_).scene.bounds();
+    for (int k = 1; k <= 8; ++k) {
+      const GameState s = state_at(play_->simulation, clock_.t_final * k / 8.0);
+      if (has(layers_, Layer::barrier)) {
+        for (const auto& loop : barrier_curve(*play_->target, s.pursuer, play_->speeds.gamma(), 100).loops) {
+          for (const Vec2& p : loop) box.add(p);
+        }
       }
     }
+    const double margin = 0.03 * std::max(box.width(), box.height());
+    bounds_ = box.expanded(margin);
   }
-  const double margin = 0.03 * std::max(box.width(), box.height());
-  bounds_ = box.expanded(margin);
   // The layout pads the bounds to the plot's aspect; pin what it shows, so labels anchored at the
   // corners of bounds_ sit at the corners of the plot.
   bounds_ = render::resolve_render(frame_figure(0), style_, {width_, height_, std::nullopt}).first.panels.front().world;

@@ -34,11 +34,12 @@ FrameClock make_frame_clock(const SimulationResult& simulation, const AnimationT
 inline constexpr int k_frame_barrier_points = 400;
 
 /// Draws frame after frame. The plot bounds and the legend are fixed for the whole animation
-/// (the extent of every frame, the legend outside the plot), so nothing jumps between frames.
+/// (`bounds` if given, else the extent of every frame; the legend outside the plot), so nothing
+/// jumps between frames.
 class GameAnimation {
  public:
   GameAnimation(std::shared_ptr<const GamePlay> play, render::Style style, FrameClock clock, Layers layers,
-                int width, int height);
+                int width, int height, std::optional<render::Rect> bounds = std::nullopt);
 
   int frame_count() const { return clock_.frames; }
   /// The figure of one frame (for tests and single-frame output).

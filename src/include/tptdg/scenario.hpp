@@ -49,9 +49,12 @@ struct Scenario {
   /// YAML so they can be validated with line and column where they are used; null when absent.
   YAML::Node figure, animation;
 
+  /// Whether a command needs the evader's start (the barrier curve does not: it is the set of
+  /// all evader starts where B = 0).
+  enum class EvaderPosition { required, not_needed };
   /// Throws tptdg::Error naming the first missing piece (target, positions, speeds) and where
   /// to give it (a file key or a flag).
-  void require_complete() const;
+  void require_complete(EvaderPosition evader_position = EvaderPosition::required) const;
   GameState state() const;    ///< after require_complete()
   Speeds speeds() const;      ///< after require_complete()
 };

@@ -95,8 +95,8 @@ Style load_style(const std::string& path, const std::vector<std::string>& roles)
 Style load_style_text(const std::string& text, const std::string& source,
                       const std::vector<std::string>& roles);
 
-/// The templates directory: $TPTDG_TEMPLATES if set and non-empty, else the source tree's
-/// templates/ as configured at build time.
+/// The templates directory: $TPTDG_TEMPLATES if set and non-empty; else, for an installed
+/// library, PREFIX/share/tptdg/templates; else the source tree's templates/.
 std::string templates_dir();
 
 /// Resolves a style argument: a bare name ("paper", "slides", "web") becomes

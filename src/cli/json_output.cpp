@@ -1,0 +1,86 @@
+#include "json_output.hpp"
+
+#include <cmath>
+#include <ostream>
+#include <string>
+
+#include "tptdg/format.hpp"
+#include "tptdg/version.hpp"
+
+namespace tptdg::cli {
+namespace {
+
+Json target_inputs(const TargetSpec& t) {
+  Json j = Json::object();
+  switch (t.kind) {
+    case TargetSpec::Kind::expression: j["expression"] = t.expression; break;
+    case TargetSpec::Kind::circle: j["circle"] = {{"center", json_point(t.center)}, {"radius", t.radius}}; break;
+    case TargetSpec::Kind::ellipse:
+      j["ellipse"] = {{"center", json_point(t.center)}, {"semi_axes", json_point(t.semi_axes)},
+                      {"rotation_deg", t.rotation_deg}};
+      break;
+  }
+  if (t.interior_point) j["interior_point"] = json_point(*t.interior_point);
+  if (t.strict) j["strict"] = true;
+  return j;
+}
+
+Json player_inputs(const PlayerSpec& p) {
+  return {{"position", p.position ? json_point(*p.position) : Json(nullptr)},
+          {"speed", p.speed ? Json(*p.speed) : Json(nullptr)}};
+}
+
+bool is_container(const Json& v) { return v.is_object() || v.is_array(); }
+
+void write_value(std::ostream& out, const Json& v, int indent) {
+  const std::string inner(indent + 2, ' ');
+  if (v.is_object() && !v.empty()) {
+    out << "{\n";
+    std::size_t i = 0;
+    for (const auto& [key, value] : v.items()) {
+      out << inner << Json(key).dump() << ": ";
+      write_value(out, value, indent + 2);
+      out << (++i < v.size() ? ",\n" : "\n");
+    }
+    out << std::string(indent, ' ') << "}";
+  } else if (v.is_array() && !v.empty()) {
+    // Points and trajectory rows stay on one line; arrays of arrays or objects get a line each.
+    bool flat = true;
+    for (const auto& e : v) flat = flat && !is_container(e);
+    out << (flat ? "[" : "[\n");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!flat) out << inner;
+      write_value(out, v[i], indent + 2);
+      if (i + 1 < v.size()) out << (flat ? ", " : ",\n");
+    }
+    out << (flat ? "]" : "\n" + std::string(indent, ' ') + "]");
+  } else if (v.is_number_float()) {
+    const double d = v.get<double>();
+    out << (std::isfinite(d) ? format_shortest(d) : "null");  // JSON has no inf or nan
+  } else {
+    out << v.dump(-1, ' ', false, Json::error_handler_t::replace);  // strings, integers, bools, null, {}, []
+  }
+}
+
+}  // namespace
+
+Json json_point(const Vec2& p) { return Json::array({p.x(), p.y()}); }
+
+Json json_document(const char* command, const Scenario& scenario) {
+  Json j;
+  j["tptdg"] = std::string(version());
+  j["command"] = command;
+  Json& inputs = j["inputs"];
+  inputs["source"] = scenario.source;
+  inputs["target"] = scenario.target ? target_inputs(*scenario.target) : Json(nullptr);
+  inputs["pursuer"] = player_inputs(scenario.pursuer);
+  inputs["evader"] = player_inputs(scenario.evader);
+  return j;
+}
+
+void write_json(std::ostream& out, const Json& document) {
+  write_value(out, document, 0);
+  out << "\n";
+}
+
+}  // namespace tptdg::cli
