@@ -57,12 +57,12 @@ int simulate_command(int argc, char** argv, std::ostream& out) {
     TextTable t;
     t.row("strategies", "pursuer " + pursuer->name() + ", evader " + evader->name());
     t.row("outcome", to_string(r.outcome));
-    t.row("final time", format_format_shortest(r.t_final) + " (time units)");
-    t.row("barrier crossing", r.t_switch ? "t = " + format_format_shortest(*r.t_switch) : "none");
+    t.row("final time", format_number(r.t_final) + " (time units)");
+    t.row("barrier crossing", r.t_switch ? "t = " + format_number(*r.t_switch) : "none");
     t.row("pursuer ends at", format_point(r.final_state.pursuer));
     t.row("evader ends at", format_point(r.final_state.evader));
-    t.row("capture radius", format_format_shortest(r.capture_radius) + " (length units)");
-    t.row("steps", std::to_string(r.trajectory.size() - 1) + " of dt = " + format_format_shortest(sc.simulation.dt));
+    t.row("capture radius", format_number(r.capture_radius) + " (length units)");
+    t.row("steps", std::to_string(r.trajectory.size() - 1) + " of dt = " + format_shortest(sc.simulation.dt));
     t.print(out);
   }
   return k_exit_ok;
