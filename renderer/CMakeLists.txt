@@ -2,7 +2,7 @@
 # PDF), the OSMesa canvas (headless 3-D), animation encoders (MP4, GIF, PNG frames); and, as a
 # static library of its own, the report generator tptdg::report (report.cmake).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
+pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo pangoft2)  # pangoft2: the fontconfig font map
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(TPTDG_LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil libswscale)
@@ -10,7 +10,7 @@ pkg_check_modules(TPTDG_GIF REQUIRED IMPORTED_TARGET GLOBAL libgif)
 
 add_library(tptdg_render SHARED
   # files that appear complete or not at all; raster images
-  atomic_output.cpp image.cpp
+  atomic_output.cpp image.cpp image_compare.cpp
   # 2-D: scene, styles, layout, Cairo canvas (all text through Pango)
   scene.cpp style.cpp figure.cpp cairo_canvas.cpp detail/text_engine.cpp
   # 3-D: OSMesa canvas

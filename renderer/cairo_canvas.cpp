@@ -309,7 +309,7 @@ class Painter {
   }
 
   void text(const TextBlock& b) {
-    detail::TextSpec spec{b.markup, style_.page.font_family, b.size_pt, b.wrap_width_pt,
+    detail::TextSpec spec{b.markup, &style_.page.fonts, b.size_pt, b.wrap_width_pt,
                           b.centered ? PANGO_ALIGN_CENTER : PANGO_ALIGN_LEFT};
     const detail::LayoutPtr layout = detail::make_layout(spec);
     const detail::TextExtent e = detail::extent_of(layout.get());

@@ -37,9 +37,13 @@ class Texts {
     const Key key{markup, size_pt, wrap_width_pt, centered};
     auto it = cache_.find(key);
     if (it == cache_.end()) {
-      TextSpec spec{markup, style_.page.font_family, size_pt, wrap_width_pt,
+      TextSpec spec{markup, &style_.page.fonts, size_pt, wrap_width_pt,
                     centered ? PANGO_ALIGN_CENTER : PANGO_ALIGN_LEFT};
-      it = cache_.emplace(key, detail::measure(spec)).first;
+      try {
+        it = cache_.emplace(key, detail::measure(spec)).first;
+      } catch (const Error& e) {
+        throw Error(what + ": " + e.what());  // say which text of the figure
+      }
     }
     TextBlock b;
     b.markup = markup;

@@ -136,43 +136,67 @@ class Reader {
   YamlMap& map_;
 };
 
-bool fontconfig_has_family(const std::string& family) {
-  FcPattern* pattern = FcPatternCreate();
-  FcPatternAddString(pattern, FC_FAMILY, reinterpret_cast<const FcChar8*>(family.c_str()));
-  FcObjectSet* objects = FcObjectSetBuild(FC_FAMILY, nullptr);
-  FcFontSet* fonts = FcFontList(nullptr, pattern, objects);
-  const bool found = fonts != nullptr && fonts->nfont > 0;
-  if (fonts) FcFontSetDestroy(fonts);
-  FcObjectSetDestroy(objects);
+// The family names fontconfig reads from a font file (a file may give several, e.g. "DejaVu
+// Sans" and "DejaVu Sans Condensed"); empty if fontconfig cannot read it as a font.
+std::vector<std::string> families_in_file(const std::string& file) {
+  int count = 0;
+  FcPattern* pattern = FcFreeTypeQuery(reinterpret_cast<const FcChar8*>(file.c_str()), 0, nullptr, &count);
+  std::vector<std::string> families;
+  if (pattern == nullptr) return families;
+  FcChar8* family = nullptr;
+  for (int i = 0; FcPatternGetString(pattern, FC_FAMILY, i, &family) == FcResultMatch; ++i) {
+    families.emplace_back(reinterpret_cast<const char*>(family));
+  }
   FcPatternDestroy(pattern);
-  return found;
+  return families;
 }
 
-std::string read_font_family(YamlMap& page, std::string fallback) {
-  const YAML::Node n = page.node("font_family");
-  if (!n) return fallback;
-  std::vector<std::string> families;
-  if (n.IsScalar()) {
-    families.push_back(n.Scalar());
-  } else if (n.IsSequence()) {
-    for (const auto& item : n) {
-      if (!item.IsScalar()) page.fail("font_family", "expected a list of family names");
-      families.push_back(item.Scalar());
+// page.fonts: a list of {family, package, dir, files}, the text family first, then the fallbacks
+// for the characters it lacks. Every file must be installed and hold its entry's family: these
+// are the only fonts the texts are set from, so the output does not depend on what else the
+// machine has (see FontSet).
+FontSet read_fonts(YamlMap& page, const std::string& source) {
+  const YAML::Node n = page.node("fonts");
+  if (!n) page.fail("fonts", "missing; list the font files, text family first (see templates/styles/paper.yaml)");
+  if (!n.IsSequence() || n.size() == 0) {
+    page.fail("fonts", "expected a list of {family, package, dir, files}, text family first");
+  }
+  FontSet fonts;
+  const std::string path = page.path().empty() ? "fonts" : page.path() + ".fonts";
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    YamlMap entry(n[i], source, path + "[" + std::to_string(i) + "]");
+    const std::string family = entry.string("family");
+    const std::string package = entry.string("package");
+    fs::path dir = entry.string("dir");
+    if (dir.is_relative()) dir = fs::path(source).parent_path() / dir;  // next to the style file
+    const YAML::Node files = entry.node("files");
+    if (!files || !files.IsSequence() || files.size() == 0) {
+      entry.fail("files", "expected a list of font file names in dir, one per face");
+    }
+    for (const auto& item : files) {
+      const std::string where = entry.where(item) + ": " + entry.path() + ".files: ";
+      if (!item.IsScalar()) throw Error(where + "expected a font file name");
+      const std::string file = (dir / item.Scalar()).lexically_normal().string();
+      std::error_code ec;
+      if (!fs::is_regular_file(file, ec)) {
+        throw Error(where + file + " is not installed; install the Debian package " + package +
+                    " (scripts/install-deps.sh does) or name another font");
+      }
+      const std::vector<std::string> in_file = families_in_file(file);
+      if (in_file.empty()) throw Error(where + file + " is not a font file fontconfig can read");
+      if (std::find(in_file.begin(), in_file.end(), family) == in_file.end()) {
+        throw Error(where + file + " is a font of family '" + in_file.front() + "', not '" + family + "'");
+      }
+      if (std::find(fonts.files.begin(), fonts.files.end(), file) == fonts.files.end()) {
+        fonts.files.push_back(file);
+      }
+    }
+    entry.finish();
+    if (std::find(fonts.families.begin(), fonts.families.end(), family) == fonts.families.end()) {
+      fonts.families.push_back(family);
     }
   }
-  if (families.empty()) {
-    page.fail("font_family", "expected a family name or a list of them, first choice first");
-  }
-  // Ask for each family by its exact name: fontconfig would otherwise substitute silently
-  // (here "serif" and unknown names resolve to DejaVu).
-  for (const auto& family : families) {
-    if (fontconfig_has_family(family)) return family;
-  }
-  std::string list;
-  for (const auto& f : families) list += (list.empty() ? "" : ", ") + f;
-  page.fail("font_family", "fontconfig has none of the families " + list +
-                               "; install one (see scripts/install-deps.sh) or list another "
-                               "(fc-list : family)");
+  return fonts;
 }
 
 Look read_look(YamlMap& map) {
@@ -216,9 +240,9 @@ FigureSize read_size(YamlMap& map) {
   return size;
 }
 
-void read_page(YamlMap& map, PageStyle& page) {
+void read_page(YamlMap& map, const std::string& source, PageStyle& page) {
   Reader r(map);
-  page.font_family = read_font_family(map, page.font_family);
+  page.fonts = read_fonts(map, source);
   page.font_size_pt = r.length("font_size", page.font_size_pt, 1.0);
   page.tick_font_size_pt = r.length("tick_font_size", page.tick_font_size_pt, 1.0);
   page.legend_font_size_pt = r.length("legend_font_size", page.legend_font_size_pt, 1.0);
@@ -278,7 +302,7 @@ Style read_style(const YAML::Node& root, const std::string& source,
   (void)top.optional_string("description");
 
   YamlMap page = top.map("page");
-  read_page(page, style.page);
+  read_page(page, source, style.page);
   if (auto axes = top.optional_map("axes")) read_axes(*axes, style.axes);
   if (auto legend = top.optional_map("legend")) read_legend(*legend, style.legend);
 

@@ -33,6 +33,7 @@ tptdg_add_test(scene tptdg::render)
 tptdg_add_test(style tptdg::render)
 tptdg_add_test(figure tptdg::render)
 tptdg_add_test(cairo_canvas tptdg::render)
+tptdg_add_test(image tptdg::render)
 tptdg_add_test(gl_canvas tptdg::render)
 tptdg_add_test(frame_sink tptdg::render PkgConfig::TPTDG_LIBAV PkgConfig::TPTDG_GIF)
 add_executable(tptdg_animation_driver animation_driver.cpp)
@@ -47,7 +48,8 @@ tptdg_add_test(report tptdg::report PkgConfig::REPORT_TEST_CAIRO)
 
 # Figures, animations, 3-D views and reports of games; the command line.
 tptdg_add_test(figures tptdg_figures)
-tptdg_add_cli_test(cli nlohmann_json::nlohmann_json)
+pkg_check_modules(CLI_TEST_FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)  # test_cli checks its font fixture
+tptdg_add_cli_test(cli nlohmann_json::nlohmann_json PkgConfig::CLI_TEST_FONTCONFIG)
 tptdg_add_cli_test(animate tptdg_figures)
 tptdg_add_cli_test(views3d tptdg_figures)
 tptdg_add_cli_test(report_command tptdg_figures nlohmann_json::nlohmann_json)

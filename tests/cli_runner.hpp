@@ -5,7 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "test_support.hpp"
@@ -22,8 +24,10 @@ struct CliResult {
   }
 };
 
-/// Runs TPTDG_CLI with `args` (no shell), in `directory` if given.
-inline CliResult run_cli(const std::vector<std::string>& args, const std::string& directory = "") {
+/// Runs TPTDG_CLI with `args` (no shell), in `directory` if given, with `env` added to the
+/// environment.
+inline CliResult run_cli(const std::vector<std::string>& args, const std::string& directory = "",
+                         const std::vector<std::pair<std::string, std::string>>& env = {}) {
   char out_path[] = "/tmp/tptdg-cli-out-XXXXXX";
   char err_path[] = "/tmp/tptdg-cli-err-XXXXXX";
   const int out_fd = mkstemp(out_path), err_fd = mkstemp(err_path);
@@ -32,6 +36,7 @@ inline CliResult run_cli(const std::vector<std::string>& args, const std::string
     dup2(out_fd, STDOUT_FILENO);
     dup2(err_fd, STDERR_FILENO);
     if (!directory.empty() && chdir(directory.c_str()) != 0) _exit(126);
+    for (const auto& [name, value] : env) setenv(name.c_str(), value.c_str(), 1);
     std::vector<char*> argv{const_cast<char*>(TPTDG_CLI)};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <fontconfig/fontconfig.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -33,9 +34,86 @@ void check_bad_input(const std::vector<std::string>& args, const std::string& me
   CHECK(r.err.find(message) != std::string::npos);
 }
 
+// A fontconfig file for a child process: the system configuration plus a directory with a copy
+// of DejaVu Math TeX Gyre (installed, named by no style) and an alias that makes it TeX Gyre
+// Termes' first fallback, as another installed font package would. Returns its path.
+std::string fallback_fixture(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir / "fonts");
+  fs::copy_file("/usr/share/fonts/truetype/dejavu/DejaVuMathTeXGyre.ttf", dir / "fonts" / "Fixture.ttf",
+                fs::copy_options::overwrite_existing);
+  const std::string conf = (dir / "fonts.conf").string();
+  std::ofstream(conf) << "<?xml version=\"1.0\"?>\n<!DOCTYPE fontconfig SYSTEM \"urn:fontconfig:fonts.dtd\">\n"
+                      << "<fontconfig>\n  <include ignore_missing=\"yes\">/etc/fonts/fonts.conf</include>\n"
+                      << "  <dir>" << (dir / "fonts").string() << "</dir>\n"
+                      << "  <cachedir>" << (dir / "cache").string() << "</cachedir>\n"
+                      << "  <alias binding=\"strong\"><family>TeX Gyre Termes</family>"
+                      << "<accept><family>DejaVu Math TeX Gyre</family></accept></alias>\n</fontconfig>\n";
+  return conf;
+}
+
+// The family fontconfig, configured by `conf`, gives TeX Gyre Termes text for `character`.
+std::string system_fallback_family(const std::string& conf, FcChar32 character) {
+  FcConfig* config = FcConfigCreate();
+  REQUIRE(FcConfigParseAndLoad(config, reinterpret_cast<const FcChar8*>(conf.c_str()), FcTrue));
+  REQUIRE(FcConfigBuildFonts(config));
+  FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>("TeX Gyre Termes"));
+  FcCharSet* charset = FcCharSetCreate();
+  FcCharSetAddChar(charset, character);
+  FcPatternAddCharSet(pattern, FC_CHARSET, charset);
+  FcConfigSubstitute(config, pattern, FcMatchPattern);
+  FcDefaultSubstitute(pattern);
+  FcResult result = FcResultNoMatch;
+  FcPattern* match = FcFontMatch(config, pattern, &result);
+  FcChar8* family = nullptr;
+  std::string out;
+  if (match != nullptr && FcPatternGetString(match, FC_FAMILY, 0, &family) == FcResultMatch) {
+    out = reinterpret_cast<const char*>(family);
+  }
+  if (match != nullptr) FcPatternDestroy(match);
+  FcCharSetDestroy(charset);
+  FcPatternDestroy(pattern);
+  FcConfigDestroy(config);
+  return out;
+}
+
 }  // namespace
 
 TEST_SUITE("cli") {
+  TEST_CASE("paper: byte-identical figures with another font installed that would win the fallback") {
+    namespace fs = std::filesystem;
+    const fs::path dir = scratch_dir("cli", "hermetic_fonts");
+    const std::string conf = fallback_fixture(dir / "fixture");
+    // The fixture works: the system configuration it makes takes U+2208 (the caption's "in") for
+    // TeX Gyre Termes text from the added font, which the renderer used to show.
+    CHECK(system_fallback_family(conf, 0x2208) == "DejaVu Math TeX Gyre");
+    const CliResult plain = run_cli({"paper", "-o", (dir / "plain").string()});
+    REQUIRE(plain.status == 0);
+    const CliResult fixture = run_cli({"paper", "-o", (dir / "fixture_out").string()}, "", {{"FONTCONFIG_FILE", conf}});
+    INFO(fixture.err);
+    REQUIRE(fixture.status == 0);
+    int compared = 0;
+    for (const auto& entry : fs::directory_iterator(dir / "plain")) {
+      if (entry.path().filename().string().front() == '.') continue;  // the build stamps
+      CAPTURE(entry.path().filename().string());
+      CHECK(read_file(dir / "fixture_out" / entry.path().filename()) == read_file(entry.path()));
+      ++compared;
+    }
+    CHECK(compared == 18);  // six figures, PNG, SVG and PDF
+  }
+
+  TEST_CASE("build: a caption character in none of the style's fonts, exit 2, nothing written") {
+    namespace fs = std::filesystem;
+    const fs::path dir = scratch_dir("cli", "missing_glyph");
+    fs::copy_file(k_examples + "circle.yaml", dir / "circle.yaml");
+    const std::string manifest = (dir / "m.yaml").string();
+    std::ofstream(manifest) << "output_dir: out\nstyle: paper\nfigures:\n"
+                               "  - {name: a, scenario: circle.yaml, caption: \"Fig. 1. \u4E2D\", outputs: [a.png, a.svg]}\n";
+    check_bad_input({"build", manifest}, "caption: U+4E2D '\u4E2D' is in none of the style's fonts");
+    CHECK(!fs::exists(dir / "out" / "a.png"));
+    CHECK(!fs::exists(dir / "out" / "a.svg"));
+  }
+
   TEST_CASE("solve --format json: the keys other tools parse, with the paper's values") {
     const CliResult r = run_cli({"solve", k_examples + "paper-capture.yaml", "--format", "json"});
     REQUIRE(r.status == 0);
@@ -210,6 +288,9 @@ TEST_SUITE("cli") {
                     "font_sise");
     check_bad_input({"render", scenario, "-o", png, "--style", edited("colour.yaml", "stroke: \"#d00000\"", "stroke: redish")},
                     "redish");
+    check_bad_input({"render", scenario, "-o", png, "--style",
+                     edited("font.yaml", "STIXGeneral-Bold.otf", "STIXGeneral-Heavy.otf")},
+                    "stix/STIXGeneral-Heavy.otf is not installed; install the Debian package fonts-stix");
     check_bad_input({"paper", "-o", (dir / "p").string(), "--formats", "png,gif"}, "unknown format 'gif'");
     check_bad_input({"paper"}, "no output directory");
     const std::string manifest = (dir / "m.yaml").string();

@@ -457,4 +457,27 @@ TEST_SUITE("figure") {
     f.panels[0].scene.add_text({Vec2(0, 0), "a & b"});
     CHECK_THROWS_WITH_AS(layout_figure(f, s), doctest::Contains("&amp;"), Error);
   }
+
+  TEST_CASE("layout_figure: a character in none of the style's fonts is an error naming it and the text") {
+    const Style s = samples::style("paper");
+    Figure f = samples::one_panel(s);
+    f.caption = "Fig. 1. x \u2208 \u211B<sub>c</sub> (the fallback has these)";
+    CHECK_NOTHROW(layout_figure(f, s));
+    for (const auto& [text, code] : std::vector<std::pair<std::string, std::string>>{
+             {"Fig. 1. capture \u4E2D here", "U+4E2D '\u4E2D'"}, {"smile \U0001F600", "U+1F600 '\U0001F600'"}}) {
+      CAPTURE(text);
+      f.caption = text;
+      const std::string message =
+          "caption: " + code + " is in none of the style's fonts (TeX Gyre Termes, STIXGeneral), in the text \"" + text + "\"";
+      CHECK_THROWS_WITH_AS(layout_figure(f, s), doctest::Contains(message.c_str()), Error);
+    }
+    // Without the fallback, TeX Gyre Termes alone has no U+2208: no other installed font fills in.
+    Style termes_only = s;
+    termes_only.page.fonts.families = {"TeX Gyre Termes"};
+    std::erase_if(termes_only.page.fonts.files, [](const std::string& file) { return file.find("STIX") != std::string::npos; });
+    REQUIRE(termes_only.page.fonts.files.size() == 4);
+    f = samples::one_panel(termes_only);
+    f.panels[0].x_label = "<i>x</i> \u2208 <i>X</i>";
+    CHECK_THROWS_WITH_AS(layout_figure(f, termes_only), doctest::Contains("x label: U+2208"), Error);
+  }
 }

@@ -12,6 +12,7 @@
 #include "tptdg/error.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
 #include "tptdg/render/image.hpp"
+#include "tptdg/render/image_compare.hpp"
 
 using namespace tptdg;
 using namespace tptdg::figures;
@@ -33,24 +34,30 @@ bool has_marker_at(const render::Scene& scene, const render::Look& look, const V
   return false;
 }
 
-// Per-pixel comparison with a tolerance; writes |a - b| (amplified) as an image when they differ.
-int differing_pixels(const render::Image& a, const render::Image& b, int tolerance, const fs::path& diff_path) {
-  REQUIRE(a.width == b.width);
-  REQUIRE(a.height == b.height);
-  render::Image diff(a.width, a.height, 0xFFFFFFFFu);
-  int count = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    int worst = 0;
-    for (int shift = 0; shift < 24; shift += 8) {
-      worst = std::max(worst, std::abs(int((a.pixels[i] >> shift) & 0xFF) - int((b.pixels[i] >> shift) & 0xFF)));
+// The golden figures are compared as `build --check` compares them; a difference writes the
+// fresh image with the differing tiles tinted red.
+void check_against_golden(const render::Image& fresh, const render::Image& golden, const fs::path& diff_path) {
+  REQUIRE(fresh.width == golden.width);
+  REQUIRE(fresh.height == golden.height);
+  const render::ImageDifference d = render::compare_images(fresh, golden, BuildOptions{}.png_channel_tolerance);
+  if (!d.same()) {
+    render::Image diff = fresh;
+    for (const auto& t : d.tiles) {
+      for (int y = t.y; y < std::min(diff.height, t.y + d.tile); ++y) {
+        for (int x = t.x; x < std::min(diff.width, t.x + d.tile); ++x) diff.at(x, y) |= 0xFFFF0000u;
+      }
     }
-    if (worst > tolerance) {
-      ++count;
-      diff.pixels[i] = 0xFFFF0000u;
-    }
+    render::write_png(diff, diff_path.string());
   }
-  if (count > 0) render::write_png(diff, diff_path.string());
-  return count;
+  INFO("difference image: " << diff_path.string());
+  CHECK_MESSAGE(d.same(), d.describe());
+}
+
+// Paints a w x h rectangle of `argb` with its top-left corner at (x, y) into a PNG file.
+void paint(const fs::path& png, int x, int y, int w, int h, std::uint32_t argb) {
+  render::Image image = render::read_png(png.string());
+  for (int j = y; j < y + h; ++j) for (int i = x; i < x + w; ++i) image.at(i, j) = argb;
+  render::write_png(image, png.string());
 }
 
 }  // namespace
@@ -87,7 +94,7 @@ TEST_SUITE("figures") {
     CHECK_THROWS_WITH_AS(parse_layers("target,bariers"), doctest::Contains("unknown figure layer 'bariers'"), Error);
   }
 
-  TEST_CASE("paper figures: match the committed golden images within a tolerance") {
+  TEST_CASE("paper figures: match the committed golden images, tile by tile") {
     // figures/ holds the committed renders; a failing comparison writes the difference image.
     const fs::path out = scratch("golden");
     BuildOptions o;
@@ -98,10 +105,7 @@ TEST_SUITE("figures") {
       CAPTURE(name);
       const render::Image fresh = render::read_png((out / (std::string(name) + ".png")).string());
       const render::Image golden = render::read_png((k_source / "figures" / (std::string(name) + ".png")).string());
-      const fs::path diff = out / (std::string(name) + ".diff.png");
-      const int n = differing_pixels(fresh, golden, 16, diff);
-      INFO("difference image: " << diff.string());
-      CHECK(n <= static_cast<int>(1e-3 * static_cast<double>(fresh.pixels.size())));
+      check_against_golden(fresh, golden, out / (std::string(name) + ".diff.png"));
     }
   }
 
@@ -191,6 +195,60 @@ TEST_SUITE("figures") {
     render::write_png(png, (dir / "fig1b.png").string());
     o.check = true;
     CHECK(build_figures(two, o).stale == 0);
+  }
+
+  TEST_CASE("build_figures: --check fails on a 40x40 red square anywhere on fig2, naming where") {
+    const fs::path dir = scratch("check_square");
+    BuildOptions o;
+    o.output_dir = dir.string();
+    std::vector<FigureJob> fig2;
+    for (const auto& job : paper_figure_jobs("paper", {"png"})) {
+      if (job.name == "fig2") fig2.push_back(job);
+    }
+    REQUIRE(fig2.size() == 1);
+    build_figures(fig2, o);
+    const fs::path png = dir / "fig2.png";
+    const std::string built = read_file(png);
+    const render::Image image = render::read_png(png.string());
+    // 40 px is under 0.1% of this figure's pixels, which the old whole-image budget let through.
+    REQUIRE(40.0 * 40.0 < 1e-3 * static_cast<double>(image.pixels.size()));
+    o.check = true;
+    // Near the middle and in the bottom-right corner (a partial tile).
+    for (const auto& [x, y] : {std::pair{image.width / 2 + 3, image.height / 3 + 5}, std::pair{image.width - 40, image.height - 40}}) {
+      CAPTURE(x);
+      CAPTURE(y);
+      std::ofstream(png, std::ios::binary) << built;
+      paint(png, x, y, 40, 40, 0xFFFF0000u);
+      const BuildReport r = build_figures(fig2, o);
+      CHECK(r.stale == 1);
+      REQUIRE(r.lines.size() == 1);
+      INFO(r.lines[0]);
+      const int x0 = x / 16 * 16, y0 = y / 16 * 16;
+      const int x1 = std::min(image.width, (x + 39) / 16 * 16 + 16) - 1, y1 = std::min(image.height, (y + 39) / 16 * 16 + 16) - 1;
+      const int tiles = ((x + 39) / 16 - x / 16 + 1) * ((y + 39) / 16 - y / 16 + 1);
+      CHECK(r.lines[0].find("stale: fig2 (fig2.png: " + std::to_string(tiles) + " of ") != std::string::npos);
+      CHECK(r.lines[0].find(" 16x16 px tiles differ, in x " + std::to_string(x0) + "-" + std::to_string(x1) + ", y " +
+                            std::to_string(y0) + "-" + std::to_string(y1) + " px") != std::string::npos);
+    }
+    // One pixel changed by 255 in one channel is stale too.
+    std::ofstream(png, std::ios::binary) << built;
+    paint(png, 7, image.height - 1, 1, 1, render::read_png(png.string()).at(7, image.height - 1) ^ 0x000000FFu);
+    CHECK(build_figures(fig2, o).stale == 1);
+    // Noise within the tolerance on a third of the pixels (as anti-aliasing on another machine
+    // would give) passes.
+    render::Image noisy = image;
+    std::uint32_t seed = 12345;
+    for (auto& p : noisy.pixels) {
+      seed = seed * 1664525u + 1013904223u;
+      if (seed % 3 != 0) continue;
+      const int shift = 8 * static_cast<int>((seed >> 8) % 3);
+      const int v = static_cast<int>((p >> shift) & 0xFFu), step = 1 + static_cast<int>((seed >> 12) % o.png_channel_tolerance);
+      const int moved = v + step <= 255 ? v + step : v - step;
+      p = (p & ~(0xFFu << shift)) | (static_cast<std::uint32_t>(moved) << shift);
+    }
+    render::write_png(noisy, png.string());
+    CHECK(read_file(png) != built);
+    CHECK(build_figures(fig2, o).stale == 0);
   }
 
   TEST_CASE("load_manifest: the paper manifest gives the paper command's figures") {

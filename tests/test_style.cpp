@@ -92,7 +92,7 @@ TEST_SUITE("style") {
 
   TEST_CASE("load_style: paper is an IEEE column with a Times-like font") {
     const Style s = samples::style("paper");
-    CHECK(s.page.font_family == "TeX Gyre Termes");
+    CHECK(s.page.fonts.families == std::vector<std::string>{"TeX Gyre Termes", "STIXGeneral"});
     CHECK(s.page.font_size_pt == 8.0);
     CHECK(s.page.tick_font_size_pt == 7.0);
     CHECK(s.size("subfigure").width_pt == doctest::Approx(4.25 / 2.54 * 72.0));
@@ -169,8 +169,12 @@ TEST_SUITE("style") {
          "bad marker 'star'"},
         {"  title_position: below", "  title_position: left", "title_position",
          "unknown value 'left'"},
-        {"font_family: [TeX Gyre Termes, STIX Two Text, STIXGeneral, DejaVu Serif]",
-         "font_family: [No Such Font]", "font_family", "fontconfig has none of the families"},
+        {"files: [texgyretermes-regular.otf", "files: [texgyretermes-regulr.otf", "texgyretermes-regulr.otf",
+         "tex-gyre/texgyretermes-regulr.otf is not installed; install the Debian package fonts-texgyre"},
+        {"family: STIXGeneral", "family: STIX Two Math", "STIXGeneral-Regular.otf",
+         "STIXGeneral-Regular.otf is a font of family 'STIXGeneral', not 'STIX Two Math'"},
+        {"      package: fonts-stix\n", "", "family: STIXGeneral", "page.fonts[1]: missing key 'package'"},
+        {"  fonts:\n", "  fonts: []\n  fnots:\n", "fonts: []", "expected a list of {family, package, dir, files}"},
         {"dominance:     {stroke: none, fill: black, fill_alpha: 0.12}",
          "dominance:     {stroke: none, fill: black, fill_alpha: 1.5}", "dominance",
          "fill_alpha: must be between 0 and 1"},
@@ -207,11 +211,32 @@ TEST_SUITE("style") {
     CHECK(message.rfind(path + ":", 0) == 0);
   }
 
-  TEST_CASE("load_style: font families fall back in order") {
-    const std::string path = edited_copy(
-        "paper", "font_family: [TeX Gyre Termes, STIX Two Text, STIXGeneral, DejaVu Serif]",
-        "font_family: [No Such Font, STIX Two Text, DejaVu Serif]");
-    CHECK(load_style(path, samples::k_roles).page.font_family == "DejaVu Serif");
+  TEST_CASE("load_style: the fonts are the style's files only, text family first, in every style") {
+    for (const char* name : {"paper", "slides", "web"}) {
+      CAPTURE(name);
+      const FontSet fonts = samples::style(name).page.fonts;
+      CHECK(fonts.families.size() >= 2);  // a text family and a fallback for symbols and math
+      CHECK(fonts.families.back() == "STIXGeneral");
+      CHECK(fonts.files.size() == 4 * fonts.families.size());  // regular, italic, bold, bold italic
+      for (const auto& file : fonts.files) CHECK(fs::is_regular_file(file));
+    }
+    CHECK(samples::style("slides").page.fonts.families ==
+          std::vector<std::string>{"TeX Gyre Heros", "DejaVu Sans", "STIXGeneral"});
+    // dir is relative to the style file: a font shipped next to a copied style.
+    const fs::path dir = fs::path(TPTDG_BINARY_DIR) / "test_style" / "own_fonts";
+    fs::create_directories(dir);
+    fs::copy_file("/usr/share/fonts/truetype/dejavu/DejaVuSerif.ttf", dir / "DejaVuSerif.ttf",
+                  fs::copy_options::overwrite_existing);
+    std::string text = read_text(k_styles + "web.yaml");
+    const std::size_t from = text.find("  fonts:\n"), to = text.find("  font_size:");
+    REQUIRE(from != std::string::npos);
+    REQUIRE(to != std::string::npos);
+    text.replace(from, to - from, "  fonts: [{family: DejaVu Serif, package: mine, dir: own_fonts, files: [DejaVuSerif.ttf]}]\n");
+    const std::string path = (dir.parent_path() / "own.yaml").string();
+    std::ofstream(path) << text;
+    const FontSet own = load_style(path, samples::k_roles).page.fonts;
+    CHECK(own.families == std::vector<std::string>{"DejaVu Serif"});
+    CHECK(own.files == std::vector<std::string>{(dir / "DejaVuSerif.ttf").string()});
   }
 
   TEST_CASE("load_style: a missing file or bad YAML fails with a one-line message") {

@@ -1,31 +1,60 @@
 #include "detail/text_engine.hpp"
 
+#include <fontconfig/fontconfig.h>
 #include <glib-object.h>
+#include <pango/pangofc-fontmap.h>
 
+#include <cstdio>
+#include <map>
+#include <memory>
 #include <mutex>
+#include <optional>
+#include <vector>
 
 #include "tptdg/error.hpp"
 
 namespace tptdg::render::detail {
 namespace {
 
-// One font map and context per thread: Pango objects are not thread-safe (Pango keeps a
-// per-thread default font map for the same reason), so two threads never share one. Creating a
-// PangoFcFontMap starts fontconfig's process-wide initialisation on Pango's helper threads; that
-// happens once per thread and is cheap, so it is serialised as a precaution rather than relying
-// on every library version tolerating two first initialisations at once. Everything after
-// creation runs unlocked: the parallel tests render byte-identical output from two threads, and
-// a ThreadSanitizer run reports nothing in tptdg code (only inside the uninstrumented
+// One font map and context per thread and font set: Pango objects are not thread-safe (Pango
+// keeps a per-thread default font map for the same reason), so two threads never share one.
+// Creating a PangoFcFontMap starts fontconfig's process-wide initialisation on Pango's helper
+// threads; that happens once per thread and is cheap, so it is serialised as a precaution rather
+// than relying on every library version tolerating two first initialisations at once. Everything
+// after creation runs unlocked: the parallel tests render byte-identical output from two threads,
+// and a ThreadSanitizer run reports nothing in tptdg code (only inside the uninstrumented
 // glib/Pango/cairo libraries, whose futex and atomic synchronisation it cannot see).
 std::mutex g_font_map_creation;
 
+// A fontconfig configuration with the font set's files and nothing else: no system fonts, no
+// substitution rules (so no alias can pull in another font), no cache.
+FcConfig* private_config(const FontSet& fonts) {
+  FcConfig* config = FcConfigCreate();
+  if (config == nullptr || !FcConfigBuildFonts(config)) throw Error("fontconfig: cannot create a font configuration");
+  for (const std::string& file : fonts.files) {
+    if (!FcConfigAppFontAddFile(config, reinterpret_cast<const FcChar8*>(file.c_str()))) {
+      FcConfigDestroy(config);
+      throw Error(file + ": fontconfig cannot read this font file; name another in the style's page.fonts");
+    }
+  }
+  return config;
+}
+
 class ThreadContext {
  public:
-  ThreadContext() {
+  explicit ThreadContext(const FontSet& fonts) {
+    FcConfig* config = private_config(fonts);
     {
       std::lock_guard lock(g_font_map_creation);
       font_map_ = pango_cairo_font_map_new();
     }
+    if (!PANGO_IS_FC_FONT_MAP(font_map_)) {
+      FcConfigDestroy(config);
+      g_object_unref(font_map_);
+      throw Error("Pango's Cairo font map is not fontconfig-based here; tptdg needs the fontconfig backend");
+    }
+    pango_fc_font_map_set_config(PANGO_FC_FONT_MAP(font_map_), config);  // takes a reference
+    FcConfigDestroy(config);
     context_ = pango_font_map_create_context(font_map_);
     // Points as the layout unit, no hinting, unrounded glyph positions: text advances scale
     // linearly, so measurements made here hold at any output resolution and surface type.
@@ -52,9 +81,44 @@ class ThreadContext {
   PangoContext* context_ = nullptr;
 };
 
-ThreadContext& thread_context() {
-  thread_local ThreadContext context;
-  return context;
+PangoContext* thread_context(const FontSet& fonts) {
+  if (fonts.families.empty() || fonts.files.empty()) {
+    throw Error("the style names no fonts; list them under page.fonts (see templates/styles/paper.yaml)");
+  }
+  thread_local std::map<std::vector<std::string>, std::unique_ptr<ThreadContext>> contexts;
+  std::unique_ptr<ThreadContext>& context = contexts[fonts.files];
+  if (!context) context = std::make_unique<ThreadContext>(fonts);
+  return context->context();
+}
+
+std::string joined(const std::vector<std::string>& names, const char* separator) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : separator) + n;
+  return out;
+}
+
+// A glyph Pango could not find in any font of the set (it would draw a hex box) is an error.
+void check_glyphs(PangoLayout* layout, const FontSet& fonts) {
+  PangoLayoutIter* iter = pango_layout_get_iter(layout);
+  std::optional<PangoGlyph> missing;
+  do {
+    const PangoLayoutRun* run = pango_layout_iter_get_run_readonly(iter);
+    for (int i = 0; run != nullptr && i < run->glyphs->num_glyphs && !missing; ++i) {
+      const PangoGlyph g = run->glyphs->glyphs[i].glyph;
+      if ((g & PANGO_GLYPH_UNKNOWN_FLAG) != 0 && g != PANGO_GLYPH_EMPTY && g != PANGO_GLYPH_INVALID_INPUT) {
+        missing = g & ~PANGO_GLYPH_UNKNOWN_FLAG;
+      }
+    }
+  } while (!missing && pango_layout_iter_next_run(iter));
+  pango_layout_iter_free(iter);
+  if (!missing) return;
+  char code[16];
+  std::snprintf(code, sizeof code, "U+%04X", static_cast<unsigned>(*missing));
+  gchar utf8[8] = {};
+  g_unichar_to_utf8(static_cast<gunichar>(*missing), utf8);
+  throw Error(std::string(code) + " '" + utf8 + "' is in none of the style's fonts (" +
+              joined(fonts.families, ", ") + "), in the text \"" + pango_layout_get_text(layout) +
+              "\"; add a font that has it to the style's page.fonts, or change the text");
 }
 
 }  // namespace
@@ -90,9 +154,11 @@ std::string escape_markup(const std::string& text) {
 }
 
 LayoutPtr make_layout(const TextSpec& spec) {
-  LayoutPtr layout(pango_layout_new(thread_context().context()));
+  const FontSet& fonts = *spec.fonts;
+  LayoutPtr layout(pango_layout_new(thread_context(fonts)));
   PangoFontDescription* font = pango_font_description_new();
-  pango_font_description_set_family(font, spec.family.c_str());
+  // A family list: the fallbacks in the style's order, not fontconfig's.
+  pango_font_description_set_family(font, joined(fonts.families, ",").c_str());
   pango_font_description_set_absolute_size(font, spec.size_pt * PANGO_SCALE);
   pango_layout_set_font_description(layout.get(), font);
   pango_font_description_free(font);
@@ -102,6 +168,7 @@ LayoutPtr make_layout(const TextSpec& spec) {
   }
   pango_layout_set_alignment(layout.get(), spec.align);
   pango_layout_set_markup(layout.get(), spec.markup.c_str(), -1);
+  check_glyphs(layout.get(), fonts);
   return layout;
 }
 

@@ -2,7 +2,8 @@
 // Private: Pango text shaping and measurement shared by the figure layout and the Cairo canvas.
 // Layout and drawing use the same per-thread context (72 dpi, no hinting, no glyph-position
 // rounding), so a text measured during layout occupies exactly that box when drawn, at any
-// output scale and on any surface.
+// output scale and on any surface. Each style's font set has its own private fontconfig
+// configuration holding only its files, so no other installed font can change a glyph.
 
 #include <pango/pangocairo.h>
 
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "tptdg/render/scene.hpp"
+#include "tptdg/render/style.hpp"
 
 namespace tptdg::render::detail {
 
@@ -21,7 +23,7 @@ using LayoutPtr = std::unique_ptr<PangoLayout, GObjectDeleter>;
 /// How to set a text.
 struct TextSpec {
   std::string markup;
-  std::string family;
+  const FontSet* fonts = nullptr;  // the style's; must outlive the layout
   double size_pt = 8.0;
   double wrap_width_pt = 0.0;  // > 0 wraps at words (inside a word only if it is too long)
   PangoAlignment align = PANGO_ALIGN_LEFT;
@@ -44,7 +46,9 @@ void check_markup(const std::string& markup, const std::string& what);
 /// Escapes &, < and > so `text` shows literally inside markup.
 std::string escape_markup(const std::string& text);
 
-/// A PangoLayout for `spec` in this thread's text context (the markup must be valid).
+/// A PangoLayout for `spec` in this thread's context for its font set (the markup must be
+/// valid). Throws tptdg::Error naming the character (U+XXXX) and the text if a character is in
+/// none of the font set's files.
 LayoutPtr make_layout(const TextSpec& spec);
 
 /// The logical extent of a layout.

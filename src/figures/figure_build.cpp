@@ -19,6 +19,7 @@
 #include "tptdg/render/atomic_output.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
 #include "tptdg/render/image.hpp"
+#include "tptdg/render/image_compare.hpp"
 #include "tptdg/render/style.hpp"
 #include "tptdg/version.hpp"
 
@@ -64,21 +65,8 @@ bool same_png(const std::string& a_path, const std::string& b_path, const BuildO
           std::to_string(a.width) + "x" + std::to_string(a.height);
     return false;
   }
-  std::size_t differing = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    for (int shift = 0; shift < 32; shift += 8) {
-      const int ca = static_cast<int>((a.pixels[i] >> shift) & 0xFF), cb = static_cast<int>((b.pixels[i] >> shift) & 0xFF);
-      if (std::abs(ca - cb) > o.png_channel_tolerance) {
-        ++differing;
-        break;
-      }
-    }
-  }
-  if (static_cast<double>(differing) > o.png_pixel_fraction * static_cast<double>(a.pixels.size())) {
-    why = std::to_string(differing) + " pixels differ";
-    return false;
-  }
-  return true;
+  why = render::compare_images(a, b, o.png_channel_tolerance).describe();
+  return why.empty();
 }
 
 // Where two texts first differ, as "line N", so a stale SVG says where to look.
@@ -128,6 +116,8 @@ std::string job_fingerprint(const FigureJob& job) {
   ContentHash h;
   h.add(tool_fingerprint()).add(job.name).add(job.size).add(job.caption.value_or("\x01")).add(job.layers.to_string());
   h.add(read_file(render::style_path(job.style)));
+  // The font files too: a font package upgrade can move every text.
+  for (const auto& font : render::find_style(job.style, game_roles()).page.fonts.files) h.add(read_file(font));
   for (const auto& p : job.panels) h.add(scenario_key(p.scenario)).add(p.title);
   h.add(std::to_string(job.raster.width_px.value_or(0)) + "x" + std::to_string(job.raster.height_px.value_or(0)) +
         "@" + std::to_string(job.raster.dpi.value_or(0)));

@@ -16,10 +16,9 @@ struct BuildOptions {
   int shard_count = 1;
   bool check = false;            ///< render to a temporary place and compare instead of writing
   bool force = false;            ///< rebuild even when the fingerprint says unchanged
-  /// --check: a PNG differs when more than this share of its pixels differ by more than
-  /// png_channel_tolerance in some channel (anti-aliasing varies slightly across machines).
+  /// --check: a PNG differs when a pixel of it differs by more than this in some channel
+  /// (0-255: anti-aliasing noise); the differing 16x16 tiles are named (render::compare_images).
   int png_channel_tolerance = 16;
-  double png_pixel_fraction = 1e-3;
 };
 
 struct BuildReport {

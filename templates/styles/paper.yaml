@@ -6,7 +6,17 @@ name: paper
 description: IEEE two-column paper (Times-like 8 pt text, 7 pt ticks)
 
 page:
-  font_family: [TeX Gyre Termes, STIX Two Text, STIXGeneral, DejaVu Serif]
+  # The only fonts the texts are set from (no other installed font can change a glyph): the text
+  # family first, then the fallbacks for characters it lacks (∈, ℛ), in order.
+  fonts:
+    - family: TeX Gyre Termes
+      package: fonts-texgyre
+      dir: /usr/share/texmf/fonts/opentype/public/tex-gyre
+      files: [texgyretermes-regular.otf, texgyretermes-italic.otf, texgyretermes-bold.otf, texgyretermes-bolditalic.otf]
+    - family: STIXGeneral
+      package: fonts-stix
+      dir: /usr/share/fonts/opentype/stix
+      files: [STIXGeneral-Regular.otf, STIXGeneral-Italic.otf, STIXGeneral-Bold.otf, STIXGeneral-BoldItalic.otf]
   font_size: 8
   tick_font_size: 7
   legend_font_size: 7

@@ -4,7 +4,25 @@ name: slides
 description: 16:9 slides (1280x720 px at 96 dpi), large sans text, thick lines
 
 page:
-  font_family: [TeX Gyre Heros, DejaVu Sans]
+  # The only fonts the texts are set from (no other installed font can change a glyph): the text
+  # family first, then the fallbacks for characters it lacks (∈, ℛ), in order.
+  fonts:
+    - family: TeX Gyre Heros
+      package: fonts-texgyre
+      dir: /usr/share/texmf/fonts/opentype/public/tex-gyre
+      files: [texgyreheros-regular.otf, texgyreheros-italic.otf, texgyreheros-bold.otf, texgyreheros-bolditalic.otf]
+    - family: DejaVu Sans
+      package: fonts-dejavu-core
+      dir: /usr/share/fonts/truetype/dejavu
+      files: [DejaVuSans.ttf, DejaVuSans-Bold.ttf]
+    - family: DejaVu Sans
+      package: fonts-dejavu-extra
+      dir: /usr/share/fonts/truetype/dejavu
+      files: [DejaVuSans-Oblique.ttf, DejaVuSans-BoldOblique.ttf]
+    - family: STIXGeneral
+      package: fonts-stix
+      dir: /usr/share/fonts/opentype/stix
+      files: [STIXGeneral-Regular.otf, STIXGeneral-Italic.otf, STIXGeneral-Bold.otf, STIXGeneral-BoldItalic.otf]
   font_size: 20
   tick_font_size: 16
   legend_font_size: 16

@@ -4,7 +4,21 @@ name: web
 description: web pages, 800x500 px, screen-sized sans text
 
 page:
-  font_family: [DejaVu Sans]
+  # The only fonts the texts are set from (no other installed font can change a glyph): the text
+  # family first, then the fallbacks for characters it lacks (math), in order.
+  fonts:
+    - family: DejaVu Sans
+      package: fonts-dejavu-core
+      dir: /usr/share/fonts/truetype/dejavu
+      files: [DejaVuSans.ttf, DejaVuSans-Bold.ttf]
+    - family: DejaVu Sans
+      package: fonts-dejavu-extra
+      dir: /usr/share/fonts/truetype/dejavu
+      files: [DejaVuSans-Oblique.ttf, DejaVuSans-BoldOblique.ttf]
+    - family: STIXGeneral
+      package: fonts-stix
+      dir: /usr/share/fonts/opentype/stix
+      files: [STIXGeneral-Regular.otf, STIXGeneral-Italic.otf, STIXGeneral-Bold.otf, STIXGeneral-BoldItalic.otf]
   font_size: 14px
   tick_font_size: 12px
   legend_font_size: 13px

@@ -22,9 +22,18 @@ struct FigureSize {
 /// Where a panel's title ("(a) Optimal play") goes.
 enum class TitlePosition { above, below };
 
+/// The only font files a style's texts are set from (page.fonts), so that no other installed font
+/// can change a glyph: fontconfig's system configuration would take a character the text font
+/// lacks from whatever font the machine has. A character none of these files has is an error
+/// when the text is laid out (tptdg::Error naming it as U+XXXX), not a fallback or a box.
+struct FontSet {
+  std::vector<std::string> families;  ///< the text family first, then the fallbacks, in order
+  std::vector<std::string> files;     ///< every face of those families, as paths
+};
+
 /// Page-wide settings: fonts, colours, resolution, spacing. Lengths in points.
 struct PageStyle {
-  std::string font_family = "DejaVu Serif";  ///< first family of the file's list fontconfig has
+  FontSet fonts;                              ///< the text family, its fallbacks, their files
   double font_size_pt = 8.0;                  ///< axis labels and scene text
   double tick_font_size_pt = 7.0;             ///< tick labels
   double legend_font_size_pt = 7.0;           ///< legend labels
@@ -88,7 +97,7 @@ struct Style {
 
 /// Loads a style file. `roles` is the set of role names the caller draws with: the file must
 /// define exactly those. Unknown keys, unknown or missing roles, bad colours, bad lengths and
-/// font families fontconfig does not know throw tptdg::Error "FILE:LINE:COLUMN: ...".
+/// font files that are not installed (naming the Debian package) throw tptdg::Error "FILE:LINE:COLUMN: ...".
 Style load_style(const std::string& path, const std::vector<std::string>& roles);
 
 /// Like load_style() but from YAML text; `source` names it in messages.

@@ -1,0 +1,53 @@
+#include <doctest/doctest.h>
+
+#include "tptdg/error.hpp"
+#include "tptdg/render/image.hpp"
+#include "tptdg/render/image_compare.hpp"
+
+using namespace tptdg;
+using namespace tptdg::render;
+
+TEST_SUITE("image") {
+  TEST_CASE("compare_images: the same image, and noise within the tolerance, are the same") {
+    Image a(50, 37, 0xFF808080u);
+    for (int y = 0; y < a.height; ++y) for (int x = 0; x < a.width; ++x) a.at(x, y) = 0xFF000000u | static_cast<std::uint32_t>(x * 3 + y);
+    CHECK(compare_images(a, a, 0).same());
+    CHECK(compare_images(a, a, 0).describe().empty());
+    Image b = a;
+    for (int y = 0; y < b.height; ++y) for (int x = 0; x < b.width; ++x) b.at(x, y) += (x + y) % 2 == 0 ? 0x00101010u : 0u;
+    const ImageDifference d = compare_images(b, a, 16);
+    CHECK(d.same());
+    CHECK(d.max_channel_change == 16);
+    CHECK(d.tile_count == 4 * 3);  // 50x37 in 16 px tiles: partial tiles at the right and bottom
+    CHECK_FALSE(compare_images(b, a, 15).same());
+  }
+
+  TEST_CASE("compare_images: one pixel beyond the tolerance anywhere is a differing tile, named") {
+    const Image a(50, 37);
+    for (const auto& [x, y] : {std::pair{0, 0}, std::pair{49, 36}, std::pair{17, 31}}) {
+      CAPTURE(x);
+      CAPTURE(y);
+      Image b = a;
+      b.at(x, y) = 0xFFFFFF00u;  // blue 255 -> 0
+      const ImageDifference d = compare_images(b, a, 16);
+      REQUIRE(d.tiles.size() == 1);
+      CHECK(d.tiles[0].x == x / 16 * 16);
+      CHECK(d.tiles[0].y == y / 16 * 16);
+      CHECK(d.max_channel_change == 255);
+    }
+    Image b = a;
+    b.at(20, 3) = 0x00FFFFFFu;  // alpha alone counts
+    b.at(40, 20) = 0xFF000000u;
+    const ImageDifference d = compare_images(b, a, 16);
+    CHECK(d.describe() == "2 of 12 16x16 px tiles differ, in x 16-47, y 0-31 px (the first at x 16, y 0), by up to 255/255 in a channel");
+    const ImageDifference coarse = compare_images(b, a, 16, 64);
+    CHECK(coarse.tiles.size() == 1);
+    CHECK(coarse.tile_count == 1);
+  }
+
+  TEST_CASE("compare_images: bad input throws tptdg::Error") {
+    CHECK_THROWS_WITH_AS(compare_images(Image(2, 3), Image(3, 2), 0), doctest::Contains("different sizes: 2x3 and 3x2 px"), Error);
+    CHECK_THROWS_WITH_AS(compare_images(Image(2, 2), Image(2, 2), 256), doctest::Contains("not in 0-255"), Error);
+    CHECK_THROWS_WITH_AS(compare_images(Image(2, 2), Image(2, 2), 0, 0), doctest::Contains("tile side"), Error);
+  }
+}
