@@ -18,8 +18,8 @@ std::string ImageDifference::describe() const {
   }
   const std::string side = std::to_string(tile);
   return std::to_string(tiles.size()) + " of " + std::to_string(tile_count) + " " + side + "x" + side +
-         " px tiles differ, in x " + std::to_string(x0) + "-" + std::to_string(x1 + tile - 1) + ", y " +
-         std::to_string(y0) + "-" + std::to_string(y1 + tile - 1) + " px (the first at x " +
+         " px tiles differ, in x " + std::to_string(x0) + "-" + std::to_string(std::min(width, x1 + tile) - 1) +
+         ", y " + std::to_string(y0) + "-" + std::to_string(std::min(height, y1 + tile) - 1) + " px (the first at x " +
          std::to_string(tiles.front().x) + ", y " + std::to_string(tiles.front().y) + "), by up to " +
          std::to_string(max_channel_change) + "/255 in a channel";
 }
@@ -35,6 +35,8 @@ ImageDifference compare_images(const Image& fresh, const Image& reference, int c
   }
   if (tile < 1) throw Error("image comparison: tile side " + std::to_string(tile) + " is not >= 1 px");
   ImageDifference d;
+  d.width = fresh.width;
+  d.height = fresh.height;
   d.tile = tile;
   const int columns = (fresh.width + tile - 1) / tile, rows = (fresh.height + tile - 1) / tile;
   d.tile_count = columns * rows;

@@ -40,6 +40,8 @@ TEST_SUITE("image") {
     b.at(40, 20) = 0xFF000000u;
     const ImageDifference d = compare_images(b, a, 16);
     CHECK(d.describe() == "2 of 12 16x16 px tiles differ, in x 16-47, y 0-31 px (the first at x 16, y 0), by up to 255/255 in a channel");
+    b.at(49, 36) = 0xFF000000u;  // the partial corner tile: the box ends at the image's edge
+    CHECK(compare_images(b, a, 16).describe().find("in x 16-49, y 0-36 px") != std::string::npos);
     const ImageDifference coarse = compare_images(b, a, 16, 64);
     CHECK(coarse.tiles.size() == 1);
     CHECK(coarse.tile_count == 1);

@@ -13,8 +13,9 @@ namespace tptdg::render {
 
 /// Where two images of the same size differ.
 struct ImageDifference {
-  int tile = 16;  ///< side of the square tiles, pixels (the last row and column may be smaller)
-  int tile_count = 0;  ///< tiles in the image
+  int width = 0, height = 0;  ///< of the images, pixels
+  int tile = 16;              ///< side of the square tiles (the last row and column may be smaller)
+  int tile_count = 0;         ///< tiles in the image
   struct Tile {
     int x = 0, y = 0;  ///< top-left pixel
   };
