@@ -683,7 +683,7 @@ class Layouter {
         st.y_label = texts_.block(p.y_label, page.font_size_pt, where + " y label");
         if (style_.axes.rotate_y_label) st.y_label = rotate(*st.y_label);
       }
-      std::vector<LegendEntry> entries = p.scene.legend_entries();
+      std::vector<LegendEntry> entries = p.legend_rows ? *p.legend_rows : p.scene.legend_entries();
       if (figure_.shared_legend) {
         // One row per label over all panels, in the look it first appears with.
         for (LegendEntry& e : entries) {

@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <mstch/mstch.hpp>
 #include <mutex>
@@ -148,8 +150,15 @@ Fields page_fields(const ReportModel& model, const std::string& stylesheet) {
         f.number("width", 0).number("height", 0);
       } else {
         const PixelSize size = png_size(as_chars(figure.png), what);
+        if (!(std::isfinite(figure.pixel_ratio) && figure.pixel_ratio > 0.0)) {
+          throw Error(what + " has pixel_ratio " + std::to_string(figure.pixel_ratio) +
+                      "; use a number > 0 (image pixels per CSS pixel, 1 by default)");
+        }
+        const auto shown = [&](int px) {
+          return std::max(1, static_cast<int>(std::lround(px / figure.pixel_ratio)));
+        };
         f.markup("svg", "").markup("src", data_uri("image/png", as_chars(figure.png)));
-        f.number("width", size.width).number("height", size.height);
+        f.number("width", shown(size.width)).number("height", shown(size.height));
       }
       figures.push_back(std::move(f));
     }
@@ -233,8 +242,9 @@ ReportFigure svg_figure(std::string svg, std::string caption, std::string alt) {
   return ReportFigure{std::move(svg), {}, std::move(caption), std::move(alt)};
 }
 
-ReportFigure png_figure(std::vector<std::uint8_t> png, std::string caption, std::string alt) {
-  return ReportFigure{{}, std::move(png), std::move(caption), std::move(alt)};
+ReportFigure png_figure(std::vector<std::uint8_t> png, std::string caption, std::string alt,
+                        double pixel_ratio) {
+  return ReportFigure{{}, std::move(png), std::move(caption), std::move(alt), pixel_ratio};
 }
 
 ReportTemplates builtin_report_templates() {

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <thread>
@@ -13,9 +14,12 @@
 #include "cli_runner.hpp"
 #include "game_animation.hpp"
 #include "game_panel.hpp"
+#include "landscape.hpp"
 #include "paper_figures.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/render/cairo_canvas.hpp"
 #include "tptdg/render/image.hpp"
+#include "tptdg/render/legible_text.hpp"
 
 using namespace tptdg;
 namespace fs = std::filesystem;
@@ -140,23 +144,174 @@ TEST_SUITE("animate") {
       int n = 0;
       const render::Figure fig = animation.frame_figure(frame);  // must outlive the loop
       for (const auto& item : fig.panels.front().scene.items()) {
-        n += std::holds_alternative<render::MarkerShape>(item.shape) && item.options.legend == "Barrier crossed";
+        n += std::holds_alternative<render::MarkerShape>(item.shape) && item.look == style.role("crossing");
       }
       return n;
     };
     CHECK(crossing_markers(before) == 0);
     CHECK(crossing_markers(after) == 1);
     CHECK(crossing_markers(clock.frames - 1) == 1);
-    // And it is drawn: the crossing style's yellow appears in the picture only after it.
+    // And it is drawn: the crossing style's yellow appears in the plot only after it (the legend
+    // shows its row from the first frame on).
     const auto yellow = [&](int frame) {
       render::Image img;
       animation.draw(frame, img);
+      const auto [layout, size] = render::resolve_render(animation.frame_figure(frame), style, {640, 360, std::nullopt});
+      const render::Rect plot = layout.panels.front().plot;
       int n = 0;
-      for (const auto p : img.pixels) n += ((p >> 16) & 0xFF) > 230 && ((p >> 8) & 0xFF) > 180 && (p & 0xFF) < 60;
+      for (int y = static_cast<int>(plot.min.y() * size.px_per_pt); y < static_cast<int>(plot.max.y() * size.px_per_pt); ++y) {
+        for (int x = static_cast<int>(plot.min.x() * size.px_per_pt); x < static_cast<int>(plot.max.x() * size.px_per_pt); ++x) {
+          const auto p = img.at(x, y);
+          n += ((p >> 16) & 0xFF) > 230 && ((p >> 8) & 0xFF) > 180 && (p & 0xFF) < 60;
+        }
+      }
       return n;
     };
     CHECK(yellow(before) == 0);
     CHECK(yellow(after) > 20);
+  }
+
+  TEST_CASE("GameAnimation: the legend has the same rows on every frame") {
+    Scenario s = figures::paper_capture_scenario();
+    s.pursuer.strategy = "pure-pursuit";  // crosses the barrier: a row that only late frames draw
+    const auto play = std::make_shared<const figures::GamePlay>(figures::play(s));
+    REQUIRE(play->simulation.t_switch);
+    const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {8.0, std::nullopt, std::nullopt});
+    const render::Style style = render::find_style("slides", figures::game_roles());
+    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360);
+    // Each row as laid out: its label, and its samples' kinds and looks.
+    const auto rows = [&](int frame) {
+      const auto layout = render::resolve_render(animation.frame_figure(frame), style, {640, 360, std::nullopt}).first;
+      REQUIRE(layout.panels.front().legend);
+      std::vector<std::pair<std::string, std::vector<std::pair<render::SampleKind, render::Look>>>> out;
+      for (const auto& row : layout.panels.front().legend->rows) {
+        out.push_back({row.entry.label, {}});
+        for (const auto& sample : row.entry.samples) out.back().second.emplace_back(sample.kind, sample.look);
+      }
+      return out;
+    };
+    const auto first = rows(0);
+    for (int i = 1; i < clock.frames; ++i) {
+      CAPTURE(i);
+      CHECK(rows(i) == first);
+    }
+    // The first frame already shows the rows that appear later: the crossing, and each player
+    // as its trail and its marker (before a trail exists).
+    const auto find = [&](const std::string& label) {
+      return std::find_if(first.begin(), first.end(), [&](const auto& r) { return r.first == label; });
+    };
+    CHECK(find("Barrier crossed") != first.end());
+    REQUIRE(find("Pursuer") != first.end());
+    const auto& pursuer = find("Pursuer")->second;
+    CHECK(std::any_of(pursuer.begin(), pursuer.end(), [](const auto& k) { return k.first == render::SampleKind::line; }));
+    CHECK(std::any_of(pursuer.begin(), pursuer.end(), [](const auto& k) { return k.first == render::SampleKind::marker; }));
+  }
+
+  TEST_CASE("GameAnimation: every text of a 640x360 frame is at least k_min_text_px high") {
+    const auto play = std::make_shared<const figures::GamePlay>(figures::play(figures::paper_attack_scenario()));
+    const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {4.0, std::nullopt, std::nullopt});
+    for (const char* name : {"slides", "web", "paper"}) {
+      CAPTURE(name);
+      const render::Style style = render::find_style(name, figures::game_roles());
+      const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360);
+      const auto [layout, size] = render::resolve_render(animation.frame_figure(clock.frames - 1), style, {640, 360, std::nullopt});
+      CHECK(size.width_px == 640);
+      CHECK(size.height_px == 360);
+      std::vector<render::TextBlock> texts;
+      const auto& panel = layout.panels.front();
+      for (const auto& t : panel.x_ticks) texts.push_back(t.label);
+      for (const auto& t : panel.y_ticks) texts.push_back(t.label);
+      for (const auto& t : panel.scene_texts) texts.push_back(t);
+      REQUIRE(panel.legend);
+      for (const auto& r : panel.legend->rows) texts.push_back(r.label);
+      REQUIRE(layout.caption);
+      texts.push_back(*layout.caption);
+      REQUIRE(texts.size() > 10);
+      for (const auto& t : texts) {
+        CAPTURE(t.markup);
+        CHECK(t.size_pt * size.px_per_pt >= 12.0 - 1e-9);
+        CHECK(t.size_pt * size.px_per_pt >= render::k_min_text_px - 1e-9);
+      }
+    }
+  }
+
+  TEST_CASE("landscape_figure: every text of a 640x360 orbit frame is at least k_min_text_px high") {
+    const figures::GamePlay play = figures::play(figures::paper_capture_scenario());
+    const figures::LandscapeData data = figures::compute_landscape(play, figures::k_landscape_min_grid);
+    const render::Style style = render::find_style("slides", figures::game_roles());
+    figures::View3dOptions view = figures::landscape_view_defaults();
+    view.steady = true;  // as a turning camera frames it
+    const figures::Figure3d fig = figures::landscape_figure(data, style, view, 640, 360);
+    const auto [layout, size] = render::resolve_render(fig.figure, style, fig.output);
+    CHECK(size.width_px == 640);
+    std::vector<render::TextBlock> texts = layout.panels.front().scene_texts;
+    if (layout.panels.front().legend) {
+      for (const auto& r : layout.panels.front().legend->rows) texts.push_back(r.label);
+    }
+    if (layout.caption) texts.push_back(*layout.caption);
+    REQUIRE(texts.size() > 5);  // tick labels, axis titles, colour-bar labels
+    for (const auto& t : texts) {
+      CAPTURE(t.markup);
+      CHECK(t.size_pt * size.px_per_pt >= render::k_min_text_px - 1e-9);
+    }
+  }
+
+  TEST_CASE("GameAnimation: at gamma = 0.95 the frame is filled by the action, the Apollonius circle clipped") {
+    Scenario s = figures::paper_capture_scenario();
+    s.evader.speed = 0.95;
+    const auto play = std::make_shared<const figures::GamePlay>(figures::play(s));
+    const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {4.0, std::nullopt, std::nullopt});
+    const render::Style style = render::find_style("slides", figures::game_roles());
+    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360);
+    const render::Figure fig = animation.frame_figure(0);
+    const auto layout = render::resolve_render(fig, style, {640, 360, std::nullopt}).first;
+    const auto& panel = layout.panels.front();
+    // The action: both paths, the target and the barrier curve at the start, in page points.
+    render::Rect action;
+    for (const auto& loop : play->barrier.loops) {
+      for (const Vec2& p : loop) action.add(panel.to_page(p));
+    }
+    for (const auto& row : play->simulation.trajectory) {
+      action.add(panel.to_page(row.state.pursuer));
+      action.add(panel.to_page(row.state.evader));
+    }
+    for (const auto& curve : play->target->boundary()) {
+      for (const auto& r : curve->reference()) action.add(panel.to_page(r.point));
+    }
+    CHECK(panel.plot.contains(action, 1e-6));
+    const double fill = std::max(action.width() / panel.plot.width(), action.height() / panel.plot.height());
+    CHECK(fill > 0.6);
+    // The Apollonius circle at the start is far larger than the plot shows.
+    const ApolloniusCircle& circle = play->solution.apollonius;
+    const render::Rect circle_box = render::Rect::from_corners(
+        circle.center - Vec2(circle.radius, circle.radius), circle.center + Vec2(circle.radius, circle.radius));
+    CHECK_FALSE(panel.world.contains(circle_box));
+  }
+
+  TEST_CASE("GameAnimation: numbers in the frame's labels carry true minus signs") {
+    // The attack scenario starts at B = -0.305: a negative number in the status line.
+    const auto play = std::make_shared<const figures::GamePlay>(figures::play(figures::paper_attack_scenario()));
+    REQUIRE(play->solution.barrier < 0.0);
+    const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {4.0, std::nullopt, std::nullopt});
+    const render::Style style = render::find_style("slides", figures::game_roles());
+    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360);
+    const auto layout = render::resolve_render(animation.frame_figure(0), style, {640, 360, std::nullopt}).first;
+    std::vector<std::string> texts{layout.caption->markup};
+    for (const auto& t : layout.panels.front().scene_texts) texts.push_back(t.markup);
+    for (const auto& t : layout.panels.front().x_ticks) texts.push_back(t.label.markup);
+    for (const auto& t : layout.panels.front().y_ticks) texts.push_back(t.label.markup);
+    bool any_minus = false;
+    for (const auto& t : texts) {
+      CAPTURE(t);
+      CHECK(t.find('-') == std::string::npos);
+      any_minus |= t.find("\u2212") != std::string::npos;
+    }
+    CHECK(any_minus);
+    CHECK(layout.panels.front().scene_texts.front().markup.find("\u2212" "0.305") != std::string::npos);
+    // A report captions the video itself: its frames then carry no caption of their own.
+    const figures::GameAnimation uncaptioned(play, style, clock, figures::all_layers(), 640, 360, false);
+    CHECK(uncaptioned.frame_figure(0).caption.empty());
+    CHECK(!animation.frame_figure(0).caption.empty());
   }
 
   TEST_CASE("animate: an interrupted run leaves no output and says so") {

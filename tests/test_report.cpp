@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -217,7 +218,7 @@ TEST_SUITE("report") {
         for (const auto& row : table->rows) {
           INFO("row: " << row.label);
           CHECK(html.find("<th scope=\"row\">" + html_escape(row.label) +
-                          "</th><td class=\"num\">" + html_escape(row.value) +
+                          "</th><td class=\"value\">" + html_escape(row.value) +
                           "</td><td class=\"unit\">" + html_escape(row.unit) + "</td>") !=
                 std::string::npos);
         }
@@ -240,6 +241,34 @@ TEST_SUITE("report") {
     CHECK(html.find("<?xml") == std::string::npos);
     CHECK(html.find("Figure 6.") != std::string::npos);
     CHECK(html.find("Video 2.") != std::string::npos);
+  }
+
+  TEST_CASE("render_report_html: one caption per figure and video; a PNG shown at pixels / pixel_ratio") {
+    ReportModel model = two_section_model();
+    model.sections[0].figures[2].pixel_ratio = 2.0;  // 480 x 300 px
+    const std::string html = render_report_html(model, builtin_report_templates());
+    CHECK(count_of(html, "<figure") == 8);
+    CHECK(count_of(html, "<figcaption") == 8);
+    CHECK(count_of(html, "width=\"240\" height=\"150\"") == 1);
+    CHECK(count_of(html, "width=\"480\" height=\"300\"") == 1);  // the other section's, ratio 1
+    for (const double bad : {0.0, -1.0, std::nan("")}) {
+      model.sections[0].figures[2].pixel_ratio = bad;
+      CHECK(error_of([&] { render_report_html(model, builtin_report_templates()); }).find("pixel_ratio") !=
+            std::string::npos);
+    }
+  }
+
+  TEST_CASE("report.css: table cells left-aligned; the video's controls below its frame") {
+    const std::string css = builtin_report_templates().files.at("report.css");
+    // No cell is right-aligned or centred; the value and unit cells say left.
+    CHECK(css.find("text-align: right") == std::string::npos);
+    const std::string value_rule = css.substr(css.find("table.values .value {"));
+    CHECK(value_rule.substr(0, value_rule.find('}')).find("text-align: left") != std::string::npos);
+    // The player adds a strip under the frame for the controls (not in print, where none show).
+    const std::string player = css.substr(css.find(".player {"));
+    CHECK(player.substr(0, player.find('}')).find("padding-bottom: 3.25rem") != std::string::npos);
+    const std::string html = render_report_html(two_section_model(), builtin_report_templates());
+    CHECK(count_of(html, "<div class=\"player\" style=\"width: 320px; aspect-ratio: 320 / 240\">\n<video") == 2);
   }
 
   TEST_CASE("render_report_html: ids are unique across the page and every reference resolves") {

@@ -2,10 +2,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "cli_runner.hpp"
+#include "game_panel.hpp"
 #include "game_report.hpp"
+#include "paper_figures.hpp"
+#include "tptdg/render/cairo_canvas.hpp"
+#include "tptdg/render/figure.hpp"
 #include "tptdg/render/image.hpp"
 #include "tptdg/render/report_check.hpp"
 
@@ -48,6 +53,24 @@ TEST_SUITE("report_command") {
         CHECK(html.find(">" + expected + "<") != std::string::npos);
       }
     }
+    // One caption per figure and per video, in the HTML.
+    const auto count = [&](const std::string& what) {
+      std::size_t n = 0;
+      for (std::size_t at = html.find(what); at != std::string::npos; at = html.find(what, at + 1)) ++n;
+      return n;
+    };
+    CHECK(count("<figure") == 6);  // per scenario: the plane, the landscape, the video
+    CHECK(count("<figcaption") == 6);
+    // The first PDF page is not left half empty: the solution table starts on it.
+    if (std::system("command -v pdftotext > /dev/null") == 0) {
+      const fs::path text = dir / "page1.txt";
+      REQUIRE(std::system(("pdftotext -f 1 -l 1 '" + (dir / "report.pdf").string() + "' '" + text.string() + "'").c_str()) == 0);
+      const std::string page1 = read_file(text);
+      CHECK(page1.find("Parameters") != std::string::npos);
+      CHECK(page1.find("Solution") != std::string::npos);
+    } else {
+      MESSAGE("poppler-utils missing: the first PDF page not checked (apt-get install poppler-utils)");
+    }
     // In a real browser: every image and video loads, the console is clean, the page is not blank.
     render::BrowserCheckOptions check;
     check.screenshot_path = (dir / "screenshot.png").string();
@@ -56,6 +79,40 @@ TEST_SUITE("report_command") {
     CHECK(c.ok());
     CHECK(c.elements.size() >= 6);  // per scenario: the landscape, the video and its poster, SVG images
     CHECK(render::ink_fraction(render::read_png(check.screenshot_path)) > 0.02);
+  }
+
+  TEST_CASE("report_section: one caption per figure, in the report; images at their physical size") {
+    const figures::GamePlay g = figures::play(figures::paper_capture_scenario());
+    figures::ReportSettings settings;
+    settings.grid = 16;
+    settings.video = false;
+    const render::ReportSection sec = figures::report_section(g, settings);
+    REQUIRE(sec.figures.size() == 2);
+    const render::Style style = render::find_style(settings.style, figures::game_roles());
+    // The plane figure's SVG is as high as the panel laid out without a caption, not with one.
+    render::Figure plain;
+    plain.panels.push_back(figures::game_panel(g, style, figures::all_layers()));
+    render::Figure captioned = plain;
+    captioned.caption = figures::scenario_caption(g);
+    const double without = render::layout_figure(plain, style).height_pt;
+    const double with = render::layout_figure(captioned, style).height_pt;
+    REQUIRE(with > without + 5.0);
+    const std::string& svg = sec.figures[0].svg;
+    const std::size_t h = svg.find("height=\"", svg.find("<svg"));
+    REQUIRE(h != std::string::npos);
+    CHECK(std::stod(svg.substr(h + 8)) == doctest::Approx(without).epsilon(0.01));
+    // The scenario line is in the report's caption instead, as plain text.
+    CHECK(sec.figures[0].caption.find("(1, \u22120.5)") != std::string::npos);
+    CHECK(sec.figures[0].caption.find('<') == std::string::npos);
+    // The landscape PNG is shown at the style's physical width (CSS px, 96 per inch), so its text
+    // is the style's point sizes, as in print: no larger than the body text (10.5 pt in print).
+    const render::ReportFigure& land = sec.figures[1];
+    REQUIRE(!land.png.empty());
+    REQUIRE(land.png.size() > 24);
+    const int png_width = (land.png[16] << 24) | (land.png[17] << 16) | (land.png[18] << 8) | land.png[19];  // IHDR
+    CHECK(png_width / land.pixel_ratio * 72.0 / 96.0 == doctest::Approx(style.size("").width_pt).epsilon(0.01));
+    CHECK(land.pixel_ratio >= 2.0);  // sharp in print
+    CHECK(style.page.font_size_pt <= 10.5);
   }
 
   TEST_CASE("report: bad input, one line, exit 2, no output") {

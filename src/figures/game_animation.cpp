@@ -6,6 +6,7 @@
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
+#include "tptdg/render/legible_text.hpp"
 
 namespace tptdg::figures {
 namespace {
@@ -16,6 +17,21 @@ using render::Look;
 // Game time over which a trail fades from full strength to a faint tail.
 constexpr double k_trail_seconds_of_video = 1.5;
 constexpr int k_trail_pieces = 12;
+// Room above the plotted action for the status line and below it for the outcome, in font
+// heights of the page font plus their offsets from the plot's edge.
+constexpr double k_text_room_fonts = 1.5;
+constexpr double k_text_room_pt = 10.0;
+
+// Legend labels; the legend is the same on every frame (GameAnimation::legend_rows_).
+const char* const k_target = "Target";
+const char* const k_barrier = "Barrier now";
+const char* const k_apollonius = "Apollonius circle";
+const char* const k_pursuer = "Pursuer";
+const char* const k_evader = "Evader";
+const char* const k_projection = "Proj(<i>C</i>)";
+const char* const k_capture_point = "<i>x</i>* now";
+const char* const k_attack_point = "<i>x</i><sup>†</sup> now";
+const char* const k_crossed = "Barrier crossed";
 
 std::vector<Vec2> positions_until(const SimulationResult& sim, double t, bool pursuer) {
   std::vector<Vec2> out;
@@ -34,8 +50,7 @@ Look faded(Look look, double alpha) {
 }
 
 // The trail as pieces of rising opacity: old motion faint, the last stretch solid.
-void add_trail(render::Scene& scene, const std::vector<Vec2>& path, const Look& look, std::size_t recent,
-               const std::string& legend) {
+void add_trail(render::Scene& scene, const std::vector<Vec2>& path, const Look& look, std::size_t recent) {
   if (path.size() < 2) return;
   const std::size_t start_recent = path.size() > recent ? path.size() - recent : 0;
   if (start_recent > 0) {
@@ -48,7 +63,7 @@ void add_trail(render::Scene& scene, const std::vector<Vec2>& path, const Look& 
     if (b <= a) continue;
     const double alpha = 0.2 + 0.8 * (k + 1.0) / k_trail_pieces;
     scene.add_path({path.begin() + static_cast<long>(a), path.begin() + static_cast<long>(b) + 1}, false,
-                   faded(look, alpha), {k + 1 == k_trail_pieces ? legend : "", 3});
+                   faded(look, alpha), {"", 3});
   }
 }
 
@@ -85,24 +100,94 @@ FrameClock make_frame_clock(const SimulationResult& simulation, const AnimationT
 }
 
 GameAnimation::GameAnimation(std::shared_ptr<const GamePlay> play, render::Style style, FrameClock clock,
-                             Layers layers, int width, int height)
-    : play_(std::move(play)), style_(std::move(style)), clock_(clock), layers_(layers), width_(width), height_(height) {
-  // Steady bounds: everything any frame draws. The barrier curve and the Apollonius circle move
-  // with the players, so take them at several times (they are largest early on).
-  render::Rect box = game_panel(*play_, style_, layers_).scene.bounds();
-  for (int k = 1; k <= 8; ++k) {
-    const GameState s = state_at(play_->simulation, clock_.t_final * k / 8.0);
-    if (has(layers_, Layer::barrier)) {
-      for (const auto& loop : barrier_curve(*play_->target, s.pursuer, play_->speeds.gamma(), 100).loops) {
+                             Layers layers, int width, int height, bool caption)
+    : play_(std::move(play)), style_(std::move(style)), clock_(clock), layers_(layers), width_(width), height_(height),
+      caption_(caption) {
+  legend_rows_ = legend_rows();
+  // Steady bounds framed on the action, with room for the status line above it and the outcome
+  // below it. The plot's scale (pt per world unit) is known only after a layout, and the room
+  // changes it a little: a few passes settle it.
+  const render::Rect action = action_box();
+  const double margin = 0.03 * std::max(action.width(), action.height());
+  const double room_pt = k_text_room_fonts * style_.page.font_size_pt + k_text_room_pt;
+  bounds_ = action.expanded(margin);
+  for (int pass = 0; pass < 4; ++pass) {
+    const double room = room_pt / layout(frame_figure(0)).panels.front().scale;
+    bounds_ = render::Rect::from_corners(action.min - Vec2(margin, margin + room),
+                                         action.max + Vec2(margin, margin + room));
+  }
+  // The layout pads the bounds to the plot's aspect; pin what it shows, so labels anchored at the
+  // corners of bounds_ sit at the corners of the plot.
+  bounds_ = layout(frame_figure(0)).panels.front().world;
+}
+
+render::FigureLayout GameAnimation::layout(const render::Figure& figure) const {
+  return render::resolve_render(figure, style_, {width_, height_, std::nullopt}).first;
+}
+
+render::Rect GameAnimation::action_box() const {
+  // The players' paths, the target, the terminal point foreseen at the start, and the barrier
+  // curve, which moves with the pursuer (largest early on), at several times. Not the Apollonius
+  // circle: near gamma = 1 it is huge and would squeeze the game into a corner; frames clip it.
+  const GamePlay& g = *play_;
+  render::Rect box;
+  for (const auto& row : g.simulation.trajectory) {
+    box.add(row.state.pursuer);
+    box.add(row.state.evader);
+  }
+  if (has(layers_, Layer::target)) {
+    for (const auto& curve : g.target->boundary()) {
+      for (const auto& r : curve->reference()) box.add(r.point);
+    }
+  }
+  if (has(layers_, Layer::capture_point) || has(layers_, Layer::attack_point)) box.add(g.solution.point);
+  if (has(layers_, Layer::barrier)) {
+    for (int k = 0; k <= 8; ++k) {
+      const GameState s = state_at(g.simulation, clock_.t_final * k / 8.0);
+      for (const auto& loop : barrier_curve(*g.target, s.pursuer, g.speeds.gamma(), 100).loops) {
         for (const Vec2& p : loop) box.add(p);
       }
     }
   }
-  const double margin = 0.03 * std::max(box.width(), box.height());
-  bounds_ = box.expanded(margin);
-  // The layout pads the bounds to the plot's aspect; pin what it shows, so labels anchored at the
-  // corners of bounds_ sit at the corners of the plot.
-  bounds_ = render::resolve_render(frame_figure(0), style_, {width_, height_, std::nullopt}).first.panels.front().world;
+  return box;
+}
+
+std::vector<render::LegendEntry> GameAnimation::legend_rows() const {
+  // Every row that any frame draws, in a fixed order, each with the samples of its fullest
+  // frame (a player's trail and its marker): what the legend shows on every frame.
+  const GamePlay& g = *play_;
+  bool projection = false, capture_point = false, attack_point = false;
+  for (int i = 0; i < clock_.frames; ++i) {
+    const bool last = i + 1 >= clock_.frames;
+    const GameState now = last ? g.simulation.final_state : state_at(g.simulation, clock_.time_of(i));
+    const GameSolution sol = solve_game(*g.target, now, g.speeds, {AttackSolver::newton});
+    projection |= !sol.projection.inside;
+    capture_point |= !last && sol.game == GameKind::capture;
+    attack_point |= !last && sol.game == GameKind::attack;
+  }
+  render::Scene rows;
+  const std::vector<Vec2> line{{0.0, 0.0}, {1.0, 0.0}};
+  const Vec2 at{0.0, 0.0};
+  if (has(layers_, Layer::target)) rows.add_path(line, false, style_.role("target"), {k_target});
+  if (has(layers_, Layer::barrier)) rows.add_path(line, false, style_.role("barrier"), {k_barrier});
+  if (has(layers_, Layer::apollonius)) rows.add_circle(at, 1.0, style_.role("apollonius"), {k_apollonius});
+  if (has(layers_, Layer::trajectories)) {
+    rows.add_path(line, false, style_.role("pursuer_path"), {k_pursuer});
+    rows.add_marker(at, style_.role("pursuer_final"), {k_pursuer});
+    rows.add_path(line, false, style_.role("evader_path"), {k_evader});
+    rows.add_marker(at, style_.role("evader_final"), {k_evader});
+  }
+  if (has(layers_, Layer::projection) && projection) rows.add_marker(at, style_.role("projection"), {k_projection});
+  if (has(layers_, Layer::capture_point) && capture_point) {
+    rows.add_marker(at, style_.role("capture_point"), {k_capture_point});
+  }
+  if (has(layers_, Layer::attack_point) && attack_point) {
+    rows.add_marker(at, style_.role("attack_point"), {k_attack_point});
+  }
+  if (has(layers_, Layer::crossing) && g.simulation.t_switch) {
+    rows.add_marker(at, style_.role("crossing"), {k_crossed});
+  }
+  return rows.legend_entries();
 }
 
 render::Figure GameAnimation::frame_figure(int index) const {
@@ -115,50 +200,47 @@ render::Figure GameAnimation::frame_figure(int index) const {
   render::Panel panel;
   panel.bounds = bounds_;
   panel.legend = has(layers_, Layer::legend) ? render::LegendPosition::outside_right : render::LegendPosition::none;
+  panel.legend_rows = legend_rows_;
   panel.x_label = "<i>x</i>";
   panel.y_label = "<i>y</i>";
   render::Scene& s = panel.scene;
   const GameSolution sol = solve_game(*g.target, now, g.speeds, {AttackSolver::newton});
   if (has(layers_, Layer::dominance)) s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("dominance"), {"", -20});
   if (has(layers_, Layer::target)) {
-    bool first = true;
     for (const auto& curve : g.target->boundary()) {
       std::vector<Vec2> ring;
       for (const auto& r : curve->reference()) ring.push_back(r.point);
-      s.add_path(std::move(ring), true, style_.role("target"), {first ? "Target" : "", 0});
-      first = false;
+      s.add_path(std::move(ring), true, style_.role("target"), {"", 0});
     }
   }
   if (has(layers_, Layer::barrier)) {
-    bool first = true;
     for (const auto& loop : barrier_curve(*g.target, now.pursuer, gamma, k_frame_barrier_points).loops) {
-      s.add_path(loop, true, style_.role("barrier"), {first ? "Barrier now" : "", 1});
-      first = false;
+      s.add_path(loop, true, style_.role("barrier"), {"", 1});
     }
   }
   if (has(layers_, Layer::apollonius)) {
-    s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("apollonius"), {"Apollonius circle", 2});
+    s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("apollonius"), {"", 2});
   }
   if (has(layers_, Layer::trajectories)) {
     // Simulation steps in the last k_trail_seconds_of_video of video.
     const double dt = g.simulation.trajectory[1].t - g.simulation.trajectory[0].t;
     const auto recent = static_cast<std::size_t>(
         std::max(2.0, k_trail_seconds_of_video * clock_.game_time_per_frame * clock_.fps / dt));
-    add_trail(s, positions_until(g.simulation, t, true), style_.role("pursuer_path"), recent, "Pursuer");
-    add_trail(s, positions_until(g.simulation, t, false), style_.role("evader_path"), recent, "Evader");
+    add_trail(s, positions_until(g.simulation, t, true), style_.role("pursuer_path"), recent);
+    add_trail(s, positions_until(g.simulation, t, false), style_.role("evader_path"), recent);
     s.add_marker(g.start.pursuer, style_.role("pursuer_start"), {"", 5});
     s.add_marker(g.start.evader, style_.role("evader_start"), {"", 5});
-    s.add_marker(now.pursuer, style_.role("pursuer_final"), {"Pursuer", 6});
-    s.add_marker(now.evader, style_.role("evader_final"), {"Evader", 6});
+    s.add_marker(now.pursuer, style_.role("pursuer_final"), {"", 6});
+    s.add_marker(now.evader, style_.role("evader_final"), {"", 6});
   }
   if (has(layers_, Layer::projection) && !sol.projection.inside) {
-    s.add_marker(sol.projection.point, style_.role("projection"), {"Proj(<i>C</i>)", 9});
+    s.add_marker(sol.projection.point, style_.role("projection"), {"", 9});
   }
   if (!last && sol.game == GameKind::capture && has(layers_, Layer::capture_point)) {
-    s.add_marker(sol.point, style_.role("capture_point"), {"<i>x</i>* now", 10});
+    s.add_marker(sol.point, style_.role("capture_point"), {"", 10});
   }
   if (!last && sol.game == GameKind::attack && has(layers_, Layer::attack_point)) {
-    s.add_marker(sol.point, style_.role("attack_point"), {"<i>x</i><sup>†</sup> now", 10});
+    s.add_marker(sol.point, style_.role("attack_point"), {"", 10});
   }
   const auto& ts = g.simulation.t_switch;
   if (has(layers_, Layer::crossing) && ts && t >= *ts) {
@@ -172,7 +254,7 @@ render::Figure GameAnimation::frame_figure(int index) const {
       ring.width_pt *= 2.0;
       s.add_marker(at, ring, {"", 11});
     }
-    s.add_marker(at, style_.role("crossing"), {"Barrier crossed", 11});
+    s.add_marker(at, style_.role("crossing"), {"", 11});
   }
   if (has(layers_, Layer::labels)) {
     std::string status = "<i>t</i> = " + format_number(t, 3) + "   <i>B</i> = " + format_number(sol.barrier, 3) + "   " +
@@ -180,7 +262,7 @@ render::Figure GameAnimation::frame_figure(int index) const {
                                                         : "attack game, <i>V</i><sub>a</sub> = ") +
                          format_number(sol.value, 3);
     if (ts && t >= *ts) status += "   crossed at <i>t</i><sub>s</sub> = " + format_number(*ts, 3);
-    s.add_text({{bounds_.min.x(), bounds_.max.y()}, status, {6.0, -6.0}, Anchor::north_west}, 20);
+    s.add_text({{bounds_.min.x(), bounds_.max.y()}, with_minus_signs(status), {6.0, -6.0}, Anchor::north_west}, 20);
     if (last) {
       const std::string outcome = std::string("<b>") + (g.simulation.outcome == Outcome::capture ? "Captured" :
                                   g.simulation.outcome == Outcome::attack ? "Target reached" : "Time out") +
@@ -190,7 +272,9 @@ render::Figure GameAnimation::frame_figure(int index) const {
   }
   render::Figure fig;
   fig.panels.push_back(std::move(panel));
-  if (has(layers_, Layer::labels)) fig.caption = scenario_caption(g);
+  if (caption_ && has(layers_, Layer::labels)) fig.caption = scenario_caption(g);
+  // Laid out narrower than the style's size when the frame has few pixels, so text stays legible.
+  fig.width_pt = render::legible_width_pt(style_, style_.size(fig.size).width_pt, width_);
   return fig;
 }
 

@@ -33,12 +33,17 @@ FrameClock make_frame_clock(const SimulationResult& simulation, const AnimationT
 /// Points on each frame's barrier curve.
 inline constexpr int k_frame_barrier_points = 400;
 
-/// Draws frame after frame. The plot bounds and the legend are fixed for the whole animation
-/// (the extent of every frame, the legend outside the plot), so nothing jumps between frames.
+/// Draws frame after frame. The plot bounds and the legend are fixed for the whole animation, so
+/// nothing jumps between frames: the bounds frame the action (both paths, the target, the
+/// barrier curves, the terminal point; the Apollonius circle is clipped, not fitted), the legend
+/// sits outside the plot with the same rows on every frame (every row any frame draws). Frames
+/// with few pixels are laid out narrower so that no text is below render::k_min_text_px.
 class GameAnimation {
  public:
+  /// `caption`: the scenario line under the plot (with Layer::labels); a report captions the
+  /// video itself and passes false.
   GameAnimation(std::shared_ptr<const GamePlay> play, render::Style style, FrameClock clock, Layers layers,
-                int width, int height);
+                int width, int height, bool caption = true);
 
   int frame_count() const { return clock_.frames; }
   /// The figure of one frame (for tests and single-frame output).
@@ -52,7 +57,13 @@ class GameAnimation {
   FrameClock clock_;
   Layers layers_;
   int width_, height_;
+  bool caption_;
   render::Rect bounds_;
+  std::vector<render::LegendEntry> legend_rows_;
+
+  render::FigureLayout layout(const render::Figure& figure) const;
+  render::Rect action_box() const;
+  std::vector<render::LegendEntry> legend_rows() const;
 };
 
 }  // namespace tptdg::figures

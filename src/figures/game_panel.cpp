@@ -20,8 +20,9 @@ std::vector<Vec2> boundary_points(const BoundaryCurve& curve) {
   return out;
 }
 
-std::string minus(const std::string& s) {
-  // A typographic minus sign in coordinates: "(1, -0.5)" reads "(1, −0.5)".
+}  // namespace
+
+std::string with_minus_signs(const std::string& s) {
   std::string out;
   for (char c : s) {
     if (c == '-') out += "\u2212";
@@ -29,8 +30,6 @@ std::string minus(const std::string& s) {
   }
   return out;
 }
-
-}  // namespace
 
 const std::vector<std::string>& game_roles() {
   static const std::vector<std::string> roles{
@@ -42,7 +41,7 @@ const std::vector<std::string>& game_roles() {
 std::string describe_strategy(const std::string& name) {
   if (name == "pure-pursuit") return "pure pursuit";
   if (name == "pure-evasion") return "pure evasion";
-  if (name.rfind("straight:", 0) == 0) return "straight to (" + name.substr(9) + ")";
+  if (name.rfind("straight:", 0) == 0) return "straight to (" + with_minus_signs(name.substr(9)) + ")";
   return name;
 }
 
@@ -127,9 +126,9 @@ std::string scenario_caption(const GamePlay& g) {
   const GameSolution& s = g.solution;
   std::string out = "<i>v</i><sub>P</sub> = " + format_number(g.speeds.pursuer, 4) + ", <i>v</i><sub>E</sub> = " +
                     format_number(g.speeds.evader, 4) + " (γ = " + format_number(s.gamma, 4) + "); " +
-                    "<i>x</i><sub>P</sub>(0) = " + minus(format_point(g.start.pursuer, 4)) +
-                    ", <i>x</i><sub>E</sub>(0) = " + minus(format_point(g.start.evader, 4)) + "; " +
-                    "<i>B</i>(<b><i>x</i></b><sub>0</sub>) = " + minus(format_number(s.barrier, 3)) +
+                    "<i>x</i><sub>P</sub>(0) = " + with_minus_signs(format_point(g.start.pursuer, 4)) +
+                    ", <i>x</i><sub>E</sub>(0) = " + with_minus_signs(format_point(g.start.evader, 4)) + "; " +
+                    "<i>B</i>(<b><i>x</i></b><sub>0</sub>) = " + with_minus_signs(format_number(s.barrier, 3)) +
                     " (" + (s.game == GameKind::capture ? "capture" : "attack") + " set); pursuer " +
                     describe_strategy(g.pursuer_strategy) + ", evader " + describe_strategy(g.evader_strategy) + "; " +
                     to_string(g.simulation.outcome) + " at <i>t</i> = " + format_number(g.simulation.t_final, 3);

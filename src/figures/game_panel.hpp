@@ -25,7 +25,11 @@ render::Panel game_panel(const GamePlay& play, const render::Style& style, const
 /// One line stating the scenario: speeds, gamma, initial state, strategies, outcome (markup).
 std::string scenario_caption(const GamePlay& play);
 
-/// Human names of strategies ("pure pursuit", "straight to (1, 2)").
+/// `s` with every '-' a typographic minus sign (U+2212): "(1, -0.5)" reads "(1, −0.5)". For
+/// numbers in labels and captions; not for markup or names that contain hyphens.
+std::string with_minus_signs(const std::string& s);
+
+/// Human names of strategies ("pure pursuit", "straight to (1, −2)").
 std::string describe_strategy(const std::string& name);
 
 }  // namespace tptdg::figures

@@ -2,10 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
 #include "game_animation.hpp"
 #include "game_panel.hpp"
@@ -18,6 +22,11 @@ namespace tptdg::figures {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Image pixels per CSS pixel of the landscape PNG: sharp in print; at most so many pixels wide
+// (a slides-sized figure is 1280 CSS px wide already).
+constexpr double k_landscape_pixel_ratio = 3.0;
+constexpr int k_landscape_max_width_px = 1200;
 
 std::vector<std::uint8_t> bytes_of(const std::string& s) { return {s.begin(), s.end()}; }
 
@@ -37,12 +46,43 @@ std::string png_bytes(const render::Image& image) {
   return {b.begin(), b.end()};
 }
 
+// Pango markup as plain text, for the report's captions (HTML text): tags dropped, the
+// entities Pango knows decoded.
+std::string plain_text(const std::string& markup) {
+  static const std::pair<std::string_view, std::string_view> k_entities[] = {
+      {"&amp;", "&"}, {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&apos;", "'"}};
+  std::string out;
+  for (std::size_t i = 0; i < markup.size(); ++i) {
+    if (markup[i] == '<') {
+      const std::size_t end = markup.find('>', i);
+      if (end == std::string::npos) break;
+      i = end;
+      continue;
+    }
+    if (markup[i] == '&') {
+      bool decoded = false;
+      for (const auto& [entity, text] : k_entities) {
+        if (markup.compare(i, entity.size(), entity) == 0) {
+          out += text;
+          i += entity.size() - 1;
+          decoded = true;
+          break;
+        }
+      }
+      if (decoded) continue;
+    }
+    out += markup[i];
+  }
+  return out;
+}
+
 // The animation of the scenario, small enough to embed: MP4 bytes and its first frame as poster.
 render::ReportVideo video_of(const GamePlay& play, const render::Style& style) {
   constexpr int k_width = 640, k_height = 360;
   const auto shared = std::make_shared<const GamePlay>(play);
   const FrameClock clock = make_frame_clock(play.simulation, {});
-  const GameAnimation animation(shared, style, clock, all_layers(), k_width, k_height);
+  // No caption in the frames: the report's own caption is the video's only one.
+  const GameAnimation animation(shared, style, clock, all_layers(), k_width, k_height, false);
   static std::atomic<int> counter{0};
   const fs::path mp4 = fs::temp_directory_path() /
                        ("tptdg-report-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".mp4");
@@ -114,19 +154,26 @@ render::ReportSection report_section(const GamePlay& g, const ReportSettings& se
   const HjiCheck hji = hji_check(*g.target, g.start, g.speeds);
   r.push_back({"HJI residual at the start", format_number(hji.residual, 3), "vP|∇P V| − vE|∇E V|"});
 
+  // One caption per figure: the report's (HTML) caption; the images carry none.
   render::Figure fig;
   fig.panels.push_back(game_panel(g, style, all_layers()));
-  fig.caption = scenario_caption(g);
   sec.figures.push_back(render::svg_figure(render::render_bytes(fig, style, render::OutputFormat::svg),
-                                           "The evader's plane with the pursuer fixed at its start.",
+                                           "The evader's plane with the pursuer fixed at its start. " +
+                                               plain_text(scenario_caption(g)),
                                            "Target, barrier curve, Apollonius circle and trajectories"));
   if (settings.landscape) {
     const LandscapeData data = compute_landscape(g, settings.grid);
-    const render::Image image = render_landscape(data, style, landscape_view_defaults(), 1200, 900);
+    View3dOptions view = landscape_view_defaults();
+    view.caption = "";
+    // Shown at the style's physical size, like the SVG figure (text as large as in print), in
+    // pixels up to k_landscape_pixel_ratio times as fine.
+    const double css_px = style.size("").width_pt * 96.0 / 72.0;
+    const int width = std::min(k_landscape_max_width_px, static_cast<int>(std::lround(css_px * k_landscape_pixel_ratio)));
+    const render::Image image = render_landscape(data, style, view, width, width * 3 / 4);
     sec.figures.push_back(render::png_figure(bytes_of(png_bytes(image)),
                                              "The value over the evader's plane (pursuer at its start): +Vc in the "
                                              "capture set, −Va in the attack set; the barrier curve is the zero level.",
-                                             "Value landscape"));
+                                             "Value landscape", width / css_px));
   }
   if (settings.video) sec.video = video_of(g, render::find_style("slides", game_roles()));
   return sec;

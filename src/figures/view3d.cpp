@@ -8,6 +8,7 @@
 #include "tptdg/error.hpp"
 #include "tptdg/render/gl_axes.hpp"
 #include "tptdg/render/image.hpp"
+#include "tptdg/render/legible_text.hpp"
 
 namespace tptdg::figures {
 namespace {
@@ -153,7 +154,7 @@ class Composer {
           (content.box.min.array() < content.box.max.array()).all())) {
       throw Error("3-D view: the axes box must be finite with min < max on every axis");
     }
-    width_pt_ = style.size(options.size).width_pt;
+    width_pt_ = render::legible_width_pt(style, style.size(options.size).width_pt, width);
     height_pt_ = width_pt_ * height / width;
     figure_.width_pt = width_pt_;
     figure_.height_pt = height_pt_;

@@ -36,7 +36,8 @@ struct View3dOptions {
   /// Figure caption (Pango markup); unset: the view's default (the scenario line); "": none.
   std::optional<std::string> caption;
   /// A size name of the style for the physical width the labels are laid out at ("column");
-  /// empty: the style's default size.
+  /// empty: the style's default size. Narrower when that would show text below
+  /// render::k_min_text_px at the image's width (render::legible_width_pt).
   std::string size;
 };
 

@@ -37,6 +37,9 @@ struct Panel {
   std::optional<Rect> bounds;
   bool axes = true;  ///< frame, ticks, tick labels and axis labels
   LegendPosition legend = LegendPosition::automatic;
+  /// Rows the legend shows instead of the scene's own (Scene::legend_entries()): an animation
+  /// keeps the same rows on every frame, whatever each frame happens to draw.
+  std::optional<std::vector<LegendEntry>> legend_rows;
 };
 
 /// One or more panels in a grid, and a caption under them.

@@ -33,13 +33,18 @@ struct ReportFigure {
   std::vector<std::uint8_t> png;
   std::string caption;
   std::string alt;
+  /// PNG only: image pixels per CSS pixel. A PNG rendered at 3x its physical size (in CSS px,
+  /// 96 per inch) and shown at 1/3 of its pixels keeps the physical size of its text: sharp in
+  /// print, no larger than the report's body text.
+  double pixel_ratio = 1.0;
 };
 
 /// A figure holding the SVG document `svg` (as written by Cairo's SVG surface, say).
 ReportFigure svg_figure(std::string svg, std::string caption, std::string alt);
 
-/// A figure holding the PNG file contents `png`.
-ReportFigure png_figure(std::vector<std::uint8_t> png, std::string caption, std::string alt);
+/// A figure holding the PNG file contents `png`, shown at its pixel size / `pixel_ratio` (> 0).
+ReportFigure png_figure(std::vector<std::uint8_t> png, std::string caption, std::string alt,
+                        double pixel_ratio = 1.0);
 
 /// An MP4 video embedded as a data: URI, shown with the PNG `poster` until played (and in print).
 struct ReportVideo {
