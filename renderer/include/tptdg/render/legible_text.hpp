@@ -20,12 +20,17 @@ inline double smallest_font_pt(const Style& style) {
                    p.caption_font_size_pt});
 }
 
+/// At most this much narrower than meant: tinier frames (a 320 px thumbnail of a slide) keep
+/// smaller text rather than leave no room for the plot.
+inline constexpr double k_max_narrowing = 1.5;
+
 /// The physical width to lay out a figure meant to be `width_pt` wide when it is drawn
 /// `width_px` pixels wide: `width_pt` itself when that shows the smallest font at
 /// k_min_text_px or more, else as much narrower as it takes (the text then fills more of the
-/// picture, in proportion).
+/// picture, in proportion), down to width_pt / k_max_narrowing.
 inline double legible_width_pt(const Style& style, double width_pt, int width_px) {
-  return std::min(width_pt, width_px * smallest_font_pt(style) / k_min_text_px);
+  const double legible = width_px * smallest_font_pt(style) / k_min_text_px;
+  return std::clamp(legible, width_pt / k_max_narrowing, width_pt);
 }
 
 }  // namespace tptdg::render
