@@ -145,8 +145,9 @@ void add_legend_samples(render::Scene& scene, const std::vector<LegendEntry3d>& 
 
 class Composer {
  public:
+  // `legible`: laid out narrower where few pixels would make text small (legible_width_pt).
   Composer(const View3dContent& content, const render::Style& style, const View3dOptions& options,
-           int width, int height)
+           int width, int height, bool legible)
       : c_(content), style_(style), o_(options), w_(width), h_(height) {
     validate(options);
     render::check_image_size(width, height, "3-D view");
@@ -154,7 +155,8 @@ class Composer {
           (content.box.min.array() < content.box.max.array()).all())) {
       throw Error("3-D view: the axes box must be finite with min < max on every axis");
     }
-    width_pt_ = render::legible_width_pt(style, style.size(options.size).width_pt, width);
+    width_pt_ = style.size(options.size).width_pt;
+    if (legible) width_pt_ = render::legible_width_pt(style, width_pt_, width);
     height_pt_ = width_pt_ * height / width;
     figure_.width_pt = width_pt_;
     figure_.height_pt = height_pt_;
@@ -626,8 +628,14 @@ std::pair<int, int> view3d_pixel_size(const render::Style& style, const std::str
 Figure3d compose_view3d(const View3dContent& content, const render::Style& style,
                         const View3dOptions& options, int width, int height,
                         render::GlCanvas* canvas) {
-  Composer composer(content, style, options, width, height);
-  return composer.run(canvas);
+  try {
+    Composer composer(content, style, options, width, height, true);
+    return composer.run(canvas);
+  } catch (const Error&) {
+    // Larger text left no room for the box (a thumbnail): the style's own size, smaller text.
+    Composer composer(content, style, options, width, height, false);
+    return composer.run(canvas);
+  }
 }
 
 }  // namespace tptdg::figures

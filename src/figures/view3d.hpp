@@ -37,7 +37,8 @@ struct View3dOptions {
   std::optional<std::string> caption;
   /// A size name of the style for the physical width the labels are laid out at ("column");
   /// empty: the style's default size. Narrower when that would show text below
-  /// render::k_min_text_px at the image's width (render::legible_width_pt).
+  /// render::k_min_text_px at the image's width (render::legible_width_pt), unless the larger
+  /// text then leaves no room for the box.
   std::string size;
 };
 
