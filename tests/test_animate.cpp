@@ -218,6 +218,8 @@ TEST_SUITE("animate") {
     CHECK(orbit.status == 2);
     CHECK(orbit.err.find("--bounds applies to --view plane") != std::string::npos);
     CHECK(!fs::exists(mp4));
+  }
+
   TEST_CASE("GameAnimation: the legend has the same rows on every frame") {
     Scenario s = figures::paper_capture_scenario();
     s.pursuer.strategy = "pure-pursuit";  // crosses the barrier: a row that only late frames draw
