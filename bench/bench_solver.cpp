@@ -1,6 +1,7 @@
 // Solver speed targets (issue 2): B for the quartic >= 1e6 evaluations/s per core; projection onto
 // an ellipse < 1 us; barrier curve of 1000 points < 2 ms for the quartic; attack point with Ipopt
-// < 3 ms median and with the Newton fast path < 30 us.
+// < 3 ms median and with the Newton fast path < 30 us. Whole simulated games (issue 15): no
+// regression beyond 5%.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -8,6 +9,7 @@
 #include "tptdg/attack_point.hpp"
 #include "tptdg/barrier_curve.hpp"
 #include "tptdg/game.hpp"
+#include "tptdg/simulate.hpp"
 
 namespace {
 
@@ -65,5 +67,19 @@ void attack_point(benchmark::State& state, AttackSolver solver) {
 }
 BENCHMARK_CAPTURE(attack_point, ipopt, AttackSolver::ipopt)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(attack_point, newton, AttackSolver::newton)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// One whole game from the paper's states: optimal play solves the game every step; pure pursuit
+// against an evader running straight for the target is the stepping and event location alone.
+void simulate_game(benchmark::State& state, GameState start, const char* pursuer, const char* evader) {
+  const auto p = make_strategy(Role::pursuer, pursuer);
+  const auto e = make_strategy(Role::evader, evader);
+  SimulationOptions o;
+  o.t_max = 20;
+  o.capture_radius = 1e-7;
+  for (auto _ : state) benchmark::DoNotOptimize(simulate(paper(), start, {1.0, 0.7}, *p, *e, o));
+}
+BENCHMARK_CAPTURE(simulate_game, optimal_capture, GameState{{1, -0.5}, {3, 1}}, "optimal", "optimal")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(simulate_game, optimal_attack, GameState{{1, -0.5}, {2.5, 1}}, "optimal", "optimal")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(simulate_game, pursuit_straight, GameState{{-3, -2}, {3, 3}}, "pure-pursuit", "straight:0.8,0.6")->Unit(benchmark::kMillisecond);
 
 }  // namespace
