@@ -1,5 +1,7 @@
 #include "tptdg/simulate.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "tptdg/error.hpp"
@@ -17,43 +19,133 @@ struct Step {
   }
 };
 
-// First tau in [0, dt] with |xP - xE| <= r: the squared distance is quadratic in tau.
+// The point where g changes sign in [lo, hi] (g(lo) > 0 >= g(hi)), on the side where g <= 0: the
+// event has happened there.
+template <class G>
+double bisect_root(G&& g, double lo, double hi) {
+  const double width = hi - lo;
+  for (int k = 0; k < 60 && hi - lo > 1e-15 * width; ++k) {
+    const double m = 0.5 * (lo + hi);
+    if (g(m) <= 0.0) hi = m; else lo = m;
+  }
+  return hi;
+}
+
+// Capture is |xP - xE| <= r; a closest approach within this of r, relative to the step's starting
+// distance, also counts: a meeting that is exact in theory (an interception with r = 0) is not
+// lost to rounding.
+constexpr double k_capture_rounding = 1e-12;
+
+// First tau in [0, dt] with |xP - xE| <= r: the squared distance is quadratic in tau, so the
+// closest approach over the step decides whether there is one, and the smaller root is it.
 std::optional<double> capture_time(const Step& s, double dt, double r) {
   const Vec2 d0 = s.start.evader - s.start.pursuer;
   const Vec2 dv = s.velocity_evader - s.velocity_pursuer;
-  const double a = dv.squaredNorm(), b = 2.0 * d0.dot(dv), c = d0.squaredNorm() - r * r;
+  const double a = dv.squaredNorm(), c = d0.squaredNorm() - r * r;
   if (c <= 0.0) return 0.0;
   if (a == 0.0) return std::nullopt;
-  const double disc = b * b - 4.0 * a * c;
-  if (disc < 0.0) return std::nullopt;
-  // The smaller root, in the form that avoids cancellation.
-  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-  const double r1 = q / a, r2 = c / q;
-  const double tau = std::min(r1, r2) >= 0.0 ? std::min(r1, r2) : std::max(r1, r2);
-  if (tau < 0.0 || tau > dt) return std::nullopt;
-  return tau;
+  const double closest_tau = std::clamp(-d0.dot(dv) / a, 0.0, dt);
+  const double closest = (d0 + closest_tau * dv).norm();
+  if (closest > r + k_capture_rounding * d0.norm()) return std::nullopt;
+  if (closest >= r) return closest_tau;
+  // The smaller root, in the form that avoids cancellation (b < 0: the gap is closing).
+  const double b = 2.0 * d0.dot(dv);
+  const double root = std::sqrt(std::max(b * b - 4.0 * a * c, 0.0));
+  const double tau = b < 0.0 ? 2.0 * c / (root - b) : (-b - root) / (2.0 * a);
+  return std::clamp(tau, 0.0, closest_tau);
 }
 
-// First tau in [0, dt] with g(tau) <= 0 given g(0) > 0: the step is scanned in a few pieces (a
-// thin corner of the target is not stepped over) and the first sign change bisected.
+// A point of [a, b] with g <= 0, looked for by golden section on g (exact when g is unimodal
+// there), or none.
 template <class G>
-std::optional<double> first_root(G&& g, double dt) {
-  constexpr int k_pieces = 8;
-  double lo = 0.0;
-  for (int i = 1; i <= k_pieces; ++i) {
-    const double hi = dt * i / k_pieces;
-    if (g(hi) <= 0.0) {
-      double a = lo, b = hi;
-      for (int k = 0; k < 60 && b - a > 1e-15 * dt; ++k) {
-        const double m = 0.5 * (a + b);
-        if (g(m) <= 0.0) b = m; else a = m;
-      }
-      return b;  // the side where g <= 0: the event has happened
-    }
-    lo = hi;
+std::optional<double> golden_dip(G&& g, double a, double b) {
+  const double phi = (std::sqrt(5.0) - 1.0) / 2.0, width = b - a;
+  double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
+  double g1 = g(x1), g2 = g(x2);
+  for (int k = 0; k < 80 && b - a > 1e-15 * width; ++k) {
+    if (g1 <= 0.0) return x1;
+    if (g2 <= 0.0) return x2;
+    if (g1 < g2) { b = x2; x2 = x1; g2 = g1; x1 = b - phi * (b - a); g1 = g(x1); }
+    else { a = x1; x1 = x2; g1 = g2; x2 = a + phi * (b - a); g2 = g(x2); }
   }
   return std::nullopt;
 }
+
+// First tau in [lo, dt] with g(tau) <= 0 given g(lo) > 0, for targets not known to be convex:
+// g sampled at 8 pieces; the first sign change is bisected, and round every sampled local
+// minimum golden section looks for a dip below 0 between the samples (a thin part).
+template <class G>
+std::optional<double> first_dip(G&& g, double lo, double dt) {
+  constexpr int k_pieces = 8;
+  std::array<double, k_pieces + 1> s, v;
+  for (int i = 0; i <= k_pieces; ++i) {
+    s[i] = lo + (dt - lo) * i / k_pieces;
+    v[i] = g(s[i]);
+  }
+  for (int j = 0; j <= k_pieces; ++j) {
+    if (v[j] <= 0.0) return bisect_root(g, s[j - 1], s[j]);  // j > 0: g(lo) > 0
+    const bool lowest = (j == 0 || v[j] <= v[j - 1]) && (j == k_pieces || v[j] <= v[j + 1]);
+    if (!lowest) continue;
+    const double a = s[std::max(j - 1, 0)], b = s[std::min(j + 1, k_pieces)];
+    if (const auto m = golden_dip(g, a, b)) return bisect_root(g, a, *m);
+  }
+  return std::nullopt;
+}
+
+// The evader's arrival in the target over one step, located exactly whatever the target's
+// thickness when the target is convex (docs/math-simulate.md). The target's projection (its
+// global nearest point) proves the half-plane beyond the tangent there free of the target; along
+// the step that excludes an interval, and stepping to its end is Newton's method on the distance,
+// which is convex along the segment, so it never passes the first zero. The last half-plane is
+// kept: a step that stays inside it needs no work. Targets not known to be convex (the checks
+// warned) are sampled: first_dip.
+class ArrivalLocator {
+ public:
+  explicit ArrivalLocator(const Target& target) : target_(target), convex_(target.is_convex()) {}
+
+  // First tau in [0, dt] with the evader x0 + tau v in the target, given h(x0) > 0.
+  std::optional<double> first_arrival(const Vec2& x0, const Vec2& v, double dt) {
+    const auto h = [&](double tau) { return target_.h(x0 + tau * v); };
+    if (v == Vec2::Zero() || (excluded(x0) && excluded(x0 + dt * v))) return std::nullopt;
+    if (!convex_) return first_dip(h, 0.0, dt);
+    // Distances this close to the target are at the projection's own accuracy: arrival.
+    const double tolerance = k_arrival_tolerance * (target_.size() + (x0 - target_.interior_point()).norm());
+    double tau = 0.0;
+    for (int i = 0; i < k_max_iterations; ++i) {
+      const Vec2 z = x0 + tau * v;
+      const Projection p = target_.project(z);
+      if (p.inside || p.distance == 0.0) return tau;
+      const Vec2 normal = (z - p.point) / p.distance;
+      const double closing = -normal.dot(v);  // rate at which the distance falls
+      if (p.distance <= tolerance) {
+        // Within rounding of the target: the crossing of h, if there is one this close.
+        const double reach = 2.0 * p.distance / std::max(closing, 1e-6 * v.norm());
+        const double hi = closing > 0.0 ? std::min(dt, tau + reach) : tau;
+        return hi > tau && h(hi) <= 0.0 ? bisect_root(h, tau, hi) : tau;
+      }
+      free_ = {p.point, normal};
+      if (closing <= 0.0) return std::nullopt;  // moving away from the tangent
+      tau += p.distance / closing;
+      if (tau > dt) return std::nullopt;
+    }
+    return first_dip(h, tau, dt);  // not reached for a convex target: Newton is fast
+  }
+
+ private:
+  static constexpr double k_arrival_tolerance = 1e-12;
+  static constexpr int k_max_iterations = 64;
+
+  // The half-plane n . (z - point) > 0, free of the target; none yet (n = 0) excludes nothing.
+  struct FreeHalfPlane {
+    Vec2 point = Vec2::Zero();
+    Vec2 normal = Vec2::Zero();
+  };
+  bool excluded(const Vec2& z) const { return free_.normal.dot(z - free_.point) > 0.0; }
+
+  const Target& target_;
+  bool convex_;
+  FreeHalfPlane free_;
+};
 
 }  // namespace
 
@@ -103,20 +195,23 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
 
   const auto steps = static_cast<long>(std::ceil(options.t_max / options.dt - 1e-9));
   const SolveOptions solve{options.attack_solver};
+  ArrivalLocator arrival(target);
   for (long k = 0; k < steps; ++k) {
     const double t0 = static_cast<double>(k) * options.dt;  // not a running sum: no drift
     const double dt = std::min(options.dt, options.t_max - t0);
     std::optional<GameSolution> solved;
-    const DecisionContext context{target, speeds, dt, [&]() -> const GameSolution& {
-                                    if (!solved) solved = solve_game(target, state, speeds, solve);
-                                    return *solved;
-                                  }};
-    const Step step{state, speeds.pursuer * pursuer.control(state, context),
-                    speeds.evader * evader.control(state, context)};
+    DecisionContext context{target, speeds, dt,
+                            [&]() -> const GameSolution& {
+                              if (!solved) solved = solve_game(target, state, speeds, solve);
+                              return *solved;
+                            },
+                            Vec2::Zero()};
+    // The evader decides first; the pursuer sees its control (to intercept within the step).
+    context.evader_control = evader.control(state, context);
+    const Step step{state, speeds.pursuer * pursuer.control(state, context), speeds.evader * context.evader_control};
 
     const std::optional<double> caught = capture_time(step, dt, r);
-    const std::optional<double> reached =
-        first_root([&](double tau) { return target.h(step.at(tau).evader); }, dt);
+    const std::optional<double> reached = arrival.first_arrival(step.start.evader, step.velocity_evader, dt);
     // The earlier event ends the game; at a tie the evader, already in the target, has won.
     double tau = dt;
     std::optional<Outcome> event;

@@ -1,5 +1,8 @@
 #include "tptdg/strategy.hpp"
 
+#include <cmath>
+#include <optional>
+
 #include "tptdg/error.hpp"
 #include "tptdg/parse.hpp"
 
@@ -9,10 +12,28 @@ namespace {
 const Vec2& own(Role role, const GameState& s) { return role == Role::pursuer ? s.pursuer : s.evader; }
 const Vec2& other(Role role, const GameState& s) { return role == Role::pursuer ? s.evader : s.pursuer; }
 
+// The pursuer's heading to meet the evader within the step, if it can: the evader holds its
+// control over the step, so the meeting point solves |d0 + t w| = vP t (d0 = xE - xP, w the
+// evader's velocity) for the positive t. Heading there the distance falls linearly to zero: no
+// overshoot past the evader and back.
+std::optional<Vec2> interception(const GameState& s, const DecisionContext& c) {
+  const Vec2 d0 = s.evader - s.pursuer;
+  const Vec2 w = c.speeds.evader * c.evader_control;
+  const double vp = c.speeds.pursuer;
+  const double a = vp * vp - w.squaredNorm(), b = d0.dot(w), d2 = d0.squaredNorm();  // a > 0
+  const double root = std::sqrt(b * b + a * d2);
+  const double t = b > 0.0 ? (b + root) / a : d2 / (root - b);  // the positive root, no cancellation
+  if (!(t <= c.dt)) return std::nullopt;
+  return unit_or_zero(d0 + t * w);
+}
+
 class Optimal final : public Strategy {
  public:
   explicit Optimal(Role role) : role_(role) {}
-  Vec2 control(const GameState&, const DecisionContext& c) const override {
+  Vec2 control(const GameState& state, const DecisionContext& c) const override {
+    if (role_ == Role::pursuer) {
+      if (const auto meet = interception(state, c)) return *meet;
+    }
     const GameSolution& s = c.solution();
     return role_ == Role::pursuer ? s.u_pursuer : s.u_evader;
   }
@@ -27,7 +48,10 @@ class Optimal final : public Strategy {
 class Chase final : public Strategy {
  public:
   Chase(Role role, double sign, std::string name) : role_(role), sign_(sign), name_(std::move(name)) {}
-  Vec2 control(const GameState& s, const DecisionContext&) const override {
+  Vec2 control(const GameState& s, const DecisionContext& c) const override {
+    if (role_ == Role::pursuer) {
+      if (const auto meet = interception(s, c)) return *meet;
+    }
     return sign_ * unit_or_zero(other(role_, s) - own(role_, s));
   }
   std::string name() const override { return name_; }

@@ -41,6 +41,46 @@ class TurnedOptimal final : public Strategy {
   double c_, s_;
 };
 
+// A constant control, whatever the state: a straight line at the player's top speed.
+class Heading final : public Strategy {
+ public:
+  explicit Heading(Vec2 u) : u_(u.normalized()) {}
+  Vec2 control(const GameState&, const DecisionContext&) const override { return u_; }
+  std::string name() const override { return "heading"; }
+
+ private:
+  Vec2 u_;
+};
+
+// The evader runs from `from` along `u` (unit) with the pursuer parked far away: the game ends
+// when the evader reaches the target.
+SimulationResult run_across(const Target& t, const Vec2& from, const Vec2& u, double dt = 1e-3) {
+  SimulationOptions o;
+  o.dt = dt;
+  o.t_max = 1.0;
+  const Vec2 far(0, 1e3);
+  return simulate(t, {far, from}, k_speeds, *make_strategy(Role::pursuer, "straight:0,1000"), Heading(u), o);
+}
+
+// The first s >= 0 with h(from + s u) <= 0, from samples spaced `spacing` (an upper bound, within
+// `spacing` of the entry), or -1 if none up to `length`.
+double dense_entry(const Target& t, const Vec2& from, const Vec2& u, double spacing, double length) {
+  for (long i = 0; static_cast<double>(i) * spacing <= length; ++i) {
+    const double s = static_cast<double>(i) * spacing;
+    if (t.h(from + s * u) <= 0.0) return s;
+  }
+  return -1.0;
+}
+
+// The distance between the players along a trajectory falls at every step.
+bool distance_falls(const SimulationResult& r) {
+  for (std::size_t i = 1; i < r.trajectory.size(); ++i) {
+    const auto gap = [&](std::size_t k) { return (r.trajectory[k].state.evader - r.trajectory[k].state.pursuer).norm(); };
+    if (!(gap(i) < gap(i - 1))) return false;
+  }
+  return true;
+}
+
 // The payoffs of the paper: capture game J_c = dist(xE(t_c), Omega), attack game J_a = |xE - xP|
 // at the attack.
 double payoff(const Target& t, const SimulationResult& r) {
@@ -213,5 +253,177 @@ TEST_SUITE("simulate") {
                 << " deviating: closest payoff to the value " << closest);
       }
     }
+  }
+
+  TEST_CASE("simulate: arrivals across a needle-thin part are located exactly (x^2 + k y^2 - 1, k = 1e2 to 1e6)") {
+    // The evader crosses the needle's axis where the needle is 5e-6 wide, at angles from 15 to
+    // 165 degrees to it, and (a second family) where it is 2 / sqrt(k) wide. The entry is the smaller root of the
+    // ellipse's quadratic along the line; a dense scan of h along the line, spaced a twentieth of
+    // the chord, brackets it independently.
+    for (const double k : {1e2, 1e3, 1e4, 1e5, 1e6}) {
+      const auto t = make_expression_target("x^2 + " + std::to_string(static_cast<long>(k)) + "*y^2 - 1");
+      for (const double half_width : {2.5e-6, 1.0 / std::sqrt(k)}) {
+        const Vec2 q(std::sqrt(1.0 - k * half_width * half_width), 0.0);  // on the axis, inside
+        for (const double degrees : {15.0, 40.0, 65.0, 90.0, 115.0, 140.0, 165.0}) {
+          const double a = degrees * std::numbers::pi / 180.0;
+          const Vec2 u(std::cos(a), -std::sin(a));
+          double back = 0.01;  // from outside: a wide needle at a shallow angle needs a longer run
+          while (t->h(q - back * u) <= 0.0) back *= 2.0;
+          const Vec2 from = q - back * u;
+          // (fx + s ux)^2 + k (fy + s uy)^2 = 1
+          const double qa = u.x() * u.x() + k * u.y() * u.y();
+          const double qb = 2.0 * (from.x() * u.x() + k * from.y() * u.y());
+          const double qc = from.x() * from.x() + k * from.y() * from.y() - 1.0;
+          const double root = std::sqrt(qb * qb - 4.0 * qa * qc);
+          const double s_in = 2.0 * qc / (-qb + root), s_out = (-qb + root) / (2.0 * qa);
+          CAPTURE(k);
+          CAPTURE(half_width);
+          CAPTURE(degrees);
+          const double spacing = (s_out - s_in) / 20.0;
+          const double dense = dense_entry(*t, from, u, spacing, s_out);
+          REQUIRE(dense > 0.0);
+          CHECK(dense - spacing <= s_in);
+          CHECK(s_in <= dense);
+          const SimulationResult r = run_across(*t, from, u);
+          REQUIRE(r.outcome == Outcome::attack);
+          CHECK(r.t_final * k_speeds.evader == doctest::Approx(s_in).epsilon(1e-10));
+          CHECK((r.final_state.evader - (from + s_in * u)).norm() < 1e-10);
+          CHECK(r.t_final * k_speeds.evader <= dense);
+        }
+      }
+    }
+  }
+
+  TEST_CASE("simulate: optimal play arrives where and when solve says on a needle's thin part (issue 15)") {
+    // x^2 + 1e6 y^2 - 1: evaders round the tip, the attack point on the part thinner than 1e-4;
+    // a step carries the evader 7e-4, across it. The run must end there, not in a late capture.
+    const auto t = make_expression_target("x^2 + 1000000*y^2 - 1");
+    for (const double degrees : {-60.0, -30.0, -10.0, 10.0, 30.0, 60.0}) {
+      const double a = degrees * std::numbers::pi / 180.0;
+      const GameState s{{-2.5, 0.5}, {1.0 + 0.35 * std::cos(a), 0.35 * std::sin(a)}};
+      const GameSolution g = solve_game(*t, s, k_speeds, {AttackSolver::newton});
+      CAPTURE(degrees);
+      REQUIRE(g.game == GameKind::attack);
+      REQUIRE(std::abs(g.point.y()) < 5e-5);  // the needle is at most 1e-4 wide there
+      const SimulationResult r = play(*t, s, "optimal", "optimal");
+      REQUIRE(r.outcome == Outcome::attack);
+      CHECK(r.t_final == doctest::Approx(g.terminal_time).epsilon(1e-6));
+      CHECK((r.final_state.evader - g.point).norm() < 1e-6);
+      // Independently: the evader never stepped over the target (dense h along each step).
+      int inside = 0;
+      for (std::size_t i = 1; i < r.trajectory.size(); ++i) {
+        const Vec2 from = r.trajectory[i - 1].state.evader, to = r.trajectory[i].state.evader;
+        for (int j = 0; j < 1000; ++j) inside += t->h(from + (to - from) * (j / 1000.0)) <= 0.0;
+      }
+      CHECK(inside == 0);
+    }
+  }
+
+  TEST_CASE("simulate: arrivals across thin parts of non-convex and cornered targets are located (sphere tracing)") {
+    // A banana (y - 2 x^2)^2 k + x^2 - 1 (non-convex) crossed upright near its tips, where the
+    // entry is 2 x^2 + sqrt((1 - x^2) / k), and a thin diamond (corners: not certified convex)
+    // crossed at angles near its tip; each against a dense scan of h along the line.
+    const auto banana = make_expression_target("10000*(y - 2*x^2)^2 + x^2 - 1");
+    REQUIRE(!banana->is_convex());
+    for (const double half_width : {2.5e-6, 1e-4, 5e-3}) {
+      for (const double sign : {-1.0, 1.0}) {
+        const double x = sign * std::sqrt(1.0 - 1e4 * half_width * half_width);
+        const Vec2 from(x, 2.0 * x * x + 0.01), u(0, -1);
+        CAPTURE(half_width);
+        CAPTURE(sign);
+        const double s_in = from.y() - (2.0 * x * x + half_width);
+        const double spacing = half_width / 10.0;
+        const double dense = dense_entry(*banana, from, u, spacing, 0.02);
+        REQUIRE(dense > 0.0);
+        CHECK(dense - spacing <= s_in + 1e-12);
+        const SimulationResult r = run_across(*banana, from, u);
+        REQUIRE(r.outcome == Outcome::attack);
+        CHECK(r.t_final * k_speeds.evader == doctest::Approx(s_in).epsilon(1e-9));
+      }
+    }
+    const auto diamond = make_expression_target("abs(x) + 1000*abs(y) - 1");
+    REQUIRE(!diamond->is_convex());
+    for (const double degrees : {20.0, 55.0, 90.0, 125.0, 160.0}) {
+      const double a = degrees * std::numbers::pi / 180.0;
+      const Vec2 u(std::cos(a), -std::sin(a)), q(1.0 - 2.5e-3, 0.0);  // 5e-6 wide at q
+      const Vec2 from = q - 0.01 * u;
+      CAPTURE(degrees);
+      const double spacing = 2.5e-7;
+      const double dense = dense_entry(*diamond, from, u, spacing, 0.02);
+      REQUIRE(dense > 0.0);
+      const SimulationResult r = run_across(*diamond, from, u);
+      REQUIRE(r.outcome == Outcome::attack);
+      const double s = r.t_final * k_speeds.evader;
+      CHECK(s <= dense);
+      CHECK(s >= dense - spacing);
+      CHECK(diamond->h(r.final_state.evader) <= 1e-12);
+    }
+  }
+
+  TEST_CASE("simulate: a capture radius below vP dt is met inside the step; pure pursuit closes monotonically") {
+    // Pure pursuit of an evader on a straight line: vP r + vE xi falls at the constant rate
+    // vP^2 - vE^2 (xi: the gap along the evader's heading), so capture at r -> 0 comes at
+    // (vP d0 + vE xi0) / (vP^2 - vE^2); holding headings for dt moves that by O(dt).
+    const auto t = make_circle_target({0, -1e3}, 1);
+    const double dt = 0.01;
+    for (const double radius : {0.0, 1e-9, 1e-5, 1e-3}) {
+      for (const double degrees : {0.0, 45.0, 90.0, 135.0, 170.0}) {
+        const double a = degrees * std::numbers::pi / 180.0;
+        const GameState s{{0, 0}, {1, 0}};
+        SimulationOptions o;
+        o.dt = dt;
+        o.t_max = 20;
+        o.capture_radius = radius;
+        const SimulationResult r = simulate(*t, s, k_speeds, *make_strategy(Role::pursuer, "pure-pursuit"),
+                                            Heading({std::cos(a), std::sin(a)}), o);
+        CAPTURE(radius);
+        CAPTURE(degrees);
+        REQUIRE(r.outcome == Outcome::capture);
+        const double vp = k_speeds.pursuer, ve = k_speeds.evader;
+        CHECK(r.t_final == doctest::Approx((vp + ve * std::cos(a)) / (vp * vp - ve * ve)).epsilon(2.0 * dt));
+        const double gap = (r.final_state.evader - r.final_state.pursuer).norm();
+        CHECK(gap <= radius + 1e-12);
+        CHECK(gap >= radius - 1e-12);
+        CHECK(distance_falls(r));
+      }
+    }
+  }
+
+  TEST_CASE("simulate: an optimal pursuer within a step of a deviating evader meets it; no chatter") {
+    // Capture-game states on the paper's target; the evader runs a fixed heading instead of its
+    // optimal one. Once the pursuer is within a few steps the gap must fall at every step down to
+    // the capture radius, far below vP dt.
+    const auto t = make_expression_target(k_paper);
+    const double dt = 0.01;
+    for (const double degrees : {0.0, 60.0, 120.0, 180.0, 240.0, 300.0}) {
+      const double a = degrees * std::numbers::pi / 180.0;
+      for (const double radius : {0.0, 1e-9}) {
+        SimulationOptions o;
+        o.dt = dt;
+        o.t_max = 30;
+        o.capture_radius = radius;
+        const GameState s{{1, -0.5}, {3, 1}};
+        const SimulationResult r = simulate(*t, s, k_speeds, *make_strategy(Role::pursuer, "optimal"),
+                                            Heading({std::cos(a), std::sin(a)}), o);
+        CAPTURE(degrees);
+        CAPTURE(radius);
+        if (r.outcome != Outcome::capture) continue;  // this heading reached the target first
+        const double gap = (r.final_state.evader - r.final_state.pursuer).norm();
+        CHECK(gap <= radius + 1e-12);
+        SimulationResult tail;
+        for (const auto& row : r.trajectory) {
+          if ((row.state.evader - row.state.pursuer).norm() < 5.0 * k_speeds.pursuer * dt) tail.trajectory.push_back(row);
+        }
+        CHECK(tail.trajectory.size() >= 2);
+        CHECK(distance_falls(tail));
+      }
+    }
+    // Both optimal with radius 0: they meet at the capture point at the terminal time.
+    const GameState s{{1, -0.5}, {3, 1}};
+    const GameSolution g = solve_game(*t, s, k_speeds);
+    const SimulationResult r = play(*t, s, "optimal", "optimal", 1e-2, 0.0);
+    REQUIRE(r.outcome == Outcome::capture);
+    CHECK(r.t_final == doctest::Approx(g.terminal_time).epsilon(1e-9));
+    CHECK((r.final_state.evader - g.point).norm() < 1e-8);
   }
 }
