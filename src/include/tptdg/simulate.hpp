@@ -1,7 +1,10 @@
 #pragma once
 /// \file
 /// Simulation of the game under feedback strategies: fixed steps with controls held constant over
-/// each step (so the motion is integrated exactly), terminal events located inside a step.
+/// each step (so the motion is integrated exactly), terminal events located inside a step: capture
+/// from the closest approach, arrival by the target's projection on a convex target (exact for a
+/// part of any thinness), by sampling h with golden-section refinement otherwise
+/// (docs/math-simulate.md).
 
 #include <optional>
 #include <vector>
