@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "tptdg/error.hpp"
+#include "tptdg/limits.hpp"
+#include "tptdg/render/atomic_output.hpp"
 #include "tptdg/render/frame_sink.hpp"
 
 namespace tptdg::render {
@@ -16,11 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double k_max_fps = 1000.0;
+constexpr double k_max_fps = limits::fps_max.value;
 // GIF delays are whole centiseconds and browsers slow delays under 2 cs down to 10 cs.
 constexpr double k_max_gif_fps = 50.0;
-// Keeps frame numbers, timestamps and PNG names comfortably inside int.
-constexpr long long k_max_total_frames = 10'000'000;
 constexpr std::array<const char*, 9> k_presets = {
     "ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"};
 
@@ -84,16 +84,7 @@ void check_output_path(const std::string& output, AnimationFormat format) {
     throw Error("output '" + output + "' is a directory; give a file name ending in " +
                 (format == AnimationFormat::mp4 ? ".mp4" : ".gif"));
   }
-  fs::path dir = path.parent_path();
-  if (dir.empty()) dir = ".";
-  if (!fs::is_directory(dir, ec)) {
-    throw Error("cannot write '" + output + "': directory '" + dir.string() +
-                "' does not exist; create it or choose another output path");
-  }
-  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
-    throw Error("cannot write '" + output + "': directory '" + dir.string() +
-                "' is not writable; choose another output path");
-  }
+  check_output_directory(path.string());
 }
 
 }  // namespace
@@ -121,7 +112,7 @@ AnimationFormat check_animation_spec(const AnimationSpec& spec, const EncoderOpt
   }
   const AnimationFormat format = format_of_path(spec.output);
 
-  check_image_size(spec.width, spec.height, "animation frame");
+  check_image_size(spec.width, spec.height, "animation frame", limits::frame_pixels);
   if (format == AnimationFormat::mp4 && (spec.width % 2 != 0 || spec.height % 2 != 0)) {
     throw Error("MP4 (H.264, yuv420p) needs an even frame size, got " + std::to_string(spec.width) +
                 "x" + std::to_string(spec.height) + " px; use even width and height, e.g. " +
@@ -132,6 +123,7 @@ AnimationFormat check_animation_spec(const AnimationSpec& spec, const EncoderOpt
   if (!std::isfinite(spec.fps) || spec.fps <= 0.0) {
     throw Error("animation fps is " + number(spec.fps) + "; use a finite frame rate > 0, e.g. 30");
   }
+  limits::check(limits::fps_min, spec.fps, "animation fps", "use a higher frame rate, e.g. 30");
   if (spec.fps > k_max_fps) {
     throw Error("animation fps " + number(spec.fps) + " is too high; use at most " +
                 number(k_max_fps));
@@ -150,13 +142,13 @@ AnimationFormat check_animation_spec(const AnimationSpec& spec, const EncoderOpt
     throw Error("animation hold is " + number(spec.hold_seconds) +
                 " s; use a finite number of seconds >= 0");
   }
+  limits::check(limits::animation_seconds, spec.hold_seconds, "animation hold", "hold the last frame shorter");
   const double hold =
       spec.hold_seconds > 0.0 ? std::max(1.0, std::round(spec.hold_seconds * spec.fps)) : 0.0;
   const double total = static_cast<double>(spec.frame_count) + hold;
-  if (total > static_cast<double>(k_max_total_frames)) {
-    throw Error("animation has " + number(total) + " frames with its hold; use at most " +
-                std::to_string(k_max_total_frames) + " (fewer frames, lower fps or shorter hold)");
-  }
+  // Keeps frame numbers, timestamps and PNG names inside int, and time and disk bounded.
+  limits::check(limits::animation_frames, total, "animation frames with the hold",
+                "fewer frames: lower fps, a shorter video or a shorter hold");
 
   if (format == AnimationFormat::mp4) {
     if (options.crf < 0 || options.crf > 51) {

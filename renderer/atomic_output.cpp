@@ -134,22 +134,33 @@ std::string unique_temp_name(const fs::path& final_path) {
 
 }  // namespace
 
+void check_output_directory(const std::string& output) {
+  fs::path dir = fs::path(output).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    // The nearest ancestor that exists says why: missing, or a file where a directory should be.
+    fs::path existing = dir;
+    while (!existing.empty() && !fs::exists(existing, ec) && existing.has_relative_path()) existing = existing.parent_path();
+    if (!existing.empty() && fs::exists(existing, ec) && !fs::is_directory(existing, ec)) {
+      throw Error("cannot write '" + output + "': '" + existing.string() +
+                  "' is a file, not a directory; choose another output path");
+    }
+    throw Error("cannot write '" + output + "': directory '" + dir.string() +
+                "' does not exist; create it or choose another output path");
+  }
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    throw Error("cannot write '" + output + "': directory '" + dir.string() +
+                "' is not writable; choose another output path");
+  }
+}
+
 AtomicOutput::AtomicOutput(std::string final_path) : final_path_(std::move(final_path)) {
   const fs::path target(final_path_);
   if (target.filename().empty()) {
     throw Error("output path '" + final_path_ + "' names no file; give a file name");
   }
-  fs::path dir = target.parent_path();
-  if (dir.empty()) dir = ".";
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) {
-    throw Error("cannot write '" + final_path_ + "': directory '" + dir.string() +
-                "' does not exist; create it or choose another output path");
-  }
-  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
-    throw Error("cannot write '" + final_path_ + "': directory '" + dir.string() +
-                "' is not writable; choose another output path");
-  }
+  check_output_directory(final_path_);
   temp_path_ = unique_temp_name(target);
   register_path(temp_path_);
 }
@@ -178,7 +189,7 @@ void AtomicOutput::commit() {
     fs::remove_all(final_path_, ec);
   }
   if (::rename(temp_path_.c_str(), final_path_.c_str()) != 0) {
-    throw Error("cannot write '" + final_path_ + "': " + std::strerror(errno));
+    throw WriteError("cannot write '" + final_path_ + "': " + std::strerror(errno));
   }
   committed_ = true;
   unregister_path(temp_path_);
@@ -195,7 +206,7 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
     }
     file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     file.close();
-    if (!file) throw Error("cannot write '" + path + "': write failed (disk full?)");
+    if (!file) throw WriteError("cannot write '" + path + "': write failed (disk full?)");
   }
   out.commit();
 }

@@ -36,12 +36,14 @@ struct PngWriter {
 Image::Image(int w, int h, std::uint32_t argb)
     : width(w), height(h), pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), argb) {}
 
-void check_image_size(int width, int height, const std::string& what) {
+void check_image_size(int width, int height, const std::string& what, const limits::Limit& pixels) {
   if (width < 1 || height < 1 || width > k_max_image_side || height > k_max_image_side) {
     throw Error(what + ": size " + std::to_string(width) + "x" + std::to_string(height) +
                 " px is out of range; use 1 to " + std::to_string(k_max_image_side) +
                 " px per side");
   }
+  const double area = static_cast<double>(width) * static_cast<double>(height);  // exact: < 2^53
+  limits::check(pixels, area, what + ": size " + std::to_string(width) + "x" + std::to_string(height), "make it smaller");
 }
 
 void write_png(const Image& image, const std::string& path) {
@@ -69,7 +71,7 @@ void write_png(const Image& image, const std::string& path) {
   if (status != CAIRO_STATUS_SUCCESS || writer.error != 0) {
     const std::string reason =
         writer.error != 0 ? std::strerror(writer.error) : cairo_status_to_string(status);
-    throw Error("cannot write PNG '" + path + "': " + reason);
+    throw WriteError("cannot write PNG '" + path + "': " + reason);
   }
   out.commit();
 }

@@ -26,12 +26,12 @@ std::string av_error(int code) {
   return buf;
 }
 
-// libav* print warnings and x264 prints its banner at AV_LOG_INFO; the tool reports errors itself
-// in one line, so keep the libraries quiet unless the caller already asked for more.
+// libav* print warnings, x264 its banner and errors; the tool reports errors itself in one line
+// (av_strerror), so keep the libraries silent unless the caller already asked for more.
 void quiet_libav_logging() {
   static std::once_flag once;
   std::call_once(once, [] {
-    if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);
+    if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_QUIET);
   });
 }
 

@@ -45,7 +45,7 @@ class PngFramesSink final : public FrameSink {
     const std::string path = out_.temp_path() + "/" + name(count_);
     try {
       write_png(frame, path);
-    } catch (const Error& e) {
+    } catch (const std::runtime_error& e) {
       throw EncodeError(
           write_error(spec().output, "frame " + std::to_string(count_) + ": " + e.what()));
     }

@@ -11,6 +11,7 @@
 #include "report_template.hpp"
 #include "report_util.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/input_file.hpp"
 #include "tptdg/render/atomic_output.hpp"
 #include "tptdg/render/report_html.hpp"
 
@@ -256,7 +257,7 @@ ReportTemplates load_report_templates(const std::string& dir) {
       throw Error("report template directory '" + dir + "' has no '" + required +
                   "'; copy it from templates/report/ and edit it");
     }
-    templates.files[required] = detail::read_whole_file(path.string());
+    templates.files[required] = read_input_file(path.string());
   }
   // Partials are found by following {{>name}} includes from the page, transitively.
   std::vector<std::string> pending{k_page_template};
@@ -277,7 +278,7 @@ ReportTemplates load_report_templates(const std::string& dir) {
         throw Error(where + " includes {{>" + tag.name + "}}, but '" + path.string() +
                     "' does not exist; add the file or remove the include");
       }
-      templates.files[partial] = detail::read_whole_file(path.string());
+      templates.files[partial] = read_input_file(path.string());
       pending.push_back(partial);
     }
   }
@@ -329,7 +330,7 @@ ReportOutputs write_report(const ReportModel& model, const std::string& template
 
   ReportOutputs outputs;
   AtomicOutput html_out((fs::path(out_dir) / "report.html").string());
-  detail::write_whole_file(html_out.temp_path(), html);
+  detail::write_whole_file(html_out.temp_path(), html, html_out.final_path());
   std::optional<AtomicOutput> pdf_out;
   if (options.pdf) {
     // Chromium reads the page from a scratch copy named *.html (it sniffs the type from the
@@ -340,7 +341,7 @@ ReportOutputs write_report(const ReportModel& model, const std::string& template
     detail::write_whole_file(page, html);
     outputs.chromium_seconds = print_to_pdf(page, pdf, options.chromium);
     pdf_out.emplace((fs::path(out_dir) / "report.pdf").string());
-    detail::write_whole_file(pdf_out->temp_path(), detail::read_whole_file(pdf));
+    detail::write_whole_file(pdf_out->temp_path(), detail::read_whole_file(pdf), pdf_out->final_path());
   }
   html_out.commit();
   outputs.html_path = html_out.final_path();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tptdg/error.hpp"
+#include "tptdg/render/atomic_output.hpp"
 
 namespace tptdg::render::detail {
 
@@ -42,11 +43,11 @@ std::string read_whole_file(const std::string& path) {
   return s.str();
 }
 
-void write_whole_file(const std::string& path, std::string_view bytes) {
+void write_whole_file(const std::string& path, std::string_view bytes, const std::string& shown_as) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   out.close();
-  if (!out) throw Error("cannot write '" + path + "': " + std::strerror(errno));
+  if (!out) throw WriteError("cannot write '" + (shown_as.empty() ? path : shown_as) + "': " + std::strerror(errno));
 }
 
 std::string file_url(const std::string& path) {

@@ -25,7 +25,8 @@ class TempDir {
 std::string read_whole_file(const std::string& path);
 
 /// Writes `bytes` to `path` (truncating); throws tptdg::Error naming `path` on failure.
-void write_whole_file(const std::string& path, std::string_view bytes);
+/// Writes `bytes` to `path`; messages name `shown_as` if given (the final file, not its temporary).
+void write_whole_file(const std::string& path, std::string_view bytes, const std::string& shown_as = "");
 
 /// A file:// URL for the local path `path` (made absolute), percent-encoded.
 std::string file_url(const std::string& path);

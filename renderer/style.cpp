@@ -11,6 +11,8 @@
 #include <set>
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
+#include "tptdg/limits.hpp"
 #include "tptdg/yaml_reader.hpp"
 
 #ifndef TPTDG_TEMPLATES_DIR
@@ -32,7 +34,8 @@ class Reader {
 
   YAML::Node raw(const std::string& key) { return map_.node(key); }
 
-  double length(const std::string& key, double fallback, double min_pt = 0.0) {
+  double length(const std::string& key, double fallback, double min_pt = 0.0,
+                const limits::Limit& max = limits::style_length) {
     const YAML::Node n = raw(key);
     if (!n) return fallback;
     if (!n.IsScalar()) map_.fail(key, "expected a length such as 8, \"8pt\", \"2px\" or \"3.5in\"");
@@ -43,6 +46,7 @@ class Reader {
       map_.fail(key, e.what());
     }
     if (v < min_pt) map_.fail(key, "must be at least " + std::to_string(min_pt) + " pt");
+    if (!limits::within(max, v)) map_.fail(key, limits::message(max, v, "length", "use a smaller one"));
     return v;
   }
 
@@ -118,7 +122,7 @@ class Reader {
       if (name == *s) return value;
       list += (list.empty() ? "" : ", ") + name;
     }
-    map_.fail(key, "unknown value '" + *s + "'; use one of: " + list);
+    map_.fail(key, "unknown value " + quote_input(*s) + "; use one of: " + list);
   }
 
   std::string path(const std::string& key) const {
@@ -219,11 +223,11 @@ FigureSize read_size(YamlMap& map) {
 void read_page(YamlMap& map, PageStyle& page) {
   Reader r(map);
   page.font_family = read_font_family(map, page.font_family);
-  page.font_size_pt = r.length("font_size", page.font_size_pt, 1.0);
-  page.tick_font_size_pt = r.length("tick_font_size", page.tick_font_size_pt, 1.0);
-  page.legend_font_size_pt = r.length("legend_font_size", page.legend_font_size_pt, 1.0);
-  page.title_font_size_pt = r.length("title_font_size", page.title_font_size_pt, 1.0);
-  page.caption_font_size_pt = r.length("caption_font_size", page.caption_font_size_pt, 1.0);
+  page.font_size_pt = r.length("font_size", page.font_size_pt, 1.0, limits::font_size);
+  page.tick_font_size_pt = r.length("tick_font_size", page.tick_font_size_pt, 1.0, limits::font_size);
+  page.legend_font_size_pt = r.length("legend_font_size", page.legend_font_size_pt, 1.0, limits::font_size);
+  page.title_font_size_pt = r.length("title_font_size", page.title_font_size_pt, 1.0, limits::font_size);
+  page.caption_font_size_pt = r.length("caption_font_size", page.caption_font_size_pt, 1.0, limits::font_size);
   page.text_color = r.color("text_color", page.text_color);
   page.background = r.optional_color("background", page.background);
   page.dpi = r.number("dpi", page.dpi, 1.0, 10000.0);
@@ -305,7 +309,7 @@ Style read_style(const YAML::Node& root, const std::string& source,
   for (const auto& kv : roles_node) {
     const std::string key = kv.first.as<std::string>();
     if (known.count(key) == 0) {
-      throw Error(role_map.where(kv.first) + ": unknown role '" + key + "'; the roles are: " +
+      throw Error(role_map.where(kv.first) + ": unknown role " + quote_input(key) + "; the roles are: " +
                   known_list);
     }
     YamlMap one = role_map.map(key);
@@ -345,9 +349,10 @@ double parse_length(const std::string& text) {
     used = 0;
   }
   if (number.empty() || used != number.size() || !std::isfinite(v) || v < 0.0) {
-    throw Error("bad length '" + text +
+    throw Error("bad length " + quote_input(text) +
                 "'; use a number >= 0 in pt or one with a unit: pt, px, in, cm, mm");
   }
+  limits::check(limits::style_length, v * scale, "length " + quote_input(text), "use a smaller one");
   return v * scale;
 }
 
@@ -414,7 +419,7 @@ std::string style_path(const std::string& name_or_path) {
   std::sort(names.begin(), names.end());
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  throw Error("unknown style '" + name_or_path + "'; use one of: " +
+  throw Error("unknown style " + quote_input(name_or_path) + "; use one of: " +
               (list.empty() ? "(none found in " + dir.string() + "; set TPTDG_TEMPLATES)" : list) +
               ", or a path to a style .yaml file");
 }

@@ -5,6 +5,8 @@ add_library(tptdg_solver SHARED
   expression_parser.cpp
   tape.cpp
   format.cpp
+  limits.cpp
+  input_file.cpp
   boundary.cpp
   radial_curve.cpp
   curve_projection.cpp

@@ -8,6 +8,7 @@
 #include "attack_point_ipopt.hpp"
 #include "boundary_newton.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg {
 namespace {
@@ -38,7 +39,7 @@ Candidate refine(const Target& target, const AttackObjective& f, const Vec2& see
 AttackSolver parse_attack_solver(const std::string& name) {
   if (name == "ipopt") return AttackSolver::ipopt;
   if (name == "newton" || name == "fast") return AttackSolver::newton;
-  throw Error("unknown attack solver '" + name + "'; use ipopt or newton");
+  throw Error("unknown attack solver " + quote_input(name) + "; use ipopt or newton");
 }
 
 const char* to_string(AttackSolver solver) {

@@ -5,6 +5,7 @@
 
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
+#include "tptdg/limits.hpp"
 #include "tptdg/target.hpp"
 
 namespace tptdg {
@@ -16,10 +17,12 @@ void require_positive(double v, const std::string& what) {
   if (!(std::isfinite(v) && v > 0.0)) {
     throw Error(what + " must be a positive finite number, got " + format_number(v));
   }
+  limits::check(limits::coordinate, v, what, "use a smaller target (or scale the whole scenario)");
 }
 
 void require_finite(const Vec2& v, const std::string& what) {
   if (!is_finite(v)) throw Error(what + " must have finite coordinates, got " + format_point(v));
+  limits::check_point(v, what);
 }
 
 // p(s) = c + Q (a cos t, b sin t), t = 2 pi s; the normal is Q (b cos t, a sin t), normalised.

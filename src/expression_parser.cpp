@@ -1,15 +1,24 @@
 #include "expression_parser.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <string_view>
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
+#include "tptdg/limits.hpp"
 
 namespace tptdg::detail {
 namespace {
 
 constexpr const char* k_allowed = "use numbers, x, y, pi, + - * / ^, parentheses and "
                                   "sqrt exp log sin cos tan abs";
+
+// Decimal order of magnitude of a non-zero rational, within one: log10 |n / d| from bit lengths,
+// without computing the value (which may not fit a double).
+double decimal_magnitude(const GiNaC::numeric& q) {
+  return (q.numer().int_length() - q.denom().int_length()) * std::log10(2.0);
+}
 
 // Recursive descent over the grammar
 //   sum     := product (('+' | '-') product)*
@@ -31,8 +40,28 @@ class Parser {
 
  private:
   [[noreturn]] void fail_at(std::size_t pos, const std::string& what) const {
-    throw Error("target expression '" + text_ + "': " + what + " at column " +
-                std::to_string(pos + 1) + "; " + k_allowed);
+    throw Error(where(pos) + what + "; " + k_allowed);
+  }
+  std::string where(std::size_t pos) const {
+    return "target expression " + quote_input(text_) + " at column " + std::to_string(pos + 1) + ": ";
+  }
+  // A constant of about 10^magnitude, as written or computed, must fit a double (checked before
+  // GiNaC computes it exactly: 9^9^9 has 369 million digits).
+  void check_magnitude(double magnitude, std::size_t at) const {
+    const double bound = std::log10(limits::constant_magnitude.value);
+    if (std::abs(magnitude) <= bound) return;
+    throw Error(where(at) + "a constant of about 10^" + format_number(std::round(magnitude), 12) + " is " +
+                (magnitude > 0 ? "over" : "under") + " the limit " + std::string(limits::constant_magnitude.name) +
+                " = 1e" + (magnitude > 0 ? "+" : "-") + format_number(bound) +
+                "; use constants a double can hold");
+  }
+  // `e` itself, after checking it is no constant out of range.
+  GiNaC::ex checked(GiNaC::ex e, std::size_t at) const {
+    if (GiNaC::is_a<GiNaC::numeric>(e) && !e.is_zero()) {
+      const auto& q = GiNaC::ex_to<GiNaC::numeric>(e);
+      if (q.is_rational()) check_magnitude(decimal_magnitude(q), at);
+    }
+    return e;
   }
   [[noreturn]] void unexpected() const {
     if (pos_ == text_.size()) fail_at(pos_, "unexpected end of expression");
@@ -55,8 +84,9 @@ class Parser {
   GiNaC::ex sum() {
     GiNaC::ex e = product();
     for (;;) {
-      if (accept('+')) e += product();
-      else if (accept('-')) e -= product();
+      const std::size_t at = pos_;
+      if (accept('+')) e = checked(e + product(), at);
+      else if (accept('-')) e = checked(e - product(), at);
       else return e;
     }
   }
@@ -64,28 +94,52 @@ class Parser {
     GiNaC::ex e = unary();
     for (;;) {
       skip_space();
-      if (accept('*')) {
-        e *= unary();
+      if (const std::size_t at = pos_; accept('*')) {
+        e = checked(e * unary(), at);
       } else if (pos_ < text_.size() && text_[pos_] == '/') {
         const std::size_t at = pos_;
         accept('/');
         const GiNaC::ex d = unary();
         if (d.is_zero()) fail_at(at, "division by zero");
-        e /= d;
+        e = checked(e / d, at);
       } else {
         return e;
       }
     }
   }
+  // Every level of nesting passes through here, so the depth limit keeps the recursion (here and in
+  // GiNaC) off the end of the stack.
   GiNaC::ex unary() {
-    if (accept('-')) return -unary();
-    if (accept('+')) return unary();
-    return power();
+    if (++depth_ > limits::expression_depth.value) {
+      throw Error(where(pos_) + limits::message(limits::expression_depth, depth_, "nesting",
+                                                "split it into fewer parentheses, signs and powers"));
+    }
+    GiNaC::ex e;
+    if (accept('-')) e = -unary();
+    else if (accept('+')) e = unary();
+    else e = power();
+    --depth_;
+    return e;
   }
   GiNaC::ex power() {
     GiNaC::ex base = primary();
-    if (accept('^')) return GiNaC::pow(base, unary());
-    return base;
+    const std::size_t at = pos_;
+    if (!accept('^')) return base;
+    const GiNaC::ex exponent = unary();
+    if (GiNaC::is_a<GiNaC::numeric>(base) && GiNaC::is_a<GiNaC::numeric>(exponent)) {
+      check_power(GiNaC::ex_to<GiNaC::numeric>(base), GiNaC::ex_to<GiNaC::numeric>(exponent), at);
+    }
+    return checked(GiNaC::pow(base, exponent), at);
+  }
+  // A constant power, before GiNaC computes it: a pole (0^-1) or a result out of range (10^10^10).
+  void check_power(const GiNaC::numeric& base, const GiNaC::numeric& exponent, std::size_t at) const {
+    if (!base.is_real() || !exponent.is_real()) return;
+    if (base.is_zero()) {
+      if (!exponent.is_positive()) fail_at(at, "0 to a power <= 0 is a division by zero");
+      return;
+    }
+    if (GiNaC::abs(base).is_equal(1)) return;
+    check_magnitude(exponent.to_double() * decimal_magnitude(GiNaC::abs(base)), at);
   }
   GiNaC::ex primary() {
     skip_space();
@@ -134,14 +188,15 @@ class Parser {
       }
       int exponent = 0;
       while (p < text_.size() && std::isdigit(static_cast<unsigned char>(text_[p]))) {
-        if (exponent > 1000) fail_at(start, "number out of range");
-        exponent = exponent * 10 + (text_[p++] - '0');
+        const int digit = text_[p++] - '0';
+        if (exponent < 100000) exponent = exponent * 10 + digit;  // more is far out of range anyway
       }
       scale += sign * exponent;
       pos_ = p;
     }
-    if (scale > 300 || scale < -300) fail_at(start, "number out of range");
     skip_space();
+    if (mantissa.is_zero()) return mantissa;
+    check_magnitude(decimal_magnitude(mantissa) + scale, start);
     return mantissa * GiNaC::pow(GiNaC::numeric(10), scale);
   }
 
@@ -157,38 +212,50 @@ class Parser {
       accept('(');
       const GiNaC::ex arg = sum();
       if (pos_ < text_.size() && text_[pos_] == ',') {
-        fail_at(pos_, "function '" + id + "' takes one argument");
+        fail_at(pos_, "function " + quote_input(id) + " takes one argument");
       }
       if (!accept(')')) expect_close();
       if (id == "sqrt") return GiNaC::sqrt(arg);
       if (id == "exp") return GiNaC::exp(arg);
-      if (id == "log") return GiNaC::log(arg);
+      if (id == "log") {
+        if (arg.is_zero()) fail_at(start, "log(0) is undefined");
+        return GiNaC::log(arg);
+      }
       if (id == "sin") return GiNaC::sin(arg);
       if (id == "cos") return GiNaC::cos(arg);
-      if (id == "tan") return GiNaC::tan(arg);
+      if (id == "tan") {
+        const GiNaC::ex half_turns = arg / GiNaC::Pi - GiNaC::numeric(1, 2);
+        if (GiNaC::is_a<GiNaC::numeric>(half_turns) && GiNaC::ex_to<GiNaC::numeric>(half_turns).is_integer()) {
+          fail_at(start, "tan is undefined at odd multiples of pi/2");
+        }
+        return GiNaC::tan(arg);
+      }
       if (id == "abs") return GiNaC::abs(arg);
-      fail_at(start, "unknown function '" + id + "'");
+      fail_at(start, "unknown function " + quote_input(id));
     }
     if (id == "x") return c_.x;
     if (id == "y") return c_.y;
     if (id == "pi") return GiNaC::Pi;
-    fail_at(start, "unknown symbol '" + id + "'");
+    fail_at(start, "unknown symbol " + quote_input(id));
   }
 
   const std::string& text_;
   const Coordinates& c_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace
 
 GiNaC::ex parse_expression(const std::string& text, const Coordinates& coordinates) {
+  limits::check(limits::expression_length, static_cast<double>(text.size()), "target expression " + quote_input(text),
+                "write a shorter one");
   try {
     return Parser(text, coordinates).parse();
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {  // GiNaC refuses poles such as log(0) or 0^(-1)
-    throw Error("target expression '" + text + "' cannot be evaluated (" + e.what() +
+    throw Error("target expression " + quote_input(text) + " cannot be evaluated (" + e.what() +
                 "); check for a division by zero or a logarithm of zero");
   }
 }

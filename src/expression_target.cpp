@@ -8,6 +8,7 @@
 
 #include "radial_curve.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/limits.hpp"
 #include "tptdg/expression.hpp"
 #include "tptdg/format.hpp"
 #include <Eigen/LU>
@@ -67,7 +68,7 @@ InteriorSearch find_interior_point(const Expression& e) {
   const Vec2 deepest = deepen(e, best, half_width / 4.0);
   const double v = e.value(deepest);
   if (!(v < 0.0)) {
-    throw Error("target is empty: h(x, y) = " + e.text() + " is >= 0 at every point searched " +
+    throw Error("target is empty: h(x, y) = " + quote_input(e.text()) + " is >= 0 at every point searched " +
                 "(|x|, |y| <= 1024); its smallest value found is " + format_number(std::min(v, best_value)) +
                 " at " + format_point(v <= best_value ? deepest : best, 4) +
                 "; h must be negative inside the target (if it lies farther out, give a point "
@@ -97,6 +98,7 @@ class ExpressionTarget final : public Target {
     double scale = 1.0;
     if (options.interior_point) {
       origin = *options.interior_point;
+      limits::check_point(origin, "target.interior_point");
       const double v = e_.value(origin);
       if (!(v < 0.0)) {
         throw Error("target.interior_point " + format_point(origin) + " is not inside the target (h = " +

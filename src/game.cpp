@@ -4,6 +4,7 @@
 
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
+#include "tptdg/limits.hpp"
 
 namespace tptdg {
 
@@ -26,6 +27,8 @@ void validate_speeds(const Speeds& speeds) {
 void validate_state(const GameState& state) {
   if (!is_finite(state.pursuer)) throw Error("pursuer position must be finite, got " + format_point(state.pursuer));
   if (!is_finite(state.evader)) throw Error("evader position must be finite, got " + format_point(state.evader));
+  limits::check_point(state.pursuer, "pursuer position");
+  limits::check_point(state.evader, "evader position");
   if (state.pursuer == state.evader) {
     throw Error("pursuer and evader start at the same point " + format_point(state.pursuer) +
                 ": the evader is captured before the game begins; move one of them");

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg {
 
@@ -11,7 +12,7 @@ double parse_number_argument(const std::string& text, const std::string& what) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
-    throw Error(what + " '" + text + "': expected a finite number");
+    throw Error(what + " " + quote_input(text) + ": expected a finite number");
   }
   return v;
 }
@@ -26,7 +27,7 @@ int parse_whole_argument(const std::string& text, const std::string& what, int l
 
 Vec2 parse_point_argument(const std::string& text, const std::string& what) {
   const auto comma = text.find(',');
-  const std::string expected = what + " '" + text + "': expected X,Y with two finite numbers, e.g. 1,-0.5";
+  const std::string expected = what + " " + quote_input(text) + ": expected X,Y with two finite numbers, e.g. 1,-0.5";
   if (comma == std::string::npos) throw Error(expected);
   try {
     return {parse_number_argument(text.substr(0, comma), what),

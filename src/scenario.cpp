@@ -1,6 +1,7 @@
 #include "tptdg/scenario.hpp"
 
 #include "tptdg/error.hpp"
+#include "tptdg/limits.hpp"
 #include "tptdg/yaml_reader.hpp"
 
 namespace tptdg {
@@ -60,7 +61,7 @@ Scenario load_scenario(const std::string& path) {
   YamlMap root(load_yaml_file(path), path, "");
   Scenario s;
   s.source = path;
-  s.title = root.optional_string("title").value_or("");
+  s.title = limits::check_text(root.optional_string("title").value_or(""), root.where() + ": title");
   s.target = read_target(root.map("target"));
   s.pursuer = read_player(root.map("pursuer"));
   s.evader = read_player(root.map("evader"));

@@ -1,9 +1,11 @@
 #include "tptdg/simulate.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
+#include "tptdg/limits.hpp"
 
 namespace tptdg {
 namespace {
@@ -73,6 +75,9 @@ void validate(const SimulationOptions& o) {
   if (!(std::isfinite(o.t_max) && o.t_max > 0.0)) {
     throw Error("t_max must be a positive finite time, got " + format_number(o.t_max));
   }
+  // Checked as doubles before any count is cast: t_max 1e300 or dt 1e-300 overflow an integer.
+  limits::check(limits::simulation_steps, std::ceil(o.t_max / o.dt), "t_max / dt = " + format_number(o.t_max) + " / " +
+                format_number(o.dt), "raise dt or lower t_max");
   if (o.capture_radius && !(std::isfinite(*o.capture_radius) && *o.capture_radius >= 0.0)) {
     throw Error("capture radius must be a finite number >= 0, got " + format_number(*o.capture_radius));
   }
@@ -101,9 +106,9 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
   if (target.h(state.evader) <= 0.0) return finish(Outcome::attack);
   if ((state.evader - state.pursuer).norm() <= r) return finish(Outcome::capture);
 
-  const auto steps = static_cast<long>(std::ceil(options.t_max / options.dt - 1e-9));
+  const auto steps = static_cast<std::int64_t>(std::ceil(options.t_max / options.dt - 1e-9));
   const SolveOptions solve{options.attack_solver};
-  for (long k = 0; k < steps; ++k) {
+  for (std::int64_t k = 0; k < steps; ++k) {
     const double t0 = static_cast<double>(k) * options.dt;  // not a running sum: no drift
     const double dt = std::min(options.dt, options.t_max - t0);
     std::optional<GameSolution> solved;

@@ -2,6 +2,7 @@
 
 #include "tptdg/error.hpp"
 #include "tptdg/parse.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg {
 namespace {
@@ -64,7 +65,7 @@ std::unique_ptr<Strategy> make_strategy(Role role, const std::string& name) {
   if (pursuer && name == "pure-pursuit") return std::make_unique<Chase>(role, 1.0, name);
   if (!pursuer && name == "pure-evasion") return std::make_unique<Chase>(role, -1.0, name);
   if (name.rfind("straight:", 0) == 0) return std::make_unique<Straight>(role, parse_point_argument(name.substr(9), "strategy " + name), name);
-  throw Error(std::string("unknown ") + (pursuer ? "pursuer" : "evader") + " strategy '" + name + "'; use " +
+  throw Error(std::string("unknown ") + (pursuer ? "pursuer" : "evader") + " strategy " + quote_input(name) + "; use " +
               (pursuer ? "optimal, pure-pursuit or straight:X,Y" : "optimal, pure-evasion or straight:X,Y"));
 }
 

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg {
 
@@ -128,7 +129,7 @@ std::uint32_t Tape::emit(const GiNaC::ex& e) {
     else if (name == "cos") out = push(Op::cos, a);
     else if (name == "tan") out = push(Op::tan, a);
     else if (name == "abs") out = push(Op::abs, a);
-    else throw Error("target expression: function '" + name + "' is not supported; use sqrt exp log sin cos tan abs");
+    else throw Error("target expression: function " + quote_input(name) + " is not supported; use sqrt exp log sin cos tan abs");
   } else {
     throw Error(std::string("target expression: unsupported term of type ") + GiNaC::ex_to<GiNaC::basic>(e).class_name());
   }

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <set>
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
+#include "tptdg/input_file.hpp"
+#include "tptdg/limits.hpp"
 
 namespace tptdg {
 namespace {
@@ -41,23 +43,57 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// A mapping key as text; a key that is a list or mapping (`? [a, b]`) is refused.
+std::string key_text(const YAML::Node& key, const std::string& source) {
+  if (!key.IsScalar()) throw Error(location(source, key.Mark()) + ": a key must be a plain name, found " + type_name(key));
+  return key.Scalar();
+}
+
+// The checks yaml-cpp does not make, over the whole tree before anything reads it: nesting depth,
+// list and mapping lengths, keys that are not names, and duplicate keys (yaml-cpp keeps the first).
+// Aliases share nodes, so the walk counts what it visits: `*a` lists of `*a` lists are bounded too.
+void check_tree(const YAML::Node& n, const std::string& source, int depth, double& nodes) {
+  const auto check = [&](const limits::Limit& limit, double value, const char* what, const char* fix) {
+    if (!limits::within(limit, value)) throw Error(limits::message(limit, value, location(source, n.Mark()) + ": " + what, fix));
+  };
+  check(limits::yaml_nodes, ++nodes, "values in the file (aliases counted each time)", "make the file smaller");
+  if (!n.IsMap() && !n.IsSequence()) return;
+  check(limits::yaml_depth, depth, "nesting", "flatten the file");
+  check(limits::yaml_list_length, static_cast<double>(n.size()), "length", "shorten the list");
+  if (n.IsSequence()) {
+    for (const auto& item : n) check_tree(item, source, depth + 1, nodes);
+    return;
+  }
+  std::set<std::string> seen;
+  for (const auto& kv : n) {
+    const std::string key = key_text(kv.first, source);
+    if (!seen.insert(key).second) {
+      throw Error(location(source, kv.first.Mark()) + ": duplicate key " + quote_input(key) + "; keep one of them");
+    }
+    check_tree(kv.second, source, depth + 1, nodes);
+  }
+}
+
 YAML::Node parse(const std::string& text, const std::string& source) {
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw Error(location(source, e.mark) + ": YAML syntax error: " + e.msg);
   }
+  if (documents.size() > 1) {
+    throw Error(location(source, documents[1].Mark()) +
+                ": a second YAML document (after '---'); put everything in one document");
+  }
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  double nodes = 0;
+  check_tree(root, source, 1, nodes);
+  return root;
 }
 
 }  // namespace
 
-YAML::Node load_yaml_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open file; check the path");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), path);
-}
+YAML::Node load_yaml_file(const std::string& path) { return parse(read_input_file(path), escape_control(path)); }
 
 YAML::Node load_yaml_text(const std::string& text, const std::string& source) {
   return parse(text, source);
@@ -87,17 +123,17 @@ bool YamlMap::has(const std::string& key) const { return static_cast<bool>(node_
 
 std::vector<std::string> YamlMap::keys() const {
   std::vector<std::string> out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) out.push_back(key_text(kv.first, source_));
   return out;
 }
 
 YAML::Node YamlMap::required(const std::string& key) {
   if (!has(key)) {
     for (const auto& kv : node_) {
-      const std::string other = kv.first.as<std::string>();
+      const std::string other = key_text(kv.first, source_);
       if (edit_distance(other, key) <= 2) {
-        throw Error(where(kv.first) + ": " + (path_.empty() ? "document" : path_) + ": unknown key '" +
-                    other + "'; did you mean '" + key + "'?");
+        throw Error(where(kv.first) + ": " + (path_.empty() ? "document" : path_) + ": unknown key " +
+                    quote_input(other) + "; did you mean '" + key + "'?");
       }
     }
     throw Error(where() + ": " + (path_.empty() ? "document" : path_) + ": missing key '" + key + "'; add it");
@@ -115,9 +151,9 @@ double YamlMap::number(const std::string& key) {
   double v = 0.0;
   if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
     fail(key, std::string("expected a number, found ") +
-                  (n.IsScalar() ? "'" + n.Scalar() + "'" : type_name(n)));
+                  (n.IsScalar() ? quote_input(n.Scalar()) : type_name(n)));
   }
-  if (!std::isfinite(v)) fail(key, "expected a finite number, found '" + n.Scalar() + "'");
+  if (!std::isfinite(v)) fail(key, "expected a finite number, found " + quote_input(n.Scalar()));
   return v;
 }
 
@@ -135,7 +171,7 @@ std::vector<double> YamlMap::numbers(const std::string& key) {
     double v = 0.0;
     if (!item.IsScalar() || !YAML::convert<double>::decode(item, v) || !std::isfinite(v)) {
       throw Error(where(item) + ": " + key_path(key) + ": expected a finite number, found " +
-                  (item.IsScalar() ? "'" + item.Scalar() + "'" : type_name(item)));
+                  (item.IsScalar() ? quote_input(item.Scalar()) : type_name(item)));
     }
     out.push_back(v);
   }
@@ -173,7 +209,7 @@ bool YamlMap::boolean(const std::string& key) {
   bool v = false;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
     fail(key, std::string("expected true or false, found ") +
-                  (n.IsScalar() ? "'" + n.Scalar() + "'" : type_name(n)));
+                  (n.IsScalar() ? quote_input(n.Scalar()) : type_name(n)));
   }
   return v;
 }
@@ -197,11 +233,11 @@ void YamlMap::finish() const {
   std::sort(expected.begin(), expected.end());
   expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = key_text(kv.first, source_);
     if (std::find(read_.begin(), read_.end(), key) != read_.end()) continue;
     std::string list;
     for (const auto& e : expected) list += (list.empty() ? "" : ", ") + e;
-    throw Error(where(kv.first) + ": unknown key '" + key + "' in " +
+    throw Error(where(kv.first) + ": unknown key " + quote_input(key) + " in " +
                 (path_.empty() ? "the document" : "'" + path_ + "'") +
                 (list.empty() ? "; remove it" : " (expected one of: " + list + ")"));
   }

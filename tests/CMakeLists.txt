@@ -48,6 +48,7 @@ tptdg_add_test(report tptdg::report PkgConfig::REPORT_TEST_CAIRO)
 # Figures, animations, 3-D views and reports of games; the command line.
 tptdg_add_test(figures tptdg_figures)
 tptdg_add_cli_test(cli nlohmann_json::nlohmann_json)
+tptdg_add_cli_test(limits tptdg::solver)
 tptdg_add_cli_test(animate tptdg_figures)
 tptdg_add_cli_test(views3d tptdg_figures)
 tptdg_add_cli_test(report_command tptdg_figures nlohmann_json::nlohmann_json)

@@ -1,10 +1,13 @@
 #pragma once
 // Runs the tptdg-figure binary as a child process and captures its exit status, stdout, stderr.
 
+#include <doctest/doctest.h>
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <string>
 #include <vector>
 
@@ -22,8 +25,10 @@ struct CliResult {
   }
 };
 
-/// Runs TPTDG_CLI with `args` (no shell), in `directory` if given.
-inline CliResult run_cli(const std::vector<std::string>& args, const std::string& directory = "") {
+/// Runs TPTDG_CLI with `args` (no shell), in `directory` if given; a `file_size_limit` (bytes,
+/// RLIMIT_FSIZE) makes writes past it fail with EFBIG, as on a full disk.
+inline CliResult run_cli(const std::vector<std::string>& args, const std::string& directory = "",
+                         rlim_t file_size_limit = 0) {
   char out_path[] = "/tmp/tptdg-cli-out-XXXXXX";
   char err_path[] = "/tmp/tptdg-cli-err-XXXXXX";
   const int out_fd = mkstemp(out_path), err_fd = mkstemp(err_path);
@@ -32,6 +37,11 @@ inline CliResult run_cli(const std::vector<std::string>& args, const std::string
     dup2(out_fd, STDOUT_FILENO);
     dup2(err_fd, STDERR_FILENO);
     if (!directory.empty() && chdir(directory.c_str()) != 0) _exit(126);
+    if (file_size_limit > 0) {
+      std::signal(SIGXFSZ, SIG_IGN);
+      const rlimit limit{file_size_limit, file_size_limit};
+      if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(125);
+    }
     std::vector<char*> argv{const_cast<char*>(TPTDG_CLI)};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -49,4 +59,14 @@ inline CliResult run_cli(const std::vector<std::string>& args, const std::string
   unlink(out_path);
   unlink(err_path);
   return r;
+}
+
+/// Bad input: exit 2, nothing on stdout, one line on stderr that contains `message`.
+inline void check_bad_input(const std::vector<std::string>& args, const std::string& message) {
+  CAPTURE(message);
+  const CliResult r = run_cli(args);
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK(r.error_lines() == 1);
+  CHECK(r.err.find(message) != std::string::npos);
 }

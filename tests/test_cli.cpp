@@ -24,15 +24,6 @@ std::vector<std::string> circle(const std::string& command, const std::vector<st
   return with(with({command}, k_circle_state), more);
 }
 
-void check_bad_input(const std::vector<std::string>& args, const std::string& message) {
-  CAPTURE(message);
-  const CliResult r = run_cli(args);
-  CHECK(r.status == 2);
-  CHECK(r.out.empty());
-  CHECK(r.error_lines() == 1);
-  CHECK(r.err.find(message) != std::string::npos);
-}
-
 }  // namespace
 
 TEST_SUITE("cli") {

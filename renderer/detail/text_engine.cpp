@@ -2,9 +2,12 @@
 
 #include <glib-object.h>
 
+#include <algorithm>
 #include <mutex>
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
+#include "tptdg/limits.hpp"
 
 namespace tptdg::render::detail {
 namespace {
@@ -19,11 +22,38 @@ namespace {
 // glib/Pango/cairo libraries, whose futex and atomic synchronisation it cannot see).
 std::mutex g_font_map_creation;
 
+// Pango and GLib print their own warnings to stderr; the tool reports problems itself in one line
+// (sizes and texts Pango would complain about are refused before they reach it).
+void silence_pango_logging() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    const auto ignore = [](const gchar*, GLogLevelFlags, const gchar*, gpointer) {};
+    const auto levels = static_cast<GLogLevelFlags>(G_LOG_LEVEL_MASK & ~G_LOG_LEVEL_ERROR);
+    for (const char* domain : {"Pango", "GLib", "GLib-GObject", "HarfBuzz"}) g_log_set_handler(domain, levels, ignore, nullptr);
+  });
+}
+
+// Largest font size a markup asks for (`<span size="...">`), in pt; 0 if none.
+double largest_markup_size(PangoAttrList* attributes) {
+  double largest = 0.0;
+  PangoAttrIterator* it = pango_attr_list_get_iterator(attributes);
+  do {
+    for (const PangoAttrType type : {PANGO_ATTR_SIZE, PANGO_ATTR_ABSOLUTE_SIZE}) {
+      if (const PangoAttribute* a = pango_attr_iterator_get(it, type)) {
+        largest = std::max(largest, static_cast<double>(reinterpret_cast<const PangoAttrInt*>(a)->value) / PANGO_SCALE);
+      }
+    }
+  } while (pango_attr_iterator_next(it));
+  pango_attr_iterator_destroy(it);
+  return largest;
+}
+
 class ThreadContext {
  public:
   ThreadContext() {
     {
       std::lock_guard lock(g_font_map_creation);
+      silence_pango_logging();
       font_map_ = pango_cairo_font_map_new();
     }
     context_ = pango_font_map_create_context(font_map_);
@@ -64,16 +94,19 @@ void GObjectDeleter::operator()(void* p) const {
 }
 
 void check_markup(const std::string& markup, const std::string& what) {
+  // Layout time grows faster than the length: 10,000 characters took 15 s.
+  limits::check_text(markup, what);
   GError* error = nullptr;
-  if (!pango_parse_markup(markup.c_str(), -1, 0, nullptr, nullptr, nullptr, &error)) {
+  PangoAttrList* attributes = nullptr;
+  if (!pango_parse_markup(markup.c_str(), -1, 0, &attributes, nullptr, nullptr, &error)) {
     std::string message = error != nullptr ? error->message : "unknown error";
     if (error != nullptr) g_error_free(error);
-    for (char& c : message) {
-      if (c == '\n') c = ' ';
-    }
-    throw Error(what + ": bad text markup '" + markup + "': " + message +
+    throw Error(what + ": bad text markup " + quote_input(markup) + ": " + escape_control(message) +
                 "; use Pango markup (<i>, <b>, <sub>, <sup>) and write & < > as &amp; &lt; &gt;");
   }
+  const double size = largest_markup_size(attributes);
+  pango_attr_list_unref(attributes);
+  limits::check(limits::font_size, size, what + " " + quote_input(markup) + ": markup font size", "use a smaller size");
 }
 
 std::string escape_markup(const std::string& text) {

@@ -5,6 +5,7 @@
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/limits.hpp"
 #include "tptdg/parse.hpp"
 #include "tptdg/render/animation.hpp"
 
@@ -64,6 +65,7 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   spec.hold_seconds = number(args, "hold");
   spec.frame_count = 1;
   render::check_animation_spec(spec);  // extension, sizes, fps, hold, directory: before any work
+  if (timing.duration) limits::check(limits::animation_seconds, *timing.duration, "--duration", "a shorter video");
 
   render::AnimationOptions run;
   run.quiet = args.count("quiet") > 0;
@@ -86,7 +88,9 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   auto play = std::make_shared<const figures::GamePlay>(figures::play(scenario));
   print_warnings("animate", play->target->warnings());
   if (view3d) {
-    spec.frame_count = std::max(2, static_cast<int>(std::lround(timing.duration.value_or(8.0) * timing.fps)));
+    const double frames = std::max(2.0, std::round(timing.duration.value_or(8.0) * timing.fps));
+    limits::check(limits::animation_frames, frames, "orbit frames", "lower --fps or --duration");
+    spec.frame_count = static_cast<int>(frames);
     figures::OrbitAnimation orbit(*view3d, *play, style, spec.frame_count, spec.width, spec.height,
                                   given_number(args, "elevation"),
                                   parse_whole_argument(args["grid"].as<std::string>(), "--grid", figures::k_landscape_min_grid,

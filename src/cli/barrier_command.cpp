@@ -5,6 +5,7 @@
 #include "text_table.hpp"
 #include "tptdg/barrier_curve.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/limits.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/game.hpp"
 #include "tptdg/parse.hpp"
@@ -24,11 +25,8 @@ int barrier_command(int argc, char** argv, std::ostream& out) {
   cxxopts::ParseResult args;
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
   const std::string format = format_from(args, {"json", "csv", "text"});
-  const double requested = parse_number_argument(args["points"].as<std::string>(), "--points");
-  if (requested < 8 || requested > 1e6 || requested != std::floor(requested)) {
-    throw Error("--points must be a whole number from 8 to 1000000, got " + args["points"].as<std::string>());
-  }
-  const int points = static_cast<int>(requested);
+  const int points = parse_whole_argument(args["points"].as<std::string>(), "--points", 8,
+                                          static_cast<int>(limits::barrier_points.value));
   const Scenario sc = scenario_from(args);
   const auto target = sc.target->build();
   validate_speeds(sc.speeds());

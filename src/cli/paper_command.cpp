@@ -9,6 +9,7 @@
 #include "scenario_options.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/animation.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg::cli {
 namespace {
@@ -53,7 +54,7 @@ int paper_command(int argc, char** argv, std::ostream& out) {
   std::vector<std::string> formats;
   std::stringstream list(args["formats"].as<std::string>());
   for (std::string f; std::getline(list, f, ',');) {
-    if (f != "png" && f != "svg" && f != "pdf") throw Error("unknown format '" + f + "' in --formats; use png, svg, pdf");
+    if (f != "png" && f != "svg" && f != "pdf") throw Error("unknown format " + quote_input(f) + " in --formats; use png, svg, pdf");
     formats.push_back(f);
   }
   if (formats.empty()) throw Error("--formats is empty; use png, svg, pdf");

@@ -10,6 +10,7 @@
 #include "tptdg/parse.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
 #include "tube.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg::cli {
 namespace {
@@ -49,7 +50,7 @@ int render_command(int argc, char** argv, std::ostream& out) {
   render::format_from_path(path);  // an unknown extension fails before any work
   const std::string view = args["view"].as<std::string>();
   if (view != "plane" && view != "landscape" && view != "tube") {
-    throw Error("unknown --view '" + view + "'; use plane, landscape or tube");
+    throw Error("unknown --view " + quote_input(view) + "; use plane, landscape or tube");
   }
   const bool three_d = view != "plane";
   for (const char* flag : {"azimuth", "elevation"}) {

@@ -4,6 +4,7 @@
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/limits.hpp"
 #include "tptdg/parse.hpp"
 #include "tptdg/version.hpp"
 
@@ -52,7 +53,7 @@ int report_command(int argc, char** argv, std::ostream& out) {
   render::check_report_output(out_dir, report);
 
   render::ReportModel model;
-  model.title = args["title"].as<std::string>();
+  model.title = limits::check_text(args["title"].as<std::string>(), "--title");
   model.generator = "tptdg " + std::string(version());
   for (const auto& path : args["scenarios"].as<std::vector<std::string>>()) {
     Scenario scenario = load_scenario(path);

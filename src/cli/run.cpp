@@ -1,6 +1,7 @@
 #include "run.hpp"
 
 #include <cxxopts.hpp>
+#include <yaml-cpp/exceptions.h>
 
 #include <cstring>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 #include "tptdg/render/animation.hpp"
 #include "tptdg/version.hpp"
 
@@ -37,6 +39,12 @@ void print_usage(std::ostream& out) {
   out << "\n`tptdg-figure COMMAND --help` lists a command's options; `tptdg-figure --version` the version.\n";
 }
 
+// A library's message, which may quote an input at any length, cut to a few echoes' worth.
+std::string cut(std::string_view message) {
+  constexpr std::size_t k_max = 4 * k_echo_characters;
+  return message.size() <= k_max ? std::string(message) : std::string(message.substr(0, k_max)) + "...";
+}
+
 }  // namespace
 
 int run(int argc, char** argv) {
@@ -58,21 +66,31 @@ int run(int argc, char** argv) {
     // Results are buffered and printed only on success, so a failure prints nothing but the
     // one-line error.
     std::ostringstream out;
+    // Every message passes through escape_control(): an input echoed in it cannot drive the terminal.
+    const auto report = [&](const char* kind, const std::string& message) {
+      std::cerr << "tptdg-figure " << name << ": " << kind << escape_control(message) << "\n";
+    };
     try {
       const int status = c.run(argc - 1, argv + 1, out);
       std::cout << out.str() << std::flush;
       return status;
     } catch (const render::Interrupted& e) {  // SIGINT/SIGTERM between frames; nothing was written
-      std::cerr << "tptdg-figure " << name << ": " << e.what() << "\n";
+      report("", e.what());
       return 128 + e.signal();
     } catch (const Error& e) {
-      std::cerr << "tptdg-figure " << name << ": error: " << e.what() << "\n";
+      report("error: ", e.what());
       return k_exit_usage;
     } catch (const cxxopts::exceptions::exception& e) {
-      std::cerr << "tptdg-figure " << name << ": error: " << e.what() << "; see tptdg-figure " << name << " --help\n";
+      report("error: ", cut(e.what()) + "; see tptdg-figure " + name + " --help");
       return k_exit_usage;
+    } catch (const YAML::Exception& e) {  // a conversion no reader checked: still bad input
+      report("error: ", "YAML " + cut(e.what()) + "; check the file's keys and values");
+      return k_exit_usage;
+    } catch (const std::bad_alloc&) {
+      report("failed: ", "out of memory");
+      return k_exit_failure;
     } catch (const std::exception& e) {
-      std::cerr << "tptdg-figure " << name << ": failed: " << e.what() << "\n";
+      report("failed: ", e.what());
       return k_exit_failure;
     }
   }

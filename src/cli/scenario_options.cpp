@@ -4,6 +4,7 @@
 
 #include "tptdg/error.hpp"
 #include "tptdg/parse.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg::cli {
 
@@ -88,7 +89,7 @@ std::string format_from(const cxxopts::ParseResult& args, std::initializer_list<
     if (f == a) return f;
     list += (list.empty() ? "" : ", ") + std::string(a);
   }
-  throw Error("unknown --format '" + f + "'; use one of " + list);
+  throw Error("unknown --format " + quote_input(f) + "; use one of " + list);
 }
 
 }  // namespace tptdg::cli

@@ -21,6 +21,7 @@
 #include "tptdg/render/image.hpp"
 #include "tptdg/render/style.hpp"
 #include "tptdg/version.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg::figures {
 namespace {
@@ -139,7 +140,7 @@ int parse_jobs(const std::string& text) { return parse_whole_argument(text, "-j"
 
 std::pair<int, int> parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  const std::string expected = "--shard '" + text + "': expected K/N with 1 <= K <= N, e.g. 1/2";
+  const std::string expected = "--shard " + quote_input(text) + ": expected K/N with 1 <= K <= N, e.g. 1/2";
   if (slash == std::string::npos) throw Error(expected);
   double k = 0, n = 0;
   try {

@@ -5,7 +5,9 @@
 
 #include "game_panel.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/limits.hpp"
 #include "tptdg/yaml_reader.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg::figures {
 namespace {
@@ -21,7 +23,9 @@ constexpr std::array<std::pair<const char*, LegendPosition>, 12> k_legend_positi
     {"outside_right", LegendPosition::outside_right}, {"outside_below", LegendPosition::outside_below},
 }};
 
-int pixel_size(YamlMap& m, const char* key) {
+}  // namespace
+
+int read_pixel_size(YamlMap& m, const char* key) {
   const double v = m.number(key);
   if (v != std::floor(v) || v < 1 || v > render::k_max_image_side) {
     m.fail(key, "expected a whole number of pixels from 1 to " + std::to_string(render::k_max_image_side));
@@ -29,7 +33,11 @@ int pixel_size(YamlMap& m, const char* key) {
   return static_cast<int>(v);
 }
 
-}  // namespace
+double read_dpi(YamlMap& m) {
+  const double dpi = m.number("dpi");
+  if (!(dpi > 0 && dpi <= 9600)) m.fail("dpi", "expected a resolution from 1 to 9600");
+  return dpi;
+}
 
 LegendPosition parse_legend_position(const std::string& name) {
   std::string names;
@@ -37,7 +45,7 @@ LegendPosition parse_legend_position(const std::string& name) {
     if (name == n) return p;
     names += (names.empty() ? "" : ", ") + std::string(n);
   }
-  throw Error("unknown legend position '" + name + "'; use " + names);
+  throw Error("unknown legend position " + quote_input(name) + "; use " + names);
 }
 
 FigureSettings read_figure_settings(const Scenario& scenario) {
@@ -46,8 +54,9 @@ FigureSettings read_figure_settings(const Scenario& scenario) {
   YamlMap m(scenario.figure, scenario.source, "figure");
   f.style = m.optional_string("style").value_or(f.style);
   f.size = m.optional_string("size").value_or("");
-  f.title = m.optional_string("title").value_or("");
+  f.title = limits::check_text(m.optional_string("title").value_or(""), m.where() + ": figure.title");
   f.caption = m.optional_string("caption");
+  if (f.caption) limits::check_text(*f.caption, m.where() + ": figure.caption");
   const auto checked = [&](const char* key, auto parse) {
     try {
       return parse();
@@ -59,7 +68,10 @@ FigureSettings read_figure_settings(const Scenario& scenario) {
     const YAML::Node n = m.node("layers");
     std::string list;
     if (n.IsSequence()) {
-      for (const auto& item : n) list += (list.empty() ? "" : ",") + item.as<std::string>();
+      for (const auto& item : n) {
+        if (!item.IsScalar()) m.fail("layers", "expected a list of layer names, found an item that is not a name");
+        list += (list.empty() ? "" : ",") + item.Scalar();
+      }
     } else if (n.IsScalar()) {
       list = n.Scalar();
     }
@@ -73,15 +85,13 @@ FigureSettings read_figure_settings(const Scenario& scenario) {
     if (b.size() != 4 || !(b[0] < b[2] && b[1] < b[3])) {
       m.fail("bounds", "expected [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
     }
+    limits::check_point({b[0], b[1]}, m.where() + ": figure.bounds corner");
+    limits::check_point({b[2], b[3]}, m.where() + ": figure.bounds corner");
     f.bounds = render::Rect::from_corners({b[0], b[1]}, {b[2], b[3]});
   }
-  if (m.has("width")) f.output.width_px = pixel_size(m, "width");
-  if (m.has("height")) f.output.height_px = pixel_size(m, "height");
-  if (m.has("dpi")) {
-    const double dpi = m.number("dpi");
-    if (!(dpi > 0 && dpi <= 9600)) m.fail("dpi", "expected a resolution from 1 to 9600");
-    f.output.dpi = dpi;
-  }
+  if (m.has("width")) f.output.width_px = read_pixel_size(m, "width");
+  if (m.has("height")) f.output.height_px = read_pixel_size(m, "height");
+  if (m.has("dpi")) f.output.dpi = read_dpi(m);
   m.finish();
   return f;
 }

@@ -8,6 +8,7 @@
 #include "layers.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
 #include "tptdg/render/figure.hpp"
+#include "tptdg/yaml_reader.hpp"
 
 namespace tptdg::figures {
 
@@ -25,6 +26,11 @@ struct FigureSettings {
 /// Reads `figure:` (keys style, size, layers, title, caption, legend, bounds, width, height, dpi)
 /// with line and column in errors; defaults where the section or a key is missing.
 FigureSettings read_figure_settings(const Scenario& scenario);
+
+/// A whole number of pixels from 1 to render::k_max_image_side at `key` (width, height), and a
+/// resolution from 1 to 9600 at `dpi`: shared by scenario `figure:` sections and manifests.
+int read_pixel_size(YamlMap& m, const char* key);
+double read_dpi(YamlMap& m);
 
 /// Parses a legend position name ("automatic", "none", "upper_right", ..., "outside_below").
 render::LegendPosition parse_legend_position(const std::string& name);

@@ -4,6 +4,7 @@
 
 #include "game_panel.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/limits.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
 
@@ -78,9 +79,13 @@ FrameClock make_frame_clock(const SimulationResult& simulation, const AnimationT
   c.t_final = simulation.t_final;
   c.fps = timing.fps;
   const double seconds = timing.duration ? *timing.duration : simulation.t_final / timing.speed.value_or(1.0);
-  c.frames = std::max(2, static_cast<int>(std::ceil(seconds * timing.fps - 1e-9)) + 1);
+  // Checked as doubles before the frame count is cast: --duration 1e9 overflows an int.
+  limits::check(limits::animation_seconds, seconds, timing.duration ? "--duration" : "video length (t_final / --speed)",
+                "a shorter video: lower --duration or raise --speed");
+  const double frames = std::max(2.0, std::ceil(seconds * timing.fps - 1e-9) + 1.0);
+  limits::check(limits::animation_frames, frames, "animation frames", "lower --fps or --duration");
+  c.frames = static_cast<int>(frames);
   c.game_time_per_frame = simulation.t_final / (c.frames - 1);
-  if (c.frames > 1000000) throw Error("the animation would have " + std::to_string(c.frames) + " frames; lower --fps or --duration");
   return c;
 }
 

@@ -12,6 +12,7 @@
 
 #include "game_play.hpp"
 #include "tptdg/render/gl_mesh.hpp"
+#include "tptdg/limits.hpp"
 #include "view3d.hpp"
 
 namespace tptdg::figures {
@@ -19,7 +20,7 @@ namespace tptdg::figures {
 /// Default and limits of the value grid's side (nodes per axis).
 inline constexpr int k_landscape_default_grid = 200;
 inline constexpr int k_landscape_min_grid = 8;
-inline constexpr int k_landscape_max_grid = 2000;
+inline constexpr int k_landscape_max_grid = static_cast<int>(limits::grid_side.value);
 
 /// The signed value of the game with the pursuer at `pursuer` and the evader at `evader`:
 /// Vc = B > 0 in the capture set, -Va <= 0 in the attack set (Newton attack-point path; thread

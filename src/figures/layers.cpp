@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg::figures {
 namespace {
@@ -42,7 +43,7 @@ Layers parse_layers(const std::string& list) {
       if (name == k_names[i]) index = i;
     }
     if (index == k_names.size()) {
-      throw Error("unknown figure layer '" + name + "' in '" + list + "'; use all or " + layer_names() +
+      throw Error("unknown figure layer " + quote_input(name) + " in " + quote_input(list) + "; use all or " + layer_names() +
                   " (a leading '-' removes one)");
     }
     only_removals &= remove;

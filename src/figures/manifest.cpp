@@ -4,6 +4,7 @@
 #include <set>
 
 #include "tptdg/error.hpp"
+#include "tptdg/limits.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
 #include "tptdg/yaml_reader.hpp"
 
@@ -20,7 +21,7 @@ PanelJob read_panel(YamlMap& m, const fs::path& base) {
   p.scenario = load_scenario(path);
   if (auto s = m.optional_string("pursuer_strategy")) p.scenario.pursuer.strategy = *s;
   if (auto s = m.optional_string("evader_strategy")) p.scenario.evader.strategy = *s;
-  p.title = m.optional_string("title").value_or("");
+  p.title = limits::check_text(m.optional_string("title").value_or(""), m.where() + ": " + m.path() + ".title");
   return p;
 }
 
@@ -43,6 +44,7 @@ FigureJob read_figure(YamlMap m, const std::string& source, const fs::path& base
   j.style = m.optional_string("style").value_or(from_scenario.style == "paper" ? default_style : from_scenario.style);
   j.size = m.optional_string("size").value_or(from_scenario.size);
   j.caption = m.has("caption") ? m.optional_string("caption") : from_scenario.caption;
+  if (j.caption) limits::check_text(*j.caption, m.where() + ": " + m.path() + ".caption");
   j.layers = from_scenario.layers;
   j.raster = from_scenario.output;
   if (m.has("layers")) {
@@ -52,13 +54,14 @@ FigureJob read_figure(YamlMap m, const std::string& source, const fs::path& base
       m.fail("layers", e.what());
     }
   }
-  if (auto dpi = m.optional_number("dpi")) j.raster.dpi = *dpi;
-  if (auto w = m.optional_number("width")) j.raster.width_px = static_cast<int>(*w);
-  if (auto h = m.optional_number("height")) j.raster.height_px = static_cast<int>(*h);
+  if (m.has("dpi")) j.raster.dpi = read_dpi(m);
+  if (m.has("width")) j.raster.width_px = read_pixel_size(m, "width");
+  if (m.has("height")) j.raster.height_px = read_pixel_size(m, "height");
   const YAML::Node outputs = m.node("outputs");
   if (!outputs || !outputs.IsSequence() || outputs.size() == 0) m.fail("outputs", "expected a non-empty list of files");
   for (const auto& o : outputs) {
-    const std::string file = o.as<std::string>();
+    if (!o.IsScalar()) throw Error(m.where(o) + ": " + m.path() + ".outputs: expected a file name");
+    const std::string file = o.Scalar();
     try {
       render::format_from_path(file);
     } catch (const Error& e) {

@@ -1,13 +1,14 @@
 #include "orbit_animation.hpp"
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg::figures {
 
 View3d parse_view3d(const std::string& name) {
   if (name == "landscape") return View3d::landscape;
   if (name == "tube") return View3d::tube;
-  throw Error("unknown --view '" + name + "'; use plane, landscape or tube");
+  throw Error("unknown --view " + quote_input(name) + "; use plane, landscape or tube");
 }
 
 OrbitAnimation::OrbitAnimation(View3d view, const GamePlay& play, render::Style style, int frames, int width,

@@ -3,6 +3,7 @@
 /// Short number formatting for messages and text output.
 
 #include <string>
+#include <string_view>
 
 #include "tptdg/vec2.hpp"
 
@@ -13,5 +14,16 @@ std::string format_number(double v, int digits = 6);
 /// "(x, y)" with format_number(); coordinates smaller in magnitude than `zero_below` print as 0
 /// (a point found by iteration at the origin reads "(0, 0)", not "(1.7e-16, 1.4e-40)").
 std::string format_point(const Vec2& p, int digits = 6, double zero_below = 0.0);
+
+/// Most characters of an input that a message echoes.
+inline constexpr std::size_t k_echo_characters = 80;
+
+/// `text` as a message may echo it: in single quotes, at most k_echo_characters characters (a
+/// longer text is cut and says its length), control characters escaped (\n, \t, \x1b) and bytes
+/// that are not UTF-8 as \xNN, so an input can neither flood nor drive the terminal.
+std::string quote_input(std::string_view text);
+
+/// `text` with control characters and invalid UTF-8 escaped as in quote_input(), not cut.
+std::string escape_control(std::string_view text);
 
 }  // namespace tptdg

@@ -2,10 +2,19 @@
 /// \file
 /// Output files appear complete or not at all: write to a temporary sibling, rename when done.
 
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace tptdg::render {
+
+/// A write that failed while working (a full disk, a quota, an I/O error): a failure, exit 1 as
+/// for an encoder that gives up; an output that cannot be written at all (no such directory, not
+/// writable) is bad input, tptdg::Error, found before any work.
+class WriteError : public std::runtime_error {
+ public:
+  explicit WriteError(const std::string& message) : std::runtime_error(message) {}
+};
 
 /// A temporary path next to `final_path` that becomes `final_path` on commit(). If the object is
 /// destroyed uncommitted (an exception, an early return), the temporary is removed. While it is
@@ -33,8 +42,12 @@ class AtomicOutput {
   bool committed_ = false;
 };
 
+/// Throws tptdg::Error unless the directory that will hold `output` exists and is writable; the
+/// message says which ancestor is missing or is a file, not a directory (-o /etc/passwd/x.png).
+void check_output_directory(const std::string& output);
+
 /// Writes `bytes` to `path` through an AtomicOutput: the complete file or none. Throws
-/// tptdg::Error naming the path for a missing or unwritable directory or a failed write.
+/// tptdg::Error naming the path for a missing or unwritable directory, WriteError for a failed write.
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
 /// Makes SIGINT and SIGTERM print "interrupted: <what> not written" after cleanup; idempotent.

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "tptdg/limits.hpp"
+
 namespace tptdg::render {
 
 /// Pixels in Cairo's CAIRO_FORMAT_ARGB32 layout: one native-endian uint32 per pixel
@@ -25,10 +27,13 @@ struct Image {
 };
 
 /// Largest width or height any canvas accepts, in pixels.
-inline constexpr int k_max_image_side = 16384;
+inline constexpr int k_max_image_side = static_cast<int>(limits::image_side.value);
 
-/// Throws tptdg::Error unless 1 <= width, height <= k_max_image_side; `what` names the option.
-void check_image_size(int width, int height, const std::string& what);
+/// Throws tptdg::Error unless 1 <= width, height <= k_max_image_side and width x height is
+/// within `pixels` (limits::image_pixels for still images, limits::frame_pixels for animation
+/// frames); `what` names the option.
+void check_image_size(int width, int height, const std::string& what,
+                      const limits::Limit& pixels = limits::image_pixels);
 
 /// Writes `image` as a PNG file (atomically: temp file in the same directory, then rename).
 /// Deterministic: the same pixels give the same bytes. Throws tptdg::Error on I/O failure.
