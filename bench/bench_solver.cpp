@@ -8,6 +8,10 @@
 #include "tptdg/attack_point.hpp"
 #include "tptdg/barrier_curve.hpp"
 #include "tptdg/game.hpp"
+#include "tptdg/limits.hpp"
+#include "tptdg/scenario.hpp"
+#include "tptdg/simulate.hpp"
+#include "tptdg/yaml_reader.hpp"
 
 namespace {
 
@@ -65,5 +69,34 @@ void attack_point(benchmark::State& state, AttackSolver solver) {
 }
 BENCHMARK_CAPTURE(attack_point, ipopt, AttackSolver::ipopt)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(attack_point, newton, AttackSolver::newton)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// What `tptdg-figure solve examples/paper-capture.yaml` does: load (with the limit checks), build
+// the target (its checks), solve.
+const std::string k_paper_scenario = std::string(TPTDG_SOURCE_DIR) + "/examples/paper-capture.yaml";
+
+void solve_paper_scenario(benchmark::State& state) {
+  for (auto _ : state) {
+    const Scenario s = load_scenario(k_paper_scenario);
+    benchmark::DoNotOptimize(solve_game(*s.target->build(), s.state(), s.speeds()));
+  }
+}
+BENCHMARK(solve_paper_scenario)->Unit(benchmark::kMillisecond);
+
+// The limit checks of that run alone (issue 14: under 1% of the above): the YAML tree walk, the
+// expression length, text, point and step checks. The parser's per-node constant checks are a
+// type test each and are inside the solve above.
+void limit_checks_paper_scenario(benchmark::State& state) {
+  const YAML::Node root = load_yaml_file(k_paper_scenario);
+  const Scenario s = load_scenario(k_paper_scenario);
+  for (auto _ : state) {
+    check_yaml_tree(root, k_paper_scenario);
+    limits::check(limits::expression_length, static_cast<double>(s.target->expression.size()), "expression", "");
+    limits::check_text(s.title, "title");
+    limits::check_point(*s.pursuer.position, "pursuer");
+    limits::check_point(*s.evader.position, "evader");
+    validate(s.simulation);
+  }
+}
+BENCHMARK(limit_checks_paper_scenario)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -84,7 +84,7 @@ void check_output_path(const std::string& output, AnimationFormat format) {
     throw Error("output '" + output + "' is a directory; give a file name ending in " +
                 (format == AnimationFormat::mp4 ? ".mp4" : ".gif"));
   }
-  check_output_directory(path.string());
+  check_parent_directory(path.string());
 }
 
 }  // namespace

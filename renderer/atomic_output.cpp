@@ -134,7 +134,7 @@ std::string unique_temp_name(const fs::path& final_path) {
 
 }  // namespace
 
-void check_output_directory(const std::string& output) {
+void check_parent_directory(const std::string& output) {
   fs::path dir = fs::path(output).parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
@@ -160,7 +160,7 @@ AtomicOutput::AtomicOutput(std::string final_path) : final_path_(std::move(final
   if (target.filename().empty()) {
     throw Error("output path '" + final_path_ + "' names no file; give a file name");
   }
-  check_output_directory(final_path_);
+  check_parent_directory(final_path_);
   temp_path_ = unique_temp_name(target);
   register_path(temp_path_);
 }

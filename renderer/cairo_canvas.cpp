@@ -43,7 +43,7 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
 
 void check_status(cairo_status_t status, const char* what) {
   if (status != CAIRO_STATUS_SUCCESS) {
-    throw Error(std::string("drawing failed (") + what + "): " + cairo_status_to_string(status));
+    throw std::runtime_error(std::string("drawing failed (") + what + "): " + cairo_status_to_string(status));
   }
 }
 
@@ -405,6 +405,7 @@ Image draw_image(const Figure& figure, const Style& style, const FigureLayout& l
                   size.height_px, k_max_image_side);
     throw Error(buf);
   }
+  check_image_size(size.width_px, size.height_px, "figure");  // the pixel budget
   Image image(size.width_px, size.height_px, 0u);
   SurfacePtr surface(cairo_image_surface_create_for_data(
       reinterpret_cast<unsigned char*>(image.pixels.data()), CAIRO_FORMAT_ARGB32, image.width,

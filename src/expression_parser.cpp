@@ -14,10 +14,12 @@ namespace {
 constexpr const char* k_allowed = "use numbers, x, y, pi, + - * / ^, parentheses and "
                                   "sqrt exp log sin cos tan abs";
 
-// Decimal order of magnitude of a non-zero rational, within one: log10 |n / d| from bit lengths,
-// without computing the value (which may not fit a double).
+// Decimal order of magnitude log10 |q| of a non-zero rational: exact where q fits a double, else
+// from the bit lengths of numerator and denominator (within a third), without computing q.
 double decimal_magnitude(const GiNaC::numeric& q) {
-  return (q.numer().int_length() - q.denom().int_length()) * std::log10(2.0);
+  const int bits = q.numer().int_length() - q.denom().int_length();
+  if (std::abs(bits) < 1000) return std::log10(std::abs(q.to_double()));
+  return bits * std::log10(2.0);
 }
 
 // Recursive descent over the grammar

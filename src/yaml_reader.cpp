@@ -49,8 +49,6 @@ std::string key_text(const YAML::Node& key, const std::string& source) {
   return key.Scalar();
 }
 
-// The checks yaml-cpp does not make, over the whole tree before anything reads it: nesting depth,
-// list and mapping lengths, keys that are not names, and duplicate keys (yaml-cpp keeps the first).
 // Aliases share nodes, so the walk counts what it visits: `*a` lists of `*a` lists are bounded too.
 void check_tree(const YAML::Node& n, const std::string& source, int depth, double& nodes) {
   const auto check = [&](const limits::Limit& limit, double value, const char* what, const char* fix) {
@@ -86,12 +84,16 @@ YAML::Node parse(const std::string& text, const std::string& source) {
                 ": a second YAML document (after '---'); put everything in one document");
   }
   const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
-  double nodes = 0;
-  check_tree(root, source, 1, nodes);
+  check_yaml_tree(root, source);
   return root;
 }
 
 }  // namespace
+
+void check_yaml_tree(const YAML::Node& root, const std::string& source) {
+  double nodes = 0;
+  check_tree(root, source, 1, nodes);
+}
 
 YAML::Node load_yaml_file(const std::string& path) { return parse(read_input_file(path), escape_control(path)); }
 

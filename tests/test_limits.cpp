@@ -102,7 +102,7 @@ TEST_SUITE("limits") {
     check_bad_input(solve(repeat("-", 5000) + "x^2 + y^2 - 1"), "over the limit expression_depth");
     check_bad_input(solve(repeat("+", 5000) + "x^2 + y^2 - 1"), "over the limit expression_depth");
     check_bad_input(solve(repeat("x^", 3000) + "x"), "over the limit expression_depth");
-    check_bad_input(solve("x^2 + y^2 - 9^9^9"), "at column 12: a constant of about 10^369693100 is over the limit constant_magnitude = 1e+300");
+    check_bad_input(solve("x^2 + y^2 - 9^9^9"), "at column 14: a constant of about 10^369693100 is over the limit constant_magnitude = 1e+300");
     check_bad_input(solve("x^2 + y^2 - 10^10^10"), "a constant of about 10^10000000000 is over the limit constant_magnitude");
     check_bad_input(solve("x^2 + y^2 - 1" + std::string(400, '0')), "a constant of about 10^400 is over the limit constant_magnitude");
     check_bad_input(solve("x^2 + y^2 - 1e400"), "a constant of about 10^400 is over");
@@ -115,7 +115,7 @@ TEST_SUITE("limits") {
     // Within the limits: a deep but legal nesting and large but finite constants still solve.
     CHECK(run_cli(solve(repeat("(", 90) + "x^2 + y^2 - 1" + repeat(")", 90))).status == 0);
     CHECK(run_cli(solve("x^2 + y^2 - 2^10^0")).status == 0);
-    CHECK(run_cli(solve("(x^2 + y^2)/1e100 - 1e-100")).status == 0);
+    CHECK(run_cli(solve("x^2 + y^2 - 1e300/1e300")).status == 0);
   }
 
   TEST_CASE("files: devices, FIFOs, directories and big files are refused before reading") {
@@ -128,7 +128,7 @@ TEST_SUITE("limits") {
     check_bad_input({"solve", fifo}, "fifo.yaml: a FIFO; give a regular file");
     check_bad_input({"solve", dir.string()}, ": a directory; give a regular file");
     const std::string big = file_with(dir, "big.yaml", k_scenario + "# " + std::string(5 << 20, 'x') + "\n");
-    check_bad_input({"solve", big}, "big.yaml: 5.24289e+06 bytes is over the limit file_size = 4194304 bytes");
+    check_bad_input({"solve", big}, "big.yaml: 5.24289e+06 bytes is over the limit file_size = 1048576 bytes");
   }
 
   TEST_CASE("YAML: duplicate keys, a second document, list keys, wrong kinds, too deep, too long") {

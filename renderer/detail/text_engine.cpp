@@ -40,7 +40,7 @@ double largest_markup_size(PangoAttrList* attributes) {
   do {
     for (const PangoAttrType type : {PANGO_ATTR_SIZE, PANGO_ATTR_ABSOLUTE_SIZE}) {
       if (const PangoAttribute* a = pango_attr_iterator_get(it, type)) {
-        largest = std::max(largest, static_cast<double>(reinterpret_cast<const PangoAttrInt*>(a)->value) / PANGO_SCALE);
+        largest = std::max(largest, static_cast<double>(reinterpret_cast<const PangoAttrSize*>(a)->size) / PANGO_SCALE);
       }
     }
   } while (pango_attr_iterator_next(it));

@@ -35,6 +35,7 @@ int report_command(int argc, char** argv, std::ostream& out) {
   if (!args.count("output")) throw Error("no output directory: pass -o DIR");
   const int grid = parse_whole_argument(args["grid"].as<std::string>(), "--grid", figures::k_landscape_min_grid,
                                         figures::k_landscape_max_grid);
+  const std::string title = limits::check_text(args["title"].as<std::string>(), "--title");
 
   figures::ReportSettings settings;
   settings.style = args["style"].as<std::string>();
@@ -53,7 +54,7 @@ int report_command(int argc, char** argv, std::ostream& out) {
   render::check_report_output(out_dir, report);
 
   render::ReportModel model;
-  model.title = limits::check_text(args["title"].as<std::string>(), "--title");
+  model.title = title;
   model.generator = "tptdg " + std::string(version());
   for (const auto& path : args["scenarios"].as<std::vector<std::string>>()) {
     Scenario scenario = load_scenario(path);

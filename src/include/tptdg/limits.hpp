@@ -25,7 +25,7 @@ struct Limit {
 inline constexpr Limit expression_length{"expression_length", 10'000, "characters", "a target expression"};
 inline constexpr Limit expression_depth{"expression_depth", 100, "levels", "nesting of parentheses, functions, signs and powers in an expression"};
 inline constexpr Limit constant_magnitude{"constant_magnitude", 1e300, "", "a constant in an expression, as written or computed (9^9^9); non-zero ones also at least 1e-300"};
-inline constexpr Limit file_size{"file_size", 4 * 1024 * 1024, "bytes", "a scenario, style, manifest or template file (regular files only)"};
+inline constexpr Limit file_size{"file_size", 1024 * 1024, "bytes", "a scenario, style, manifest or template file (regular files only)"};
 inline constexpr Limit yaml_depth{"yaml_depth", 32, "levels", "nesting of YAML mappings and lists"};
 inline constexpr Limit yaml_list_length{"yaml_list_length", 10'000, "items", "one YAML list or mapping"};
 inline constexpr Limit yaml_nodes{"yaml_nodes", 1'000'000, "values", "values in one YAML file, aliases counted each time they are used"};

@@ -19,6 +19,11 @@ YAML::Node load_yaml_file(const std::string& path);
 /// Loads a YAML document from text; `source` names it in messages.
 YAML::Node load_yaml_text(const std::string& text, const std::string& source);
 
+/// The checks yaml-cpp does not make, which both loaders run on the whole tree before anything
+/// reads it: limits::yaml_depth, yaml_list_length and yaml_nodes, keys that are not plain names,
+/// and duplicate keys (yaml-cpp would keep the first). Throws tptdg::Error with FILE:LINE:COLUMN.
+void check_yaml_tree(const YAML::Node& root, const std::string& source);
+
 /// A YAML mapping being read. Reads mark keys as used; finish() rejects the keys never read, so a
 /// misspelt key is an error instead of silently ignored.
 class YamlMap {

@@ -44,7 +44,7 @@ class AtomicOutput {
 
 /// Throws tptdg::Error unless the directory that will hold `output` exists and is writable; the
 /// message says which ancestor is missing or is a file, not a directory (-o /etc/passwd/x.png).
-void check_output_directory(const std::string& output);
+void check_parent_directory(const std::string& output);
 
 /// Writes `bytes` to `path` through an AtomicOutput: the complete file or none. Throws
 /// tptdg::Error naming the path for a missing or unwritable directory, WriteError for a failed write.
