@@ -96,10 +96,10 @@ class Parser {
     GiNaC::ex e = unary();
     for (;;) {
       skip_space();
-      if (const std::size_t at = pos_; accept('*')) {
+      const std::size_t at = pos_;
+      if (accept('*')) {
         e = checked(e * unary(), at);
       } else if (pos_ < text_.size() && text_[pos_] == '/') {
-        const std::size_t at = pos_;
         accept('/');
         const GiNaC::ex d = unary();
         if (d.is_zero()) fail_at(at, "division by zero");

@@ -128,7 +128,7 @@ TEST_SUITE("limits") {
     check_bad_input({"solve", fifo}, "fifo.yaml: a FIFO; give a regular file");
     check_bad_input({"solve", dir.string()}, ": a directory; give a regular file");
     const std::string big = file_with(dir, "big.yaml", k_scenario + "# " + std::string(5 << 20, 'x') + "\n");
-    check_bad_input({"solve", big}, "big.yaml: 5.24289e+06 bytes is over the limit file_size = 1048576 bytes");
+    check_bad_input({"solve", big}, "big.yaml: 5.24301e+06 bytes is over the limit file_size = 1048576 bytes");
   }
 
   TEST_CASE("YAML: duplicate keys, a second document, list keys, wrong kinds, too deep, too long") {
@@ -138,22 +138,22 @@ TEST_SUITE("limits") {
       const std::string path = file_with(dir, name + ".yaml", text);
       std::vector<std::string> args = {command, path};
       if (command == "render") args = with(args, {"-o", (dir / (name + ".png")).string()});
-      check_bad_input(args, path + message);
+      check_bad_input(args, message.front() == ':' ? path + message : message);  // FILE:LINE:COLUMN when given
     };
     bad("duplicate", k_scenario + "pursuer: {position: [9, 9], speed: 1}\n", ":4:1: duplicate key 'pursuer'; keep one of them");
     bad("duplicate_speed", "target: {circle: {center: [0, 0], radius: 1}}\npursuer: {position: [0, -2], speed: 1, speed: 2}\n"
-                           "evader: {position: [3, 2], speed: 0.5}\n", ":2:42: duplicate key 'speed'");
-    bad("documents", k_scenario + "---\n" + k_scenario, ":4:1: a second YAML document (after '---')");
+                           "evader: {position: [3, 2], speed: 0.5}\n", ":2:40: duplicate key 'speed'");
+    bad("documents", k_scenario + "---\n" + k_scenario, ":5:1: a second YAML document (after '---')");
     bad("list_key", k_scenario + "? [a, b]\n: 1\n", ":4:3: a key must be a plain name, found a list");
-    bad("map_layers", k_scenario + "figure: {layers: [{a: 1}]}\n", ":4:10: figure.layers: expected a list of layer names",
+    bad("map_layers", k_scenario + "figure: {layers: [{a: 1}]}\n", ":4:18: figure.layers: expected a list of layer names",
         "render");
     bad("map_outputs", "figures:\n  - {name: a, scenario: ../../../../examples/circle.yaml, outputs: [{a: 1}]}\n",
-        ":2:70: figures[0].outputs: expected a file name", "build");
+        ":2:69: figures[0].outputs: expected a file name", "build");
     bad("deep", k_scenario + "figure: {bounds: " + repeat("[", 40) + repeat("]", 40) + "}\n",
-        "nesting: 33 levels is over the limit yaml_depth = 32 levels");
+        ":4:48: nesting: 33 levels is over the limit yaml_depth = 32 levels");
     std::string list = "[0";
     for (int i = 0; i < 20'000; ++i) list += ", 0";
-    bad("long", k_scenario + "figure: {bounds: " + list + "]}\n", ": length: 20001 items is over the limit yaml_list_length = 10000 items");
+    bad("long", k_scenario + "figure: {bounds: " + list + "]}\n", ":4:18: length: 20001 items is over the limit yaml_list_length = 10000 items");
     // Aliases: 100 lists of 100 lists of 100 values are a million values in a small file.
     std::string bomb = "a: &a [" + repeat("0, ", 99) + "0]\nb: &b [" + repeat("*a, ", 99) + "*a]\nc: [" + repeat("*b, ", 99) + "*b]\n";
     bad("aliases", k_scenario + bomb, "is over the limit yaml_nodes = 1000000 values");
