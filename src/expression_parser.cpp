@@ -41,21 +41,20 @@ class Parser {
   }
 
  private:
-  [[noreturn]] void fail_at(std::size_t pos, const std::string& what) const {
-    throw Error(where(pos) + what + "; " + k_allowed);
-  }
-  std::string where(std::size_t pos) const {
-    return "target expression " + quote_input(text_) + " at column " + std::to_string(pos + 1) + ": ";
+  [[noreturn]] void fail_at(std::size_t pos, const std::string& what, const std::string& fix = k_allowed) const {
+    throw Error("target expression " + quote_input(text_) + ": " + what + " at column " + std::to_string(pos + 1) +
+                "; " + fix);
   }
   // A constant of about 10^magnitude, as written or computed, must fit a double (checked before
   // GiNaC computes it exactly: 9^9^9 has 369 million digits).
   void check_magnitude(double magnitude, std::size_t at) const {
     const double bound = std::log10(limits::constant_magnitude.value);
     if (std::abs(magnitude) <= bound) return;
-    throw Error(where(at) + "a constant of about 10^" + format_number(std::round(magnitude), 12) + " is " +
+    fail_at(at,
+            "a constant of about 10^" + format_number(std::round(magnitude), 12) + " is " +
                 (magnitude > 0 ? "over" : "under") + " the limit " + std::string(limits::constant_magnitude.name) +
-                " = 1e" + (magnitude > 0 ? "+" : "-") + format_number(bound) +
-                "; use constants a double can hold");
+                " = 1e" + (magnitude > 0 ? "+" : "-") + format_number(bound),
+            "use constants a double can hold");
   }
   // `e` itself, after checking it is no constant out of range.
   GiNaC::ex checked(GiNaC::ex e, std::size_t at) const {
@@ -113,8 +112,8 @@ class Parser {
   // GiNaC) off the end of the stack.
   GiNaC::ex unary() {
     if (++depth_ > limits::expression_depth.value) {
-      throw Error(where(pos_) + limits::message(limits::expression_depth, depth_, "nesting",
-                                                "split it into fewer parentheses, signs and powers"));
+      fail_at(pos_, limits::message(limits::expression_depth, depth_, "nesting", ""),
+              "split it into fewer parentheses, signs and powers");
     }
     GiNaC::ex e;
     if (accept('-')) e = -unary();
@@ -137,7 +136,7 @@ class Parser {
   void check_power(const GiNaC::numeric& base, const GiNaC::numeric& exponent, std::size_t at) const {
     if (!base.is_real() || !exponent.is_real()) return;
     if (base.is_zero()) {
-      if (!exponent.is_positive()) fail_at(at, "0 to a power <= 0 is a division by zero");
+      if (!exponent.is_positive()) fail_at(at, "0 to a power <= 0 cannot be evaluated (a division by zero)");
       return;
     }
     if (GiNaC::abs(base).is_equal(1)) return;
@@ -220,7 +219,7 @@ class Parser {
       if (id == "sqrt") return GiNaC::sqrt(arg);
       if (id == "exp") return GiNaC::exp(arg);
       if (id == "log") {
-        if (arg.is_zero()) fail_at(start, "log(0) is undefined");
+        if (arg.is_zero()) fail_at(start, "log(0) cannot be evaluated (a logarithm of zero)");
         return GiNaC::log(arg);
       }
       if (id == "sin") return GiNaC::sin(arg);
@@ -228,7 +227,7 @@ class Parser {
       if (id == "tan") {
         const GiNaC::ex half_turns = arg / GiNaC::Pi - GiNaC::numeric(1, 2);
         if (GiNaC::is_a<GiNaC::numeric>(half_turns) && GiNaC::ex_to<GiNaC::numeric>(half_turns).is_integer()) {
-          fail_at(start, "tan is undefined at odd multiples of pi/2");
+          fail_at(start, "tan cannot be evaluated at odd multiples of pi/2");
         }
         return GiNaC::tan(arg);
       }

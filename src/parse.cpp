@@ -20,7 +20,7 @@ double parse_number_argument(const std::string& text, const std::string& what) {
 int parse_whole_argument(const std::string& text, const std::string& what, int lo, int hi) {
   const double v = parse_number_argument(text, what);
   if (v != std::floor(v) || v < lo || v > hi) {
-    throw Error(what + " " + text + ": use a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    throw Error(what + " " + format_number(v, 12) + ": use a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
   }
   return static_cast<int>(v);
 }

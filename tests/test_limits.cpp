@@ -102,16 +102,16 @@ TEST_SUITE("limits") {
     check_bad_input(solve(repeat("-", 5000) + "x^2 + y^2 - 1"), "over the limit expression_depth");
     check_bad_input(solve(repeat("+", 5000) + "x^2 + y^2 - 1"), "over the limit expression_depth");
     check_bad_input(solve(repeat("x^", 3000) + "x"), "over the limit expression_depth");
-    check_bad_input(solve("x^2 + y^2 - 9^9^9"), "at column 14: a constant of about 10^369693100 is over the limit constant_magnitude = 1e+300");
+    check_bad_input(solve("x^2 + y^2 - 9^9^9"), "a constant of about 10^369693100 is over the limit constant_magnitude = 1e+300 at column 14");
     check_bad_input(solve("x^2 + y^2 - 10^10^10"), "a constant of about 10^10000000000 is over the limit constant_magnitude");
     check_bad_input(solve("x^2 + y^2 - 1" + std::string(400, '0')), "a constant of about 10^400 is over the limit constant_magnitude");
     check_bad_input(solve("x^2 + y^2 - 1e400"), "a constant of about 10^400 is over");
     check_bad_input(solve("x^2 + y^2 - 10^(-10^10)"), "a constant of about 10^-10000000000 is under the limit constant_magnitude");
     check_bad_input(solve("x^2 + y^2 - 1e200*1e200"), "a constant of about 10^400 is over");
     // Poles GiNaC would throw for (and leak under LeakSanitizer): refused by the parser.
-    check_bad_input(solve("x^2 + y^2 - 0^(-1)"), "0 to a power <= 0 is a division by zero");
-    check_bad_input(solve("x^2 + y^2 - log(0)"), "log(0) is undefined");
-    check_bad_input(solve("x^2 + y^2 - tan(pi/2)"), "tan is undefined at odd multiples of pi/2");
+    check_bad_input(solve("x^2 + y^2 - 0^(-1)"), "0 to a power <= 0 cannot be evaluated (a division by zero)");
+    check_bad_input(solve("x^2 + y^2 - log(0)"), "log(0) cannot be evaluated");
+    check_bad_input(solve("x^2 + y^2 - tan(pi/2)"), "tan cannot be evaluated at odd multiples of pi/2");
     // Within the limits: a deep but legal nesting and large but finite constants still solve.
     CHECK(run_cli(solve(repeat("(", 90) + "x^2 + y^2 - 1" + repeat(")", 90))).status == 0);
     CHECK(run_cli(solve("x^2 + y^2 - 2^10^0")).status == 0);
