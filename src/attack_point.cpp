@@ -10,6 +10,7 @@
 #include "golden_section.hpp"
 #include "tptdg/apollonius.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg {
 namespace {
@@ -138,7 +139,7 @@ const char* describe(Refinement r) {
 AttackSolver parse_attack_solver(const std::string& name) {
   if (name == "ipopt") return AttackSolver::ipopt;
   if (name == "newton" || name == "fast") return AttackSolver::newton;
-  throw Error("unknown attack solver '" + name + "'; use ipopt or newton");
+  throw Error("unknown attack solver " + quote_input(name) + "; use ipopt or newton");
 }
 
 const char* to_string(AttackSolver solver) {

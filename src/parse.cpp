@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 
 namespace tptdg {
 
@@ -11,7 +12,7 @@ double parse_number_argument(const std::string& text, const std::string& what) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
-    throw Error(what + " '" + text + "': expected a finite number");
+    throw Error(what + " " + quote_input(text) + ": expected a finite number");
   }
   return v;
 }
@@ -19,14 +20,14 @@ double parse_number_argument(const std::string& text, const std::string& what) {
 int parse_whole_argument(const std::string& text, const std::string& what, int lo, int hi) {
   const double v = parse_number_argument(text, what);
   if (v != std::floor(v) || v < lo || v > hi) {
-    throw Error(what + " " + text + ": use a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    throw Error(what + " " + format_number(v, 12) + ": use a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
   }
   return static_cast<int>(v);
 }
 
 Vec2 parse_point_argument(const std::string& text, const std::string& what) {
   const auto comma = text.find(',');
-  const std::string expected = what + " '" + text + "': expected X,Y with two finite numbers, e.g. 1,-0.5";
+  const std::string expected = what + " " + quote_input(text) + ": expected X,Y with two finite numbers, e.g. 1,-0.5";
   if (comma == std::string::npos) throw Error(expected);
   try {
     return {parse_number_argument(text.substr(0, comma), what),

@@ -77,15 +77,6 @@ void check_json_layout(const std::string& text) {
   CHECK(lines > 5);
 }
 
-void check_bad_input(const std::vector<std::string>& args, const std::string& message) {
-  CAPTURE(message);
-  const CliResult r = run_cli(args);
-  CHECK(r.status == 2);
-  CHECK(r.out.empty());
-  CHECK(r.error_lines() == 1);
-  CHECK(r.err.find(message) != std::string::npos);
-}
-
 // A fontconfig file for a child process: the system configuration plus a directory with a copy
 // of DejaVu Math TeX Gyre (installed, named by no style) and an alias that makes it TeX Gyre
 // Termes' first fallback, as another installed font package would. Returns its path.

@@ -1,6 +1,7 @@
 #include "run.hpp"
 
 #include <cxxopts.hpp>
+#include <yaml-cpp/exceptions.h>
 
 #include <cstring>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 #include "tptdg/render/animation.hpp"
 #include "tptdg/version.hpp"
 
@@ -49,30 +51,45 @@ const Subcommand* find_subcommand(const std::string& name) {
 }
 
 int unknown_command(const std::string& name) {
-  std::cerr << "tptdg-figure: error: unknown command '" << name << "'; run tptdg-figure --help for the list\n";
+  std::cerr << "tptdg-figure: error: unknown command " << quote_input(name) << "; run tptdg-figure --help for the list\n";
   return k_exit_usage;
+}
+
+// A library's message, which may quote an input at any length, cut to a few echoes' worth.
+std::string cut(std::string_view message) {
+  constexpr std::size_t k_max = 4 * k_echo_characters;
+  return message.size() <= k_max ? std::string(message) : std::string(message.substr(0, k_max)) + "...";
 }
 
 // Runs a subcommand (argv[0] its name). Results are buffered and printed only on success, so a
 // failure prints nothing but the one-line error.
 int run_subcommand(const Subcommand& c, int argc, char** argv) {
   std::ostringstream out;
+  // Every message passes through escape_control(): an input echoed in it cannot drive the terminal.
+  const auto report = [&](const char* kind, const std::string& message) {
+    std::cerr << "tptdg-figure " << c.name << ": " << kind << escape_control(message) << "\n";
+  };
   try {
     const int status = c.run(argc, argv, out);
     std::cout << out.str() << std::flush;
     return status;
   } catch (const render::Interrupted& e) {  // SIGINT/SIGTERM between frames; nothing was written
-    std::cerr << "tptdg-figure " << c.name << ": " << e.what() << "\n";
+    report("", e.what());
     return 128 + e.signal();
   } catch (const Error& e) {
-    std::cerr << "tptdg-figure " << c.name << ": error: " << e.what() << "\n";
+    report("error: ", e.what());
     return k_exit_usage;
   } catch (const cxxopts::exceptions::exception& e) {
-    std::cerr << "tptdg-figure " << c.name << ": error: " << plain_quotes(e.what()) << "; see tptdg-figure help "
-              << c.name << "\n";
+    report("error: ", cut(plain_quotes(e.what())) + "; see tptdg-figure help " + c.name);
     return k_exit_usage;
+  } catch (const YAML::Exception& e) {  // a conversion no reader checked: still bad input
+    report("error: ", "YAML " + cut(e.what()) + "; check the file's keys and values");
+    return k_exit_usage;
+  } catch (const std::bad_alloc&) {
+    report("failed: ", "out of memory");
+    return k_exit_failure;
   } catch (const std::exception& e) {
-    std::cerr << "tptdg-figure " << c.name << ": failed: " << e.what() << "\n";
+    report("failed: ", e.what());
     return k_exit_failure;
   }
 }
