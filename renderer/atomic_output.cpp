@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
@@ -31,27 +32,31 @@ struct Slot {
   std::array<char, k_path_max> path{};
 };
 std::array<Slot, k_slots> g_slots;
+std::array<std::atomic<pid_t>, 16> g_groups{};  // process groups to end first (0: free)
 std::array<char, 512> g_message{};
 std::atomic<int> g_cooperative{0};
 std::atomic<int> g_signal{0};
 std::mutex g_install_mutex;
 bool g_installed = false;
 
-// Removes a directory and the files directly in it (temporary frame directories are flat) with
-// system calls only: opendir() and std::filesystem are not async-signal-safe.
-void remove_flat_directory(const char* path) {
+// Removes `name` under the directory `dir_fd` and, for a directory, all it holds, with system calls
+// only (opendir() and std::filesystem are not async-signal-safe). Depth is bounded: a fixed buffer
+// per level on the handler's stack; Chromium's profile is about ten levels deep.
+void remove_tree_at(int dir_fd, const char* name, int depth) {
+  if (::unlinkat(dir_fd, name, 0) == 0 || errno == ENOENT) return;
+  if ((errno != EISDIR && errno != EPERM) || depth > 32) return;
   for (int attempt = 0; attempt < 3; ++attempt) {  // a worker may add a file meanwhile
-    if (::rmdir(path) == 0 || errno == ENOENT) return;
-    const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (::unlinkat(dir_fd, name, AT_REMOVEDIR) == 0 || errno == ENOENT) return;
+    const int fd = ::openat(dir_fd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
     if (fd < 0) return;
-    alignas(8) char buf[4096];
+    alignas(8) char buf[2048];
     for (;;) {
       const ssize_t n = ::getdents64(fd, buf, sizeof buf);
       if (n <= 0) break;
       for (ssize_t off = 0; off < n;) {
         const auto* entry = reinterpret_cast<const struct dirent64*>(buf + off);
-        const char* name = entry->d_name;
-        if (std::strcmp(name, ".") != 0 && std::strcmp(name, "..") != 0) ::unlinkat(fd, name, 0);
+        const char* child = entry->d_name;
+        if (std::strcmp(child, ".") != 0 && std::strcmp(child, "..") != 0) remove_tree_at(fd, child, depth + 1);
         off += entry->d_reclen;
       }
     }
@@ -62,8 +67,19 @@ void remove_flat_directory(const char* path) {
 void remove_registered_files() {
   for (auto& slot : g_slots) {
     if (!slot.ready.load()) continue;
-    if (::unlink(slot.path.data()) != 0 && (errno == EISDIR || errno == EPERM)) {
-      remove_flat_directory(slot.path.data());
+    remove_tree_at(AT_FDCWD, slot.path.data(), 0);
+  }
+}
+
+// SIGKILL for every registered group, and its leader (our child) reaped, so nothing of it can
+// write into a scratch directory that is removed next.
+void end_registered_groups() {
+  for (auto& group : g_groups) {
+    const pid_t pgid = group.load();
+    if (pgid <= 0) continue;
+    ::kill(-pgid, SIGKILL);
+    int status = 0;
+    while (::waitpid(pgid, &status, 0) < 0 && errno == EINTR) {
     }
   }
 }
@@ -81,6 +97,7 @@ void write_message() {
 extern "C" void on_signal(int sig) {
   const bool first = g_signal.exchange(sig) == 0;
   if (first && g_cooperative.load() > 0) return;  // the owner polls and cleans up itself
+  end_registered_groups();
   remove_registered_files();
   write_message();
   ::_exit(128 + sig);
@@ -120,12 +137,33 @@ void unregister_path(const std::string& path) {
   }
 }
 
+constexpr const char* k_temp_infix = ".tmp-";
+
+// Temporaries of `final_path` left by a run that was killed (SIGKILL, a power cut): named
+// ".NAME.tmp-PID-N" with a PID no process has any more. Another live run's are left alone.
+void remove_stale_temporaries(const fs::path& dir, const fs::path& final_path) {
+  const std::string prefix = "." + final_path.filename().string() + k_temp_infix;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const std::size_t dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos || rest.find_first_not_of("0123456789") != dash) continue;
+    if (dash > 9) continue;  // not a pid_t
+    const auto pid = static_cast<pid_t>(std::stol(rest.substr(0, dash)));
+    if (pid == ::getpid() || pid <= 0 || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    std::error_code ignored;
+    fs::remove_all(it->path(), ignored);
+  }
+}
+
 std::string unique_temp_name(const fs::path& final_path) {
   static std::atomic<unsigned> counter{0};
   // Built with append(): GCC 12 warns falsely (-Wrestrict) on chained operator+ here.
   std::string name = ".";
   name.append(final_path.filename().string())
-      .append(".tmp-")
+      .append(k_temp_infix)
       .append(std::to_string(::getpid()))
       .append("-")
       .append(std::to_string(counter.fetch_add(1)));
@@ -150,6 +188,7 @@ AtomicOutput::AtomicOutput(std::string final_path) : final_path_(std::move(final
     throw Error("cannot write '" + final_path_ + "': directory '" + dir.string() +
                 "' is not writable; choose another output path");
   }
+  remove_stale_temporaries(dir, target);
   temp_path_ = unique_temp_name(target);
   register_path(temp_path_);
 }
@@ -198,6 +237,25 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
     if (!file) throw Error("cannot write '" + path + "': write failed (disk full?)");
   }
   out.commit();
+}
+
+void remove_on_interrupt(const std::string& path) { register_path(path); }
+
+void forget_on_interrupt(const std::string& path) { unregister_path(path); }
+
+void end_process_group_on_interrupt(pid_t pgid) {
+  install_handlers();
+  for (auto& group : g_groups) {
+    pid_t expected = 0;
+    if (group.compare_exchange_strong(expected, pgid)) return;
+  }
+}
+
+void forget_process_group_on_interrupt(pid_t pgid) {
+  for (auto& group : g_groups) {
+    pid_t expected = pgid;
+    if (group.compare_exchange_strong(expected, 0)) return;
+  }
 }
 
 void set_interrupt_message(const std::string& what) {

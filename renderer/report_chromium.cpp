@@ -1,6 +1,7 @@
 #include "tptdg/render/report_chromium.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
@@ -22,6 +23,7 @@
 #include "report_process.hpp"
 #include "report_util.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/render/atomic_output.hpp"
 
 extern char** environ;
 
@@ -85,8 +87,11 @@ bool chromium_available(const ChromiumOptions& options) {
 }
 
 std::vector<std::string> chromium_base_flags() {
-  return {"--headless",
-          "--no-sandbox",
+  std::vector<std::string> flags{"--headless"};
+  // Chromium refuses to start as root with its sandbox (it needs an unprivileged user); anyone
+  // else keeps it.
+  if (::geteuid() == 0) flags.emplace_back("--no-sandbox");
+  const std::vector<std::string> rest{
           "--disable-gpu",
           "--disable-quic",
           "--no-first-run",
@@ -100,7 +105,19 @@ std::vector<std::string> chromium_base_flags() {
           "--mute-audio",
           "--hide-scrollbars",
           "--force-device-scale-factor=1",
-          "--font-render-hinting=none"};
+          "--font-render-hinting=none",
+          // No network, whatever a page asks for (a template without the built-in CSP, say):
+          // every host name fails to resolve, and every request, loopback included ("<-loopback>"
+          // drops Chromium's implicit bypass), goes to a proxy on the discard port, which refuses.
+          "--host-resolver-rules=MAP * ~NOTFOUND",
+          "--proxy-server=127.0.0.1:9",
+          "--proxy-bypass-list=<-loopback>",
+          "--force-webrtc-ip-handling-policy=disable_non_proxied_udp",
+          "--disable-domain-reliability",
+          "--dns-prefetch-disable",
+          "--no-pings"};
+  flags.insert(flags.end(), rest.begin(), rest.end());
+  return flags;
 }
 
 namespace detail {
@@ -179,7 +196,7 @@ ChromiumChild spawn_chromium(const ChromiumOptions& options, const std::string& 
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
   // Its own process group, so a time-out can end Chromium and every helper process it started.
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
   posix_spawnattr_setpgroup(&attr, 0);
   sigset_t defaults;
   sigemptyset(&defaults);
@@ -187,11 +204,23 @@ ChromiumChild spawn_chromium(const ChromiumOptions& options, const std::string& 
   sigaddset(&defaults, SIGTERM);
   sigaddset(&defaults, SIGPIPE);
   posix_spawnattr_setsigdefault(&attr, &defaults);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attr, &none);
 
+  // SIGINT and SIGTERM held back until the signal handler knows the group, so an interrupt can
+  // never leave a Chromium running that nobody ends.
+  sigset_t held, previous;
+  sigemptyset(&held);
+  sigaddset(&held, SIGINT);
+  sigaddset(&held, SIGTERM);
+  ::pthread_sigmask(SIG_BLOCK, &held, &previous);
   ChromiumChild child;
   child.start = Clock::now();
   const int rc =
       ::posix_spawn(&child.pid, executable.c_str(), &actions, &attr, argv.data(), envp.data());
+  if (rc == 0) end_process_group_on_interrupt(child.pid);
+  ::pthread_sigmask(SIG_SETMASK, &previous, nullptr);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   if (rc != 0) {
@@ -214,6 +243,7 @@ bool wait_for_exit(const ChromiumChild& child, Clock::time_point deadline) {
 
 int end_process_group(const ChromiumChild& child) {
   ::kill(-child.pid, SIGKILL);  // helpers that outlived the browser, or everything on a time-out
+  forget_process_group_on_interrupt(child.pid);  // before the reap frees the pid for reuse
   int raw = 0;
   while (::waitpid(child.pid, &raw, 0) < 0 && errno == EINTR) {
   }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tptdg/error.hpp"
+#include "tptdg/render/atomic_output.hpp"
 
 namespace tptdg::render::detail {
 
@@ -27,11 +28,13 @@ TempDir::TempDir(const std::string& prefix) {
                 "; set $TMPDIR to a writable directory");
   }
   path_ = buffer.data();
+  remove_on_interrupt(path_);
 }
 
 TempDir::~TempDir() {
   std::error_code ec;
   fs::remove_all(path_, ec);
+  forget_on_interrupt(path_);
 }
 
 std::string read_whole_file(const std::string& path) {

@@ -6,7 +6,8 @@
 
 namespace tptdg::render::detail {
 
-/// A fresh directory under $TMPDIR (or /tmp), removed with its contents on destruction.
+/// A fresh directory under $TMPDIR (or /tmp), removed with its contents on destruction, and by
+/// SIGINT or SIGTERM while it exists.
 class TempDir {
  public:
   /// Creates "<tmp>/<prefix>XXXXXX"; throws tptdg::Error if it cannot.

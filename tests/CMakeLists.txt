@@ -29,6 +29,7 @@ tptdg_add_test(simulate tptdg::solver)
 tptdg_add_test(scenario tptdg::solver)
 
 # The renderer.
+tptdg_add_test(atomic_output tptdg::render)
 tptdg_add_test(scene tptdg::render)
 tptdg_add_test(style tptdg::render)
 tptdg_add_test(figure tptdg::render)

@@ -2,10 +2,14 @@
 // Runs the tptdg-figure binary as a child process and captures its exit status, stdout, stderr.
 
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "test_support.hpp"
@@ -13,6 +17,8 @@
 struct CliResult {
   int status = -1;
   std::string out, err;
+  long peak_rss_kb = 0;    ///< the child's peak resident memory
+  bool timed_out = false;  ///< killed at the deadline
   /// The lines of stderr that are not warnings.
   int error_lines() const {
     std::istringstream in(err);
@@ -22,8 +28,10 @@ struct CliResult {
   }
 };
 
-/// Runs TPTDG_CLI with `args` (no shell), in `directory` if given.
-inline CliResult run_cli(const std::vector<std::string>& args, const std::string& directory = "") {
+/// Runs TPTDG_CLI with `args` (no shell), in `directory` if given; kills it after
+/// `deadline_seconds` (if positive), which a hung run then reports as timed_out.
+inline CliResult run_cli(const std::vector<std::string>& args, const std::string& directory = "",
+                         double deadline_seconds = 0) {
   char out_path[] = "/tmp/tptdg-cli-out-XXXXXX";
   char err_path[] = "/tmp/tptdg-cli-err-XXXXXX";
   const int out_fd = mkstemp(out_path), err_fd = mkstemp(err_path);
@@ -39,10 +47,21 @@ inline CliResult run_cli(const std::vector<std::string>& args, const std::string
     _exit(127);
   }
   int raw = 0;
-  waitpid(pid, &raw, 0);
+  rusage usage{};
+  CliResult r;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(deadline_seconds);
+  while (wait4(pid, &raw, deadline_seconds > 0 ? WNOHANG : 0, &usage) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      r.timed_out = true;
+      kill(pid, SIGKILL);
+      wait4(pid, &raw, 0, &usage);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  r.peak_rss_kb = usage.ru_maxrss;
   close(out_fd);
   close(err_fd);
-  CliResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
   r.out = read_file(out_path);
   r.err = read_file(err_path);

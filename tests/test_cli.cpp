@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <sstream>
 
 #include "cli_runner.hpp"
 
@@ -220,6 +222,118 @@ TEST_SUITE("cli") {
     // Nothing was written by any of them.
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
       CHECK(e.path().extension() == ".yaml");
+    }
+  }
+
+  TEST_CASE("build: a bad figure anywhere in the manifest fails before any figure is written") {
+    const std::filesystem::path dir = scratch_dir("cli", "build_bad_second");
+    const std::string circle_scenario = k_examples + "circle.yaml";
+    std::ofstream(dir / "broken.yaml") << "target: {expression: \"x^2 + (y\"}\n"
+                                       << "pursuer: {position: [0, -2], speed: 1}\n"
+                                       << "evader: {position: [3, 2], speed: 0.6}\n";
+    const auto manifest = [&](const std::string& output_dir, const std::string& second) {
+      const std::string path = (dir / "m.yaml").string();
+      std::ofstream(path) << "output_dir: " << output_dir << "\nfigures:\n"
+                          << "  - {name: first, scenario: " << circle_scenario << ", outputs: [a.png]}\n"
+                          << "  - {name: second, scenario: " << circle_scenario << ", outputs: [b.png], " << second
+                          << "}\n";
+      return path;
+    };
+    for (const auto& [second, message] : std::vector<std::pair<std::string, std::string>>{
+             {"size: poster", "poster"},
+             {"style: no-such-style", "no-such-style"},
+             {"outputs: [b.bmp]", "'.bmp'"},
+             {"scenario: broken.yaml", "figure 'second'"}}) {
+      CAPTURE(second);
+      // Into an existing folder: the first figure's old file is left as it was.
+      std::filesystem::create_directories(dir / "old");
+      std::ofstream(dir / "old" / "a.png") << "old";
+      CliResult r = run_cli({"build", manifest("old", second)});
+      CHECK(r.status == 2);
+      CHECK(r.error_lines() == 1);
+      CHECK(r.err.find(message) != std::string::npos);
+      CHECK(read_file(dir / "old" / "a.png") == "old");
+      CHECK(std::distance(std::filesystem::directory_iterator(dir / "old"), std::filesystem::directory_iterator()) ==
+            1);
+      // Into a new folder: none is made.
+      r = run_cli({"build", manifest("new/figures", second)});
+      CHECK(r.status == 2);
+      CHECK(!std::filesystem::exists(dir / "new"));
+    }
+    // The same manifest with a good second figure builds both, so the first one was not the problem.
+    const CliResult r = run_cli({"build", manifest("new/figures", "size: column")});
+    INFO(r.err);
+    CHECK(r.status == 0);
+    CHECK(std::filesystem::exists(dir / "new" / "figures" / "a.png"));
+    CHECK(std::filesystem::exists(dir / "new" / "figures" / "b.png"));
+  }
+
+  TEST_CASE("paper, report: a failed command leaves no output folder behind") {
+    const std::filesystem::path dir = scratch_dir("cli", "failed_no_folder");
+    std::ofstream(dir / "incomplete.yaml") << "target: {circle: {center: [0, 0], radius: 1}}\n";
+    check_bad_input({"paper", "-o", (dir / "paper" / "out").string(), "--style", "poster"}, "poster");
+    check_bad_input({"report", (dir / "incomplete.yaml").string(), "-o", (dir / "report" / "out").string(), "--no-pdf"},
+                    "incomplete.yaml");
+    CHECK(!std::filesystem::exists(dir / "paper"));
+    CHECK(!std::filesystem::exists(dir / "report"));
+    // A folder that was there before stays, with what it held.
+    std::filesystem::create_directories(dir / "kept");
+    std::ofstream(dir / "kept" / "note.txt") << "mine";
+    check_bad_input({"paper", "-o", (dir / "kept").string(), "--style", "poster"}, "poster");
+    CHECK(read_file(dir / "kept" / "note.txt") == "mine");
+  }
+
+  TEST_CASE("solve, barrier, simulate: random valid scenarios exit 0 or 2, no sanitizer report, bounded time and memory") {
+    const std::filesystem::path dir = scratch_dir("cli", "random_scenarios");
+    std::mt19937 random(20261215);  // fixed: the same scenarios every run
+    const auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); };
+    const auto pick = [&](const std::vector<std::string>& options) {
+      return options[std::uniform_int_distribution<std::size_t>(0, options.size() - 1)(random)];
+    };
+    const auto number = [](double v) {
+      std::ostringstream s;
+      s.precision(17);
+      s << v;
+      return s.str();
+    };
+    const auto point = [&](double range) { return "[" + number(uniform(-range, range)) + ", " + number(uniform(-range, range)) + "]"; };
+    for (int k = 0; k < 16; ++k) {
+      const double size = uniform(0.2, 3), a = uniform(-1, 1), b = uniform(-1, 1);
+      const std::string target = pick({
+          "circle: {center: " + point(2) + ", radius: " + number(size) + "}",
+          "ellipse: {center: " + point(2) + ", semi_axes: [" + number(size) + ", " + number(uniform(0.2, 3)) +
+              "], rotation_deg: " + number(uniform(-180, 180)) + "}",
+          "expression: \"(x - " + number(a) + ")^2 + (y - " + number(b) + ")^2 - " + number(size * size) + "\"",
+          "expression: \"abs(x) + abs(y) - " + number(size) + "\"",
+          "expression: \"x^4 + y^4 - " + number(size) + "\"",
+          "expression: \"sqrt(x^2 + y^2) - " + number(size) + "\"",
+          "expression: \"x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4\"",
+      });
+      const std::string straight = "straight:" + number(uniform(-3, 3)) + "," + number(uniform(-3, 3));
+      std::ostringstream yaml;
+      yaml << "target: {" << target << "}\n"
+           << "pursuer: {position: " << point(6) << ", speed: " << number(uniform(0.5, 2))
+           << ", strategy: \"" << pick({"optimal", "pure-pursuit", straight}) << "\"}\n"
+           << "evader: {position: " << point(6) << ", speed: " << number(uniform(0.1, 1.5))
+           << ", strategy: \"" << pick({"optimal", "pure-evasion", straight}) << "\"}\n"
+           << "simulation: {dt: " << number(uniform(1e-3, 0.05)) << ", t_max: " << number(uniform(1, 20)) << "}\n";
+      const std::string path = (dir / ("scenario-" + std::to_string(k) + ".yaml")).string();
+      std::ofstream(path) << yaml.str();
+      for (const std::string command : {"solve", "barrier", "simulate"}) {
+        CAPTURE(yaml.str());
+        CAPTURE(command);
+        const CliResult r = run_cli({command, path, "--format", "json"}, "", 60);  // a hang, not a speed test
+        CHECK(!r.timed_out);
+        CHECK((r.status == 0 || r.status == 2));
+        CHECK(r.err.find("Sanitizer") == std::string::npos);
+        CHECK(r.err.find("runtime error") == std::string::npos);
+        CHECK(r.peak_rss_kb < 2L * 1024 * 1024);
+        if (r.status == 2) {
+          CHECK(r.error_lines() == 1);
+        } else {
+          CHECK(!nlohmann::json::parse(r.out, nullptr, false).is_discarded());
+        }
+      }
     }
   }
 

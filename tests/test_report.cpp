@@ -1,13 +1,17 @@
 // Tests of the report generator: escaping and SVG inlining, the template checker, the HTML page
 // (contents, escaping, unique ids, self-containment, determinism), the PDF (Chromium), the
 // browser check (positive and negative), bad inputs and atomic outputs.
+#include <arpa/inet.h>
 #include <doctest/doctest.h>
+#include <netinet/in.h>
 #include <pwd.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -630,6 +634,49 @@ TEST_SUITE("report") {
             return e.find("undefined_function") != std::string::npos;
           }) == 1);
     CHECK(check.summary().find("failed") != std::string::npos);
+  }
+
+  TEST_CASE("write_report: Chromium reaches no network while printing, even without the page's CSP") {
+    REQUIRE_MESSAGE(chromium_available(), "install Chromium: apt-get install chromium");
+    ScratchDir dir;
+    // A listener on loopback that the page asks for in every way it can.
+    const int listener = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    REQUIRE(listener >= 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    REQUIRE(::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
+    REQUIRE(::listen(listener, 16) == 0);
+    socklen_t length = sizeof address;
+    REQUIRE(::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length) == 0);
+    const std::string port = std::to_string(ntohs(address.sin_port));
+    const fs::path templates = dir / "templates";
+    fs::copy(k_templates, templates);
+    std::string page = read_text(templates / "report.html.mustache");
+    const std::size_t csp = page.find("<meta http-equiv=\"Content-Security-Policy\"");
+    REQUIRE(csp != std::string::npos);
+    page.erase(csp, page.find('\n', csp) + 1 - csp);
+    const std::string here = "http://127.0.0.1:" + port, named = "http://localhost:" + port;
+    page.replace(page.find("<body>"), 6,
+                 "<body><img alt=\"a\" src=\"" + here + "/img.png\"><img alt=\"b\" src=\"" + named +
+                     "/img.png\"><link rel=\"stylesheet\" href=\"" + here + "/style.css\"><script>fetch('" + here +
+                     "/fetch'); new WebSocket('ws://127.0.0.1:" + port + "/ws');</script>");
+    std::ofstream(templates / "report.html.mustache") << page;
+    fs::create_directory(dir / "out");
+    const ReportOutputs outputs = write_report(two_section_model(), templates, dir / "out");
+    CHECK(read_text(outputs.pdf_path).rfind("%PDF-", 0) == 0);
+    CHECK(read_text(outputs.html_path).find(here + "/fetch") != std::string::npos);  // the page did ask
+    const int accepted = ::accept(listener, nullptr, nullptr);
+    CHECK(accepted < 0);
+    CHECK(errno == EAGAIN);
+    // The listener would have seen a connection: one of our own is there to accept.
+    const int own = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    REQUIRE(::connect(own, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
+    const int seen = ::accept(listener, nullptr, nullptr);
+    CHECK(seen >= 0);
+    for (const int fd : {accepted, own, seen, listener}) {
+      if (fd >= 0) ::close(fd);
+    }
   }
 
   TEST_CASE("check_page_in_browser: a request leaving the page is caught") {

@@ -2,7 +2,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <sstream>
+#include <thread>
 
 #include "cli_runner.hpp"
 #include "game_report.hpp"
@@ -19,6 +26,46 @@ const std::string k_examples = std::string(TPTDG_SOURCE_DIR) + "/examples/";
 fs::path scratch(const std::string& name) { return scratch_dir("report_command", name); }
 
 Vec2 point(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>()}; }
+
+// The field `field` (1-based, after the command name) of /proc/PID/stat, or -1.
+long stat_field(const std::string& pid, int field) {
+  const std::string stat = read_file("/proc/" + pid + "/stat");
+  const std::size_t close = stat.rfind(')');
+  if (close == std::string::npos) return -1;
+  std::istringstream rest(stat.substr(close + 2));
+  std::string value;
+  for (int k = 2; k < field && rest >> value;) ++k;
+  return rest >> value ? std::stol(value) : -1;
+}
+
+std::vector<std::string> all_pids() {
+  std::vector<std::string> pids;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string pid = e.path().filename().string();
+    if (pid.find_first_not_of("0123456789") == std::string::npos) pids.push_back(pid);
+  }
+  return pids;
+}
+
+// The process groups of processes whose command line contains `text`.
+std::vector<long> groups_naming(const std::string& text) {
+  std::vector<long> groups;
+  for (const std::string& pid : all_pids()) {
+    if (read_file("/proc/" + pid + "/cmdline").find(text) != std::string::npos) groups.push_back(stat_field(pid, 5));
+  }
+  return groups;
+}
+
+// Live (not zombie) processes in any of `groups`.
+std::vector<std::string> live_in(const std::vector<long>& groups) {
+  std::vector<std::string> pids;
+  for (const std::string& pid : all_pids()) {
+    const std::string stat = read_file("/proc/" + pid + "/stat");
+    if (stat.empty() || stat.find(") Z ") != std::string::npos) continue;
+    if (std::find(groups.begin(), groups.end(), stat_field(pid, 5)) != groups.end()) pids.push_back(pid);
+  }
+  return pids;
+}
 
 }  // namespace
 
@@ -82,9 +129,52 @@ TEST_SUITE("report_command") {
     bad({"animate", k_examples + "circle.yaml", "--view", "top", "--orbit", "-o", (dir / "x.mp4").string()},
         "unknown --view 'top'");
     bad({"animate", k_examples + "circle.yaml", "--view", "landscape", "-o", (dir / "x.mp4").string()}, "--orbit");
-    CHECK(!fs::exists(dir / "out" / "report.html"));
+    CHECK(!fs::exists(dir / "out"));
     CHECK(!fs::exists(dir / "x.png"));
     CHECK(!fs::exists(dir / "x.mp4"));
+  }
+
+  TEST_CASE("report: SIGINT or SIGTERM while Chromium prints ends all of Chromium, leaves no scratch, no output") {
+    for (const int sig : {SIGINT, SIGTERM}) {
+      CAPTURE(sig);
+      const fs::path dir = scratch("interrupt-" + std::to_string(sig));
+      const fs::path tmp = dir / "tmp";
+      fs::create_directories(tmp);
+      const pid_t pid = fork();
+      if (pid == 0) {
+        ::setenv("TMPDIR", tmp.c_str(), 1);
+        const int null = ::open("/dev/null", O_WRONLY);
+        dup2(null, STDOUT_FILENO);
+        const int err = ::open((dir / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(err, STDERR_FILENO);
+        execl(TPTDG_CLI, TPTDG_CLI, "report", (k_examples + "circle.yaml").c_str(), "--no-video", "--no-landscape",
+              "-o", (dir / "out").c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+      }
+      // Mid-print: Chromium (its profile is under our $TMPDIR) has started its helper processes.
+      std::vector<long> groups;
+      std::vector<std::string> chromium;
+      for (int k = 0; k < 3000 && chromium.size() < 3; ++k) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        groups = groups_naming(tmp.string());
+        chromium = live_in(groups);
+      }
+      MESSAGE("Chromium processes when signalled: " << chromium.size());
+      CHECK(chromium.size() >= 3);
+      ::kill(pid, sig);
+      int status = 0;
+      ::waitpid(pid, &status, 0);
+      REQUIRE(WIFEXITED(status));
+      CHECK(WEXITSTATUS(status) == 128 + sig);
+      for (int k = 0; k < 200 && !chromium.empty(); ++k) {  // SIGKILLed helpers are reaped by init
+        chromium = live_in(groups);
+        if (!chromium.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      CHECK(chromium.empty());
+      CHECK(fs::is_empty(tmp));  // no profile, no scratch page
+      CHECK(!fs::exists(dir / "out"));
+      CHECK(read_file(dir / "stderr.txt").find("interrupted") != std::string::npos);
+    }
   }
 
   TEST_CASE("animate --view landscape --orbit: a turning camera") {

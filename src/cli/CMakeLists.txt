@@ -1,6 +1,6 @@
-# tptdg-figure: a thin main() over run(argc, argv), one file per subcommand.
-add_executable(tptdg_figure
-  main.cpp
+# tptdg-figure: a thin main() over run(argc, argv), one file per subcommand. The subcommands are a
+# static library of their own so the fuzzers (tests/fuzz) can call run() as main() does.
+add_library(tptdg_cli STATIC
   run.cpp
   scenario_options.cpp
   solve_command.cpp
@@ -13,7 +13,11 @@ add_executable(tptdg_figure
   animate_command.cpp
   report_command.cpp
 )
+target_include_directories(tptdg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tptdg_cli PUBLIC tptdg_figures cxxopts::cxxopts nlohmann_json::nlohmann_json
+                      PRIVATE $<BUILD_INTERFACE:tptdg_warnings>)
+
+add_executable(tptdg_figure main.cpp)
 set_target_properties(tptdg_figure PROPERTIES OUTPUT_NAME tptdg-figure RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(tptdg_figure PRIVATE tptdg_figures cxxopts::cxxopts nlohmann_json::nlohmann_json
-                      $<BUILD_INTERFACE:tptdg_warnings>)
+target_link_libraries(tptdg_figure PRIVATE tptdg_cli $<BUILD_INTERFACE:tptdg_warnings>)
 install(TARGETS tptdg_figure RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

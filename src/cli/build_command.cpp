@@ -1,3 +1,5 @@
+#include <optional>
+
 #include "figure_build.hpp"
 #include "manifest.hpp"
 #include "run.hpp"
@@ -31,8 +33,10 @@ int build_command(int argc, char** argv, std::ostream& out) {
   build.force = args.count("force") > 0;
   const figures::Manifest manifest = figures::load_manifest(args["manifest"].as<std::string>());
   build.output_dir = manifest.output_dir;
-  if (!build.check) figures::create_output_directory(build.output_dir);
+  std::optional<figures::OutputDirectory> output_dir;
+  if (!build.check) output_dir.emplace(build.output_dir);
   const figures::BuildReport report = figures::build_figures(manifest.figures, build);
+  if (output_dir) output_dir->keep();
   for (const auto& line : report.lines) out << line << "\n";
   if (build.check && report.stale > 0) {
     out << report.stale << " stale figure(s): rebuild with tptdg-figure build " << args["manifest"].as<std::string>()

@@ -58,9 +58,10 @@ int paper_command(int argc, char** argv, std::ostream& out) {
   }
   if (formats.empty()) throw Error("--formats is empty; use png, svg, pdf");
   const std::string dir = args["output"].as<std::string>();
-  figures::create_output_directory(dir);
+  figures::OutputDirectory output_dir(dir);
   if (args.count("animate")) {
     animate_paper(dir, args.count("style") ? args["style"].as<std::string>() : "slides", out);
+    output_dir.keep();
     return k_exit_ok;
   }
   figures::BuildOptions build;
@@ -69,6 +70,7 @@ int paper_command(int argc, char** argv, std::ostream& out) {
   build.force = args.count("force") > 0;
   const figures::BuildReport report =
       figures::build_figures(figures::paper_figure_jobs(args["style"].as<std::string>(), formats), build);
+  output_dir.keep();
   for (const auto& line : report.lines) out << line << "\n";
   return k_exit_ok;
 }

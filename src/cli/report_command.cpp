@@ -48,7 +48,7 @@ int report_command(int argc, char** argv, std::ostream& out) {
   // Check the templates and the output before the (slow) sections are made.
   render::check_report_templates(template_dir.empty() ? render::builtin_report_templates()
                                                       : render::load_report_templates(template_dir));
-  figures::create_output_directory(out_dir);
+  figures::OutputDirectory output_dir(out_dir);
   render::check_report_output(out_dir, report);
 
   render::ReportModel model;
@@ -62,6 +62,7 @@ int report_command(int argc, char** argv, std::ostream& out) {
     model.sections.push_back(figures::report_section(play, settings));
   }
   const render::ReportOutputs written = render::write_report(model, template_dir, out_dir, report);
+  output_dir.keep();
   out << "wrote: " << written.html_path << "\n";
   if (!written.pdf_path.empty()) out << "wrote: " << written.pdf_path << "\n";
   return k_exit_ok;

@@ -152,13 +152,36 @@ std::pair<int, int> parse_shard(const std::string& text) {
   return {static_cast<int>(k) - 1, static_cast<int>(n)};
 }
 
-void create_output_directory(const std::string& dir) {
+OutputDirectory::OutputDirectory(const std::string& dir) {
+  // The outermost directory that does not exist yet is what this run creates.
+  for (fs::path p = fs::absolute(dir).lexically_normal(); !p.empty(); p = p.parent_path()) {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(p, ec))) break;
+    created_ = p.string();
+    if (p == p.parent_path()) break;
+  }
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
+    std::error_code ignored;
+    if (!created_.empty()) fs::remove_all(created_, ignored);
     throw Error("cannot create output directory '" + dir + "': " + (ec ? ec.message() : "not a directory") +
                 "; choose another -o");
   }
+  if (!created_.empty()) render::remove_on_interrupt(created_);
+}
+
+OutputDirectory::~OutputDirectory() {
+  if (created_.empty()) return;
+  std::error_code ignored;
+  fs::remove_all(created_, ignored);
+  render::forget_on_interrupt(created_);
+}
+
+void OutputDirectory::keep() {
+  if (created_.empty()) return;
+  render::forget_on_interrupt(created_);
+  created_.clear();
 }
 
 BuildReport build_figures(const std::vector<FigureJob>& jobs, const BuildOptions& o) {
@@ -168,10 +191,19 @@ BuildReport build_figures(const std::vector<FigureJob>& jobs, const BuildOptions
   }
   const fs::path stamp_path = fs::path(o.output_dir) / k_stamp_file;
   std::map<std::string, std::string> stamps = o.check ? std::map<std::string, std::string>{} : read_stamps(stamp_path);
+  PlayCache cache;
+  // Every figure is checked before any is written: a bad one late in the list leaves the others
+  // as they were.
+  for (const FigureJob* job : mine) {
+    try {
+      check_job(*job, cache);
+    } catch (const Error& e) {
+      throw Error("figure '" + job->name + "': " + e.what());
+    }
+  }
   const fs::path scratch = fs::temp_directory_path() / ("tptdg-check-" + std::to_string(::getpid()));
   if (o.check) fs::create_directories(scratch);
 
-  PlayCache cache;
   std::vector<std::string> lines(mine.size());
   std::vector<int> outcome(mine.size(), 0);  // 1 written, 2 unchanged, 3 stale, 4 up to date
   std::mutex mutex;

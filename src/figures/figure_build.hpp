@@ -40,7 +40,20 @@ std::string job_fingerprint(const FigureJob& job);
 int parse_jobs(const std::string& text);
 /// Parses --shard K/N (1 <= K <= N <= 1000) into a 0-based index and a count.
 std::pair<int, int> parse_shard(const std::string& text);
-/// Creates `dir` (and parents) if missing; throws tptdg::Error if it cannot.
-void create_output_directory(const std::string& dir);
+/// A command's output directory: created (with parents) if missing, and removed again, with what
+/// was written into it, unless keep() is called (the command succeeded) — on an exception, and
+/// on SIGINT or SIGTERM. One that existed before is never removed.
+class OutputDirectory {
+ public:
+  /// Throws tptdg::Error if `dir` cannot be created.
+  explicit OutputDirectory(const std::string& dir);
+  ~OutputDirectory();
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+  void keep();
+
+ private:
+  std::string created_;  ///< the outermost directory this made; empty: it made none
+};
 
 }  // namespace tptdg::figures

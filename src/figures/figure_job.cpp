@@ -24,22 +24,38 @@ std::string scenario_key(const Scenario& s) {
   return k.str();
 }
 
-std::shared_ptr<const GamePlay> PlayCache::get(const Scenario& scenario) {
+std::shared_ptr<const Target> PlayCache::target(const Scenario& scenario) {
   scenario.require_complete();
   const std::string key = scenario_key(scenario);
   const std::string target_key = key.substr(0, key.find('#'));
-  std::shared_ptr<const Target> target;
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = targets_.find(target_key); it != targets_.end()) return it->second;
+  }
+  // Built outside the lock so two figures can work at once; the first result wins.
+  std::shared_ptr<const Target> built = scenario.target->build();
+  std::lock_guard lock(mutex_);
+  return targets_.emplace(target_key, std::move(built)).first->second;
+}
+
+std::shared_ptr<const GamePlay> PlayCache::get(const Scenario& scenario) {
+  scenario.require_complete();
+  const std::string key = scenario_key(scenario);
   {
     std::lock_guard lock(mutex_);
     if (auto it = plays_.find(key); it != plays_.end()) return it->second;
-    if (auto it = targets_.find(target_key); it != targets_.end()) target = it->second;
   }
-  // Build and play outside the lock so two figures can work at once; the first result wins.
-  if (!target) target = scenario.target->build();
-  auto played = std::make_shared<const GamePlay>(play(scenario, target));
+  auto played = std::make_shared<const GamePlay>(play(scenario, target(scenario)));
   std::lock_guard lock(mutex_);
-  targets_.emplace(target_key, target);
   return plays_.emplace(key, std::move(played)).first->second;
+}
+
+void check_job(const FigureJob& job, PlayCache& cache) {
+  if (job.outputs.empty()) throw Error("figure '" + job.name + "' lists no outputs");
+  for (const auto& o : job.outputs) render::format_from_path(o);
+  render::find_style(job.style, game_roles()).size(job.size);
+  if (job.panels.empty()) throw Error("figure '" + job.name + "' has no panels");
+  for (const PanelJob& p : job.panels) cache.target(p.scenario);
 }
 
 render::Figure make_figure(const FigureJob& job, const render::Style& style, PlayCache& cache) {

@@ -38,12 +38,18 @@ std::string scenario_key(const Scenario& scenario);
 class PlayCache {
  public:
   std::shared_ptr<const GamePlay> get(const Scenario& scenario);
+  /// The scenario's target, built once (its expression parsed, its boundary traced).
+  std::shared_ptr<const Target> target(const Scenario& scenario);
 
  private:
   std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const GamePlay>> plays_;
   std::map<std::string, std::shared_ptr<const Target>> targets_;
 };
+
+/// Checks what would make `job` fail before any drawing: outputs with known formats, its style
+/// and size, panels with complete scenarios and targets that build. Throws tptdg::Error.
+void check_job(const FigureJob& job, PlayCache& cache);
 
 /// The figure of a job, ready to render.
 render::Figure make_figure(const FigureJob& job, const render::Style& style, PlayCache& cache);

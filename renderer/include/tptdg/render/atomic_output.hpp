@@ -2,6 +2,8 @@
 /// \file
 /// Output files appear complete or not at all: write to a temporary sibling, rename when done.
 
+#include <sys/types.h>
+
 #include <string>
 #include <string_view>
 
@@ -10,7 +12,8 @@ namespace tptdg::render {
 /// A temporary path next to `final_path` that becomes `final_path` on commit(). If the object is
 /// destroyed uncommitted (an exception, an early return), the temporary is removed. While it is
 /// alive, SIGINT and SIGTERM remove the temporary too before the process dies, so an interrupted
-/// run leaves no half-written file. The temporary may be a file or a directory.
+/// run leaves no half-written file. The temporary may be a file or a directory. Temporaries of
+/// the same final path left by a run that was killed outright (SIGKILL) are removed on creation.
 class AtomicOutput {
  public:
   /// Checks that the directory of `final_path` exists and is writable; throws tptdg::Error
@@ -36,6 +39,17 @@ class AtomicOutput {
 /// Writes `bytes` to `path` through an AtomicOutput: the complete file or none. Throws
 /// tptdg::Error naming the path for a missing or unwritable directory or a failed write.
 void write_file_atomically(const std::string& path, std::string_view bytes);
+
+/// Until forget_on_interrupt(`path`), a SIGINT or SIGTERM that ends the process removes `path`
+/// (a file or a directory tree) first: for scratch directories. AtomicOutput does this itself.
+void remove_on_interrupt(const std::string& path);
+void forget_on_interrupt(const std::string& path);
+
+/// Until forget_process_group_on_interrupt(`pgid`), a SIGINT or SIGTERM that ends the process
+/// first kills the process group `pgid` (a child started as its group's leader, such as
+/// Chromium) with SIGKILL and reaps the leader, before it removes files. Up to 16 groups.
+void end_process_group_on_interrupt(pid_t pgid);
+void forget_process_group_on_interrupt(pid_t pgid);
 
 /// Makes SIGINT and SIGTERM print "interrupted: <what> not written" after cleanup; idempotent.
 void set_interrupt_message(const std::string& what);

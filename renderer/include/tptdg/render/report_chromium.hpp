@@ -36,8 +36,9 @@ std::string find_chromium(const ChromiumOptions& options = {});
 /// True if find_chromium() would succeed.
 bool chromium_available(const ChromiumOptions& options = {});
 
-/// The flags every run gets: headless, no sandbox (root in a container), no GPU, and nothing that
-/// opens a network connection (QUIC, background networking, component updates, sync).
+/// The flags every run gets: headless, no GPU, the sandbox kept unless we run as root (where
+/// Chromium cannot start with it), and no network: host names do not resolve, every request goes
+/// to a proxy that refuses it (loopback included), no background networking, updates or sync.
 std::vector<std::string> chromium_base_flags();
 
 /// What one Chromium run left behind.

@@ -1,0 +1,7 @@
+# Figure 1(b) of the paper: the capture-set state, the pursuer playing pure pursuit.
+title: "Paper scenario, pure pursuit"
+target:
+  expression: "x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4"
+pursuer: {position: [1, -0.5], speed: 1, strategy: pure-pursuit}
+evader: {position: [3, 1], speed: 0.7, strategy: optimal}
+simulation: {dt: 0.001, t_max: 20}

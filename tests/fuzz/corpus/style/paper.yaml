@@ -1,0 +1,69 @@
+# IEEE two-column paper figures: a 4.25 cm subfigure, a 3.5 in column figure, a 7.16 in
+# double-column figure. Times-like text at print sizes. Lengths are in pt unless they carry a
+# unit (pt, px = 1/96 in, in, cm, mm). Colours: a name, "#rrggbb" or "#rrggbbaa" (quote them:
+# '#' starts a YAML comment), or none. See README.md next to this file for every key.
+name: paper
+description: IEEE two-column paper (Times-like 8 pt text, 7 pt ticks)
+
+page:
+  font_family: [TeX Gyre Termes, STIX Two Text, STIXGeneral, DejaVu Serif]
+  font_size: 8
+  tick_font_size: 7
+  legend_font_size: 7
+  title_font_size: 8
+  caption_font_size: 8
+  text_color: black
+  background: white
+  dpi: 600
+  margin: 1.5
+  panel_gap: 6
+  caption_gap: 4
+  title_position: below
+  max_plot_aspect: 1.2
+
+sizes:
+  subfigure: {width: 4.25cm, height: auto}
+  column: {width: 3.5in, height: auto}
+  wide: {width: 7.16in, height: auto}
+default_size: column
+
+axes:
+  color: black
+  width: 0.5
+  tick_length: 2.5
+  tick_direction: in
+  tick_label_gap: 2
+  label_gap: 1.5
+  grid: false
+  grid_color: "#d9d9d9"
+  grid_width: 0.3
+  grid_dash: none
+  rotate_y_label: false
+  data_margin: 0.04
+
+legend:
+  background: white
+  border: black
+  border_width: 0.4
+  padding: 2
+  sample_length: 12
+  sample_gap: 2.5
+  row_gap: 0.5
+  column_gap: 6
+  inset: 2.5
+
+roles:
+  target:        {stroke: black, width: 1.0}
+  barrier:       {stroke: "#d00000", width: 1.0}
+  apollonius:    {stroke: black, width: 0.6, dash: [2.5, 1.5]}
+  dominance:     {stroke: none, fill: black, fill_alpha: 0.12}
+  pursuer_path:  {stroke: "#1f4fbf", width: 0.8, arrow_size: 4.5}
+  evader_path:   {stroke: "#138a36", width: 0.8, dash: [3, 1.5], arrow_size: 4.5}
+  pursuer_start: {marker: circle, size: 3.5, stroke: "#1f4fbf", width: 0.7, fill: white}
+  evader_start:  {marker: circle, size: 3.5, stroke: "#138a36", width: 0.7, fill: white}
+  pursuer_final: {marker: circle, size: 3.5, stroke: "#1f4fbf", width: 0.7, fill: "#1f4fbf"}
+  evader_final:  {marker: triangle, size: 3.5, stroke: "#138a36", width: 0.7, fill: "#138a36"}
+  capture_point: {marker: square, size: 3.5, stroke: "#0000cc", width: 0.5, fill: "#0000ff"}
+  projection:    {marker: square, size: 3.5, stroke: "#c05800", width: 0.5, fill: "#ff8c00"}
+  attack_point:  {marker: square, size: 3.5, stroke: "#a00000", width: 0.5, fill: "#e00000"}
+  crossing:      {marker: diamond, size: 4, stroke: black, width: 0.6, fill: "#ffd700"}
