@@ -159,11 +159,13 @@ ChromiumChild spawn_chromium(const ChromiumOptions& options, const std::string& 
   }
   const std::string profile = scratch + "/profile";
   const std::string home = scratch + "/home";
+  const std::string tmp = scratch + "/tmp";
   const std::string out_path = scratch + "/stdout";
   const std::string err_path = scratch + "/stderr";
   std::error_code ec;
   fs::create_directory(profile, ec);
   fs::create_directory(home, ec);
+  fs::create_directory(tmp, ec);
 
   std::vector<std::string> argv_text{executable};
   for (auto& flag : chromium_base_flags()) argv_text.push_back(std::move(flag));
@@ -173,12 +175,15 @@ ChromiumChild spawn_chromium(const ChromiumOptions& options, const std::string& 
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
 
-  // Chromium writes caches and a certificate store under $HOME: point it at the scratch folder.
+  // Chromium writes caches and a certificate store under $HOME, and shared memory and
+  // singleton sockets under $TMPDIR: point both into the scratch folder, which is removed
+  // whatever happens.
   std::vector<std::string> env_text;
   for (char** e = environ; *e != nullptr; ++e) {
-    if (std::strncmp(*e, "HOME=", 5) != 0) env_text.emplace_back(*e);
+    if (std::strncmp(*e, "HOME=", 5) != 0 && std::strncmp(*e, "TMPDIR=", 7) != 0) env_text.emplace_back(*e);
   }
   env_text.push_back("HOME=" + home);
+  env_text.push_back("TMPDIR=" + tmp);
   std::vector<char*> envp;
   for (auto& e : env_text) envp.push_back(e.data());
   envp.push_back(nullptr);

@@ -22,10 +22,11 @@ struct ChromiumChild {
 };
 
 /// Starts Chromium with chromium_base_flags(), --user-data-dir=`scratch`/profile, then `args`,
-/// with $HOME=`scratch`/home, stdin /dev/null, stdout and stderr to `scratch`/stdout and
+/// with $HOME=`scratch`/home and $TMPDIR=`scratch`/tmp, stdin /dev/null, stdout and stderr to `scratch`/stdout and
 /// `scratch`/stderr, and each (parent fd, child fd) of `fds` duplicated into the child. Throws
 /// tptdg::Error if Chromium is missing or the time-out is not positive, ChromiumFailure if it
-/// cannot start.
+/// cannot start. Until end_process_group(), SIGINT and SIGTERM end the group (see
+/// end_process_group_on_interrupt()).
 ChromiumChild spawn_chromium(const ChromiumOptions& options, const std::string& scratch,
                              const std::vector<std::string>& args,
                              const std::vector<std::pair<int, int>>& fds = {});

@@ -99,14 +99,15 @@ void write_templates(const std::string& dir, const std::string& file, const std:
 
 // Runs `f` in a child process as the unprivileged user "nobody" (root ignores permissions);
 // returns the tptdg::Error message the child saw, or a note that there was none.
-std::string error_as_nobody(const std::function<void()>& f) {
+// What `f` returns when run as the user nobody, in a child process.
+std::string output_as_nobody(const std::function<std::string()>& f) {
   int fds[2];
   REQUIRE(::pipe(fds) == 0);
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::close(fds[0]);
     if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(3);
-    const std::string message = error_of(f);
+    const std::string message = f();
     ssize_t ignored = ::write(fds[1], message.data(), message.size());
     (void)ignored;
     ::_exit(0);
@@ -122,6 +123,10 @@ std::string error_as_nobody(const std::function<void()>& f) {
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == 0);
   return message;
+}
+
+std::string error_as_nobody(const std::function<void()>& f) {
+  return output_as_nobody([&] { return error_of(f); });
 }
 
 bool have_tool(const std::string& name) {
@@ -513,6 +518,33 @@ TEST_SUITE("report") {
     options.timeout_seconds = -1;
     CHECK(error_of([&] { run_chromium({}, options); }).find("is not positive") !=
           std::string::npos);
+  }
+
+  TEST_CASE("run_chromium: with its sandbox for any user but root") {
+    REQUIRE_MESSAGE(chromium_available(), "install Chromium: apt-get install chromium");
+    ScratchDir dir;
+    ::chmod(dir.path.c_str(), 0755);
+    std::ofstream(dir / "page.html") << "<!doctype html><title>t</title><p>printed in a sandbox</p>";
+    ::chmod((dir / "page.html").c_str(), 0644);
+    const auto sandbox_state = []() -> std::string {
+      const std::vector<std::string> flags = chromium_base_flags();
+      const bool sandbox = std::find(flags.begin(), flags.end(), "--no-sandbox") == flags.end();
+      return sandbox ? "sandbox" : "no sandbox";
+    };
+    const auto dump = [&]() -> std::string {
+      try {
+        const ChromiumRun run = run_chromium({"--dump-dom", "file://" + (dir / "page.html")}, {});
+        return sandbox_state() + (run.out.find("printed in a sandbox") != std::string::npos ? ", ran" : ", no page");
+      } catch (const std::exception& e) {
+        return sandbox_state() + ", failed: " + e.what();
+      }
+    };
+    if (::geteuid() == 0) {
+      CHECK(dump() == "no sandbox, ran");  // Chromium cannot start as root with its sandbox
+      CHECK(output_as_nobody(dump) == "sandbox, ran");
+    } else {
+      CHECK(dump() == "sandbox, ran");
+    }
   }
 
   TEST_CASE("write_report: HTML and PDF of the same content, deterministic") {
