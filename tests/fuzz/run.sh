@@ -2,7 +2,8 @@
 # Runs libFuzzer targets for a bounded time, in parallel, and fails if any finds a crash, a leak,
 # a sanitizer report, a time-out (10 s for one input) or more than 2 GB of memory.
 #   tests/fuzz/run.sh BUILD_DIR SECONDS [NAME...]     (default: all targets)
-# New inputs go to BUILD_DIR/fuzz/corpus/NAME (the seeds in tests/fuzz/corpus/NAME are only read);
+# New inputs go to BUILD_DIR/fuzz/corpus/NAME (the seeds in tests/fuzz/corpus/NAME and the inputs
+# that once crashed, tests/fuzz/regressions/NAME, are only read);
 # a crashing input is saved as BUILD_DIR/fuzz/artifacts/NAME-crash-... and named in the log.
 # Replay one with: BUILD_DIR/fuzz/fuzz_NAME FILE
 set -euo pipefail
@@ -40,7 +41,9 @@ for name in "${names[@]}"; do
   flags=(-max_total_time="$seconds" -max_len="$(max_len "$name")" -timeout=10 -rss_limit_mb=2048
          -print_final_stats=1 -artifact_prefix="$build/fuzz/artifacts/$name-")
   flags+=(-dict="$here/$(dictionary "$name").dict")
-  "$build/fuzz/fuzz_$name" "${flags[@]}" "$work" "$here/corpus/$name" > "$build/fuzz/$name.log" 2>&1 &
+  inputs=("$work" "$here/corpus/$name")
+  [ -d "$here/regressions/$name" ] && inputs+=("$here/regressions/$name")  # crashes found before: run first
+  "$build/fuzz/fuzz_$name" "${flags[@]}" "${inputs[@]}" > "$build/fuzz/$name.log" 2>&1 &
   pids+=($!)
 done
 failed=0
