@@ -37,7 +37,6 @@ std::array<char, 512> g_message{};
 std::atomic<int> g_cooperative{0};
 std::atomic<int> g_signal{0};
 std::mutex g_install_mutex;
-bool g_installed = false;
 
 // Removes `name` under the directory `dir_fd` and, for a directory, all it holds, with system calls
 // only (opendir() and std::filesystem are not async-signal-safe). Depth is bounded: a fixed buffer
@@ -103,16 +102,18 @@ extern "C" void on_signal(int sig) {
   ::_exit(128 + sig);
 }
 
+// Installs the handler for SIGINT and SIGTERM wherever it is not the current one: at the first
+// registration, and again if something replaced it since (a test framework's crash handler).
 void install_handlers() {
   std::lock_guard lock(g_install_mutex);
-  if (g_installed) return;
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sa.sa_flags = SA_RESTART;  // a cooperative interrupt must not fail a write() in progress
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  g_installed = true;
+  for (const int sig : {SIGINT, SIGTERM}) {
+    struct sigaction current {};
+    if (sigaction(sig, nullptr, &current) == 0 && current.sa_handler != on_signal) sigaction(sig, &sa, nullptr);
+  }
 }
 
 void register_path(const std::string& path) {

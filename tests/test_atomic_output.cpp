@@ -142,5 +142,6 @@ TEST_SUITE("atomic_output") {
     REQUIRE(helper > 0);
     CHECK(process_gone(leader));
     CHECK(process_gone(helper));
+    ::kill(-leader, SIGKILL);  // whatever is left if not
   }
 }

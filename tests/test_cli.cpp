@@ -239,11 +239,13 @@ TEST_SUITE("cli") {
                           << "}\n";
       return path;
     };
-    for (const auto& [second, message] : std::vector<std::pair<std::string, std::string>>{
+    for (const auto& bad : std::vector<std::pair<std::string, std::string>>{
              {"size: poster", "poster"},
              {"style: no-such-style", "no-such-style"},
              {"outputs: [b.bmp]", "'.bmp'"},
              {"scenario: broken.yaml", "figure 'second'"}}) {
+      const std::string& second = bad.first;
+      const std::string& message = bad.second;
       CAPTURE(second);
       // Into an existing folder: the first figure's old file is left as it was.
       std::filesystem::create_directories(dir / "old");
