@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "cli_runner.hpp"
+#include "temp_dir.hpp"
 #include "game_report.hpp"
 #include "tptdg/render/image.hpp"
 #include "tptdg/render/report_check.hpp"
@@ -34,8 +35,10 @@ long stat_field(const std::string& pid, int field) {
   if (close == std::string::npos) return -1;
   std::istringstream rest(stat.substr(close + 2));
   std::string value;
-  for (int k = 2; k < field && rest >> value;) ++k;
-  return rest >> value ? std::stol(value) : -1;
+  for (int k = 3; k <= field; ++k) {  // the state is field 3
+    if (!(rest >> value)) return -1;
+  }
+  return std::stol(value);
 }
 
 std::vector<std::string> all_pids() {
@@ -138,8 +141,8 @@ TEST_SUITE("report_command") {
     for (const int sig : {SIGINT, SIGTERM}) {
       CAPTURE(sig);
       const fs::path dir = scratch("interrupt-" + std::to_string(sig));
-      const fs::path tmp = dir / "tmp";
-      fs::create_directories(tmp);
+      const TempDir short_tmp("report-signal");  // Chromium's socket paths must stay under 108 bytes
+      const fs::path tmp = short_tmp.path;
       const pid_t pid = fork();
       if (pid == 0) {
         ::setenv("TMPDIR", tmp.c_str(), 1);
