@@ -235,15 +235,14 @@ TEST_SUITE("cli") {
       const std::string path = (dir / "m.yaml").string();
       std::ofstream(path) << "output_dir: " << output_dir << "\nfigures:\n"
                           << "  - {name: first, scenario: " << circle_scenario << ", outputs: [a.png]}\n"
-                          << "  - {name: second, scenario: " << circle_scenario << ", outputs: [b.png], " << second
-                          << "}\n";
+                          << "  - {name: second, " << second << "}\n";
       return path;
     };
     for (const auto& bad : std::vector<std::pair<std::string, std::string>>{
-             {"size: poster", "poster"},
-             {"style: no-such-style", "no-such-style"},
-             {"outputs: [b.bmp]", "'.bmp'"},
-             {"scenario: broken.yaml", "figure 'second'"}}) {
+             {"scenario: " + circle_scenario + ", outputs: [b.png], size: poster", "poster"},
+             {"scenario: " + circle_scenario + ", outputs: [b.png], style: no-such-style", "no-such-style"},
+             {"scenario: " + circle_scenario + ", outputs: [b.bmp]", "'.bmp'"},
+             {"scenario: broken.yaml, outputs: [b.png]", "figure 'second'"}}) {
       const std::string& second = bad.first;
       const std::string& message = bad.second;
       CAPTURE(second);
@@ -263,7 +262,7 @@ TEST_SUITE("cli") {
       CHECK(!std::filesystem::exists(dir / "new"));
     }
     // The same manifest with a good second figure builds both, so the first one was not the problem.
-    const CliResult r = run_cli({"build", manifest("new/figures", "size: column")});
+    const CliResult r = run_cli({"build", manifest("new/figures", "scenario: " + circle_scenario + ", outputs: [b.png]")});
     INFO(r.err);
     CHECK(r.status == 0);
     CHECK(std::filesystem::exists(dir / "new" / "figures" / "a.png"));
