@@ -1,6 +1,7 @@
 #include "tptdg/render/report_chromium.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
@@ -22,6 +23,7 @@
 #include "report_process.hpp"
 #include "report_util.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/render/atomic_output.hpp"
 
 extern char** environ;
 
@@ -85,8 +87,11 @@ bool chromium_available(const ChromiumOptions& options) {
 }
 
 std::vector<std::string> chromium_base_flags() {
-  return {"--headless",
-          "--no-sandbox",
+  std::vector<std::string> flags{"--headless"};
+  // Chromium refuses to start as root with its sandbox (it needs an unprivileged user); anyone
+  // else keeps it.
+  if (::geteuid() == 0) flags.emplace_back("--no-sandbox");
+  const std::vector<std::string> rest{
           "--disable-gpu",
           "--disable-quic",
           "--no-first-run",
@@ -100,7 +105,19 @@ std::vector<std::string> chromium_base_flags() {
           "--mute-audio",
           "--hide-scrollbars",
           "--force-device-scale-factor=1",
-          "--font-render-hinting=none"};
+          "--font-render-hinting=none",
+          // No network, whatever a page asks for (a template without the built-in CSP, say):
+          // every host name fails to resolve, and every request, loopback included ("<-loopback>"
+          // drops Chromium's implicit bypass), goes to a proxy on the discard port, which refuses.
+          "--host-resolver-rules=MAP * ~NOTFOUND",
+          "--proxy-server=127.0.0.1:9",
+          "--proxy-bypass-list=<-loopback>",
+          "--force-webrtc-ip-handling-policy=disable_non_proxied_udp",
+          "--disable-domain-reliability",
+          "--dns-prefetch-disable",
+          "--no-pings"};
+  flags.insert(flags.end(), rest.begin(), rest.end());
+  return flags;
 }
 
 namespace detail {
@@ -142,11 +159,13 @@ ChromiumChild spawn_chromium(const ChromiumOptions& options, const std::string& 
   }
   const std::string profile = scratch + "/profile";
   const std::string home = scratch + "/home";
+  const std::string tmp = scratch + "/tmp";
   const std::string out_path = scratch + "/stdout";
   const std::string err_path = scratch + "/stderr";
   std::error_code ec;
   fs::create_directory(profile, ec);
   fs::create_directory(home, ec);
+  fs::create_directory(tmp, ec);
 
   std::vector<std::string> argv_text{executable};
   for (auto& flag : chromium_base_flags()) argv_text.push_back(std::move(flag));
@@ -156,12 +175,15 @@ ChromiumChild spawn_chromium(const ChromiumOptions& options, const std::string& 
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
 
-  // Chromium writes caches and a certificate store under $HOME: point it at the scratch folder.
+  // Chromium writes caches and a certificate store under $HOME, and shared memory and
+  // singleton sockets under $TMPDIR: point both into the scratch folder, which is removed
+  // whatever happens.
   std::vector<std::string> env_text;
   for (char** e = environ; *e != nullptr; ++e) {
-    if (std::strncmp(*e, "HOME=", 5) != 0) env_text.emplace_back(*e);
+    if (std::strncmp(*e, "HOME=", 5) != 0 && std::strncmp(*e, "TMPDIR=", 7) != 0) env_text.emplace_back(*e);
   }
   env_text.push_back("HOME=" + home);
+  env_text.push_back("TMPDIR=" + tmp);
   std::vector<char*> envp;
   for (auto& e : env_text) envp.push_back(e.data());
   envp.push_back(nullptr);
@@ -179,7 +201,7 @@ ChromiumChild spawn_chromium(const ChromiumOptions& options, const std::string& 
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
   // Its own process group, so a time-out can end Chromium and every helper process it started.
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
   posix_spawnattr_setpgroup(&attr, 0);
   sigset_t defaults;
   sigemptyset(&defaults);
@@ -187,11 +209,23 @@ ChromiumChild spawn_chromium(const ChromiumOptions& options, const std::string& 
   sigaddset(&defaults, SIGTERM);
   sigaddset(&defaults, SIGPIPE);
   posix_spawnattr_setsigdefault(&attr, &defaults);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attr, &none);
 
+  // SIGINT and SIGTERM held back until the signal handler knows the group, so an interrupt can
+  // never leave a Chromium running that nobody ends.
+  sigset_t held, previous;
+  sigemptyset(&held);
+  sigaddset(&held, SIGINT);
+  sigaddset(&held, SIGTERM);
+  ::pthread_sigmask(SIG_BLOCK, &held, &previous);
   ChromiumChild child;
   child.start = Clock::now();
   const int rc =
       ::posix_spawn(&child.pid, executable.c_str(), &actions, &attr, argv.data(), envp.data());
+  if (rc == 0) end_process_group_on_interrupt(child.pid);
+  ::pthread_sigmask(SIG_SETMASK, &previous, nullptr);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   if (rc != 0) {
@@ -214,6 +248,7 @@ bool wait_for_exit(const ChromiumChild& child, Clock::time_point deadline) {
 
 int end_process_group(const ChromiumChild& child) {
   ::kill(-child.pid, SIGKILL);  // helpers that outlived the browser, or everything on a time-out
+  forget_process_group_on_interrupt(child.pid);  // before the reap frees the pid for reuse
   int raw = 0;
   while (::waitpid(child.pid, &raw, 0) < 0 && errno == EINTR) {
   }

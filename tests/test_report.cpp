@@ -1,13 +1,17 @@
 // Tests of the report generator: escaping and SVG inlining, the template checker, the HTML page
 // (contents, escaping, unique ids, self-containment, determinism), the PDF (Chromium), the
 // browser check (positive and negative), bad inputs and atomic outputs.
+#include <arpa/inet.h>
 #include <doctest/doctest.h>
+#include <netinet/in.h>
 #include <pwd.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -96,14 +100,15 @@ void write_templates(const std::string& dir, const std::string& file, const std:
 
 // Runs `f` in a child process as the unprivileged user "nobody" (root ignores permissions);
 // returns the tptdg::Error message the child saw, or a note that there was none.
-std::string error_as_nobody(const std::function<void()>& f) {
+// What `f` returns when run as the user nobody, in a child process.
+std::string output_as_nobody(const std::function<std::string()>& f) {
   int fds[2];
   REQUIRE(::pipe(fds) == 0);
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::close(fds[0]);
     if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(3);
-    const std::string message = error_of(f);
+    const std::string message = f();
     ssize_t ignored = ::write(fds[1], message.data(), message.size());
     (void)ignored;
     ::_exit(0);
@@ -119,6 +124,10 @@ std::string error_as_nobody(const std::function<void()>& f) {
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == 0);
   return message;
+}
+
+std::string error_as_nobody(const std::function<void()>& f) {
+  return output_as_nobody([&] { return error_of(f); });
 }
 
 bool have_tool(const std::string& name) {
@@ -540,6 +549,33 @@ TEST_SUITE("report") {
           std::string::npos);
   }
 
+  TEST_CASE("run_chromium: with its sandbox for any user but root") {
+    REQUIRE_MESSAGE(chromium_available(), "install Chromium: apt-get install chromium");
+    ScratchDir dir;
+    ::chmod(dir.path.c_str(), 0755);
+    std::ofstream(dir / "page.html") << "<!doctype html><title>t</title><p>printed in a sandbox</p>";
+    ::chmod((dir / "page.html").c_str(), 0644);
+    const auto sandbox_state = []() -> std::string {
+      const std::vector<std::string> flags = chromium_base_flags();
+      const bool sandbox = std::find(flags.begin(), flags.end(), "--no-sandbox") == flags.end();
+      return sandbox ? "sandbox" : "no sandbox";
+    };
+    const auto dump = [&]() -> std::string {
+      try {
+        const ChromiumRun run = run_chromium({"--dump-dom", "file://" + (dir / "page.html")}, {});
+        return sandbox_state() + (run.out.find("printed in a sandbox") != std::string::npos ? ", ran" : ", no page");
+      } catch (const std::exception& e) {
+        return sandbox_state() + ", failed: " + e.what();
+      }
+    };
+    if (::geteuid() == 0) {
+      CHECK(dump() == "no sandbox, ran");  // Chromium cannot start as root with its sandbox
+      CHECK(output_as_nobody(dump) == "sandbox, ran");
+    } else {
+      CHECK(dump() == "sandbox, ran");
+    }
+  }
+
   TEST_CASE("write_report: HTML and PDF of the same content, deterministic") {
     REQUIRE_MESSAGE(chromium_available(), "install Chromium: apt-get install chromium");
     ScratchDir dir;
@@ -659,6 +695,49 @@ TEST_SUITE("report") {
             return e.find("undefined_function") != std::string::npos;
           }) == 1);
     CHECK(check.summary().find("failed") != std::string::npos);
+  }
+
+  TEST_CASE("write_report: Chromium reaches no network while printing, even without the page's CSP") {
+    REQUIRE_MESSAGE(chromium_available(), "install Chromium: apt-get install chromium");
+    ScratchDir dir;
+    // A listener on loopback that the page asks for in every way it can.
+    const int listener = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    REQUIRE(listener >= 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    REQUIRE(::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
+    REQUIRE(::listen(listener, 16) == 0);
+    socklen_t length = sizeof address;
+    REQUIRE(::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length) == 0);
+    const std::string port = std::to_string(ntohs(address.sin_port));
+    const fs::path templates = dir / "templates";
+    fs::copy(k_templates, templates);
+    std::string page = read_text(templates / "report.html.mustache");
+    const std::size_t csp = page.find("<meta http-equiv=\"Content-Security-Policy\"");
+    REQUIRE(csp != std::string::npos);
+    page.erase(csp, page.find('\n', csp) + 1 - csp);
+    const std::string here = "http://127.0.0.1:" + port, named = "http://localhost:" + port;
+    page.replace(page.find("<body>"), 6,
+                 "<body><img alt=\"a\" src=\"" + here + "/img.png\"><img alt=\"b\" src=\"" + named +
+                     "/img.png\"><link rel=\"stylesheet\" href=\"" + here + "/style.css\"><script>fetch('" + here +
+                     "/fetch'); new WebSocket('ws://127.0.0.1:" + port + "/ws');</script>");
+    std::ofstream(templates / "report.html.mustache") << page;
+    fs::create_directory(dir / "out");
+    const ReportOutputs outputs = write_report(two_section_model(), templates, dir / "out");
+    CHECK(read_text(outputs.pdf_path).rfind("%PDF-", 0) == 0);
+    CHECK(read_text(outputs.html_path).find(here + "/fetch") != std::string::npos);  // the page did ask
+    const int accepted = ::accept(listener, nullptr, nullptr);
+    CHECK(accepted < 0);
+    CHECK(errno == EAGAIN);
+    // The listener would have seen a connection: one of our own is there to accept.
+    const int own = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    REQUIRE(::connect(own, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
+    const int seen = ::accept(listener, nullptr, nullptr);
+    CHECK(seen >= 0);
+    for (const int fd : {accepted, own, seen, listener}) {
+      if (fd >= 0) ::close(fd);
+    }
   }
 
   TEST_CASE("check_page_in_browser: a request leaving the page is caught") {
