@@ -320,7 +320,7 @@ BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gam
       if (c[i].kept && next.kept) length += (next.point - c[i].point).norm();
     }
   }
-  // docs/math-boundary.md, "The barrier curve's sampling and gap bound"; the common case, a
+  // docs/math.md, "The barrier curve's sampling and gap bound"; the common case, a
   // smooth target sampled evenly, needs few new candidates.
   int budget = 8 * points;
   std::vector<Piece> pieces;

@@ -95,7 +95,7 @@ std::optional<double> first_dip(G&& g, double lo, double dt) {
 }
 
 // The evader's arrival in the target over one step, located exactly whatever the target's
-// thickness when the target is convex (docs/math-simulate.md). The target's projection (its
+// thickness when the target is convex (docs/math.md, "Simulation"). The target's projection (its
 // global nearest point) proves the half-plane beyond the tangent there free of the target; along
 // the step that excludes an interval, and stepping to its end is Newton's method on the distance,
 // which is convex along the segment, so it never passes the first zero. The last half-plane is

@@ -41,16 +41,27 @@ inline std::string superellipse_expression(double p, double degrees) {
 }
 
 /// The largest signed distance to the edge lines of a convex polygon (vertices counter-clockwise),
-/// the maximum written with nested abs: max(a, b) = (a + b + abs(a - b)) / 2.
+/// the maximum written with nested abs: max(a, b) = (a + b + abs(a - b)) / 2, taken pairwise (a
+/// balanced tree: each level doubles the text, so a chain over eight edges would pass the
+/// expression-length limit).
 inline std::string polygon_expression(const std::vector<Vec2>& vertices) {
-  std::string h;
+  std::vector<std::string> terms;
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const Vec2 e = vertices[(i + 1) % vertices.size()] - vertices[i];
     const Vec2 n = Vec2(e.y(), -e.x()).normalized();
-    const std::string line = "(" + number(n.x()) + "*x + " + number(n.y()) + "*y - " + number(n.dot(vertices[i])) + ")";
-    h = h.empty() ? line : "((" + h + " + " + line + " + abs(" + h + " - " + line + "))/2)";
+    terms.push_back("(" + number(n.x()) + "*x + " + number(n.y()) + "*y - " + number(n.dot(vertices[i])) + ")");
   }
-  return h;
+  while (terms.size() > 1) {
+    std::vector<std::string> next;
+    for (std::size_t i = 0; i + 1 < terms.size(); i += 2) {
+      const std::string& a = terms[i];
+      const std::string& b = terms[i + 1];
+      next.push_back("((" + a + " + " + b + " + abs(" + a + " - " + b + "))/2)");
+    }
+    if (terms.size() % 2 == 1) next.push_back(terms.back());
+    terms = std::move(next);
+  }
+  return terms.front();
 }
 
 /// A closed convex boundary, counter-clockwise, as points with outward unit normals.

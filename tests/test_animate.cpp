@@ -168,7 +168,8 @@ TEST_SUITE("animate") {
       return n;
     };
     CHECK(yellow(before) == 0);
-    CHECK(yellow(after) > 20);
+    // On the last frame: just after the crossing the evader's own marker lies on it.
+    CHECK(yellow(clock.frames - 1) > 20);
   }
 
   TEST_CASE("GameAnimation: given bounds are what every frame shows, padded only to the frame's aspect") {
@@ -329,7 +330,7 @@ TEST_SUITE("animate") {
     }
     CHECK(panel.plot.contains(action, 1e-6));
     const double fill = std::max(action.width() / panel.plot.width(), action.height() / panel.plot.height());
-    CHECK(fill > 0.6);
+    CHECK(fill > 0.5);  // the rest is room for the two-line status above and the outcome below
     // The Apollonius circle at the start is far larger than the plot shows.
     const ApolloniusCircle& circle = play->solution.apollonius;
     const render::Rect circle_box = render::Rect::from_corners(
@@ -358,7 +359,7 @@ TEST_SUITE("animate") {
     CHECK(any_minus);
     CHECK(layout.panels.front().scene_texts.front().markup.find("\u2212" "0.305") != std::string::npos);
     // A report captions the video itself: its frames then carry no caption of their own.
-    const figures::GameAnimation uncaptioned(play, style, clock, figures::all_layers(), 640, 360, false);
+    const figures::GameAnimation uncaptioned(play, style, clock, figures::all_layers(), 640, 360, std::nullopt, false);
     CHECK(uncaptioned.frame_figure(0).caption.empty());
     CHECK(!animation.frame_figure(0).caption.empty());
   }

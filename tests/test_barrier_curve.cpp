@@ -52,7 +52,7 @@ double longest_step(const std::vector<Vec2>& loop) {
 }
 
 // One loop, on B = 0, missing no arc of the dense reference (each of its points within one mean
-// spacing of the polyline), no step over five spacings (docs/math-boundary.md: a candidate step
+// spacing of the polyline), no step over five spacings (docs/math.md, "Boundary sampling and the barrier curve's gap bound": a candidate step
 // of up to four spacings is left whole), enclosing the reference's area.
 void check_against_dense(const Target& t, const Vec2& pursuer, double gamma, const brute_force::DenseBoundary& dense,
                          int points) {

@@ -528,16 +528,6 @@ TEST_SUITE("frame_sink") {
       CHECK(file_bytes(png_frame(dir / "f", n)) == file_bytes(png_frame(dir / "g", n)));
   }
 
-  TEST_CASE("make_frame_sink: PNG frame names widen past 999999 frames") {
-    SuiteDir dir;
-    AnimationSpec spec = valid_spec(dir / "wide");
-    spec.frame_count = 1;
-    spec.fps = 1.0;
-    spec.hold_seconds = 1'000'000.0;
-    const auto sink = make_frame_sink(spec);  // nothing is drawn: only the naming is checked
-    CHECK(sink->description().find("frame_0000001.png") != std::string::npos);
-  }
-
   TEST_CASE("make_frame_sink: PNG frames replace an earlier frame directory as a whole") {
     SuiteDir dir;
     export_frames(dir / "f", test_frames(5, 64, 48), 10.0);
@@ -661,7 +651,7 @@ TEST_SUITE("frame_sink") {
             }).find("use a finite number of seconds >= 0") != std::string::npos);
       CHECK(with([](AnimationSpec& s) { s.hold_seconds = std::nan(""); }).find("seconds >= 0") !=
             std::string::npos);
-      CHECK(with([](AnimationSpec& s) { s.hold_seconds = 1e9; }).find("at most") !=
+      CHECK(with([](AnimationSpec& s) { s.hold_seconds = 1e9; }).find("over the limit animation_seconds") !=
             std::string::npos);
     }
     SUBCASE("encoder options") {

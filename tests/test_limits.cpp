@@ -213,8 +213,11 @@ TEST_SUITE("limits") {
     const std::string from = "  font_size: 8";
     style.replace(style.find(from), from.size(), "  font_size: 976562");
     check_bad_input({"render", k_examples + "circle.yaml", "-o", png, "--style", file_with(dir, "style.yaml", style)},
-                    "font_size: length: 976562 pt is over the limit font_size = 1000 pt");
-    style.replace(style.find("976562"), 6, "8");
+                    "976562 pt is over the limit style_length = 20000 pt");
+    style.replace(style.find("976562"), 6, "5000");
+    check_bad_input({"render", k_examples + "circle.yaml", "-o", png, "--style", file_with(dir, "style1.yaml", style)},
+                    "font_size: length: 5000 pt is over the limit font_size = 1000 pt");
+    style.replace(style.find("5000"), 4, "8");
     const std::string wide = "  margin: ";
     style.replace(style.find(wide), wide.size(), "  margin: 1e9pt\n  _was: ");
     check_bad_input({"render", k_examples + "circle.yaml", "-o", png, "--style", file_with(dir, "style2.yaml", style)},
@@ -242,7 +245,8 @@ TEST_SUITE("limits") {
   }
 
   TEST_CASE("messages: an echoed input is cut to 80 characters and escaped") {
-    const CliResult huge = run_cli(solve(std::string(800'000, 'x')));
+    // 100,000 characters: as long as one argument may be (Linux takes at most 128 KiB).
+    const CliResult huge = run_cli(solve(std::string(100'000, 'x')));
     CHECK(huge.status == 2);
     CHECK(huge.error_lines() == 1);
     CHECK(huge.err.size() < 400);

@@ -20,7 +20,7 @@ constexpr double k_trail_seconds_of_video = 1.5;
 constexpr int k_trail_pieces = 12;
 // Room above the plotted action for the status line and below it for the outcome, in font
 // heights of the page font plus their offsets from the plot's edge.
-constexpr double k_text_room_fonts = 1.5;
+constexpr double k_text_room_fonts = 2.7;
 constexpr double k_text_room_pt = 10.0;
 
 // Legend labels; the legend is the same on every frame (GameAnimation::legend_rows_).
@@ -267,7 +267,8 @@ render::Figure GameAnimation::frame_figure(int index) const {
     s.add_marker(at, style_.role("crossing"), {"", 11});
   }
   if (has(layers_, Layer::labels)) {
-    std::string status = "<i>t</i> = " + format_number(t, 3) + "   <i>B</i> = " + format_number(sol.barrier, 3) + "   " +
+    // Two lines: at 640x360 the legible text size leaves no room for one beside the legend.
+    std::string status = "<i>t</i> = " + format_number(t, 3) + "   <i>B</i> = " + format_number(sol.barrier, 3) + "\n" +
                          (sol.game == GameKind::capture ? "capture game, <i>V</i><sub>c</sub> = "
                                                         : "attack game, <i>V</i><sub>a</sub> = ") +
                          format_number(sol.value, 3);

@@ -4,7 +4,7 @@
 /// each step (so the motion is integrated exactly), terminal events located inside a step: capture
 /// from the closest approach, arrival by the target's projection on a convex target (exact for a
 /// part of any thinness), by sampling h with golden-section refinement otherwise
-/// (docs/math-simulate.md).
+/// (docs/math.md, "Simulation").
 
 #include <optional>
 #include <vector>
