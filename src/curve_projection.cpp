@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "boundary_newton.hpp"
+#include "golden_section.hpp"
 
 namespace tptdg {
 namespace {
@@ -25,15 +26,7 @@ std::optional<Vec2> newton_projection(const Target& target, const Vec2& c, const
 // Golden section on the curve parameter: slow, but needs no derivatives, so it also finds a
 // nearest point at a corner.
 double golden_projection(const BoundaryCurve& curve, const Vec2& c, double a, double b) {
-  const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
-  auto f = [&](double s) { return (curve.at(s).point - c).squaredNorm(); };
-  double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
-  double f1 = f(x1), f2 = f(x2);
-  for (int k = 0; k < 100 && b - a > 1e-16; ++k) {
-    if (f1 < f2) { b = x2; x2 = x1; f2 = f1; x1 = b - phi * (b - a); f1 = f(x1); }
-    else { a = x1; x1 = x2; f1 = f2; x2 = a + phi * (b - a); f2 = f(x2); }
-  }
-  return 0.5 * (a + b);
+  return golden_section_minimum([&](double s) { return (curve.at(s).point - c).squaredNorm(); }, a, b);
 }
 
 // True when direction d lies in the corner's cone, turning counter-clockwise from

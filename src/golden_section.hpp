@@ -1,8 +1,8 @@
 #pragma once
 // Golden-section search for a minimum of a function of one variable on a bracket: slow (linear
 // convergence) but needs no derivatives, so it also works at corners and at points of infinite
-// curvature, where Newton's local model fails. (curve_projection.cpp keeps its own copy for the
-// projection: calling this one there measured B for the quartic 7-9% slower.)
+// curvature, where Newton's local model fails. The attack point and the projection's last resort
+// both use it.
 
 #include <cmath>
 
