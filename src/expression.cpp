@@ -3,6 +3,8 @@
 #include <mutex>
 
 #include "expression_parser.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 #include "tape.hpp"
 
 namespace tptdg {
@@ -15,14 +17,21 @@ Expression Expression::parse(const std::string& text) {
   // One pair of symbols for the whole process, shared by the parser and the tape compiler.
   static const detail::Coordinates c;
   const GiNaC::ex h = detail::parse_expression(text, c);
-  const GiNaC::ex hx = h.diff(c.x), hy = h.diff(c.y);
-  const GiNaC::ex hxx = hx.diff(c.x), hxy = hx.diff(c.y), hyy = hy.diff(c.y);
-
   Expression e;
   e.text_ = text;
-  e.value_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h}, c);
-  e.first_order_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h, hx, hy}, c);
-  e.jet_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h, hx, hy, hxx, hxy, hyy}, c);
+  try {
+    const GiNaC::ex hx = h.diff(c.x), hy = h.diff(c.y);
+    const GiNaC::ex hxx = hx.diff(c.x), hxy = hx.diff(c.y), hyy = hy.diff(c.y);
+    e.value_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h}, c);
+    e.first_order_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h, hx, hy}, c);
+    e.jet_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h, hx, hy, hxx, hxy, hyy}, c);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& failure) {
+    // GiNaC refuses some derivatives (0^-x^2 divides by zero): still bad input, said as ours.
+    throw Error("target expression " + quote_input(text) + ": " + failure.what() +
+                " while differentiating it; write it without that term");
+  }
   return e;
 }
 

@@ -90,4 +90,14 @@ TEST_SUITE("expression") {
       }
     }
   }
+
+  TEST_CASE("parse: a derivative GiNaC refuses is a tptdg::Error naming the text (found by fuzzing)") {
+    // 0^-x^2: its derivative divides by zero inside GiNaC, which threw its own exception.
+    try {
+      (void)tptdg::Expression::parse("0^-x^2 - y^2");
+      FAIL("no error");
+    } catch (const tptdg::Error& e) {
+      CHECK(std::string(e.what()).find("'0^-x^2 - y^2'") != std::string::npos);
+    }
+  }
 }
