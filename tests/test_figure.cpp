@@ -94,6 +94,13 @@ Look line_look(double width = 1.0) {
   return l;
 }
 
+// An empty panel showing the square [-2, 2]^2; geometry added by the caller.
+Panel square_panel() {
+  Panel p;
+  p.bounds = Rect{Vec2(-2, -2), Vec2(2, 2)};
+  return p;
+}
+
 // A scene whose legend is `entries` lines long; geometry added by the caller.
 Panel legend_panel(int entries) {
   Panel p;
@@ -328,8 +335,7 @@ TEST_SUITE("figure") {
     auto figure = [](bool avoid) {
       Figure f;
       f.size = "column";
-      Panel p;
-      p.bounds = Rect{Vec2(-2, -2), Vec2(2, 2)};
+      Panel p = square_panel();
       p.scene.add_marker(Vec2(0, 0), Look{});
       p.scene.add_path({Vec2(0.25, -1.5), Vec2(0.25, 1.5)}, false, line_look(2.0));
       TextShape label{Vec2(0, 0), "<i>x</i><sub>E</sub>(0)", Vec2(4, 0), Anchor::west};
@@ -369,8 +375,7 @@ TEST_SUITE("figure") {
     const Style s = samples::style("paper");
     Figure f;
     f.size = "column";
-    Panel p;
-    p.bounds = Rect{Vec2(-2, -2), Vec2(2, 2)};
+    Panel p = square_panel();
     // A grid of thin lines through every place, and one thick line right of the point: every
     // place is covered, the right-hand ones most.
     for (double v = -1.9; v <= 1.9; v += 0.1) {
@@ -396,8 +401,7 @@ TEST_SUITE("figure") {
     const Style s = samples::style("paper");
     Figure f;
     f.size = "column";
-    Panel p;
-    p.bounds = Rect{Vec2(-2, -2), Vec2(2, 2)};
+    Panel p = square_panel();
     Look square;
     square.marker = Marker::square;
     square.marker_size_pt = 4.0;
