@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
@@ -72,18 +75,49 @@ void check_tree(const YAML::Node& n, const std::string& source, int depth, doubl
   }
 }
 
+// Where each document of a stream starts, without building it. yaml-cpp 0.7 (Debian 12) never ends
+// LoadAll on a stray ',' at the top level: its parser reports an empty document without consuming
+// the token, again and again, allocating as it goes (yaml-cpp #1040, fixed upstream by #1319). A
+// document that starts where the one before it started is that stuck token, a syntax error.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// Refuses a second document and the stuck parser above; reads at most two document starts.
+void check_one_document(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+  }
+  if (starts.marks.size() < 2) return;
+  const YAML::Mark& second = starts.marks[1];
+  if (second.pos == starts.marks[0].pos) {
+    const std::size_t at = static_cast<std::size_t>(std::max(second.pos, 0));
+    throw Error(location(source, second) + ": YAML syntax error: unexpected " + quote_input(text.substr(at, 1)) +
+                "; remove it or quote the value it belongs to");
+  }
+  throw Error(location(source, second) + ": a second YAML document starts here; put everything in one document");
+}
+
 YAML::Node parse(const std::string& text, const std::string& source) {
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    check_one_document(text, source);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw Error(location(source, e.mark) + ": YAML syntax error: " + e.msg);
   }
-  if (documents.size() > 1) {
-    throw Error(location(source, documents[1].Mark()) +
-                ": a second YAML document (after '---'); put everything in one document");
-  }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   check_yaml_tree(root, source);
   return root;
 }

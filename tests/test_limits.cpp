@@ -131,7 +131,7 @@ TEST_SUITE("limits") {
     check_bad_input({"solve", big}, "big.yaml: 5.24301e+06 bytes is over the limit file_size = 1048576 bytes");
   }
 
-  TEST_CASE("YAML: duplicate keys, a second document, list keys, wrong kinds, too deep, too long") {
+  TEST_CASE("YAML: duplicate keys, a second document, a stray comma, list keys, wrong kinds, too deep, too long") {
     const fs::path dir = scratch_dir("limits", "yaml");
     const auto bad = [&](const std::string& name, const std::string& text, const std::string& message,
                          const std::string& command = "solve") {
@@ -143,7 +143,11 @@ TEST_SUITE("limits") {
     bad("duplicate", k_scenario + "pursuer: {position: [9, 9], speed: 1}\n", ":4:1: duplicate key 'pursuer'; keep one of them");
     bad("duplicate_speed", "target: {circle: {center: [0, 0], radius: 1}}\npursuer: {position: [0, -2], speed: 1, speed: 2}\n"
                            "evader: {position: [3, 2], speed: 0.5}\n", ":2:40: duplicate key 'speed'");
-    bad("documents", k_scenario + "---\n" + k_scenario, ":5:1: a second YAML document (after '---')");
+    bad("documents", k_scenario + "---\n" + k_scenario, ":4:1: a second YAML document starts here");
+    // yaml-cpp 0.7's LoadAll loops, allocating, on a top-level ',' (found by the fuzzers).
+    bad("comma", ", expression#", ":1:1: YAML syntax error: unexpected ','; remove it or quote the value it belongs to");
+    bad("comma_later", "# a comment\n , 1.5]\n", ":2:2: YAML syntax error: unexpected ','");
+    bad("comma_manifest", ", outputs: [a.png]}\n", ":1:1: YAML syntax error: unexpected ','", "build");
     bad("list_key", k_scenario + "? [a, b]\n: 1\n", ":4:3: a key must be a plain name, found a list");
     bad("map_layers", k_scenario + "figure: {layers: [{a: 1}]}\n", ":4:18: figure.layers: expected a list of layer names",
         "render");
