@@ -13,15 +13,23 @@ endif()
 option(TPTDG_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(TPTDG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TPTDG_BUILD_TESTS "Build the doctest suites and register them with CTest" ON)
-option(TPTDG_FUZZ "Build the libFuzzer targets (tests/fuzz; clang only): all code with ASan, UBSan and fuzzer coverage" OFF)
+option(TPTDG_FUZZ "Also build the libFuzzer targets (tests/fuzz; clang only); implies TPTDG_SANITIZE" OFF)
 
 include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
-include(TptdgWarnings)
-include(TptdgDependencies)
-
+if(TPTDG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TPTDG_FUZZ needs clang (libFuzzer): configure with CXX=clang++ in a fresh build directory")
+  endif()
+  # One instrumented build serves both the fuzzers and the test suites under the sanitizers. The
+  # coverage is libFuzzer's counters without its comparison tracing (trace-cmp), which calls out on
+  # every comparison and made the numeric tests ten times slower; the dictionaries give the
+  # fuzzers the keywords that tracing would find.
+  set(TPTDG_SANITIZE ON)
+  add_compile_options(-fsanitize-coverage=inline-8bit-counters,pc-table)
+endif()
 if(TPTDG_SANITIZE)
   # float-cast-overflow is not part of GCC's `undefined`: a double too large for its int (a frame
   # count from --duration 1e9) would otherwise pass unseen.
@@ -29,14 +37,9 @@ if(TPTDG_SANITIZE)
                       -fno-sanitize-recover=undefined,float-cast-overflow)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
-if(TPTDG_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "TPTDG_FUZZ needs clang (libFuzzer): configure with CXX=clang++ in a fresh build directory")
-  endif()
-  # Clang's -fsanitize=undefined includes float-cast-overflow (GCC's does not).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+
+include(TptdgWarnings)
+include(TptdgDependencies)
 
 add_subdirectory(src)
 add_subdirectory(renderer)

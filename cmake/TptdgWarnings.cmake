@@ -5,4 +5,4 @@
 add_library(tptdg_warnings INTERFACE)
 target_compile_options(tptdg_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> $<$<BOOL:${TPTDG_WERROR}>:-Werror>
-                       $<$<BOOL:${TPTDG_SANITIZE}>:-Wno-maybe-uninitialized>)
+                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<BOOL:${TPTDG_SANITIZE}>>:-Wno-maybe-uninitialized>)

@@ -13,7 +13,7 @@ packages=(
   fonts-texgyre fonts-stix fonts-dejavu-core fonts-dejavu-extra  # the styles' fonts, italics included
   doctest-dev libbenchmark-dev
   chromium poppler-utils  # the report: HTML printed to PDF and checked headless; pdftotext/pdfinfo in its tests
-  clang libclang-rt-14-dev  # the fuzzers: clang with libFuzzer and its sanitizer runtimes
+  clang-14 libclang-rt-14-dev  # the fuzzers: clang with libFuzzer and its sanitizer runtimes
 )
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -23,7 +23,7 @@ add_library(tptdg_solver SHARED
   parse.cpp
 )
 add_library(tptdg::solver ALIAS tptdg_solver)
-if(TPTDG_SANITIZE OR TPTDG_FUZZ)
+if(TPTDG_SANITIZE)
   target_sources(tptdg_solver PRIVATE sanitizer_suppressions.cpp)
 endif()
 set_target_properties(tptdg_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tptdg_solver

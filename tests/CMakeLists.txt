@@ -5,7 +5,8 @@ include(doctest)
 add_library(tptdg_test_main STATIC test_main.cpp)
 target_link_libraries(tptdg_test_main PUBLIC doctest::doctest)
 target_compile_definitions(tptdg_test_main PUBLIC
-  TPTDG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TPTDG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  TPTDG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TPTDG_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  $<$<BOOL:${TPTDG_SANITIZE}>:TPTDG_SANITIZED_BUILD>)
 
 function(tptdg_add_test name)
   add_executable(test_${name} test_${name}.cpp)

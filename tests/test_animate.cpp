@@ -207,8 +207,10 @@ TEST_SUITE("animate") {
     CHECK(bounded != frames("fitted", {}));
 
     const std::string mp4 = (dir / "bad.mp4").string();
-    for (const auto& [bounds, message] : std::vector<std::pair<std::string, std::string>>{
+    for (const auto& sample : std::vector<std::pair<std::string, std::string>>{
              {"3,0,1,1", "the rectangle is empty"}, {"0,0,1,nan", "four finite numbers"}, {"0,0,1", "four finite numbers"}}) {
+      const std::string& bounds = sample.first;  // not a structured binding: CAPTURE takes it by reference
+      const std::string& message = sample.second;
       CAPTURE(bounds);
       const CliResult r = run_cli({"animate", k_capture, "-o", mp4, "--bounds", bounds});
       CHECK(r.status == 2);

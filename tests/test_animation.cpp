@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "temp_dir.hpp"
+#include "test_support.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/animation.hpp"
 #include "tptdg/render/test_pattern.hpp"
@@ -461,14 +462,8 @@ TEST_SUITE("animation") {
     CHECK(dir.entries().empty());
   }
 
-#if defined(__SANITIZE_ADDRESS__)
-  constexpr bool k_sanitized = true;  // ASan's quarantine and shadow memory swamp the numbers
-#else
-  constexpr bool k_sanitized = false;
-#endif
-
   TEST_CASE("driver: peak memory is flat in the number of frames (1280x720)" *
-            doctest::skip(k_sanitized)) {
+            doctest::skip(k_sanitized_build)) {  // ASan's quarantine and shadow memory swamp the numbers
     for (const std::string name : {"mem.mp4", "mem.gif"}) {
       CAPTURE(name);
       SuiteDir dir, logs;

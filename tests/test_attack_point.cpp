@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "brute_force.hpp"
+#include "test_support.hpp"
 #include "tptdg/attack_point.hpp"
 #include "tptdg/game.hpp"
 
@@ -143,10 +144,11 @@ TEST_SUITE("attack_point") {
     const double gamma = 0.7;
     for (const Shape& shape : {circle(), ellipse(), quartic(), superellipse(4), hexagon()}) {
       const auto t = make_expression_target(shape.expression);
-      int states = 0;
+      int states = 0, sample = 0;
       for (const double b : {-1e-9, -1e-7, -1e-5}) {
         for (const double theta : {0.3, 1.4, 2.6, 5.5}) {
           for (const double phi : {0.8, -2.4}) {
+            if (sample++ % k_sweep_stride != 0) continue;
             const auto s = state_with_barrier(*t, shape, theta, phi, gamma, b);
             if (!s) continue;
             CAPTURE(b);
@@ -164,7 +166,7 @@ TEST_SUITE("attack_point") {
         }
       }
       CAPTURE(shape.expression);
-      CHECK(states >= 20);
+      CHECK(states >= 20 / k_sweep_stride);
     }
   }
 
@@ -211,6 +213,7 @@ TEST_SUITE("attack_point") {
     // The rate is Ipopt's own: a solve it did not finish is returned from the scan and Newton
     // with converged false. BENCHMARKS.md quotes the rates printed here.
     Rate smooth, rough;
+    int sample = 0;
     std::vector<Shape> shapes = {circle(), ellipse(), quartic(), superellipse(2.5), superellipse(4),
                                  superellipse(10), superellipse(1.5), hexagon()};
     for (const Shape& shape : shapes) {
@@ -219,6 +222,7 @@ TEST_SUITE("attack_point") {
         for (const double theta : {0.3, 1.4, 2.6, 5.5}) {
           for (const double phi : {0.8, -2.4}) {
             for (const double b : {-1e-9, -1e-5, -1e-2}) {
+              if (sample++ % k_sweep_stride != 0) continue;
               const auto s = state_with_barrier(*t, shape, theta, phi, gamma, b);
               if (!s) continue;
               const AttackPoint a = solve_attack_point(*t, s->pursuer, s->evader, gamma, AttackSolver::ipopt);
@@ -238,7 +242,7 @@ TEST_SUITE("attack_point") {
     MESSAGE("Ipopt converged on " << smooth.converged << " of " << smooth.total << " smooth-target states ("
                                   << smooth.percent() << "%) and " << rough.converged << " of " << rough.total
                                   << " non-smooth ones (" << rough.percent() << "%)");
-    CHECK(smooth.total >= 400);
+    CHECK(smooth.total >= 400 / k_sweep_stride);
     CHECK(smooth.percent() >= 99.0);
   }
 }

@@ -118,7 +118,8 @@ TEST_SUITE("cairo_canvas") {
   }
 
   TEST_CASE("render_image: a circle renders round (equal aspect) in wide and tall plots") {
-    for (const auto& [w, h] : {std::pair{400.0, 200.0}, std::pair{150.0, 300.0}}) {
+    for (const auto& size : {std::pair{400.0, 200.0}, std::pair{150.0, 300.0}}) {
+      const double w = size.first, h = size.second;  // not a structured binding: CAPTURE takes it by reference
       CAPTURE(w);
       // Bounds that are far from the plot's aspect: padding, not stretching, must absorb it.
       const Figure f = disk_figure(w, h, Rect{Vec2(-1, -3), Vec2(2, 1)});

@@ -317,8 +317,10 @@ TEST_SUITE("cli") {
   TEST_CASE("--format json: one layout for every command, with the version and the inputs") {
     std::string version = run_cli({"--version"}).out.substr(std::string("tptdg-figure ").size());
     version.pop_back();  // the newline
-    for (const auto& [command, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+    for (const auto& sample : std::vector<std::pair<std::string, std::vector<std::string>>>{
              {"solve", {}}, {"barrier", {"--points", "16"}}, {"simulate", {"--dt", "0.05"}}}) {
+      const std::string& command = sample.first;  // not a structured binding: CAPTURE takes it by reference
+      const std::vector<std::string>& extra = sample.second;
       CAPTURE(command);
       const CliResult r = run_cli(circle(command, with(extra, {"--format", "json"})));
       REQUIRE(r.status == 0);

@@ -496,8 +496,10 @@ TEST_SUITE("figure") {
     Figure f = samples::one_panel(s);
     f.caption = "Fig. 1. x \u2208 \u211B<sub>c</sub> (the fallback has these)";
     CHECK_NOTHROW(layout_figure(f, s));
-    for (const auto& [text, code] : std::vector<std::pair<std::string, std::string>>{
+    for (const auto& sample : std::vector<std::pair<std::string, std::string>>{
              {"Fig. 1. capture \u4E2D here", "U+4E2D '\u4E2D'"}, {"smile \U0001F600", "U+1F600 '\U0001F600'"}}) {
+      const std::string& text = sample.first;  // not a structured binding: CAPTURE takes it by reference
+      const std::string& code = sample.second;
       CAPTURE(text);
       f.caption = text;
       const std::string message =

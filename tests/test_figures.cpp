@@ -253,7 +253,8 @@ TEST_SUITE("figures") {
     REQUIRE(40.0 * 40.0 < 1e-3 * static_cast<double>(image.pixels.size()));
     o.check = true;
     // Near the middle and in the bottom-right corner (a partial tile).
-    for (const auto& [x, y] : {std::pair{image.width / 2 + 3, image.height / 3 + 5}, std::pair{image.width - 40, image.height - 40}}) {
+    for (const auto& pixel : {std::pair{image.width / 2 + 3, image.height / 3 + 5}, std::pair{image.width - 40, image.height - 40}}) {
+      const int x = pixel.first, y = pixel.second;  // not a structured binding: CAPTURE takes it by reference
       CAPTURE(x);
       CAPTURE(y);
       std::ofstream(png, std::ios::binary) << built;

@@ -24,7 +24,8 @@ TEST_SUITE("image") {
 
   TEST_CASE("compare_images: one pixel beyond the tolerance anywhere is a differing tile, named") {
     const Image a(50, 37);
-    for (const auto& [x, y] : {std::pair{0, 0}, std::pair{49, 36}, std::pair{17, 31}}) {
+    for (const auto& pixel : {std::pair{0, 0}, std::pair{49, 36}, std::pair{17, 31}}) {
+      const int x = pixel.first, y = pixel.second;  // not a structured binding: CAPTURE takes it by reference
       CAPTURE(x);
       CAPTURE(y);
       Image b = a;

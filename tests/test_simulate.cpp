@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 
+#include "test_support.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/simulate.hpp"
 
@@ -195,7 +196,8 @@ TEST_SUITE("simulate") {
   TEST_CASE("simulate: saddle point, no sampled deviation improves the deviating player's payoff") {
     // With one player on its optimal feedback strategy, 200 deviations of the other (100 fixed
     // headings, 100 turned versions of the optimal heading) never beat the value by more than the
-    // discretisation allows (controls held for dt).
+    // discretisation allows (controls held for dt). The sanitizer build plays every
+    // k_sweep_stride-th of them.
     const auto t = make_expression_target(k_paper);
     const double dt = 4e-3, slack = 2.0 * dt;
     std::mt19937 rng(42);
@@ -220,6 +222,7 @@ TEST_SUITE("simulate") {
         for (int k = 0; k < 200; ++k) {
           std::unique_ptr<Strategy> d;
           const double a = angle(rng);
+          if (k % k_sweep_stride != 0) continue;
           if (k < 100) {
             const Vec2& from = deviator == Role::pursuer ? s.pursuer : s.evader;
             const Vec2 goal = from + 10.0 * Vec2(std::cos(a), std::sin(a));

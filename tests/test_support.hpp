@@ -9,6 +9,17 @@
 #include <sstream>
 #include <string>
 
+#if defined(TPTDG_SANITIZED_BUILD)
+inline constexpr bool k_sanitized_build = true;
+#else
+inline constexpr bool k_sanitized_build = false;
+#endif
+
+/// The statistical and brute-force sweeps check their statistics in the Release run. Under the
+/// sanitizers, tens of times slower, they take every k_sweep_stride-th sample: the same code paths
+/// for the sanitizers to watch, in a quarter of the time.
+inline constexpr int k_sweep_stride = k_sanitized_build ? 4 : 1;
+
 /// An empty directory build/tests/<suite>/<name>, made afresh.
 inline std::filesystem::path scratch_dir(const std::string& suite, const std::string& name) {
   const std::filesystem::path p = std::filesystem::path(TPTDG_BINARY_DIR) / "tests" / suite / name;

@@ -351,17 +351,19 @@ TEST_SUITE("views3d") {
     const figures::GamePlay& g = paper_play();
     const auto d = figures::compute_landscape(g, 40);
     const render::Style& style = paper_style();
-    for (const auto [az, el] : {std::array<double, 2>{-125, 40}, std::array<double, 2>{-60, 30},
+    for (const auto angles : {std::array<double, 2>{-125, 40}, std::array<double, 2>{-60, 30},
                                 std::array<double, 2>{30, 20}, std::array<double, 2>{150, 60},
                                 std::array<double, 2>{-90, 90}, std::array<double, 2>{-45, 0},
                                 std::array<double, 2>{-100, -30}}) {
+      const double az = angles[0], el = angles[1];  // not a structured binding: CAPTURE takes it by reference
       CAPTURE(az);
       CAPTURE(el);
       figures::View3dOptions o;
       o.azimuth_deg = az;
       o.elevation_deg = el;
-      for (const auto [w, h, steady] : {std::array<int, 3>{1280, 720, 0}, std::array<int, 3>{800, 800, 0},
-                                        std::array<int, 3>{1280, 720, 1}}) {
+      for (const auto shape : {std::array<int, 3>{1280, 720, 0}, std::array<int, 3>{800, 800, 0},
+                              std::array<int, 3>{1280, 720, 1}}) {
+        const int w = shape[0], h = shape[1], steady = shape[2];  // not a structured binding: CAPTURE takes it by reference
         CAPTURE(w);
         CAPTURE(steady);
         o.steady = steady != 0;

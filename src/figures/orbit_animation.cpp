@@ -13,7 +13,7 @@ View3d parse_view3d(const std::string& name) {
 
 OrbitAnimation::OrbitAnimation(View3d view, const GamePlay& play, render::Style style, int frames, int width,
                                int height, std::optional<double> elevation_deg, int grid)
-    : view_(view), style_(std::move(style)), frames_(frames), width_(width), height_(height) {
+    : style_(std::move(style)), frames_(frames), width_(width), height_(height) {
   if (frames < 2) throw Error("an orbit needs at least 2 frames; raise --duration or --fps");
   options_ = view == View3d::landscape ? landscape_view_defaults() : tube_view_defaults();
   options_.steady = true;  // the same framing at every azimuth

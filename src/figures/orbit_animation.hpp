@@ -28,7 +28,6 @@ class OrbitAnimation {
   void draw(int index, render::Image& out);
 
  private:
-  View3d view_;
   render::Style style_;
   int frames_, width_, height_;
   View3dOptions options_;

@@ -33,7 +33,8 @@ dictionary() {
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-mkdir -p "$build/fuzz/artifacts"
+mkdir -p "$build/fuzz/artifacts" "$build/fuzz/tmp"
+export TMPDIR="$build/fuzz/tmp"  # the targets' scratch folders: a killed or timed-out run leaves them here
 pids=()
 for name in "${names[@]}"; do
   work="$build/fuzz/corpus/$name"
