@@ -38,6 +38,7 @@ if(TPTDG_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+add_subdirectory(src/base)
 add_subdirectory(src)
 add_subdirectory(renderer)
 add_subdirectory(src/figures)

@@ -1,6 +1,7 @@
 # The drawing library tptdg::render: scenes, styles, figure layout, the Cairo canvas (PNG, SVG,
 # PDF), the OSMesa canvas (headless 3-D), animation encoders (MP4, GIF, PNG frames); and, as a
-# static library of its own, the report generator tptdg::report (report.cmake).
+# static library of its own, the report generator tptdg::report (report.cmake). Both stand on
+# tptdg::base alone: nothing here links or includes the solver (tests/layering_test.cmake).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo pangoft2)  # pangoft2: the fontconfig font map
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
@@ -32,7 +33,7 @@ target_compile_definitions(tptdg_render PRIVATE TPTDG_TEMPLATES_DIR="${PROJECT_S
                            TPTDG_INSTALLED_TEMPLATES_FROM_LIBDIR="${tptdg_templates_from_libdir}")
 target_compile_features(tptdg_render PUBLIC cxx_std_20)
 target_link_libraries(tptdg_render
-  PUBLIC tptdg::solver
+  PUBLIC tptdg::base
   PRIVATE PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::FONTCONFIG PkgConfig::TPTDG_LIBAV
           PkgConfig::TPTDG_GIF Threads::Threads ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:tptdg_warnings>)
 

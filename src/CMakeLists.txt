@@ -1,12 +1,9 @@
+# The solver library tptdg::solver: targets, the game, the attack point, barrier curves,
+# strategies, simulation and scenarios; on top of tptdg::base (src/base/).
 add_library(tptdg_solver SHARED
-  version.cpp
-  yaml_reader.cpp
   expression.cpp
   expression_parser.cpp
   tape.cpp
-  format.cpp
-  limits.cpp
-  input_file.cpp
   boundary.cpp
   radial_curve.cpp
   curve_projection.cpp
@@ -23,17 +20,14 @@ add_library(tptdg_solver SHARED
   parse.cpp
 )
 add_library(tptdg::solver ALIAS tptdg_solver)
-if(TPTDG_SANITIZE OR TPTDG_FUZZ)
-  target_sources(tptdg_solver PRIVATE sanitizer_suppressions.cpp)
-endif()
 set_target_properties(tptdg_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME tptdg_solver
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(tptdg_solver PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_definitions(tptdg_solver PRIVATE TPTDG_VERSION="${PROJECT_VERSION}")
 target_compile_features(tptdg_solver PUBLIC cxx_std_20)  # the headers need C++20: so do their users
 target_link_libraries(tptdg_solver
+  PUBLIC tptdg::base
   PUBLIC Eigen3::Eigen
   PUBLIC yaml-cpp
   PRIVATE PkgConfig::IPOPT PkgConfig::GINAC Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)

@@ -20,8 +20,8 @@ function(tptdg_add_cli_test name)
   add_dependencies(test_${name} tptdg_figure)
 endfunction()
 
-# The solver.
-tptdg_add_test(format tptdg::solver)
+# The base library and the solver.
+tptdg_add_test(format tptdg::base)
 tptdg_add_test(expression tptdg::solver)
 tptdg_add_test(target tptdg::solver)
 tptdg_add_test(game tptdg::solver)
@@ -48,13 +48,18 @@ tptdg_add_test(palette tptdg::render)
 tptdg_add_test(progress tptdg::render)
 pkg_check_modules(REPORT_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)  # test_report draws its SVG/PNG fixtures with Cairo
 tptdg_add_test(report tptdg::report PkgConfig::REPORT_TEST_CAIRO)
+# The renderer's libraries, as built, need and use nothing of the solver: only tptdg::base.
+add_test(NAME "layering: the renderer's libraries need no symbol of the solver"
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DREADELF=${CMAKE_READELF} -DSOLVER=$<TARGET_FILE:tptdg_solver>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.cmake
+                 $<TARGET_FILE:tptdg_render> $<TARGET_FILE:tptdg_report> $<TARGET_FILE:tptdg_test_pattern>)
 
 # Figures, animations, 3-D views and reports of games; the command line.
 tptdg_add_test(figures tptdg_figures)
 pkg_check_modules(CLI_TEST_FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)  # test_cli checks its font fixture
 tptdg_add_cli_test(cli nlohmann_json::nlohmann_json PkgConfig::CLI_TEST_FONTCONFIG)
 tptdg_add_cli_test(determinism)
-tptdg_add_cli_test(limits tptdg::solver)
+tptdg_add_cli_test(limits tptdg::base)
 tptdg_add_cli_test(animate tptdg_figures)
 tptdg_add_cli_test(views3d tptdg_figures)
 tptdg_add_cli_test(report_command tptdg_figures nlohmann_json::nlohmann_json)

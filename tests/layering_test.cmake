@@ -1,0 +1,76 @@
+# Checks the layering in the built binaries: the renderer's libraries need nothing of the solver.
+# A shared library of theirs has no DT_NEEDED entry for the solver, and no library of theirs
+# (shared or static) leaves undefined a symbol that the solver defines; what both use comes from
+# tptdg::base. Run as a CTest test:
+#   cmake -DNM=... -DREADELF=... -DSOLVER=libtptdg_solver.so -P layering_test.cmake LIBRARY...
+
+# The libraries to check: the arguments after `-P SCRIPT`.
+set(libraries "")
+set(first "")
+math(EXPR last "${CMAKE_ARGC} - 1")
+foreach(i RANGE 1 ${last})
+  if(CMAKE_ARGV${i} STREQUAL "-P")
+    math(EXPR first "${i} + 2")
+  elseif(first AND NOT i LESS first)
+    list(APPEND libraries "${CMAKE_ARGV${i}}")
+  endif()
+endforeach()
+if(NOT libraries)
+  message(FATAL_ERROR "no library to check: pass them after -P ${CMAKE_CURRENT_LIST_FILE}")
+endif()
+
+# The names in `nm` output lines `[ADDRESS] TYPE NAME` whose TYPE matches `types`.
+function(symbols out file types)
+  execute_process(COMMAND ${NM} ${ARGN} ${file} OUTPUT_VARIABLE text RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${NM} ${ARGN} ${file} failed: ${err}")
+  endif()
+  string(REGEX MATCHALL "(^|\n)[0-9a-f ]* [${types}] [^\n]+" lines "${text}")
+  set(names "")
+  foreach(line IN LISTS lines)
+    string(REGEX REPLACE "^\n?[0-9a-f ]* [${types}] " "" name "${line}")
+    list(APPEND names "${name}")
+  endforeach()
+  set(${out} "${names}" PARENT_SCOPE)
+endfunction()
+
+get_filename_component(solver_name ${SOLVER} NAME)
+string(REGEX REPLACE "\\.so.*$" ".so" solver_soname_prefix "${solver_name}")
+# Strong definitions only: weak ones (inline functions, templates) every user emits itself.
+symbols(solver_symbols ${SOLVER} "TDBR" -D --defined-only)
+list(LENGTH solver_symbols count)
+foreach(name IN LISTS solver_symbols)
+  set("solver_defines_${name}" TRUE)  # a variable per symbol: a hashed lookup, not a list search
+endforeach()
+list(FILTER solver_symbols INCLUDE REGEX "^_ZN5tptdg")
+if(NOT solver_symbols)
+  message(FATAL_ERROR "no symbol of namespace tptdg read from ${SOLVER}: is ${NM} reading it?")
+endif()
+
+set(failures "")
+foreach(library IN LISTS libraries)
+  if(library MATCHES "\\.so")
+    execute_process(COMMAND ${READELF} -d ${library} OUTPUT_VARIABLE dynamic RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0 OR NOT dynamic MATCHES "NEEDED")
+      message(FATAL_ERROR "${READELF} -d ${library} read no NEEDED entries")
+    endif()
+    if(dynamic MATCHES "NEEDED[^\n]*\\[${solver_soname_prefix}")
+      list(APPEND failures "${library} needs ${solver_soname_prefix}")
+    endif()
+    symbols(undefined ${library} "U" -D --undefined-only)
+  else()
+    symbols(undefined ${library} "U" --undefined-only)
+  endif()
+  foreach(name IN LISTS undefined)
+    string(REGEX REPLACE "@.*$" "" name "${name}")  # version suffixes of shared-library symbols
+    if(DEFINED "solver_defines_${name}")
+      list(APPEND failures "${library} uses the solver's ${name}")
+    endif()
+  endforeach()
+endforeach()
+if(failures)
+  list(JOIN failures "\n  " text)
+  message(FATAL_ERROR "the renderer reaches into the solver:\n  ${text}")
+endif()
+list(LENGTH libraries n)
+message(STATUS "${n} renderer libraries, none needs ${solver_soname_prefix} or its ${count} symbols")
