@@ -41,6 +41,7 @@ endif()
 include(TptdgWarnings)
 include(TptdgDependencies)
 
+add_subdirectory(src/base)
 add_subdirectory(src)
 add_subdirectory(renderer)
 add_subdirectory(src/figures)
