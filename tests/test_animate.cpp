@@ -396,7 +396,8 @@ TEST_SUITE("animate") {
     CHECK(read_file((dir / "stderr.txt").string()).find("interrupted") != std::string::npos);
   }
 
-  TEST_CASE("animate: memory stays flat in the number of frames") {
+  TEST_CASE("animate: memory stays flat in the number of frames" *
+            doctest::skip(k_sanitized_build)) {  // ASan's quarantine and shadow memory swamp the numbers
     const fs::path dir = scratch("memory");
     const auto peak_kb = [&](const std::string& duration) {
       const pid_t pid = fork();
