@@ -11,8 +11,10 @@ pkg_check_modules(TPTDG_GIF REQUIRED IMPORTED_TARGET GLOBAL libgif)
 add_library(tptdg_render SHARED
   # files that appear complete or not at all; raster images
   atomic_output.cpp image.cpp image_compare.cpp
-  # 2-D: scene, styles, layout, Cairo canvas (all text through Pango)
-  scene.cpp style.cpp figure.cpp cairo_canvas.cpp detail/text_engine.cpp
+  # 2-D: scene, styles, layout, the walk both 2-D canvases share, the Cairo canvas (all text
+  # through Pango), the PGF/TikZ canvas (texts as LaTeX)
+  scene.cpp style.cpp figure.cpp detail/figure_walk.cpp cairo_canvas.cpp detail/text_engine.cpp
+  pgf_canvas.cpp latex_text.cpp
   # 3-D: OSMesa canvas
   gl_axes.cpp gl_camera.cpp gl_canvas.cpp gl_context.cpp gl_functions.cpp gl_mesh.cpp gl_scene.cpp gl_shaders.cpp
   osmesa_library.cpp

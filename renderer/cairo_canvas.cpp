@@ -16,10 +16,11 @@
 #include <map>
 #include <memory>
 
-#include "detail/geometry.hpp"
+#include "detail/figure_walk.hpp"
 #include "detail/text_engine.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/atomic_output.hpp"
+#include "tptdg/render/pgf_canvas.hpp"
 
 namespace tptdg::render {
 namespace {
@@ -51,107 +52,42 @@ std::string add_pdf_date_prefix(std::string pdf);
 
 void set_color(cairo_t* cr, const Color& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 
-// A closed rectangle through its four corners. cairo_rectangle takes a width and a height and
-// rounds them to cairo's 1/256 grid on their own; a width computed as max - min carries the low
-// bits of min, so a box whose exact size sits on half a grid step (a legend of text heights)
-// would be drawn one step taller or shorter depending on where the data put it.
-void rectangle(cairo_t* cr, const Rect& r) {
-  cairo_move_to(cr, r.min.x(), r.min.y());
-  cairo_line_to(cr, r.max.x(), r.min.y());
-  cairo_line_to(cr, r.max.x(), r.max.y());
-  cairo_line_to(cr, r.min.x(), r.max.y());
-  cairo_close_path(cr);
-}
-
-class Painter {
+// The Pen of the shared figure walk (detail/figure_walk.hpp), on a Cairo context.
+class CairoPen final : public detail::Pen {
  public:
-  Painter(cairo_t* cr, const Style& style) : cr_(cr), style_(style) {}
+  CairoPen(cairo_t* cr, const Style& style) : cr_(cr), style_(style) {}
 
-  void figure(const Figure& figure, const FigureLayout& layout) {
-    if (style_.page.background) {
-      set_color(cr_, *style_.page.background);
-      cairo_paint(cr_);
-    }
-    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
-      panel(figure.panels[i], layout.panels[i]);
-    }
-    if (layout.legend) legend(*layout.legend);
-    if (layout.caption) text(*layout.caption);
+  void paint(const Color& color) override {
+    set_color(cr_, color);
+    cairo_paint(cr_);
   }
-
- private:
-  void panel(const Panel& panel, const PanelLayout& pl) {
-    const AxesStyle& ax = style_.axes;
-    cairo_save(cr_);
-    rectangle(cr_, pl.plot);
+  void save() override { cairo_save(cr_); }
+  void restore() override { cairo_restore(cr_); }
+  // A clip through the rectangle's four corners: cairo_rectangle takes a width and a height and
+  // rounds them to cairo's 1/256 grid on their own; a width computed as max - min carries the
+  // low bits of min, so a box whose exact size sits on half a grid step would be clipped one
+  // step larger or smaller depending on where the data put it.
+  void clip(const Rect& r) override {
+    move_to(r.min);
+    line_to(Vec2(r.max.x(), r.min.y()));
+    line_to(r.max);
+    line_to(Vec2(r.min.x(), r.max.y()));
+    close_path();
     cairo_clip(cr_);
-    if (panel.axes && ax.grid) grid(pl);
-    const auto& items = panel.scene.items();
-    // Text items are numbered in insertion order in the layout.
-    std::vector<std::size_t> text_index(items.size(), 0);
-    std::size_t next_text = 0;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      if (std::holds_alternative<TextShape>(items[i].shape)) text_index[i] = next_text++;
-    }
-    for (const std::size_t i : panel.scene.draw_order()) item(items[i], pl, text_index[i], i);
-    cairo_restore(cr_);
-    if (panel.axes) frame(pl);
-    for (const Tick& t : pl.x_ticks) text(t.label);
-    for (const Tick& t : pl.y_ticks) text(t.label);
-    if (pl.x_label) text(*pl.x_label);
-    if (pl.y_label) text(*pl.y_label);
-    if (pl.title) text(*pl.title);
-    if (pl.legend) legend(*pl.legend);
+  }
+  void move_to(const Vec2& p) override { cairo_move_to(cr_, p.x(), p.y()); }
+  void line_to(const Vec2& p) override { cairo_line_to(cr_, p.x(), p.y()); }
+  void close_path() override { cairo_close_path(cr_); }
+  void circle(const Vec2& c, double radius) override {
+    cairo_new_sub_path(cr_);
+    cairo_arc(cr_, c.x(), c.y(), radius, 0.0, 2.0 * M_PI);
+    cairo_close_path(cr_);
+  }
+  void box(const Vec2& top_left, double width, double height) override {
+    cairo_rectangle(cr_, top_left.x(), top_left.y(), width, height);
   }
 
-  void grid(const PanelLayout& pl) {
-    const AxesStyle& ax = style_.axes;
-    cairo_save(cr_);
-    set_color(cr_, ax.grid_color);
-    cairo_set_line_width(cr_, ax.grid_width_pt);
-    set_dash(ax.grid_dash_pt);
-    cairo_set_line_cap(cr_, CAIRO_LINE_CAP_BUTT);
-    for (const Tick& t : pl.x_ticks) {
-      cairo_move_to(cr_, t.position_pt, pl.plot.min.y());
-      cairo_line_to(cr_, t.position_pt, pl.plot.max.y());
-    }
-    for (const Tick& t : pl.y_ticks) {
-      cairo_move_to(cr_, pl.plot.min.x(), t.position_pt);
-      cairo_line_to(cr_, pl.plot.max.x(), t.position_pt);
-    }
-    cairo_stroke(cr_);
-    cairo_restore(cr_);
-  }
-
-  void frame(const PanelLayout& pl) {
-    const AxesStyle& ax = style_.axes;
-    cairo_save(cr_);
-    set_color(cr_, ax.color);
-    cairo_set_line_width(cr_, ax.width_pt);
-    cairo_set_line_join(cr_, CAIRO_LINE_JOIN_MITER);
-    cairo_set_line_cap(cr_, CAIRO_LINE_CAP_BUTT);
-    rectangle(cr_, pl.plot);
-    cairo_stroke(cr_);
-    const double len = ax.tick_length_pt;
-    const double dir = ax.ticks_inward ? -1.0 : 1.0;  // page y grows downwards
-    for (const Tick& t : pl.x_ticks) {
-      cairo_move_to(cr_, t.position_pt, pl.plot.max.y());
-      cairo_line_to(cr_, t.position_pt, pl.plot.max.y() + dir * len);
-    }
-    for (const Tick& t : pl.y_ticks) {
-      cairo_move_to(cr_, pl.plot.min.x(), t.position_pt);
-      cairo_line_to(cr_, pl.plot.min.x() - dir * len, t.position_pt);
-    }
-    cairo_stroke(cr_);
-    cairo_restore(cr_);
-  }
-
-  void set_dash(const std::vector<double>& dash) {
-    cairo_set_dash(cr_, dash.empty() ? nullptr : dash.data(), static_cast<int>(dash.size()), 0.0);
-  }
-
-  // Fills (if the look fills) and strokes (if it strokes) the current path.
-  void fill_and_stroke(const Look& look, bool round_joins) {
+  void draw(const Look& look, bool round_joins) override {
     if (look.fill) {
       set_color(cr_, *look.fill);
       look.stroke ? cairo_fill_preserve(cr_) : cairo_fill(cr_);
@@ -159,7 +95,8 @@ class Painter {
     if (look.stroke) {
       set_color(cr_, *look.stroke);
       cairo_set_line_width(cr_, look.width_pt);
-      set_dash(look.dash_pt);
+      cairo_set_dash(cr_, look.dash_pt.empty() ? nullptr : look.dash_pt.data(),
+                     static_cast<int>(look.dash_pt.size()), 0.0);
       // Round caps would lengthen every dash; solid lines get round ends and joins.
       cairo_set_line_cap(cr_, look.dash_pt.empty() && round_joins ? CAIRO_LINE_CAP_ROUND
                                                                   : CAIRO_LINE_CAP_BUTT);
@@ -169,127 +106,7 @@ class Painter {
     cairo_new_path(cr_);
   }
 
-  void item(const Item& item, const PanelLayout& pl, std::size_t text_index, std::size_t index) {
-    const Look& look = item.look;
-    std::visit(
-        [&](const auto& s) {
-          using T = std::decay_t<decltype(s)>;
-          if constexpr (std::is_same_v<T, PathShape>) {
-            const Vec2 first = pl.to_page(s.points.front());
-            cairo_move_to(cr_, first.x(), first.y());
-            for (std::size_t k = 1; k < s.points.size(); ++k) {
-              const Vec2 p = pl.to_page(s.points[k]);
-              cairo_line_to(cr_, p.x(), p.y());
-            }
-            if (s.closed) cairo_close_path(cr_);
-            Look l = look;
-            if (!s.closed) l.fill.reset();  // an open polyline is a curve, never a region
-            fill_and_stroke(l, true);
-          } else if constexpr (std::is_same_v<T, CircleShape>) {
-            const Vec2 c = pl.to_page(s.center);
-            cairo_new_sub_path(cr_);
-            cairo_arc(cr_, c.x(), c.y(), s.radius * pl.scale, 0.0, 2.0 * M_PI);
-            cairo_close_path(cr_);
-            fill_and_stroke(look, true);
-          } else if constexpr (std::is_same_v<T, MarkerShape>) {
-            Look nested = look;
-            nested.marker_size_pt = pl.marker_sizes_pt.at(index);
-            marker(pl.to_page(s.at), nested);
-          } else if constexpr (std::is_same_v<T, ArrowShape>) {
-            arrow(pl.to_page(s.at), Vec2(s.direction.x(), -s.direction.y()),
-                  detail::arrow_head_length(s, look), look);
-          } else if constexpr (std::is_same_v<T, TextShape>) {
-            text(pl.scene_texts.at(text_index));
-          } else {
-            raster(s, pl);
-          }
-        },
-        item.shape);
-  }
-
-  void marker(const Vec2& c, const Look& look) {
-    const double size = look.marker_size_pt;
-    const double h = size / 2.0;
-    cairo_new_path(cr_);
-    switch (look.marker) {
-      case Marker::square:
-        cairo_rectangle(cr_, c.x() - h, c.y() - h, size, size);
-        break;
-      case Marker::circle:
-        cairo_new_sub_path(cr_);
-        cairo_arc(cr_, c.x(), c.y(), h, 0.0, 2.0 * M_PI);
-        cairo_close_path(cr_);
-        break;
-      case Marker::triangle: {
-        const double r = size * k_triangle_radius;
-        for (int k = 0; k < 3; ++k) {
-          const double a = -M_PI / 2.0 + k * 2.0 * M_PI / 3.0;
-          k == 0 ? cairo_move_to(cr_, c.x() + r * std::cos(a), c.y() + r * std::sin(a))
-                 : cairo_line_to(cr_, c.x() + r * std::cos(a), c.y() + r * std::sin(a));
-        }
-        cairo_close_path(cr_);
-        break;
-      }
-      case Marker::diamond: {
-        const double r = size * k_diamond_radius;
-        cairo_move_to(cr_, c.x(), c.y() - r);
-        cairo_line_to(cr_, c.x() + r, c.y());
-        cairo_line_to(cr_, c.x(), c.y() + r);
-        cairo_line_to(cr_, c.x() - r, c.y());
-        cairo_close_path(cr_);
-        break;
-      }
-      case Marker::cross:
-      case Marker::plus: {
-        // Line markers: drawn in the stroke colour (or the fill colour if there is no stroke).
-        const double r = look.marker == Marker::cross ? h * M_SQRT1_2 * 1.2 : h;
-        if (look.marker == Marker::cross) {
-          cairo_move_to(cr_, c.x() - r, c.y() - r);
-          cairo_line_to(cr_, c.x() + r, c.y() + r);
-          cairo_move_to(cr_, c.x() - r, c.y() + r);
-          cairo_line_to(cr_, c.x() + r, c.y() - r);
-        } else {
-          cairo_move_to(cr_, c.x() - r, c.y());
-          cairo_line_to(cr_, c.x() + r, c.y());
-          cairo_move_to(cr_, c.x(), c.y() - r);
-          cairo_line_to(cr_, c.x(), c.y() + r);
-        }
-        Look l = look;
-        if (!l.stroke) l.stroke = l.fill;
-        l.fill.reset();
-        l.dash_pt.clear();
-        fill_and_stroke(l, false);
-        return;
-      }
-    }
-    Look l = look;
-    l.dash_pt.clear();
-    fill_and_stroke(l, look.marker == Marker::circle);
-  }
-
-  // A filled head centred on `c` along the page direction `d`.
-  void arrow(const Vec2& c, const Vec2& d, double length, const Look& look) {
-    const Vec2 u = unit_or_zero(d);
-    const Vec2 n(-u.y(), u.x());
-    const Vec2 tip = c + u * (length / 2.0);
-    const Vec2 base = c - u * (length / 2.0);
-    const double w = length * detail::k_arrow_half_width;
-    cairo_move_to(cr_, tip.x(), tip.y());
-    cairo_line_to(cr_, base.x() + n.x() * w, base.y() + n.y() * w);
-    // A slight notch makes the head read as an arrow, not a triangle marker.
-    const Vec2 notch = base + u * (length * 0.2);
-    cairo_line_to(cr_, notch.x(), notch.y());
-    cairo_line_to(cr_, base.x() - n.x() * w, base.y() - n.y() * w);
-    cairo_close_path(cr_);
-    const std::optional<Color> color = look.stroke ? look.stroke : look.fill;
-    if (color) {
-      set_color(cr_, *color);
-      cairo_fill(cr_);
-    }
-    cairo_new_path(cr_);
-  }
-
-  void raster(const RasterShape& s, const PanelLayout& pl) {
+  void raster(const RasterShape& s, const Vec2& tl, const Vec2& br) override {
     const Image& image = *s.image;
     // ARGB32 rows are 4-byte aligned, so Cairo's stride is exactly width * 4, Image's layout.
     const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, image.width);
@@ -298,8 +115,6 @@ class Painter {
     SurfacePtr surface(cairo_image_surface_create_for_data(
         reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(image.pixels.data())),
         CAIRO_FORMAT_ARGB32, image.width, image.height, stride));
-    const Vec2 tl = pl.to_page(Vec2(s.where.min.x(), s.where.max.y()));
-    const Vec2 br = pl.to_page(Vec2(s.where.max.x(), s.where.min.y()));
     cairo_save(cr_);
     cairo_translate(cr_, tl.x(), tl.y());
     cairo_scale(cr_, (br.x() - tl.x()) / image.width, (br.y() - tl.y()) / image.height);
@@ -310,7 +125,9 @@ class Painter {
     cairo_restore(cr_);
   }
 
-  void text(const TextBlock& b) {
+  // Pango sets the text exactly as the layout measured it, so the anchor does not matter here.
+  void text(const TextBlock& b, Anchor) override {
+
     detail::TextSpec spec{b.markup, &style_.page.fonts, b.size_pt, b.wrap_width_pt,
                           b.centered ? PANGO_ALIGN_CENTER : PANGO_ALIGN_LEFT};
     const detail::LayoutPtr layout = detail::make_layout(spec);
@@ -335,54 +152,6 @@ class Painter {
     cairo_restore(cr_);
   }
 
-  void legend(const LegendLayout& lg) {
-    const LegendStyle& ls = style_.legend;
-    cairo_save(cr_);
-    rectangle(cr_, lg.box);
-    Look box;
-    box.fill = ls.background;
-    box.stroke = ls.border_width_pt > 0.0 ? ls.border : std::nullopt;
-    box.width_pt = ls.border_width_pt;
-    fill_and_stroke(box, false);
-    for (const LegendLayout::Row& row : lg.rows) {
-      const Rect& r = row.sample;
-      const Vec2 c = r.center();
-      auto draw = [&](SampleKind kind) {
-        for (const auto& sample : row.entry.samples) {
-          if (sample.kind != kind) continue;
-          switch (kind) {
-            case SampleKind::patch: {
-              const double h = std::min(r.height(), style_.page.legend_font_size_pt * 0.8);
-              rectangle(cr_, Rect{Vec2(r.min.x(), c.y() - h / 2.0), Vec2(r.max.x(), c.y() + h / 2.0)});
-              fill_and_stroke(sample.look, false);
-              break;
-            }
-            case SampleKind::line: {
-              cairo_move_to(cr_, r.min.x(), c.y());
-              cairo_line_to(cr_, r.max.x(), c.y());
-              Look l = sample.look;
-              l.fill.reset();
-              fill_and_stroke(l, true);
-              break;
-            }
-            case SampleKind::arrow:
-              arrow(c, Vec2(1.0, 0.0), std::min(sample.look.arrow_size_pt, r.height()), sample.look);
-              break;
-            case SampleKind::marker:
-              marker(c, sample.look);
-              break;
-          }
-        }
-      };
-      draw(SampleKind::patch);
-      draw(SampleKind::line);
-      draw(SampleKind::arrow);
-      draw(SampleKind::marker);
-      text(row.label);
-    }
-    cairo_restore(cr_);
-  }
-
   cairo_t* cr_;
   const Style& style_;
 };
@@ -391,7 +160,8 @@ void paint(cairo_surface_t* surface, double px_per_pt, const Figure& figure, con
            const FigureLayout& layout) {
   ContextPtr cr(cairo_create(surface));
   cairo_scale(cr.get(), px_per_pt, px_per_pt);
-  Painter(cr.get(), style).figure(figure, layout);
+  CairoPen pen(cr.get(), style);
+  detail::walk_figure(figure, layout, style, pen);
   check_status(cairo_status(cr.get()), "figure");
 }
 
@@ -459,6 +229,7 @@ std::string draw_vector(OutputFormat format, const Figure& figure, const Style& 
 
 std::string encode(const Figure& figure, const Style& style, OutputFormat format,
                    const RenderOptions& options) {
+  if (format == OutputFormat::pgf || format == OutputFormat::tikz) return render_pgf(figure, style, format, options);
   const auto [layout, size] = resolve_render(figure, style, options);
   if (format == OutputFormat::png) {
     Image image = draw_image(figure, style, layout, size);
@@ -524,8 +295,10 @@ OutputFormat format_from_path(const std::string& path) {
   if (ext == ".png") return OutputFormat::png;
   if (ext == ".svg") return OutputFormat::svg;
   if (ext == ".pdf") return OutputFormat::pdf;
+  if (ext == ".pgf") return OutputFormat::pgf;
+  if (ext == ".tikz") return OutputFormat::tikz;
   throw Error("cannot write '" + path + "': unsupported extension '" +
-              std::filesystem::path(path).extension().string() + "'; use .png, .svg or .pdf");
+              std::filesystem::path(path).extension().string() + "'; use .png, .svg, .pdf, .pgf or .tikz");
 }
 
 std::pair<FigureLayout, RenderSize> resolve_render(const Figure& figure, const Style& style,

@@ -13,6 +13,7 @@
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/limits.hpp"
+#include "tptdg/render/latex_text.hpp"
 #include "tptdg/yaml_reader.hpp"
 
 #if !defined(TPTDG_TEMPLATES_DIR) || !defined(TPTDG_INSTALLED_TEMPLATES_FROM_LIBDIR)
@@ -297,6 +298,29 @@ void read_legend(YamlMap& map, LegendStyle& legend) {
   map.finish();
 }
 
+// latex: {labels: {MARKUP: LATEX, ...}, preamble: [LINE, ...]}
+void read_latex(YamlMap& map, LatexStyle& latex) {
+  if (const YAML::Node labels = map.node("labels")) {
+    if (!labels.IsMap()) map.fail("labels", "expected a map from a label's markup to its LaTeX");
+    for (const auto& kv : labels) {
+      if (!kv.second.IsScalar()) throw Error(map.where(kv.second) + ": latex.labels: expected a LaTeX string");
+      const std::string markup = kv.first.as<std::string>();
+      const std::string text = kv.second.Scalar();
+      check_latex_text(text, map.where(kv.second) + ": latex.labels " + quote_input(markup));
+      latex.labels[markup] = text;
+    }
+  }
+  if (const YAML::Node preamble = map.node("preamble")) {
+    if (!preamble.IsSequence()) map.fail("preamble", "expected a list of lines such as \\usepackage{amsmath}");
+    for (const auto& line : preamble) {
+      if (!line.IsScalar()) throw Error(map.where(line) + ": latex.preamble: expected a line of LaTeX");
+      check_latex_text(line.Scalar(), map.where(line) + ": latex.preamble");
+      latex.preamble.push_back(line.Scalar());
+    }
+  }
+  map.finish();
+}
+
 Style read_style(const YAML::Node& root, const std::string& source,
                  const std::vector<std::string>& roles) {
   YamlMap top(root, source, "");
@@ -309,6 +333,7 @@ Style read_style(const YAML::Node& root, const std::string& source,
   read_page(page, source, style.page);
   if (auto axes = top.optional_map("axes")) read_axes(*axes, style.axes);
   if (auto legend = top.optional_map("legend")) read_legend(*legend, style.legend);
+  if (auto latex = top.optional_map("latex")) read_latex(*latex, style.latex);
 
   YAML::Node sizes_node = top.node("sizes");
   if (!sizes_node) top.fail("sizes", "missing; add e.g. sizes: {column: {width: 3.5in, height: auto}}");
@@ -386,6 +411,11 @@ const Look& Style::role(const std::string& role_name) const {
     throw Error("style '" + source + "' defines no role '" + role_name + "'; add it under roles:");
   }
   return it->second;
+}
+
+std::string Style::latex_of(const std::string& markup) const {
+  const auto it = latex.labels.find(markup);
+  return it != latex.labels.end() ? it->second : markup_to_latex(markup);
 }
 
 const FigureSize& Style::size(const std::string& size_name) const {

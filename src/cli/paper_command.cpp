@@ -39,11 +39,11 @@ void animate_paper(const std::string& dir, const std::string& style_name, std::o
 int paper_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure paper",
                            "Regenerates the paper's Figures 1(a), 1(b), 2(a), 2(b) and the two-panel Figures 1 "
-                           "and 2 (Lee & Bakolas), each as PNG, SVG and PDF.");
+                           "and 2 (Lee & Bakolas), each as PNG, SVG and PDF (or PGF and TikZ for LaTeX).");
   options.add_options()
       ("o,output", "output directory (created if missing)", cxxopts::value<std::string>())
       ("style", "paper, slides, web, or a style file", cxxopts::value<std::string>()->default_value("paper"))
-      ("formats", "comma-separated: png, svg, pdf", cxxopts::value<std::string>()->default_value("png,svg,pdf"))
+      ("formats", "comma-separated: png, svg, pdf, pgf, tikz", cxxopts::value<std::string>()->default_value("png,svg,pdf"))
       ("j,jobs", "figures rendered in parallel", cxxopts::value<std::string>()->default_value("2"))
       ("force", "rebuild figures even when nothing they depend on changed")
       ("animate", "instead, animate the four scenarios: DIR/fig1a.mp4 ... fig2b.mp4 (1280x720, 30 fps)")
@@ -54,10 +54,12 @@ int paper_command(int argc, char** argv, std::ostream& out) {
   std::vector<std::string> formats;
   std::stringstream list(args["formats"].as<std::string>());
   for (std::string f; std::getline(list, f, ',');) {
-    if (f != "png" && f != "svg" && f != "pdf") throw Error("unknown format " + quote_input(f) + " in --formats; use png, svg, pdf");
+    if (f != "png" && f != "svg" && f != "pdf" && f != "pgf" && f != "tikz") {
+      throw Error("unknown format " + quote_input(f) + " in --formats; use png, svg, pdf, pgf, tikz");
+    }
     formats.push_back(f);
   }
-  if (formats.empty()) throw Error("--formats is empty; use png, svg, pdf");
+  if (formats.empty()) throw Error("--formats is empty; use png, svg, pdf, pgf, tikz");
   const std::string dir = args["output"].as<std::string>();
   figures::OutputDirectory output_dir(dir);
   if (args.count("animate")) {

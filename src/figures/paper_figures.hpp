@@ -19,7 +19,7 @@ Scenario paper_attack_scenario();
 inline constexpr const char* k_figure_2b_evader = "straight:0.75,0.44";
 
 /// Jobs for Figures 1(a), 1(b), 2(a), 2(b) and the two-panel Figures 1 and 2, each written as
-/// <name>.<format> for every format in `formats` (png, svg, pdf).
+/// <name>.<format> for every format in `formats` (png, svg, pdf, pgf, tikz).
 std::vector<FigureJob> paper_figure_jobs(const std::string& style, const std::vector<std::string>& formats);
 
 }  // namespace tptdg::figures

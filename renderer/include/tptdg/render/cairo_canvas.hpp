@@ -14,11 +14,12 @@
 
 namespace tptdg::render {
 
-/// File formats the canvas writes.
-enum class OutputFormat { png, svg, pdf };
+/// File formats the 2-D canvases write: Cairo's raster and vector formats, and PGF and TikZ
+/// (pgf_canvas.hpp) for LaTeX documents.
+enum class OutputFormat { png, svg, pdf, pgf, tikz };
 
-/// The format for a path's extension (.png, .svg, .pdf, any case); throws tptdg::Error naming the
-/// extension and the supported ones.
+/// The format for a path's extension (.png, .svg, .pdf, .pgf, .tikz, any case); throws
+/// tptdg::Error naming the extension and the supported ones.
 OutputFormat format_from_path(const std::string& path);
 
 /// Output size. The figure is laid out at its physical size (the style's size or the figure's
@@ -49,7 +50,7 @@ std::pair<FigureLayout, RenderSize> resolve_render(const Figure& figure, const S
 /// Draws `figure` into a new image (for animation frames and tests).
 Image render_image(const Figure& figure, const Style& style, const RenderOptions& options = {});
 
-/// Encodes `figure` as PNG, SVG or PDF bytes.
+/// Encodes `figure` as PNG, SVG, PDF, PGF or TikZ bytes.
 std::string render_bytes(const Figure& figure, const Style& style, OutputFormat format,
                          const RenderOptions& options = {});
 

@@ -78,6 +78,16 @@ struct LegendStyle {
   double inset_pt = 3.0;            ///< between the legend box and the plot frame
 };
 
+/// What PGF and TikZ output writes for the texts (see latex_text.hpp).
+struct LatexStyle {
+  /// LaTeX for particular labels, by their markup; every other text is converted by
+  /// markup_to_latex(). Each value has balanced braces and '$' (checked when loading).
+  std::map<std::string, std::string> labels;
+  /// Lines a document needs for these labels beyond \usepackage{pgf} (printed by
+  /// --latex-preamble), e.g. "\usepackage{amsmath}".
+  std::vector<std::string> preamble;
+};
+
 /// A loaded style. Everything is plain data except the roles, looked up with role().
 struct Style {
   std::string source;   ///< the file it came from, for messages
@@ -88,9 +98,13 @@ struct Style {
   std::map<std::string, FigureSize> sizes;  ///< named figure sizes ("column", "subfigure")
   std::string default_size;                 ///< a key of `sizes`
   std::map<std::string, Look> roles;        ///< named looks ("target", "barrier", ...)
+  LatexStyle latex;                         ///< the texts' LaTeX for PGF and TikZ output
 
   /// The look of a role; throws tptdg::Error naming the style file if it has none.
   const Look& role(const std::string& role_name) const;
+  /// The LaTeX for a text in Pango markup: the style's latex.labels entry, else
+  /// markup_to_latex(); throws tptdg::Error for a character with no LaTeX form.
+  std::string latex_of(const std::string& markup) const;
   /// A named size; "" gives the default size. Throws tptdg::Error listing the sizes.
   const FigureSize& size(const std::string& size_name = "") const;
 };
