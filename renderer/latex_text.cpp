@@ -199,6 +199,8 @@ std::string math_run(const std::vector<Glyph>& gs, std::size_t b, std::size_t e)
       out += math_char(gs[i++]);
     }
   }
+  // A command's separating space before a closing brace or '$' is noise.
+  while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
 }
 
@@ -214,8 +216,6 @@ std::string formula(const std::vector<Glyph>& gs, std::size_t b, std::size_t e) 
     else out += (gs[i].script < 0 ? "_{" : "^{") + run + "}";
     i = j;
   }
-  // A command's separating space before the closing '$' is noise.
-  while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
 }
 

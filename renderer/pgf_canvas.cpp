@@ -138,7 +138,7 @@ class PgfPen final : public detail::Pen {
   void text(const TextBlock& b, Anchor anchor) override {
     const Vec2 at = flip(detail::anchor_point(b.box, anchor));
     std::string latex = style_.latex_of(b.markup);
-    const std::string size = "\\fontsize{" + pt(b.size_pt) + "}{" + pt(b.size_pt * 1.2) + "}\\selectfont";
+    const std::string size = "\\fontsize{" + pt(b.size_pt) + "}{" + pt(b.size_pt * 1.2) + "}\\selectfont ";
     const std::string ink = color(b.color);
     if (tikz_) {
       std::string opts = "inner sep=0pt,anchor=" + tikz_anchor(anchor);

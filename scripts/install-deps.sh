@@ -13,6 +13,7 @@ packages=(
   fonts-texgyre fonts-stix fonts-dejavu-core fonts-dejavu-extra  # the styles' fonts, italics included
   doctest-dev libbenchmark-dev
   chromium poppler-utils  # the report: HTML printed to PDF and checked headless; pdftotext/pdfinfo in its tests
+  texlive-latex-base texlive-pictures texlive-latex-recommended  # pdflatex with pgf: the PGF/TikZ output tests compile the figures
   clang libclang-rt-14-dev  # the fuzzers: clang with libFuzzer and its sanitizer runtimes
 )
 

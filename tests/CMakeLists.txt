@@ -58,6 +58,8 @@ tptdg_add_cli_test(limits tptdg::solver)
 tptdg_add_cli_test(animate tptdg_figures)
 tptdg_add_cli_test(views3d tptdg_figures)
 tptdg_add_cli_test(report_command tptdg_figures nlohmann_json::nlohmann_json)
+# The PGF/TikZ canvas; it compiles the paper's figures with pdflatex (TeX Live from install-deps.sh).
+tptdg_add_cli_test(pgf_canvas tptdg_figures)
 
 # The installed package: a downstream CMake project (find_package) and a pkg-config build use the
 # solver, a figure and a report; the installed tool reads its installed data. Not under the

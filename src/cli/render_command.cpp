@@ -9,6 +9,7 @@
 #include "tptdg/error.hpp"
 #include "tptdg/parse.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
+#include "tptdg/render/pgf_canvas.hpp"
 #include "tube.hpp"
 #include "tptdg/format.hpp"
 
@@ -23,14 +24,16 @@ double degrees(const cxxopts::ParseResult& args, const char* name) {
 
 int render_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure render",
-                           "Draws a scenario as PNG, SVG or PDF (by the extension of -o): the evader's plane "
+                           "Draws a scenario as PNG, SVG, PDF, or PGF/TikZ for LaTeX (by the extension of -o): the evader's plane "
                            "(target, barrier curve, Apollonius circle, trajectories, the game's points), the "
                            "value landscape, or the barrier tube.");
   add_scenario_options(options);
   add_simulation_options(options);
   add_figure_options(options);
   options.add_options()
-      ("o,output", "output file: .png, .svg or .pdf", cxxopts::value<std::string>())
+      ("o,output", "output file: .png, .svg, .pdf, .pgf or .tikz", cxxopts::value<std::string>())
+      ("latex-preamble", "print the preamble lines a LaTeX document needs to \\input the .pgf/.tikz output "
+                         "(of --style, default paper), and exit")
       ("view", "plane (the evader's plane, pursuer fixed at its start), landscape (the value over the "
                "evader's plane, 3-D) or tube (the barrier curve for the moving pursuer stacked in time, 3-D)",
        cxxopts::value<std::string>()->default_value("plane"));
@@ -45,7 +48,12 @@ int render_command(int argc, char** argv, std::ostream& out) {
        cxxopts::value<std::string>());
   cxxopts::ParseResult args;
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
-  if (!args.count("output")) throw Error("no output file: pass -o FILE.png, FILE.svg or FILE.pdf");
+  if (args.count("latex-preamble")) {
+    out << render::latex_preamble(render::find_style(args.count("style") ? args["style"].as<std::string>() : "paper",
+                                                     figures::game_roles()));
+    return k_exit_ok;
+  }
+  if (!args.count("output")) throw Error("no output file: pass -o FILE.png, FILE.svg, FILE.pdf, FILE.pgf or FILE.tikz");
   const std::string path = args["output"].as<std::string>();
   render::format_from_path(path);  // an unknown extension fails before any work
   const std::string view = args["view"].as<std::string>();

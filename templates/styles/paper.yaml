@@ -77,3 +77,12 @@ roles:
   projection:    {marker: square, size: 3.5, stroke: "#c05800", width: 0.5, fill: "#ff8c00"}
   attack_point:  {marker: square, size: 3.5, stroke: "#a00000", width: 0.5, fill: "#e00000"}
   crossing:      {marker: diamond, size: 4, stroke: black, width: 0.6, fill: "#ffd700"}
+
+# PGF/TikZ output: each text is LaTeX typeset in the document's fonts, converted from its markup
+# ("<i>x</i><sub>P</sub>(0)" gives $x_{\mathrm{P}}(0)$); a label listed here is written as given.
+latex:
+  labels:
+    "Proj(<i>C</i>(<b><i>x</i></b><sub>0</sub>))": '$\mathrm{Proj}(C(\mbox{\boldmath$x$}_0))$'
+    "<i>x</i>*(<i>t</i><sub>0</sub>)": '$x^*(t_0)$'
+    "<i>x</i><sup>†</sup>(<i>t</i><sub>0</sub>)": '$x^\dagger(t_0)$'
+  preamble: []
