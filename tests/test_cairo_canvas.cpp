@@ -110,9 +110,11 @@ TEST_SUITE("cairo_canvas") {
     CHECK(format_from_path("a/b.png") == OutputFormat::png);
     CHECK(format_from_path("b.SVG") == OutputFormat::svg);
     CHECK(format_from_path("b.pdf") == OutputFormat::pdf);
+    CHECK(format_from_path("b.pgf") == OutputFormat::pgf);
+    CHECK(format_from_path("b.TikZ") == OutputFormat::tikz);
     const std::string m = error_of([] { format_from_path("fig.jpg"); });
     CHECK(m.find("'.jpg'") != std::string::npos);
-    CHECK(m.find(".png, .svg or .pdf") != std::string::npos);
+    CHECK(m.find(".png, .svg, .pdf, .pgf or .tikz") != std::string::npos);
     CHECK(error_of([] { format_from_path("fig"); }).find("unsupported extension ''") !=
           std::string::npos);
   }
