@@ -84,7 +84,18 @@ std::vector<Glyph> parse_markup(std::string_view m) {
         c = it->second;
       } else if (entity.size() > 1 && entity[0] == '#') {
         const bool hex = entity[1] == 'x';
-        c = static_cast<char32_t>(std::stoul(std::string(entity.substr(hex ? 2 : 1)), nullptr, hex ? 16 : 10));
+        const std::string digits(entity.substr(hex ? 2 : 1));
+        std::size_t used = 0;
+        unsigned long code = 0;
+        try {
+          code = std::stoul(digits, &used, hex ? 16 : 10);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != digits.size() || code > 0x10FFFF) {
+          throw Error("bad markup '" + std::string(m) + "': bad character reference '&" + std::string(entity) + ";'");
+        }
+        c = static_cast<char32_t>(code);
       } else {
         throw Error("bad markup '" + std::string(m) + "': unknown entity '&" + std::string(entity) + ";'");
       }

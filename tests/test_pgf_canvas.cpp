@@ -238,13 +238,15 @@ TEST_SUITE("pgf_canvas") {
     CHECK(markup_to_latex("<b>Bold</b> text") == "\\textbf{Bold} text");
     CHECK_THROWS_WITH_AS(markup_to_latex("snow ☃"), doctest::Contains("U+2603"), Error);
     CHECK_THROWS_WITH_AS(markup_to_latex("snow ☃"), doctest::Contains("latex: labels:"), Error);
+    CHECK(markup_to_latex("&#947;&#x3b3;") == "$\\gamma \\gamma$");
+    CHECK_THROWS_AS(markup_to_latex("&#xzz;"), Error);
     // Everything it writes has balanced braces and math.
     for (const char* m : {"<i>x</i><sub>P</sub>(0)", "Proj(<i>C</i>(<b><i>x</i></b><sub>0</sub>))", "{a} }{"}) {
       CHECK_NOTHROW(check_latex_text(markup_to_latex(m), m));
     }
   }
 
-  TEST_CASE("load_style: latex labels override the conversion; unbalanced braces are an error naming the line") {
+  TEST_CASE("load_style: latex labels override the conversion, unbalanced braces are an error naming the line") {
     const std::string base = paper_style_without_latex();
     // The paper style's font directories are absolute, so its text loads from anywhere.
     const std::string good = base + "\nlatex:\n  labels:\n    \"<i>y</i>\": '$\\eta$'\n  preamble: ['\\usepackage{amsmath}']\n";
@@ -326,15 +328,26 @@ TEST_SUITE("pgf_canvas") {
   TEST_CASE("pdflatex: each paper figure's PGF compiles with only pgf loaded, no overfull box, its texts in the PDF") {
     require_tex();
     const fs::path dir = scratch("latex");
-    for (const PaperFigure& f : paper_figures()) {
-      CAPTURE(f.name);
+    // One document, one figure a page, each in a minipage of its own width (a figure any wider
+    // is an overfull box): one pdflatex run for all six.
+    const std::vector<PaperFigure> figs = paper_figures();
+    std::string doc = "\\documentclass{article}\n\\usepackage{pgf}\n\\pagestyle{empty}\n"
+                      "\\textwidth=7.5in \\hoffset=-0.5in \\oddsidemargin=0pt \\parindent=0pt\n\\begin{document}\n";
+    for (const PaperFigure& f : figs) {
       const auto [layout, size] = resolve_render(f.figure, f.style);
       write(dir / (f.name + ".pgf"), render_bytes(f.figure, f.style, OutputFormat::pgf));
-      write(dir / (f.name + "-doc.tex"), document_for(f.name + ".pgf", size));
-      REQUIRE(pdflatex(dir, f.name + "-doc") == 0);
-      const std::string log = read_file(dir / (f.name + "-doc.log"));
-      CHECK(log.find("Overfull") == std::string::npos);
-      REQUIRE(std::system(("pdftotext '" + (dir / (f.name + "-doc.pdf")).string() + "' '" +
+      doc += "\\begin{minipage}{" + std::to_string(size.width_pt) + "bp}\\input{" + f.name +
+             ".pgf}\\end{minipage}\n\\newpage\n";
+    }
+    write(dir / "all.tex", doc + "\\end{document}\n");
+    REQUIRE(pdflatex(dir, "all") == 0);
+    CHECK(read_file(dir / "all.log").find("Overfull") == std::string::npos);
+    for (std::size_t page = 1; page <= figs.size(); ++page) {
+      const PaperFigure& f = figs[page - 1];
+      CAPTURE(f.name);
+      const FigureLayout layout = resolve_render(f.figure, f.style).first;
+      const std::string n = std::to_string(page);
+      REQUIRE(std::system(("pdftotext -f " + n + " -l " + n + " '" + (dir / "all.pdf").string() + "' '" +
                            (dir / (f.name + ".txt")).string() + "'").c_str()) == 0);
       const std::string text = read_file(dir / (f.name + ".txt"));
       // Every word of the legend, axis labels, titles and point labels (LaTeX sets the sub- and
@@ -362,12 +375,12 @@ TEST_SUITE("pgf_canvas") {
       CHECK(words >= 10);
     }
     // The TikZ dialect of one figure compiles too (tikz instead of pgf).
-    const PaperFigure f = paper_figures().front();
+    const PaperFigure& f = figs.front();
     const auto [layout, size] = resolve_render(f.figure, f.style);
     write(dir / "fig.tikz", render_bytes(f.figure, f.style, OutputFormat::tikz));
-    std::string doc = document_for("fig.tikz", size);
-    doc.replace(doc.find("{pgf}"), 5, "{tikz}");
-    write(dir / "tikz-doc.tex", doc);
+    std::string tikz_doc = document_for("fig.tikz", size);
+    tikz_doc.replace(tikz_doc.find("{pgf}"), 5, "{tikz}");
+    write(dir / "tikz-doc.tex", tikz_doc);
     REQUIRE(pdflatex(dir, "tikz-doc") == 0);
     CHECK(read_file(dir / "tikz-doc.log").find("Overfull") == std::string::npos);
   }
