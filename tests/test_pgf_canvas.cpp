@@ -306,6 +306,9 @@ TEST_SUITE("pgf_canvas") {
     CHECK(bad.error_lines() == 1);
     CHECK(bad.err.find("balance its braces") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "g.pgf"));
+    // A 3-D view is a raster layer: refused before any work.
+    check_bad_input({"render", scenario, "--view", "tube", "-o", (dir / "t.pgf").string()}, "cannot hold");
+    CHECK_FALSE(fs::exists(dir / "t.pgf"));
   }
 
   TEST_CASE("build --check: a .pgf output is compared byte for byte") {

@@ -55,12 +55,16 @@ int render_command(int argc, char** argv, std::ostream& out) {
   }
   if (!args.count("output")) throw Error("no output file: pass -o FILE.png, FILE.svg, FILE.pdf, FILE.pgf or FILE.tikz");
   const std::string path = args["output"].as<std::string>();
-  render::format_from_path(path);  // an unknown extension fails before any work
+  const render::OutputFormat format = render::format_from_path(path);  // an unknown extension fails before any work
   const std::string view = args["view"].as<std::string>();
   if (view != "plane" && view != "landscape" && view != "tube") {
     throw Error("unknown --view " + quote_input(view) + "; use plane, landscape or tube");
   }
   const bool three_d = view != "plane";
+  if (three_d && (format == render::OutputFormat::pgf || format == render::OutputFormat::tikz)) {
+    throw Error("--view " + view + " draws its 3-D view as a raster layer, which PGF and TikZ output cannot hold; "
+                "write .png, .svg or .pdf");
+  }
   for (const char* flag : {"azimuth", "elevation"}) {
     if (!three_d && args.count(flag)) {
       throw Error(std::string("--") + flag + " applies to --view landscape and tube, not plane");
