@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <string_view>
+#include <vector>
 
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
@@ -11,8 +12,50 @@
 namespace tptdg::detail {
 namespace {
 
+// max(a, b) as a GiNaC function whose partial derivatives are unit steps: d max(a, b) =
+// step(a - b) da + step(b - a) db, step(0) = 1/2, and step' = 0 (the jump at a = b is a corner of
+// the boundary, found where grad h jumps, as for abs). Written as (a + b + |a - b|) / 2 instead,
+// every level of nesting would repeat both arguments' derivatives: 2^depth copies, and GiNaC
+// took 90 s for eight levels around a 6000-character expression.
+DECLARE_FUNCTION_1P(unit_step)
+DECLARE_FUNCTION_2P(maximum)
+
+GiNaC::ex unit_step_eval(const GiNaC::ex& u) {
+  if (GiNaC::is_a<GiNaC::numeric>(u) && GiNaC::ex_to<GiNaC::numeric>(u).is_real()) {
+    const GiNaC::numeric& q = GiNaC::ex_to<GiNaC::numeric>(u);
+    return q.is_positive() ? GiNaC::numeric(1) : q.is_zero() ? GiNaC::numeric(1, 2) : GiNaC::numeric(0);
+  }
+  return unit_step(u).hold();
+}
+GiNaC::ex unit_step_deriv(const GiNaC::ex&, unsigned) { return 0; }
+GiNaC::ex unit_step_conjugate(const GiNaC::ex& u) { return unit_step(u.conjugate()); }
+GiNaC::ex unit_step_real_part(const GiNaC::ex& u) { return unit_step(u.real_part()); }
+GiNaC::ex unit_step_imag_part(const GiNaC::ex&) { return 0; }
+
+GiNaC::ex maximum_eval(const GiNaC::ex& a, const GiNaC::ex& b) {
+  if (a.is_equal(b)) return a;
+  const GiNaC::ex d = a - b;
+  if (GiNaC::is_a<GiNaC::numeric>(d) && GiNaC::ex_to<GiNaC::numeric>(d).is_real()) {
+    return GiNaC::ex_to<GiNaC::numeric>(d).is_negative() ? b : a;
+  }
+  return maximum(a, b).hold();
+}
+GiNaC::ex maximum_deriv(const GiNaC::ex& a, const GiNaC::ex& b, unsigned parameter) {
+  return parameter == 0 ? unit_step(a - b) : unit_step(b - a);
+}
+GiNaC::ex maximum_conjugate(const GiNaC::ex& a, const GiNaC::ex& b) { return maximum(a.conjugate(), b.conjugate()); }
+GiNaC::ex maximum_real_part(const GiNaC::ex& a, const GiNaC::ex& b) { return maximum(a.real_part(), b.real_part()); }
+GiNaC::ex maximum_imag_part(const GiNaC::ex&, const GiNaC::ex&) { return 0; }
+
+REGISTER_FUNCTION(unit_step, eval_func(unit_step_eval).derivative_func(unit_step_deriv)
+                                 .conjugate_func(unit_step_conjugate).real_part_func(unit_step_real_part)
+                                 .imag_part_func(unit_step_imag_part))
+REGISTER_FUNCTION(maximum, eval_func(maximum_eval).derivative_func(maximum_deriv)
+                               .conjugate_func(maximum_conjugate).real_part_func(maximum_real_part)
+                               .imag_part_func(maximum_imag_part))
+
 constexpr const char* k_allowed = "use numbers, x, y, pi, + - * / ^, parentheses and "
-                                  "sqrt exp log sin cos tan abs";
+                                  "sqrt exp log sin cos tan abs atan2 hypot min max";
 
 // Decimal order of magnitude log10 |q| of a non-zero rational: exact where q fits a double, else
 // from the bit lengths of numerator and denominator (within a third), without computing q.
@@ -27,7 +70,8 @@ double decimal_magnitude(const GiNaC::numeric& q) {
 //   product := unary (('*' | '/') unary)*
 //   unary   := ('+' | '-') unary | power
 //   power   := primary ('^' unary)?          (right-associative; -x^2 is -(x^2))
-//   primary := number | name | name '(' sum ')' | '(' sum ')'
+//   primary := number | name | name '(' arguments ')' | '(' sum ')'
+//   arguments := (sum (',' sum)*)?
 class Parser {
  public:
   Parser(const std::string& text, const Coordinates& c) : text_(text), c_(c) {}
@@ -97,6 +141,7 @@ class Parser {
       skip_space();
       const std::size_t at = pos_;
       if (accept('*')) {
+        if (pos_ < text_.size() && text_[pos_] == '*') fail_at(at, "'**' is not an operator", "use ^ for powers");
         e = checked(e * unary(), at);
       } else if (pos_ < text_.size() && text_[pos_] == '/') {
         accept('/');
@@ -211,11 +256,24 @@ class Parser {
     skip_space();
     if (pos_ < text_.size() && text_[pos_] == '(') {
       accept('(');
-      const GiNaC::ex arg = sum();
-      if (pos_ < text_.size() && text_[pos_] == ',') {
-        fail_at(pos_, "function " + quote_input(id) + " takes one argument");
+      std::vector<GiNaC::ex> args;
+      if (!accept(')')) {
+        args.push_back(sum());
+        while (accept(',')) args.push_back(sum());
+        if (!accept(')')) expect_close();
       }
-      if (!accept(')')) expect_close();
+      if (id == "min" || id == "max") {
+        if (args.empty()) fail_at(start, id + "() needs at least one argument", "write " + id + "(a, b, ...)");
+        return extremum(std::move(args), id == "max");
+      }
+      if (id == "atan2" || id == "hypot") {
+        if (args.size() != 2) fail_at(start, "function " + quote_input(id) + " takes two arguments");
+        if (id == "hypot") return GiNaC::sqrt(args[0] * args[0] + args[1] * args[1]);
+        if (args[0].is_zero() && args[1].is_zero()) fail_at(start, "atan2(0, 0) is undefined");
+        return GiNaC::atan2(args[0], args[1]);
+      }
+      if (args.size() != 1) fail_at(start, "function " + quote_input(id) + " takes one argument");
+      const GiNaC::ex& arg = args.front();
       if (id == "sqrt") return GiNaC::sqrt(arg);
       if (id == "exp") return GiNaC::exp(arg);
       if (id == "log") {
@@ -238,6 +296,21 @@ class Parser {
     if (id == "y") return c_.y;
     if (id == "pi") return GiNaC::Pi;
     fail_at(start, "unknown symbol " + quote_input(id));
+  }
+
+  // max pairs its arguments as a balanced tree (fewer rounding steps deep than a chain), and
+  // min(a, b) = -max(-a, -b).
+  static GiNaC::ex extremum(std::vector<GiNaC::ex> args, bool is_max) {
+    if (!is_max) {
+      for (auto& a : args) a = -a;
+    }
+    while (args.size() > 1) {
+      std::vector<GiNaC::ex> next;
+      for (std::size_t i = 0; i + 1 < args.size(); i += 2) next.push_back(maximum(args[i], args[i + 1]));
+      if (args.size() % 2 == 1) next.push_back(args.back());
+      args = std::move(next);
+    }
+    return is_max ? args.front() : -args.front();
   }
 
   const std::string& text_;

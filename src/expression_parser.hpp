@@ -13,7 +13,8 @@ struct Coordinates {
   GiNaC::realsymbol y{"y"};
 };
 
-/// Parses `text` (numbers, x, y, pi, + - * / ^, parentheses, sqrt exp log sin cos tan abs).
+/// Parses `text` (numbers, x, y, pi, + - * / ^, parentheses, sqrt exp log sin cos tan abs, and
+/// atan2 hypot with two arguments, min max with one or more).
 /// Decimal literals become exact rationals. Throws tptdg::Error naming the column.
 GiNaC::ex parse_expression(const std::string& text, const Coordinates& coordinates);
 

@@ -252,7 +252,8 @@ class ExpressionTarget final : public Target {
   }
 
   // Curvature of the level set, (hy^2 hxx - 2 hx hy hxy + hx^2 hyy) / |grad h|^3, must not be
-  // negative; singular points (corners) are reported unless a touching lobe explained them.
+  // negative, nor may the normal turn clockwise at a corner; other corners are reported unless a
+  // touching lobe explained them.
   void check_curvature() {
     const double size = boundary_.front()->length() / std::numbers::pi;
     for (std::size_t k = 0; k < boundary_.size(); ++k) {
@@ -282,7 +283,14 @@ class ExpressionTarget final : public Target {
         if (corner.sharp_bend) continue;  // smooth, just beyond what sampling resolves
         const bool explained = std::any_of(touching_points_.begin(), touching_points_.end(),
                                            [&](const Vec2& t) { return (t - corner.point).norm() < 1e-6 * size; });
-        if (!explained) {
+        if (explained) continue;
+        // Going round counter-clockwise, the normal turns clockwise at a reflex corner (where
+        // two parts of a union min(h1, h2) meet): the set is not convex there.
+        if (cross(corner.normal_before, corner.normal_after) < 0.0) {
+          static_cast<RadialCurve&>(*boundary_[k]).set_convex(false);
+          warnings_.push_back("target is not convex: its boundary turns inward at a corner at " +
+                              format_point(corner.point, 3, 1e-9 * size));
+        } else {
           const bool singular = e_.first_order_jet(corner.point).gradient.norm() < 1e-6 * mean_gradient(c);
           const double degrees = std::atan2(std::abs(cross(corner.normal_before, corner.normal_after)),
                                             corner.normal_before.dot(corner.normal_after)) * 180.0 / M_PI;

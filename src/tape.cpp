@@ -128,13 +128,18 @@ std::uint32_t Tape::emit(const GiNaC::ex& e) {
   } else if (GiNaC::is_a<GiNaC::function>(e)) {
     const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
     const std::uint32_t a = emit(e.op(0));
-    if (name == "exp") out = push(Op::exp, a);
+    if (name == "atan2") out = push(Op::atan2, a, emit(e.op(1)));
+    else if (name == "maximum") out = push(Op::max, a, emit(e.op(1)));
+    else if (name == "unit_step") out = push(Op::step, a);
+    else if (name == "atan") out = push(Op::atan, a);  // GiNaC's form of atan2(y, c), c > 0 constant
+    else if (name == "exp") out = push(Op::exp, a);
     else if (name == "log") out = push(Op::log, a);
     else if (name == "sin") out = push(Op::sin, a);
     else if (name == "cos") out = push(Op::cos, a);
     else if (name == "tan") out = push(Op::tan, a);
     else if (name == "abs") out = push(Op::abs, a);
-    else throw Error("target expression: function " + quote_input(name) + " is not supported; use sqrt exp log sin cos tan abs");
+    else throw Error("target expression: function " + quote_input(name) +
+                     " is not supported; use sqrt exp log sin cos tan abs atan2 hypot min max");
   } else {
     throw Error(std::string("target expression: unsupported term of type ") + GiNaC::ex_to<GiNaC::basic>(e).class_name());
   }
@@ -210,7 +215,12 @@ void Tape::evaluate(double x, double y, double* out) const {
       case Op::sin: s[i.out] = std::sin(a); break;
       case Op::cos: s[i.out] = std::cos(a); break;
       case Op::tan: s[i.out] = std::tan(a); break;
+      case Op::atan: s[i.out] = std::atan(a); break;
+      case Op::atan2: s[i.out] = std::atan2(a, s[i.b]); break;
       case Op::abs: s[i.out] = std::fabs(a); break;
+      // NaN (h undefined: outside) propagates through both, as through the other operations.
+      case Op::max: s[i.out] = a > s[i.b] ? a : (a <= s[i.b] ? s[i.b] : a + s[i.b]); break;
+      case Op::step: s[i.out] = a > 0.0 ? 1.0 : (a < 0.0 ? 0.0 : 0.5 + a); break;
     }
   }
   for (std::size_t r = 0; r < roots_.size(); ++r) out[r] = s[roots_[r]];

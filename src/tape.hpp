@@ -24,7 +24,7 @@ class Tape {
   std::size_t slot_count() const { return slot_count_; }
 
  private:
-  enum class Op : std::uint8_t { add, sub, mul, div, inv, sqrt, pow, exp, log, sin, cos, tan, abs };
+  enum class Op : std::uint8_t { add, sub, mul, div, inv, sqrt, pow, exp, log, sin, cos, tan, atan, atan2, abs, max, step };
   struct Instruction {
     Op op;
     std::uint32_t out, a, b;

@@ -250,6 +250,8 @@ TEST_SUITE("cli") {
     const std::vector<std::string> state = {"--pursuer", "0,-2", "--evader", "3,2", "--vp", "1", "--ve", "0.5"};
     check_bad_input(with({"solve", "--target", "x^2 +* y"}, state), "unexpected '*' at column 6");
     check_bad_input(with({"solve", "--target", "x^2 + q"}, state), "unknown symbol 'q'");
+    check_bad_input(with({"solve", "--target", "min() + x^2 + y^2"}, state), "min() needs at least one argument");
+    check_bad_input(with({"solve", "--target", "x**2 + y^2 - 1"}, state), "use ^ for powers");
     check_bad_input(with({"solve", "--target", "x^2 + y^2 + 1"}, state), "target is empty");
     check_bad_input(with({"solve", "--target", "x - y"}, state), "target is unbounded");
     check_bad_input(circle("solve", {"--ve", "1"}), "slower evader");

@@ -1,7 +1,10 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "tptdg/error.hpp"
 #include "tptdg/expression.hpp"
@@ -27,7 +30,10 @@ TEST_SUITE("expression") {
   TEST_CASE("parse: every supported function matches central differences") {
     const char* texts[] = {"sqrt(x^2 + 2*y^2 + 1) - exp(x/3) + log(2 + y^2)",
                            "sin(x)*cos(y) + tan(x/4) + abs(x - 3) + pi*y^3",
-                           "(x - 1)^2 / (1 + y^2) + x^-2 + 2^x + x^(3/2)"};
+                           "(x - 1)^2 / (1 + y^2) + x^-2 + 2^x + x^(3/2)",
+                           // At (0.8, 0.4) no two arguments of a min or max are equal (no kink).
+                           "max(x^2, y, x*y - 1) + min(x, y^2) + max(x*y) + atan2(y - 2, x) + hypot(x, y + 1)",
+                           "atan2(y, 2) + atan2(x, -3) - atan2(-1, x - 2)*hypot(2, x*y)"};
     for (const char* text : texts) {
       CAPTURE(text);
       const Expression e = Expression::parse(text);
@@ -46,6 +52,63 @@ TEST_SUITE("expression") {
         for (int m = 0; m < 2; ++m) {
           CHECK(j.hessian(m, k) == doctest::Approx((jp.gradient[m] - jm.gradient[m]) / (2 * h)).epsilon(1e-7));
         }
+      }
+    }
+  }
+
+  TEST_CASE("parse: min and max of any number of arguments match std::min and std::max") {
+    // Seven and five linear functions, and their mixtures, at random points (kinks included:
+    // the value is exact there too).
+    const Expression big_max = Expression::parse("max(x, -x, y, -y, x + y - 1, 2*x - y, 0.5 - x*y)");
+    const Expression big_min = Expression::parse("min(x^2 + y, x, 3 - y, -x - y, 1.5)");
+    const Expression nested = Expression::parse("max(min(x, y), min(-x, 2*y), 0.25)");
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (int i = 0; i < 500; ++i) {
+      const Vec2 z(u(rng), u(rng));
+      const double x = z.x(), y = z.y();
+      CAPTURE(z);
+      const double want_max = std::max({x, -x, y, -y, x + y - 1, 2 * x - y, 0.5 - x * y});
+      const double want_min = std::min({x * x + y, x, 3 - y, -x - y, 1.5});
+      const double want_nested = std::max({std::min(x, y), std::min(-x, 2 * y), 0.25});
+      CHECK(big_max.value(z) == doctest::Approx(want_max).epsilon(1e-13));
+      CHECK(big_min.value(z) == doctest::Approx(want_min).epsilon(1e-13));
+      CHECK(nested.value(z) == doctest::Approx(want_nested).epsilon(1e-13));
+      // Away from a tie the gradient is that of the active argument.
+      const double second_max = [&] {
+        std::vector<double> v{x, -x, y, -y, x + y - 1, 2 * x - y, 0.5 - x * y};
+        std::sort(v.begin(), v.end());
+        return v[v.size() - 2];
+      }();
+      if (want_max - second_max > 1e-3) {
+        const auto j = big_max.jet(z);
+        const double h = 1e-6;
+        CHECK(j.gradient.x() == doctest::Approx((big_max.value({x + h, y}) - big_max.value({x - h, y})) / (2 * h)).epsilon(1e-7));
+        CHECK(j.gradient.y() == doctest::Approx((big_max.value({x, y + h}) - big_max.value({x, y - h})) / (2 * h)).epsilon(1e-7));
+      }
+    }
+    CHECK(Expression::parse("max(x)").value({2, 1}) == 2.0);
+    CHECK(Expression::parse("min(3, 1, 2)").value({0, 0}) == 1.0);
+  }
+
+  TEST_CASE("parse: atan2 and hypot match the standard library in every quadrant") {
+    const Expression a = Expression::parse("atan2(y, x)");
+    const Expression shifted = Expression::parse("atan2(y, 2) + atan2(y, -2) + atan2(3, x)");
+    const Expression h = Expression::parse("hypot(x, y - 1)");
+    for (const double x : {-2.5, -0.3, 0.4, 1.7}) {
+      for (const double y : {-1.9, -0.2, 0.6, 2.2}) {
+        const Vec2 z(x, y);
+        CAPTURE(z);
+        CHECK(a.value(z) == doctest::Approx(std::atan2(y, x)).epsilon(1e-15));
+        CHECK(shifted.value(z) == doctest::Approx(std::atan2(y, 2) + std::atan2(y, -2) + std::atan2(3, x)).epsilon(1e-14));
+        CHECK(h.value(z) == doctest::Approx(std::hypot(x, y - 1)).epsilon(1e-15));
+        // d atan2 = (x dy - y dx) / (x^2 + y^2), exactly; d hypot = (x, y - 1) / hypot.
+        const auto ja = a.jet(z);
+        CHECK(ja.gradient.x() == doctest::Approx(-y / (x * x + y * y)).epsilon(1e-14));
+        CHECK(ja.gradient.y() == doctest::Approx(x / (x * x + y * y)).epsilon(1e-14));
+        const auto jh = h.jet(z);
+        CHECK(jh.gradient.x() == doctest::Approx(x / std::hypot(x, y - 1)).epsilon(1e-14));
+        CHECK(jh.gradient.y() == doctest::Approx((y - 1) / std::hypot(x, y - 1)).epsilon(1e-14));
       }
     }
   }
@@ -77,6 +140,14 @@ TEST_SUITE("expression") {
         {"1e", "malformed exponent"},
         {"x/0", "division by zero"},
         {"log(0)", "cannot be evaluated"},
+        {"min()", "min() needs at least one argument at column 1"},
+        {"x + max( )", "max() needs at least one argument at column 5"},
+        {"atan2(x)", "function 'atan2' takes two arguments"},
+        {"hypot(x, y, 1)", "function 'hypot' takes two arguments"},
+        {"atan2(0, 0)", "atan2(0, 0) is undefined"},
+        {"abs()", "function 'abs' takes one argument"},
+        {"max(x, )", "unexpected ')'"},
+        {"x**2 + y**2 - 1", "'**' is not an operator at column 2; use ^ for powers"},
     };
     for (const auto& c : cases) {
       CAPTURE(c.text);

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -281,6 +282,68 @@ TEST_SUITE("target") {
       CHECK(t->warnings().size() == vertices.size());
       for (const std::string& w : t->warnings()) CHECK(w.find("a corner, where the normal turns by") != std::string::npos);
       CHECK_THROWS_WITH_AS(make_expression_target(text, strict_options()), doctest::Contains("not smooth"), Error);
+    }
+  }
+
+  TEST_CASE("make_expression_target: the square max(|x|, |y|) - 1 has its four corners") {
+    const auto square = make_expression_target("max(abs(x), abs(y)) - 1");
+    REQUIRE(square->boundary().size() == 1);
+    const auto& corners = square->boundary().front()->corners();
+    REQUIRE(corners.size() == 4);
+    for (const Corner& c : corners) {
+      CAPTURE(c.point);
+      CHECK(std::abs(std::abs(c.point.x()) - 1.0) < 1e-9);
+      CHECK(std::abs(std::abs(c.point.y()) - 1.0) < 1e-9);
+      // The cone runs from one side's normal to the next, a quarter turn counter-clockwise.
+      CHECK(std::abs(c.normal_before.dot(c.normal_after)) < 1e-9);
+      CHECK(cross(c.normal_before, c.normal_after) > 0.99);
+    }
+    // Corners, and nothing about convexity.
+    CHECK(square->warnings().size() == 4);
+    for (const std::string& w : square->warnings()) CHECK(w.find("a corner, where the normal turns by 90 degrees") != std::string::npos);
+    // The projection against the closed form of the square.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-4.0, 4.0);
+    for (int i = 0; i < 200; ++i) {
+      const Vec2 c(u(rng), u(rng));
+      CAPTURE(c);
+      const Vec2 want(std::clamp(c.x(), -1.0, 1.0), std::clamp(c.y(), -1.0, 1.0));
+      CHECK((square->project(c).point - want).norm() < 1e-12);
+    }
+  }
+
+  TEST_CASE("make_expression_target: max of convex functions is convex, min (a union) is not") {
+    // The lens where two discs overlap: convex, with two corners.
+    const auto lens = make_expression_target("max(x^2 + y^2 - 1, (x - 0.8)^2 + y^2 - 1)");
+    REQUIRE(lens->boundary().front()->corners().size() == 2);
+    for (const std::string& w : lens->warnings()) {
+      CAPTURE(w);
+      CHECK(w.find("not convex") == std::string::npos);
+      CHECK(w.find("a corner") != std::string::npos);
+    }
+    CHECK(lens->boundary().front()->convex());
+    // Their union: the boundary turns inward where the circles cross, at (0.4, +-0.917).
+    const auto both = make_expression_target("min(x^2 + y^2 - 1, (x - 0.8)^2 + y^2 - 1)");
+    CHECK_FALSE(both->is_convex());
+    CHECK_FALSE(both->boundary().front()->convex());
+    int inward = 0;
+    for (const std::string& w : both->warnings()) {
+      CAPTURE(w);
+      CHECK(w.find("target is not convex") != std::string::npos);
+      inward += w.find("turns inward at a corner at (0.4, ") != std::string::npos;
+    }
+    CHECK(inward == 2);
+    CHECK_THROWS_WITH_AS(make_expression_target("min(x^2 + y^2 - 1, (x - 0.8)^2 + y^2 - 1)", strict_options()),
+                         doctest::Contains("not convex"), Error);
+    // The union's projection is still the global nearest point: against brute force.
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (int i = 0; i < 100; ++i) {
+      const Vec2 c(u(rng), u(rng));
+      if (both->h(c) <= 0.0) continue;
+      CAPTURE(c);
+      const double want = std::min(std::abs(c.norm() - 1.0), std::abs((c - Vec2(0.8, 0)).norm() - 1.0));
+      CHECK(both->project(c).distance == doctest::Approx(want).epsilon(1e-10));
     }
   }
 

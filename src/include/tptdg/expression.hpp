@@ -14,7 +14,8 @@ namespace tptdg {
 class Tape;
 
 /// h(x, y) from text: numbers, x, y, pi, + - * / ^, parentheses and the functions
-/// sqrt exp log sin cos tan abs. Immutable and safe to share between threads.
+/// sqrt exp log sin cos tan abs, atan2(y, x), hypot(a, b), min(a, ...) and max(a, ...).
+/// Immutable and safe to share between threads.
 class Expression {
  public:
   /// Parses and differentiates `text`. Throws tptdg::Error naming the column of a syntax error or
