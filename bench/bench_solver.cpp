@@ -1,9 +1,11 @@
-// Solver speed targets (issue 2): B for the quartic >= 1e6 evaluations/s per core; projection onto
+// Solver speed targets (issue 2): B for the quartic >= 1e6 evaluations/s per core (issue 10: on a
+// 12-vertex polygon >= 5e6/s); projection onto
 // an ellipse < 1 us; barrier curve of 1000 points < 2 ms for the quartic; attack point with Ipopt
 // < 3 ms median and with the Newton fast path < 30 us. Whole simulated games (issue 15): no
 // regression beyond 5%.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 
 #include "tptdg/attack_point.hpp"
@@ -41,6 +43,20 @@ void barrier_quartic(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(barrier_quartic);
+
+// B on a regular 12-gon of radius 1.2 (issue 10: >= 5 M/s per core), the same evaders.
+void barrier_polygon_12(benchmark::State& state) {
+  std::vector<Vec2> vertices;
+  for (int k = 0; k < 12; ++k) vertices.emplace_back(1.2 * std::cos(k * M_PI / 6.0), 1.2 * std::sin(k * M_PI / 6.0));
+  const auto t = make_polygon_target(vertices);
+  const auto es = evaders(1024);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(barrier(*t, {{1, -0.5}, es[i++ & 1023]}, 0.7));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(barrier_polygon_12);
 
 void projection_ellipse(benchmark::State& state) {
   const auto t = make_ellipse_target({0.5, -1}, {3, 1}, 35);

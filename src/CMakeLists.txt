@@ -10,6 +10,7 @@ add_library(tptdg_solver SHARED
   target.cpp
   ellipse_target.cpp
   expression_target.cpp
+  polygon_target.cpp
   attack_point.cpp
   attack_point_ipopt.cpp
   game.cpp

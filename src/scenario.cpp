@@ -9,9 +9,9 @@ namespace {
 
 TargetSpec read_target(YamlMap m) {
   TargetSpec t;
-  const int given = m.has("expression") + m.has("circle") + m.has("ellipse");
+  const int given = m.has("expression") + m.has("circle") + m.has("ellipse") + m.has("polygon");
   if (given != 1) {
-    throw Error(m.where() + ": target: give exactly one of 'expression', 'circle' or 'ellipse'" +
+    throw Error(m.where() + ": target: give exactly one of 'expression', 'circle', 'ellipse' or 'polygon'" +
                 (given == 0 ? "" : " (found " + std::to_string(given) + ")"));
   }
   if (auto e = m.optional_string("expression")) {
@@ -30,6 +30,11 @@ TargetSpec read_target(YamlMap m) {
     t.semi_axes = e->point("semi_axes");
     t.rotation_deg = e->optional_number("rotation_deg").value_or(0.0);
     e->finish();
+  }
+  if (auto p = m.optional_map("polygon")) {
+    t.kind = TargetSpec::Kind::polygon;
+    t.vertices = p->points("vertices");
+    p->finish();
   }
   t.interior_point = m.optional_point("interior_point");
   t.strict = m.optional_boolean("strict").value_or(false);
@@ -52,6 +57,7 @@ std::shared_ptr<const Target> TargetSpec::build() const {
   switch (kind) {
     case Kind::circle: return make_circle_target(center, radius);
     case Kind::ellipse: return make_ellipse_target(center, semi_axes, rotation_deg);
+    case Kind::polygon: return make_polygon_target(vertices);
     case Kind::expression: break;
   }
   return make_expression_target(expression, {interior_point, strict});

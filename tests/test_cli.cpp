@@ -456,6 +456,33 @@ TEST_SUITE("cli") {
     CHECK(paper.out.find("wrote: fig1") != std::string::npos);
   }
 
+  TEST_CASE("polygon target: solve, barrier, simulate and render run on examples/polygon.yaml") {
+    const std::string scenario = k_examples + "polygon.yaml";
+    const CliResult solve = run_cli({"solve", scenario, "--format", "json"});
+    REQUIRE(solve.status == 0);
+    CHECK(solve.err.empty());  // a convex polygon: no warning
+    const auto j = nlohmann::json::parse(solve.out);
+    CHECK(j["inputs"]["target"]["polygon"]["vertices"].size() == 5);
+    CHECK(std::isfinite(j["barrier"].get<double>()));
+    const CliResult barrier = run_cli({"barrier", scenario, "--points", "200", "--format", "json"});
+    REQUIRE(barrier.status == 0);
+    CHECK(nlohmann::json::parse(barrier.out)["points"].size() == 200);
+    const CliResult simulate = run_cli({"simulate", scenario, "--dt", "0.01", "--format", "json"});
+    REQUIRE(simulate.status == 0);
+    // Optimal play ends as the solution says.
+    CHECK(nlohmann::json::parse(simulate.out)["outcome"] == (j["winner"] == "pursuer" ? "capture" : "attack"));
+    const std::filesystem::path dir = scratch_dir("cli", "polygon");
+    const std::string png = (dir / "polygon.png").string();
+    const CliResult render = run_cli({"render", scenario, "-o", png});
+    CHECK(render.status == 0);
+    CHECK(std::filesystem::file_size(png) > 1000);
+    // A bad vertex list is one line, exit 2.
+    const std::string bad = (dir / "bad.yaml").string();
+    std::ofstream(bad) << "target: {polygon: {vertices: [[0, 0], [1, 1], [1, 0], [0, 1]]}}\n"
+                          "pursuer: {position: [3, 3], speed: 1}\nevader: {position: [4, 0], speed: 0.5}\n";
+    check_bad_input({"solve", bad}, "the polygon intersects itself");
+  }
+
   TEST_CASE("render, paper, build: bad input, one line, exit 2, no partial file") {
     const std::filesystem::path dir = std::filesystem::path(TPTDG_BINARY_DIR) / "tests" / "cli_render_bad";
     std::filesystem::remove_all(dir);

@@ -40,7 +40,7 @@ std::string error_of(const std::string& text) {
 
 TEST_SUITE("scenario") {
   TEST_CASE("load_scenario: the shipped examples load and are complete") {
-    for (const char* name : {"paper-capture", "paper-attack", "circle", "ellipse"}) {
+    for (const char* name : {"paper-capture", "paper-attack", "circle", "ellipse", "polygon"}) {
       CAPTURE(name);
       const Scenario s = load_scenario(std::string(TPTDG_SOURCE_DIR) + "/examples/" + name + ".yaml");
       CHECK_NOTHROW(s.require_complete());
@@ -86,6 +86,19 @@ figure: {anything: 1}
     CHECK(error_of("target: {expression: x, circle: {center: [0,0], radius: 1}}\n").find("exactly one of") != std::string::npos);
     CHECK(error_of("pursuer: [\n").find("YAML syntax error") != std::string::npos);
     CHECK(error_of(std::string(k_complete) + "attack_solver: cplex\n").find("use ipopt or newton") != std::string::npos);
+  }
+
+  TEST_CASE("load_scenario: a polygon target reads its vertices; bad ones name the line") {
+    const Scenario s = load_scenario(write_temp("polygon", "target:\n  polygon: {vertices: [[0, 0], [2, 0], [1, 1.5]]}\n"
+                                                             "pursuer: {position: [0, -2], speed: 1}\n"
+                                                             "evader: {position: [3, 2], speed: 0.5}\n"));
+    REQUIRE(s.target->kind == TargetSpec::Kind::polygon);
+    CHECK(s.target->vertices == std::vector<Vec2>{{0, 0}, {2, 0}, {1, 1.5}});
+    CHECK(s.target->build()->h({1, 0.5}) < 0.0);
+    CHECK(error_of("target: {polygon: {vertices: [[0, 0], [2], [1, 1]]}}\n").find(":1:39: target.polygon.vertices: expected a point [x, y]") != std::string::npos);
+    CHECK(error_of("target: {polygon: {vertices: 3}}\n").find("expected a list of points") != std::string::npos);
+    CHECK(error_of("target: {polygon: {vertices: [[0, 0], [1, 0], [1, .nan]]}}\n").find("finite numbers") != std::string::npos);
+    CHECK(error_of("target: {polygon: {points: []}}\n").find("missing key 'vertices'") != std::string::npos);
   }
 
   TEST_CASE("load_scenario: a missing file is an error naming it") {

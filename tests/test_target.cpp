@@ -10,6 +10,7 @@
 #include "brute_force_curve.hpp"
 #include "tptdg/attack_point.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/game.hpp"
 #include "tptdg/target.hpp"
 
 using namespace tptdg;
@@ -344,6 +345,128 @@ TEST_SUITE("target") {
       CAPTURE(c);
       const double want = std::min(std::abs(c.norm() - 1.0), std::abs((c - Vec2(0.8, 0)).norm() - 1.0));
       CHECK(both->project(c).distance == doctest::Approx(want).epsilon(1e-10));
+    }
+  }
+
+  TEST_CASE("make_polygon_target: projection exact against every edge, either orientation") {
+    for (const auto& ccw : polygons()) {
+      const auto cw_list = std::vector<Vec2>(ccw.rbegin(), ccw.rend());
+      const auto t = make_polygon_target(ccw);
+      const auto cw = make_polygon_target(cw_list);
+      CHECK(t->warnings().empty());
+      REQUIRE(t->boundary().size() == 1);
+      // A corner at each vertex, its cone from the previous edge's normal to the next one's.
+      const auto& corners = t->boundary().front()->corners();
+      REQUIRE(corners.size() == ccw.size());
+      for (std::size_t i = 0; i < ccw.size(); ++i) {
+        const auto it = std::find_if(corners.begin(), corners.end(), [&](const Corner& c) { return c.point == ccw[i]; });
+        REQUIRE(it != corners.end());
+        const Vec2 before = ccw[i] - ccw[(i + ccw.size() - 1) % ccw.size()], after = ccw[(i + 1) % ccw.size()] - ccw[i];
+        CHECK((it->normal_before - Vec2(before.y(), -before.x()).normalized()).norm() < 1e-15);
+        CHECK((it->normal_after - Vec2(after.y(), -after.x()).normalized()).norm() < 1e-15);
+      }
+      for (const auto& s : t->boundary().front()->samples()) CHECK(std::abs(t->h(s.point)) < 1e-14);
+      std::mt19937 rng(17);
+      std::uniform_real_distribution<double> u(-5.0, 5.0);
+      for (int i = 0; i < 300; ++i) {
+        const Vec2 c(u(rng), u(rng));
+        CAPTURE(c);
+        // Brute force: the nearest of every edge's nearest point, each by its own clamped foot.
+        double want = std::numeric_limits<double>::infinity();
+        bool inside = true;
+        for (std::size_t k = 0; k < ccw.size(); ++k) {
+          const Vec2 a = ccw[k], b = ccw[(k + 1) % ccw.size()];
+          inside = inside && cross(b - a, c - a) >= 0.0;
+          const double f = std::clamp((c - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+          want = std::min(want, (a + f * (b - a) - c).norm());
+        }
+        const Projection p = t->project(c);
+        CHECK(p.inside == inside);
+        CHECK(p.distance == doctest::Approx(inside ? 0.0 : want).epsilon(1e-14).scale(1.0));
+        CHECK((p.point - cw->project(c).point).norm() < 1e-14);
+        if (!inside) CHECK(std::abs((p.point - c).norm() - p.distance) < 1e-14);
+      }
+    }
+  }
+
+  TEST_CASE("make_polygon_target: the same set as max() of its half-planes, and B against brute force") {
+    for (const auto& vertices : polygons()) {
+      const auto poly = make_polygon_target(vertices);
+      std::string text = "max(";
+      for (std::size_t i = 0; i < vertices.size(); ++i) {
+        const Vec2 e = vertices[(i + 1) % vertices.size()] - vertices[i];
+        const Vec2 n = Vec2(e.y(), -e.x()).normalized();
+        text += (i ? ", " : "") + brute_force::number(n.x()) + "*x + " + brute_force::number(n.y()) + "*y - " +
+                brute_force::number(n.dot(vertices[i]));
+      }
+      text += ")";
+      CAPTURE(text);
+      const auto expr = make_expression_target(text);
+      REQUIRE(expr->boundary().size() == 1);
+      CHECK(expr->boundary().front()->corners().size() == vertices.size());
+      std::mt19937 rng(23);
+      std::uniform_real_distribution<double> u(-4.0, 4.0);
+      for (int i = 0; i < 100; ++i) {
+        const Vec2 z(u(rng), u(rng));
+        CHECK(poly->h(z) == doctest::Approx(expr->h(z)).epsilon(1e-12).scale(1.0));
+        const GameState state{{u(rng), u(rng)}, {u(rng), u(rng)}};
+        const double gamma = 0.5 + 0.45 * (u(rng) + 4.0) / 8.0;
+        CAPTURE(state.pursuer);
+        CAPTURE(state.evader);
+        CAPTURE(gamma);
+        const double b = barrier(*poly, state, gamma);
+        CHECK(b == doctest::Approx(barrier(*expr, state, gamma)).epsilon(1e-10).scale(1.0));
+        // Brute force: B = dist(C, polygon) - R from the Apollonius circle's closed form and the
+        // polygon's boundary sampled at 5000 steps per edge (or 0 inside). A sample is at most
+        // half a step w from the nearest point, so the sampled distance d exceeds the true one
+        // by at most (w / 2)^2 / (2 d).
+        const double k = 1.0 - gamma * gamma;
+        const Vec2 centre = (state.evader - gamma * gamma * state.pursuer) / k;
+        const double radius = gamma * (state.evader - state.pursuer).norm() / k;
+        double d = std::numeric_limits<double>::infinity(), step = 0.0;
+        bool inside = true;
+        for (std::size_t e = 0; e < vertices.size(); ++e) {
+          const Vec2 a = vertices[e], c = vertices[(e + 1) % vertices.size()];
+          inside = inside && cross(c - a, centre - a) >= 0.0;
+          step = std::max(step, (c - a).norm() / 5000.0);
+          for (int j = 0; j <= 5000; ++j) d = std::min(d, (a + (j / 5000.0) * (c - a) - centre).norm());
+        }
+        const double want = (inside ? 0.0 : d) - radius;
+        CHECK(b <= want + 1e-12);
+        CHECK(want - b <= (inside ? 1e-12 : 1e-12 + step * step / (8.0 * d)));
+      }
+    }
+  }
+
+  TEST_CASE("make_polygon_target: degenerate, non-convex and self-intersecting lists are errors") {
+    struct Case {
+      std::vector<Vec2> vertices;
+      const char* message;
+    };
+    const Case cases[] = {
+        {{{0, 0}, {1, 0}}, "at least three vertices, got 2"},
+        {{}, "at least three vertices, got 0"},
+        {{{0, 0}, {1, 0}, {1, 1}, {1, 0}}, "vertices 1 and 3 are the same point (1, 0)"},
+        {{{0, 0}, {1, 0}, {2, 0}, {1, 1}}, "not convex at vertex 1 (1, 0) (it lies on the line of its neighbours)"},
+        {{{0, 0}, {2, 0}, {1, 0.5}, {2, 2}, {0, 2}}, "not convex at vertex 2"},
+        {{{0, 0}, {1, 1}, {1, 0}, {0, 1}}, "intersects itself (edges 0 and 2 cross)"},
+        {{brute_force::rotated({1, 0}, 0), brute_force::rotated({1, 0}, 144), brute_force::rotated({1, 0}, 288),
+          brute_force::rotated({1, 0}, 72), brute_force::rotated({1, 0}, 216)},
+         "intersects itself"},
+        {{{0, 0}, {1, 0}, {0, std::numeric_limits<double>::quiet_NaN()}}, "finite coordinates"},
+        {{{0, 0}, {1, 0}, {0, 2e9}}, "over the limit coordinate"},
+    };
+    for (const auto& c : cases) {
+      CAPTURE(c.message);
+      try {
+        (void)make_polygon_target(c.vertices);
+        FAIL("no error");
+      } catch (const Error& e) {
+        const std::string what = e.what();
+        CHECK(what.find(c.message) != std::string::npos);
+        CHECK(what.find("target.polygon.vertices") != std::string::npos);
+        CHECK(what.find('\n') == std::string::npos);
+      }
     }
   }
 

@@ -222,6 +222,23 @@ Vec2 YamlMap::point(const std::string& key) {
   return {v[0], v[1]};
 }
 
+std::vector<Vec2> YamlMap::points(const std::string& key) {
+  const YAML::Node n = required(key);
+  if (!n.IsSequence()) fail(key, std::string("expected a list of points [[x, y], ...], found ") + type_name(n));
+  std::vector<Vec2> out;
+  for (const auto& item : n) {
+    double x = 0.0, y = 0.0;
+    const bool pair = item.IsSequence() && item.size() == 2 && item[0].IsScalar() && item[1].IsScalar() &&
+                      YAML::convert<double>::decode(item[0], x) && YAML::convert<double>::decode(item[1], y);
+    if (!pair || !std::isfinite(x) || !std::isfinite(y)) {
+      throw Error(where(item) + ": " + key_path(key) + ": expected a point [x, y] of finite numbers, found " +
+                  (item.IsScalar() ? quote_input(item.Scalar()) : type_name(item)));
+    }
+    out.emplace_back(x, y);
+  }
+  return out;
+}
+
 std::optional<Vec2> YamlMap::optional_point(const std::string& key) {
   read_.push_back(key);  // an optional key is still an expected one
   if (!has(key)) return std::nullopt;

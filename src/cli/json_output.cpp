@@ -19,6 +19,12 @@ Json target_inputs(const TargetSpec& t) {
       j["ellipse"] = {{"center", json_point(t.center)}, {"semi_axes", json_point(t.semi_axes)},
                       {"rotation_deg", t.rotation_deg}};
       break;
+    case TargetSpec::Kind::polygon: {
+      Json vertices = Json::array();
+      for (const Vec2& v : t.vertices) vertices.push_back(json_point(v));
+      j["polygon"] = {{"vertices", vertices}};
+      break;
+    }
   }
   if (t.interior_point) j["interior_point"] = json_point(*t.interior_point);
   if (t.strict) j["strict"] = true;

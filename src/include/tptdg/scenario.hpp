@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tptdg/simulate.hpp"
 
@@ -15,13 +16,14 @@ namespace tptdg {
 
 /// How the target is given: an expression h(x, y), or a built-in shape.
 struct TargetSpec {
-  enum class Kind { expression, circle, ellipse };
+  enum class Kind { expression, circle, ellipse, polygon };
   Kind kind = Kind::expression;
   std::string expression;        ///< Kind::expression
   Vec2 center = Vec2::Zero();    ///< circle and ellipse
   double radius = 1.0;           ///< circle
   Vec2 semi_axes = Vec2(1, 1);   ///< ellipse, along its own axes
   double rotation_deg = 0.0;     ///< ellipse, counter-clockwise
+  std::vector<Vec2> vertices;    ///< polygon, in order round it
   std::optional<Vec2> interior_point;
   bool strict = false;           ///< warnings about the target are errors
 

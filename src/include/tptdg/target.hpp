@@ -81,5 +81,10 @@ std::shared_ptr<const Target> make_circle_target(const Vec2& center, double radi
 /// `rotation_deg` degrees about `center`.
 std::shared_ptr<const Target> make_ellipse_target(const Vec2& center, const Vec2& semi_axes,
                                                   double rotation_deg);
+/// The convex polygon with these vertices, in either orientation. Fewer than three, a repeated
+/// vertex, a vertex on its neighbours' line, a reflex vertex or crossing edges throw tptdg::Error.
+/// h is the largest signed distance to the edge lines; the projection is exact (nearest edge
+/// point), and each vertex is a corner with the cone of its edges' normals.
+std::shared_ptr<const Target> make_polygon_target(const std::vector<Vec2>& vertices);
 
 }  // namespace tptdg

@@ -44,6 +44,8 @@ class YamlMap {
   std::optional<bool> optional_boolean(const std::string& key);
   /// A required list of finite numbers.
   std::vector<double> numbers(const std::string& key);
+  /// A required list of `[x, y]` pairs of finite numbers.
+  std::vector<Vec2> points(const std::string& key);
   /// A nested mapping, read with the same rules.
   YamlMap map(const std::string& key);
   std::optional<YamlMap> optional_map(const std::string& key);
