@@ -250,6 +250,8 @@ TEST_SUITE("cli") {
     const std::vector<std::string> state = {"--pursuer", "0,-2", "--evader", "3,2", "--vp", "1", "--ve", "0.5"};
     check_bad_input(with({"solve", "--target", "x^2 +* y"}, state), "unexpected '*' at column 6");
     check_bad_input(with({"solve", "--target", "x^2 + q"}, state), "unknown symbol 'q'");
+    check_bad_input(with({"solve", "--target", "min() + x^2 + y^2"}, state), "min() needs at least one argument");
+    check_bad_input(with({"solve", "--target", "x**2 + y^2 - 1"}, state), "use ^ for powers");
     check_bad_input(with({"solve", "--target", "x^2 + y^2 + 1"}, state), "target is empty");
     check_bad_input(with({"solve", "--target", "x - y"}, state), "target is unbounded");
     check_bad_input(circle("solve", {"--ve", "1"}), "slower evader");
@@ -452,6 +454,33 @@ TEST_SUITE("cli") {
     CHECK(paper.status == 0);
     CHECK(std::filesystem::exists(dir / "paper" / "fig2b.svg"));
     CHECK(paper.out.find("wrote: fig1") != std::string::npos);
+  }
+
+  TEST_CASE("polygon target: solve, barrier, simulate and render run on examples/polygon.yaml") {
+    const std::string scenario = k_examples + "polygon.yaml";
+    const CliResult solve = run_cli({"solve", scenario, "--format", "json"});
+    REQUIRE(solve.status == 0);
+    CHECK(solve.err.empty());  // a convex polygon: no warning
+    const auto j = nlohmann::json::parse(solve.out);
+    CHECK(j["inputs"]["target"]["polygon"]["vertices"].size() == 5);
+    CHECK(std::isfinite(j["barrier"].get<double>()));
+    const CliResult barrier = run_cli({"barrier", scenario, "--points", "200", "--format", "json"});
+    REQUIRE(barrier.status == 0);
+    CHECK(nlohmann::json::parse(barrier.out)["points"].size() == 200);
+    const CliResult simulate = run_cli({"simulate", scenario, "--dt", "0.01", "--format", "json"});
+    REQUIRE(simulate.status == 0);
+    // Optimal play ends as the solution says.
+    CHECK(nlohmann::json::parse(simulate.out)["outcome"] == (j["winner"] == "pursuer" ? "capture" : "attack"));
+    const std::filesystem::path dir = scratch_dir("cli", "polygon");
+    const std::string png = (dir / "polygon.png").string();
+    const CliResult render = run_cli({"render", scenario, "-o", png});
+    CHECK(render.status == 0);
+    CHECK(std::filesystem::file_size(png) > 1000);
+    // A bad vertex list is one line, exit 2.
+    const std::string bad = (dir / "bad.yaml").string();
+    std::ofstream(bad) << "target: {polygon: {vertices: [[0, 0], [1, 1], [1, 0], [0, 1]]}}\n"
+                          "pursuer: {position: [3, 3], speed: 1}\nevader: {position: [4, 0], speed: 0.5}\n";
+    check_bad_input({"solve", bad}, "the polygon intersects itself");
   }
 
   TEST_CASE("render, paper, build: bad input, one line, exit 2, no partial file") {
