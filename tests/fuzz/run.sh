@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs libFuzzer targets for a bounded time, in parallel, and fails if any finds a crash, a leak,
-# a sanitizer report, a time-out (10 s for one input) or more than 2 GB of memory.
+# a sanitizer report, a time-out (60 s for one input: the sanitizers make code ~10x slower, and a
+# target that errors after 1 s in the Release build takes 10 s here) or more than 2 GB of memory.
 #   tests/fuzz/run.sh BUILD_DIR SECONDS [NAME...]     (default: all targets)
 # New inputs go to BUILD_DIR/fuzz/corpus/NAME (the seeds in tests/fuzz/corpus/NAME and the inputs
 # that once crashed, tests/fuzz/regressions/NAME, are only read);
@@ -39,7 +40,7 @@ pids=()
 for name in "${names[@]}"; do
   work="$build/fuzz/corpus/$name"
   mkdir -p "$work"
-  flags=(-max_total_time="$seconds" -max_len="$(max_len "$name")" -timeout=10 -rss_limit_mb=2048
+  flags=(-max_total_time="$seconds" -max_len="$(max_len "$name")" -timeout=60 -rss_limit_mb=2048
          -print_final_stats=1 -artifact_prefix="$build/fuzz/artifacts/$name-")
   flags+=(-dict="$here/$(dictionary "$name").dict")
   inputs=("$work" "$here/corpus/$name")
