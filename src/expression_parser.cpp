@@ -54,8 +54,7 @@ REGISTER_FUNCTION(maximum, eval_func(maximum_eval).derivative_func(maximum_deriv
                                .conjugate_func(maximum_conjugate).real_part_func(maximum_real_part)
                                .imag_part_func(maximum_imag_part))
 
-constexpr const char* k_allowed = "use numbers, x, y, pi, + - * / ^, parentheses and "
-                                  "sqrt exp log sin cos tan abs atan2 hypot min max";
+const std::string k_allowed = std::string("use numbers, x, y, pi, + - * / ^, parentheses and ") + k_function_names;
 
 // Decimal order of magnitude log10 |q| of a non-zero rational: exact where q fits a double, else
 // from the bit lengths of numerator and denominator (within a third), without computing q.

@@ -13,6 +13,9 @@ struct Coordinates {
   GiNaC::realsymbol y{"y"};
 };
 
+/// The functions an expression may call, as the parser's and the tape's errors list them.
+inline constexpr const char* k_function_names = "sqrt exp log sin cos tan abs atan2 hypot min max";
+
 /// Parses `text` (numbers, x, y, pi, + - * / ^, parentheses, sqrt exp log sin cos tan abs, and
 /// atan2 hypot with two arguments, min max with one or more).
 /// Decimal literals become exact rationals. Throws tptdg::Error naming the column.

@@ -138,8 +138,8 @@ std::uint32_t Tape::emit(const GiNaC::ex& e) {
     else if (name == "cos") out = push(Op::cos, a);
     else if (name == "tan") out = push(Op::tan, a);
     else if (name == "abs") out = push(Op::abs, a);
-    else throw Error("target expression: function " + quote_input(name) +
-                     " is not supported; use sqrt exp log sin cos tan abs atan2 hypot min max");
+    else throw Error("target expression: function " + quote_input(name) + " is not supported; use " +
+                     detail::k_function_names);
   } else {
     throw Error(std::string("target expression: unsupported term of type ") + GiNaC::ex_to<GiNaC::basic>(e).class_name());
   }
