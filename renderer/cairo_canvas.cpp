@@ -1,6 +1,7 @@
 #include "tptdg/render/cairo_canvas.hpp"
 
 #include <cairo-pdf.h>
+#include <cairo-ps.h>
 #include <cairo-svg.h>
 #include <cairo.h>
 
@@ -21,11 +22,12 @@
 #include "tptdg/error.hpp"
 #include "tptdg/render/atomic_output.hpp"
 #include "tptdg/render/pgf_canvas.hpp"
+#include "tptdg/render/svg_text_canvas.hpp"
 
 namespace tptdg::render {
 namespace {
 
-// The creation date written into every PDF, so the bytes do not depend on the clock.
+// The creation date written into every PDF and EPS, so the bytes do not depend on the clock.
 constexpr const char* k_pdf_date = "2000-01-01T00:00:00Z";
 
 struct SurfaceDeleter {
@@ -49,6 +51,7 @@ void check_status(cairo_status_t status, const char* what) {
 }
 
 std::string add_pdf_date_prefix(std::string pdf);
+std::string fix_eps_date(std::string eps);
 
 void set_color(cairo_t* cr, const Color& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 
@@ -127,17 +130,14 @@ class CairoPen final : public detail::Pen {
 
   // Pango sets the text exactly as the layout measured it, so the anchor does not matter here.
   void text(const TextBlock& b, Anchor) override {
-
-    detail::TextSpec spec{b.markup, &style_.page.fonts, b.size_pt, b.wrap_width_pt,
-                          b.centered ? PANGO_ALIGN_CENTER : PANGO_ALIGN_LEFT};
-    const detail::LayoutPtr layout = detail::make_layout(spec);
+    const detail::LayoutPtr layout = detail::block_layout(b, style_);
     const detail::TextExtent e = detail::extent_of(layout.get());
     cairo_save(cr_);
     if (b.rotated) {
       cairo_translate(cr_, b.box.min.x(), b.box.max.y());
       cairo_rotate(cr_, -M_PI / 2.0);
     }
-    const Vec2 origin = b.rotated ? Vec2(-e.x, -e.y) : Vec2(b.box.min.x() - e.x, b.box.min.y() - e.y);
+    const Vec2 origin = detail::block_origin(b, e);
     if (b.halo_pt > 0.0) {
       cairo_move_to(cr_, origin.x(), origin.y());
       pango_cairo_layout_path(cr_, layout.get());
@@ -213,6 +213,10 @@ std::string draw_vector(OutputFormat format, const Figure& figure, const Style& 
                                                       size.height_pt));
     cairo_svg_surface_restrict_to_version(surface.get(), CAIRO_SVG_VERSION_1_1);
     cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
+  } else if (format == OutputFormat::eps) {
+    surface.reset(cairo_ps_surface_create_for_stream(append_to_string, &bytes, size.width_pt,
+                                                     size.height_pt));
+    cairo_ps_surface_set_eps(surface.get(), true);
   } else {
     surface.reset(cairo_pdf_surface_create_for_stream(append_to_string, &bytes, size.width_pt,
                                                       size.height_pt));
@@ -224,11 +228,16 @@ std::string draw_vector(OutputFormat format, const Figure& figure, const Style& 
   cairo_surface_finish(surface.get());
   check_status(cairo_surface_status(surface.get()), "vector output");
   surface.reset();
-  return format == OutputFormat::svg ? renumber_svg_ids(bytes) : add_pdf_date_prefix(bytes);
+  if (format == OutputFormat::svg) return renumber_svg_ids(bytes);
+  return format == OutputFormat::eps ? fix_eps_date(bytes) : add_pdf_date_prefix(bytes);
 }
 
 std::string encode(const Figure& figure, const Style& style, OutputFormat format,
                    const RenderOptions& options) {
+  if (options.svg_text) {
+    if (format != OutputFormat::svg) throw Error("svg_text (--svg-text) applies to .svg output only");
+    return render_svg_text(figure, style, options);
+  }
   if (format == OutputFormat::pgf || format == OutputFormat::tikz) return render_pgf(figure, style, format, options);
   const auto [layout, size] = resolve_render(figure, style, options);
   if (format == OutputFormat::png) {
@@ -282,6 +291,18 @@ std::string add_pdf_date_prefix(std::string pdf) {
   return out;
 }
 
+// Cairo writes the clock's time as the EPS %%CreationDate (a DSC comment, free text); a fixed
+// one keeps the bytes the same run to run. PostScript has no byte offsets to move.
+std::string fix_eps_date(std::string eps) {
+  static constexpr std::string_view k_key = "%%CreationDate: ";
+  const std::size_t key = eps.find(k_key);
+  if (key == std::string::npos) return eps;
+  const std::size_t end = eps.find('\n', key);
+  if (end == std::string::npos) return eps;
+  eps.replace(key + k_key.size(), end - key - k_key.size(), k_pdf_date);
+  return eps;
+}
+
 bool id_char(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ||
          c == ':';
@@ -295,10 +316,11 @@ OutputFormat format_from_path(const std::string& path) {
   if (ext == ".png") return OutputFormat::png;
   if (ext == ".svg") return OutputFormat::svg;
   if (ext == ".pdf") return OutputFormat::pdf;
+  if (ext == ".eps") return OutputFormat::eps;
   if (ext == ".pgf") return OutputFormat::pgf;
   if (ext == ".tikz") return OutputFormat::tikz;
   throw Error("cannot write '" + path + "': unsupported extension '" +
-              std::filesystem::path(path).extension().string() + "'; use .png, .svg, .pdf, .pgf or .tikz");
+              std::filesystem::path(path).extension().string() + "'; use .png, .svg, .pdf, .eps, .pgf or .tikz");
 }
 
 std::pair<FigureLayout, RenderSize> resolve_render(const Figure& figure, const Style& style,
@@ -347,6 +369,9 @@ std::string render_bytes(const Figure& figure, const Style& style, OutputFormat 
 void render_file(const Figure& figure, const Style& style, const std::string& path,
                  const RenderOptions& options) {
   const OutputFormat format = format_from_path(path);
+  if (options.svg_text && format != OutputFormat::svg) {
+    throw Error("cannot write '" + path + "' with --svg-text: it applies to .svg output only");
+  }
   { AtomicOutput check(path); }  // the directory is checked before any drawing
   write_file_atomically(path, encode(figure, style, format, options));
 }

@@ -651,7 +651,7 @@ class Layouter {
     const double inner_w = width_ - 2.0 * page.margin_pt;
     cell_w_ = (inner_w - (cols_ - 1) * page.panel_gap_pt) / cols_;
     if (cell_w_ < k_min_plot_pt) too_small(0, "its panels would be narrower than 12 pt");
-    if (!figure_.caption.empty()) {
+    if (!figure_.caption.empty() && page.caption != CaptionPosition::none) {
       caption_ = texts_.block(figure_.caption, page.caption_font_size_pt, "caption", inner_w);
       if (texts_.last_lines() == 1) {
         caption_ = texts_.block(figure_.caption, page.caption_font_size_pt, "caption", 0.0);

@@ -12,20 +12,9 @@
 namespace tptdg::render {
 namespace {
 
-// Fixed precision, trailing zeros dropped, never "-0": the same number is always the same text.
-std::string number(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s = buf;
-  if (s.find('.') != std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-  }
-  if (s == "-0") s = "0";
-  return s;
-}
+using detail::fixed_number;
 
-std::string pt(double v) { return number(v, 3); }
+std::string pt(double v) { return fixed_number(v, 3); }
 
 double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 d = b - a;
@@ -92,11 +81,11 @@ class PgfPen final : public detail::Pen {
         const auto add = [&](const std::string& o) { opts += (opts.empty() ? "" : ",") + o; };
         if (fills) {
           add("fill=" + color(*look.fill));
-          if (look.fill->a < 1.0) add("fill opacity=" + number(look.fill->a, 4));
+          if (look.fill->a < 1.0) add("fill opacity=" + fixed_number(look.fill->a, 4));
         }
         if (strokes) {
           add("draw=" + color(*look.stroke));
-          if (look.stroke->a < 1.0) add("draw opacity=" + number(look.stroke->a, 4));
+          if (look.stroke->a < 1.0) add("draw opacity=" + fixed_number(look.stroke->a, 4));
           add("line width=" + pt(look.width_pt) + "bp");
           if (!look.dash_pt.empty()) {
             std::string d;
@@ -113,11 +102,11 @@ class PgfPen final : public detail::Pen {
         body_ += "\\begin{pgfscope}";
         if (fills) {
           body_ += "\\pgfsetfillcolor{" + color(*look.fill) + "}";
-          if (look.fill->a < 1.0) body_ += "\\pgfsetfillopacity{" + number(look.fill->a, 4) + "}";
+          if (look.fill->a < 1.0) body_ += "\\pgfsetfillopacity{" + fixed_number(look.fill->a, 4) + "}";
         }
         if (strokes) {
           body_ += "\\pgfsetstrokecolor{" + color(*look.stroke) + "}";
-          if (look.stroke->a < 1.0) body_ += "\\pgfsetstrokeopacity{" + number(look.stroke->a, 4) + "}";
+          if (look.stroke->a < 1.0) body_ += "\\pgfsetstrokeopacity{" + fixed_number(look.stroke->a, 4) + "}";
           body_ += "\\pgfsetlinewidth{" + pt(look.width_pt) + "bp}";
           if (!look.dash_pt.empty()) {
             std::string d;
@@ -207,7 +196,7 @@ class PgfPen final : public detail::Pen {
 
   // The name of a colour, defined once at the top of the picture in first-use order.
   std::string color(const Color& c) {
-    const auto key = std::make_tuple(number(c.r, 4), number(c.g, 4), number(c.b, 4));
+    const auto key = std::make_tuple(fixed_number(c.r, 4), fixed_number(c.g, 4), fixed_number(c.b, 4));
     auto it = color_names_.find(key);
     if (it == color_names_.end()) {
       const std::string name = "tptdg" + letters(color_names_.size());

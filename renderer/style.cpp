@@ -262,6 +262,8 @@ void read_page(YamlMap& map, const std::string& source, PageStyle& page) {
   page.title_position = r.choice<TitlePosition>(
       "title_position", page.title_position,
       {{"above", TitlePosition::above}, {"below", TitlePosition::below}});
+  page.caption = r.choice<CaptionPosition>("caption", page.caption,
+                                           {{"below", CaptionPosition::below}, {"none", CaptionPosition::none}});
   page.max_plot_aspect = r.number("max_plot_aspect", page.max_plot_aspect, 0.1, 10.0);
   map.finish();
 }

@@ -14,6 +14,7 @@ packages=(
   doctest-dev libbenchmark-dev
   chromium poppler-utils  # the report: HTML printed to PDF and checked headless; pdftotext/pdfinfo in its tests
   texlive-latex-base texlive-pictures texlive-latex-recommended  # pdflatex with pgf: the PGF/TikZ output tests compile the figures
+  ghostscript  # the EPS output tests open the .eps files and check their bounding boxes
   clang-14 libclang-rt-14-dev  # the fuzzers: clang with libFuzzer and its sanitizer runtimes
 )
 

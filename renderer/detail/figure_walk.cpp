@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "detail/geometry.hpp"
 
@@ -288,6 +289,27 @@ Vec2 anchor_point(const Rect& box, Anchor anchor) {
     case Anchor::south_west: return {box.min.x(), box.max.y()};
   }
   return c;
+}
+
+LayoutPtr block_layout(const TextBlock& b, const Style& style) {
+  return make_layout({b.markup, &style.page.fonts, b.size_pt, b.wrap_width_pt,
+                      b.centered ? PANGO_ALIGN_CENTER : PANGO_ALIGN_LEFT});
+}
+
+Vec2 block_origin(const TextBlock& b, const TextExtent& e) {
+  return b.rotated ? Vec2(-e.x, -e.y) : Vec2(b.box.min.x() - e.x, b.box.min.y() - e.y);
+}
+
+std::string fixed_number(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string s = buf;
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
 }
 
 }  // namespace tptdg::render::detail

@@ -3,6 +3,9 @@
 // frames, ticks, grids, legends, markers and arrows into a few drawing primitives (a Pen) in page
 // points (origin top-left, y down); the Cairo canvas and the PGF canvas only implement the Pen.
 
+#include <string>
+
+#include "detail/text_engine.hpp"
 #include "tptdg/render/figure.hpp"
 #include "tptdg/render/style.hpp"
 
@@ -42,5 +45,17 @@ void walk_figure(const Figure& figure, const FigureLayout& layout, const Style& 
 
 /// The point of `box` (page points, y down) that `anchor` names.
 Vec2 anchor_point(const Rect& box, Anchor anchor);
+
+/// The Pango layout of a text block, set exactly as the figure layout measured it.
+LayoutPtr block_layout(const TextBlock& block, const Style& style);
+
+/// Where a canvas that sets `block` with Pango puts the layout's origin so its logical box (of
+/// extent `e`) is block.box: page points, or for a rotated block, points in the frame translated
+/// to the box's bottom-left corner and turned by -90 degrees.
+Vec2 block_origin(const TextBlock& block, const TextExtent& e);
+
+/// `v` with `decimals` fixed decimals, trailing zeros dropped, never "-0": the same number is
+/// always the same text (for the PGF and SVG writers).
+std::string fixed_number(double v, int decimals);
 
 }  // namespace tptdg::render::detail

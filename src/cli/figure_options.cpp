@@ -24,7 +24,7 @@ void add_figure_options(cxxopts::Options& options) {
       ("what", "layers to draw: all, or a list of " + figures::layer_names() + " ('-x' removes x)",
        cxxopts::value<std::string>())
       ("title", "panel title (Pango markup)", cxxopts::value<std::string>())
-      ("caption", "figure caption (Pango markup; default: a line stating the scenario)",
+      ("caption", "figure caption (Pango markup; default: a line stating the scenario; none: no caption)",
        cxxopts::value<std::string>())
       ("legend", "legend position: automatic, none, upper_right, ..., outside_below",
        cxxopts::value<std::string>());
@@ -71,7 +71,7 @@ void apply_figure_flags(const cxxopts::ParseResult& args, figures::FigureSetting
   }
   if (given("what")) s.layers = figures::parse_layers(args["what"].as<std::string>());
   if (given("title")) s.title = args["title"].as<std::string>();
-  if (given("caption")) s.caption = args["caption"].as<std::string>();
+  if (given("caption")) s.caption = figures::caption_text(args["caption"].as<std::string>());
   if (given("legend")) s.legend = figures::parse_legend_position(args["legend"].as<std::string>());
   if (given("bounds")) s.bounds = bounds_from(args);
 }

@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "figure_build.hpp"
+#include "latex_figures.hpp"
 #include "game_animation.hpp"
 #include "game_panel.hpp"
 #include "paper_figures.hpp"
@@ -9,6 +10,7 @@
 #include "scenario_options.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/animation.hpp"
+#include "tptdg/render/atomic_output.hpp"
 #include "tptdg/format.hpp"
 
 namespace tptdg::cli {
@@ -39,11 +41,13 @@ void animate_paper(const std::string& dir, const std::string& style_name, std::o
 int paper_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure paper",
                            "Regenerates the paper's Figures 1(a), 1(b), 2(a), 2(b) and the two-panel Figures 1 "
-                           "and 2 (Lee & Bakolas), each as PNG, SVG and PDF (or PGF and TikZ for LaTeX).");
+                           "and 2 (Lee & Bakolas), each as PNG, SVG and PDF (or EPS, PGF and TikZ for LaTeX).");
   options.add_options()
       ("o,output", "output directory (created if missing)", cxxopts::value<std::string>())
       ("style", "paper, slides, web, or a style file", cxxopts::value<std::string>()->default_value("paper"))
-      ("formats", "comma-separated: png, svg, pdf, pgf, tikz", cxxopts::value<std::string>()->default_value("png,svg,pdf"))
+      ("formats", "comma-separated: png, svg, pdf, eps, pgf, tikz", cxxopts::value<std::string>()->default_value("png,svg,pdf"))
+      ("latex", "also write DIR/figures.tex, one LaTeX figure environment per figure (its caption, \\label{fig:NAME}) "
+                "to \\input in a document; the figures are then drawn without their captions")
       ("j,jobs", "figures rendered in parallel", cxxopts::value<std::string>()->default_value("2"))
       ("force", "rebuild figures even when nothing they depend on changed")
       ("animate", "instead, animate the four scenarios: DIR/fig1a.mp4 ... fig2b.mp4 (1280x720, 30 fps)")
@@ -54,12 +58,16 @@ int paper_command(int argc, char** argv, std::ostream& out) {
   std::vector<std::string> formats;
   std::stringstream list(args["formats"].as<std::string>());
   for (std::string f; std::getline(list, f, ',');) {
-    if (f != "png" && f != "svg" && f != "pdf" && f != "pgf" && f != "tikz") {
-      throw Error("unknown format " + quote_input(f) + " in --formats; use png, svg, pdf, pgf, tikz");
+    if (f != "png" && f != "svg" && f != "pdf" && f != "eps" && f != "pgf" && f != "tikz") {
+      throw Error("unknown format " + quote_input(f) + " in --formats; use png, svg, pdf, eps, pgf, tikz");
     }
     formats.push_back(f);
   }
-  if (formats.empty()) throw Error("--formats is empty; use png, svg, pdf, pgf, tikz");
+  if (formats.empty()) throw Error("--formats is empty; use png, svg, pdf, eps, pgf, tikz");
+  const bool latex = args.count("latex") > 0;
+  if (latex && args.count("animate")) throw Error("--latex applies to the figures, not to --animate");
+  std::vector<figures::FigureJob> jobs = figures::paper_figure_jobs(args["style"].as<std::string>(), formats);
+  if (latex) figures::latex_figure_file(jobs.front());  // fails before any work if no format is includable
   const std::string dir = args["output"].as<std::string>();
   figures::OutputDirectory output_dir(dir);
   if (args.count("animate")) {
@@ -71,10 +79,19 @@ int paper_command(int argc, char** argv, std::ostream& out) {
   build.jobs = figures::parse_jobs(args["jobs"].as<std::string>());
   build.output_dir = dir;
   build.force = args.count("force") > 0;
-  const figures::BuildReport report =
-      figures::build_figures(figures::paper_figure_jobs(args["style"].as<std::string>(), formats), build);
+  std::string tex;
+  if (latex) {
+    // The captions go to figures.tex, so the figures carry none of their own.
+    figures::PlayCache cache;
+    tex = figures::latex_figures(jobs, cache);
+    for (figures::FigureJob& job : jobs) job.caption = "";
+  }
+  const figures::BuildReport report = figures::build_figures(jobs, build);
+  const std::string tex_path = (std::filesystem::path(dir) / "figures.tex").string();
+  if (latex) render::write_file_atomically(tex_path, tex);
   output_dir.keep();
   for (const auto& line : report.lines) out << line << "\n";
+  if (latex) out << "wrote: " << tex_path << "\n";
   return k_exit_ok;
 }
 

@@ -24,14 +24,15 @@ double degrees(const cxxopts::ParseResult& args, const char* name) {
 
 int render_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure render",
-                           "Draws a scenario as PNG, SVG, PDF, or PGF/TikZ for LaTeX (by the extension of -o): the evader's plane "
+                           "Draws a scenario as PNG, SVG, PDF, EPS, or PGF/TikZ for LaTeX (by the extension of -o): the evader's plane "
                            "(target, barrier curve, Apollonius circle, trajectories, the game's points), the "
                            "value landscape, or the barrier tube.");
   add_scenario_options(options);
   add_simulation_options(options);
   add_figure_options(options);
   options.add_options()
-      ("o,output", "output file: .png, .svg, .pdf, .pgf or .tikz", cxxopts::value<std::string>())
+      ("o,output", "output file: .png, .svg, .pdf, .eps, .pgf or .tikz", cxxopts::value<std::string>())
+      ("svg-text", "SVG output with <text> elements in the style's fonts (editable in Inkscape) instead of glyph outlines")
       ("latex-preamble", "print the preamble lines a LaTeX document needs to \\input the .pgf/.tikz output "
                          "(of --style, default paper), and exit")
       ("view", "plane (the evader's plane, pursuer fixed at its start), landscape (the value over the "
@@ -53,7 +54,7 @@ int render_command(int argc, char** argv, std::ostream& out) {
                                                      figures::game_roles()));
     return k_exit_ok;
   }
-  if (!args.count("output")) throw Error("no output file: pass -o FILE.png, FILE.svg, FILE.pdf, FILE.pgf or FILE.tikz");
+  if (!args.count("output")) throw Error("no output file: pass -o FILE.png, FILE.svg, FILE.pdf, FILE.eps, FILE.pgf or FILE.tikz");
   const std::string path = args["output"].as<std::string>();
   const render::OutputFormat format = render::format_from_path(path);  // an unknown extension fails before any work
   const std::string view = args["view"].as<std::string>();
@@ -61,9 +62,16 @@ int render_command(int argc, char** argv, std::ostream& out) {
     throw Error("unknown --view " + quote_input(view) + "; use plane, landscape or tube");
   }
   const bool three_d = view != "plane";
+  const bool svg_text = args.count("svg-text") > 0;
+  if (svg_text && format != render::OutputFormat::svg) {
+    throw Error("--svg-text applies to .svg output only, not '" + path + "'; write FILE.svg or drop --svg-text");
+  }
+  if (svg_text && three_d) {
+    throw Error("--svg-text applies to --view plane only: a 3-D view is a raster layer, which SVG text output cannot hold");
+  }
   if (three_d && (format == render::OutputFormat::pgf || format == render::OutputFormat::tikz)) {
     throw Error("--view " + view + " draws its 3-D view as a raster layer, which PGF and TikZ output cannot hold; "
-                "write .png, .svg or .pdf");
+                "write .png, .svg, .pdf or .eps");
   }
   for (const char* flag : {"azimuth", "elevation"}) {
     if (!three_d && args.count(flag)) {
@@ -89,6 +97,7 @@ int render_command(int argc, char** argv, std::ostream& out) {
   const Scenario scenario = scenario_from(args);
   figures::FigureSettings settings = figures::read_figure_settings(scenario);
   apply_figure_flags(args, settings);
+  settings.output.svg_text = svg_text;
   const render::Style style = render::find_style(settings.style, figures::game_roles());
   if (!three_d) {
     const figures::GamePlay play = figures::play(scenario);

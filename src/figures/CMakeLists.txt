@@ -8,6 +8,7 @@ add_library(tptdg_figures STATIC
   figure_settings.cpp
   figure_job.cpp
   paper_figures.cpp
+  latex_figures.cpp
   figure_build.cpp
   manifest.cpp
   game_animation.cpp

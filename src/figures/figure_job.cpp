@@ -58,14 +58,18 @@ void check_job(const FigureJob& job, PlayCache& cache) {
   for (const PanelJob& p : job.panels) cache.target(p.scenario);
 }
 
+std::string job_caption(const FigureJob& job, PlayCache& cache) {
+  if (job.caption) return *job.caption;
+  return job.panels.size() == 1 ? scenario_caption(*cache.get(job.panels.front().scenario)) : "";
+}
+
 render::Figure make_figure(const FigureJob& job, const render::Style& style, PlayCache& cache) {
   if (job.panels.empty()) throw Error("figure '" + job.name + "' has no panels");
   render::Figure fig;
   for (const PanelJob& p : job.panels) fig.panels.push_back(game_panel(*cache.get(p.scenario), style, job.layers, p.title));
   fig.size = job.size;
   if (job.panels.size() > 1) fig.shared_legend = true;
-  if (job.caption) fig.caption = *job.caption;
-  else if (job.panels.size() == 1) fig.caption = scenario_caption(*cache.get(job.panels.front().scenario));
+  fig.caption = job_caption(job, cache);
   return fig;
 }
 

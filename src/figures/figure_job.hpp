@@ -51,6 +51,9 @@ class PlayCache {
 /// and size, panels with complete scenarios and targets that build. Throws tptdg::Error.
 void check_job(const FigureJob& job, PlayCache& cache);
 
+/// The caption of a job (markup, "" for none): its own, else a single panel's scenario line.
+std::string job_caption(const FigureJob& job, PlayCache& cache);
+
 /// The figure of a job, ready to render.
 render::Figure make_figure(const FigureJob& job, const render::Style& style, PlayCache& cache);
 

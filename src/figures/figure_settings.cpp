@@ -39,6 +39,8 @@ double read_dpi(YamlMap& m) {
   return dpi;
 }
 
+std::string caption_text(const std::string& given) { return given == "none" ? "" : given; }
+
 LegendPosition parse_legend_position(const std::string& name) {
   std::string names;
   for (const auto& [n, p] : k_legend_positions) {
@@ -55,8 +57,9 @@ FigureSettings read_figure_settings(const Scenario& scenario) {
   f.style = m.optional_string("style").value_or(f.style);
   f.size = m.optional_string("size").value_or("");
   f.title = limits::check_text(m.optional_string("title").value_or(""), m.where() + ": figure.title");
-  f.caption = m.optional_string("caption");
-  if (f.caption) limits::check_text(*f.caption, m.where() + ": figure.caption");
+  if (const auto caption = m.optional_string("caption")) {
+    f.caption = caption_text(limits::check_text(*caption, m.where() + ": figure.caption"));
+  }
   const auto checked = [&](const char* key, auto parse) {
     try {
       return parse();

@@ -32,6 +32,10 @@ FigureSettings read_figure_settings(const Scenario& scenario);
 int read_pixel_size(YamlMap& m, const char* key);
 double read_dpi(YamlMap& m);
 
+/// The caption a --caption flag or a `caption:` key gives: the word `none` is no caption (the
+/// document sets its own), anything else is markup.
+std::string caption_text(const std::string& given);
+
 /// Parses a legend position name ("automatic", "none", "upper_right", ..., "outside_below").
 render::LegendPosition parse_legend_position(const std::string& name);
 

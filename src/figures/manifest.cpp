@@ -44,7 +44,7 @@ FigureJob read_figure(YamlMap m, const std::string& source, const fs::path& base
   j.style = m.optional_string("style").value_or(from_scenario.style == "paper" ? default_style : from_scenario.style);
   j.size = m.optional_string("size").value_or(from_scenario.size);
   j.caption = m.has("caption") ? m.optional_string("caption") : from_scenario.caption;
-  if (j.caption) limits::check_text(*j.caption, m.where() + ": " + m.path() + ".caption");
+  if (j.caption) j.caption = caption_text(limits::check_text(*j.caption, m.where() + ": " + m.path() + ".caption"));
   j.layers = from_scenario.layers;
   j.raster = from_scenario.output;
   if (m.has("layers")) {

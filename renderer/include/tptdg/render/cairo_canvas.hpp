@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Draws figures with Cairo (text with Pango) to PNG, SVG or PDF files or to in-memory images.
+/// Draws figures with Cairo (text with Pango) to PNG, SVG, PDF or EPS files or to in-memory images.
 /// Output is deterministic: the same figure and style give the same bytes in every run, after
 /// any other drawing in the process, and from any thread.
 
@@ -14,11 +14,11 @@
 
 namespace tptdg::render {
 
-/// File formats the 2-D canvases write: Cairo's raster and vector formats, and PGF and TikZ
-/// (pgf_canvas.hpp) for LaTeX documents.
-enum class OutputFormat { png, svg, pdf, pgf, tikz };
+/// File formats the 2-D canvases write: Cairo's raster and vector formats (EPS: Encapsulated
+/// PostScript with the fonts embedded), and PGF and TikZ (pgf_canvas.hpp) for LaTeX documents.
+enum class OutputFormat { png, svg, pdf, eps, pgf, tikz };
 
-/// The format for a path's extension (.png, .svg, .pdf, .pgf, .tikz, any case); throws
+/// The format for a path's extension (.png, .svg, .pdf, .eps, .pgf, .tikz, any case); throws
 /// tptdg::Error naming the extension and the supported ones.
 OutputFormat format_from_path(const std::string& path);
 
@@ -26,11 +26,14 @@ OutputFormat format_from_path(const std::string& path);
 /// own); a pixel size scales that layout (text stays in proportion) rather than re-flowing it.
 /// Giving both width_px and height_px fixes the aspect: the layout height becomes
 /// width * height_px / width_px. Without pixel sizes, the raster scale is dpi / 72 px per pt.
-/// Vector outputs (SVG, PDF) are always at the physical size in points.
+/// Vector outputs (SVG, PDF, EPS) are always at the physical size in points.
 struct RenderOptions {
   std::optional<int> width_px;   ///< 1..16384
   std::optional<int> height_px;  ///< 1..16384
   std::optional<double> dpi;     ///< > 0; default the style's page.dpi
+  /// SVG only: texts as <text> elements in the style's fonts (svg_text_canvas.hpp), editable in
+  /// Inkscape, instead of glyph outlines. Any other format with it is an error.
+  bool svg_text = false;
 };
 
 /// The sizes a render resolves to.
@@ -50,13 +53,13 @@ std::pair<FigureLayout, RenderSize> resolve_render(const Figure& figure, const S
 /// Draws `figure` into a new image (for animation frames and tests).
 Image render_image(const Figure& figure, const Style& style, const RenderOptions& options = {});
 
-/// Encodes `figure` as PNG, SVG, PDF, PGF or TikZ bytes.
+/// Encodes `figure` as PNG, SVG, PDF, EPS, PGF or TikZ bytes.
 std::string render_bytes(const Figure& figure, const Style& style, OutputFormat format,
                          const RenderOptions& options = {});
 
 /// Writes `figure` to `path`, the format chosen by its extension, atomically (a complete file or
-/// none). Throws tptdg::Error for an unknown extension, a missing or unwritable directory, or a
-/// bad size, before drawing anything.
+/// none). Throws tptdg::Error for an unknown extension, a missing or unwritable directory, a bad
+/// size, or svg_text for a format other than SVG, before drawing anything.
 void render_file(const Figure& figure, const Style& style, const std::string& path,
                  const RenderOptions& options = {});
 

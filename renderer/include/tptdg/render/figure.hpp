@@ -46,7 +46,8 @@ struct Panel {
 struct Figure {
   std::vector<Panel> panels;  ///< row-major in the grid
   int columns = 0;       ///< panels per row; 0 puts all panels in one row
-  std::string caption;   ///< Pango markup, wrapped to the figure width; empty for none
+  std::string caption;   ///< Pango markup, wrapped to the figure width; empty for none (also
+                         ///< left out when the style says page.caption: none)
   /// One legend for all panels, centred under them (each label once, in the look it first
   /// appears with); the panels then draw none of their own.
   bool shared_legend = false;

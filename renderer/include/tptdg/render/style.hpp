@@ -22,6 +22,10 @@ struct FigureSize {
 /// Where a panel's title ("(a) Optimal play") goes.
 enum class TitlePosition { above, below };
 
+/// Whether the figure caption is drawn (under the panels) or left out: a paper figure usually
+/// gets its caption from the LaTeX document (`paper --latex` writes one).
+enum class CaptionPosition { below, none };
+
 /// The only font files a style's texts are set from (page.fonts), so that no other installed font
 /// can change a glyph: fontconfig's system configuration would take a character the text font
 /// lacks from whatever font the machine has. A character none of these files has is an error
@@ -46,6 +50,7 @@ struct PageStyle {
   double panel_gap_pt = 8.0;                  ///< between panels of a grid
   double caption_gap_pt = 4.0;                ///< between the panels and the caption
   TitlePosition title_position = TitlePosition::below;  ///< panel titles above or below
+  CaptionPosition caption = CaptionPosition::below;     ///< none: figures carry no caption
   double max_plot_aspect = 1.25;  ///< largest plot height / width when the height is automatic
 };
 
