@@ -18,6 +18,9 @@ void add_figure_options(cxxopts::Options& options) {
   options.add_options("figure")
       ("style", "paper, slides, web, or a style file (YAML)", cxxopts::value<std::string>())
       ("size", "a size of the style (paper: subfigure, column, wide)", cxxopts::value<std::string>())
+      ("preset", "a venue's width and type sizes over the style, its curves dashed for greyscale print, e.g. "
+                 "ieee-column, ieee-double, beamer-16x9 (templates/presets.yaml lists them all)",
+       cxxopts::value<std::string>())
       ("width", "width in pixels (PNG); with --height fixes the aspect", cxxopts::value<std::string>())
       ("height", "height in pixels (PNG)", cxxopts::value<std::string>())
       ("dpi", "raster resolution (default: the style's)", cxxopts::value<std::string>())
@@ -62,6 +65,7 @@ void apply_figure_flags(const cxxopts::ParseResult& args, figures::FigureSetting
   const auto given = [&](const char* name) { return args.count(name) > 0; };
   if (given("style")) s.style = args["style"].as<std::string>();
   if (given("size")) s.size = args["size"].as<std::string>();
+  if (given("preset")) s.preset = args["preset"].as<std::string>();
   if (given("width")) s.output.width_px = pixels(args, "width");
   if (given("height")) s.output.height_px = pixels(args, "height");
   if (given("dpi")) {

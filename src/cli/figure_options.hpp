@@ -11,7 +11,7 @@
 
 namespace tptdg::cli {
 
-/// Adds --style, --size, --width, --height, --dpi, --what, --title, --caption, --legend, --bounds.
+/// Adds --style, --size, --preset, --width, --height, --dpi, --what, --title, --caption, --legend, --bounds.
 void add_figure_options(cxxopts::Options& options);
 
 /// Adds --bounds XMIN,YMIN,XMAX,YMAX (the world rectangle to show) to `group`.

@@ -98,7 +98,7 @@ int render_command(int argc, char** argv, std::ostream& out) {
   figures::FigureSettings settings = figures::read_figure_settings(scenario);
   apply_figure_flags(args, settings);
   settings.output.svg_text = svg_text;
-  const render::Style style = render::find_style(settings.style, figures::game_roles());
+  const render::Style style = figures::settings_style(settings);
   if (!three_d) {
     const figures::GamePlay play = figures::play(scenario);
     print_warnings("render", play.target->warnings());

@@ -6,6 +6,7 @@
 #include "game_panel.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/limits.hpp"
+#include "tptdg/render/preset.hpp"
 #include "tptdg/yaml_reader.hpp"
 #include "tptdg/format.hpp"
 
@@ -56,6 +57,7 @@ FigureSettings read_figure_settings(const Scenario& scenario) {
   YamlMap m(scenario.figure, scenario.source, "figure");
   f.style = m.optional_string("style").value_or(f.style);
   f.size = m.optional_string("size").value_or("");
+  f.preset = m.optional_string("preset").value_or("");
   f.title = limits::check_text(m.optional_string("title").value_or(""), m.where() + ": figure.title");
   if (const auto caption = m.optional_string("caption")) {
     f.caption = caption_text(limits::check_text(*caption, m.where() + ": figure.caption"));
@@ -97,6 +99,16 @@ FigureSettings read_figure_settings(const Scenario& scenario) {
   if (m.has("dpi")) f.output.dpi = read_dpi(m);
   m.finish();
   return f;
+}
+
+render::Style settings_style(const FigureSettings& settings) {
+  if (settings.preset.empty()) return render::find_style(settings.style, game_roles());
+  if (!settings.size.empty()) {
+    throw Error("a preset sets the figure size: give the preset '" + settings.preset + "' or the size '" + settings.size +
+                "', not both");
+  }
+  const render::Preset preset = render::find_preset(settings.preset);  // an unknown preset fails first
+  return render::with_preset(render::find_style(settings.style, game_roles()), preset);
 }
 
 render::Figure scenario_figure(const GamePlay& play, const render::Style& style, const FigureSettings& settings) {

@@ -15,6 +15,7 @@ namespace tptdg::figures {
 struct FigureSettings {
   std::string style = "paper";              ///< a style name or a style file
   std::string size;                         ///< a size of the style ("column"); empty: its default
+  std::string preset;                       ///< a venue preset (render/preset.hpp); empty: none
   Layers layers = all_layers();
   std::string title;                        ///< panel title (markup)
   std::optional<std::string> caption;       ///< figure caption (markup); unset: the scenario line
@@ -23,7 +24,7 @@ struct FigureSettings {
   render::RenderOptions output;             ///< pixel size or dpi
 };
 
-/// Reads `figure:` (keys style, size, layers, title, caption, legend, bounds, width, height, dpi)
+/// Reads `figure:` (keys style, size, preset, layers, title, caption, legend, bounds, width, height, dpi)
 /// with line and column in errors; defaults where the section or a key is missing.
 FigureSettings read_figure_settings(const Scenario& scenario);
 
@@ -35,6 +36,10 @@ double read_dpi(YamlMap& m);
 /// The caption a --caption flag or a `caption:` key gives: the word `none` is no caption (the
 /// document sets its own), anything else is markup.
 std::string caption_text(const std::string& given);
+
+/// The style of `settings`, at its preset's size and type sizes if it names one. Throws
+/// tptdg::Error for an unknown style or preset, or a preset together with a size.
+render::Style settings_style(const FigureSettings& settings);
 
 /// Parses a legend position name ("automatic", "none", "upper_right", ..., "outside_below").
 render::LegendPosition parse_legend_position(const std::string& name);
