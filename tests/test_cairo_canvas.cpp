@@ -2,12 +2,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <thread>
 
+#include "grey_image.hpp"
 #include "render_samples.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
@@ -110,11 +113,12 @@ TEST_SUITE("cairo_canvas") {
     CHECK(format_from_path("a/b.png") == OutputFormat::png);
     CHECK(format_from_path("b.SVG") == OutputFormat::svg);
     CHECK(format_from_path("b.pdf") == OutputFormat::pdf);
+    CHECK(format_from_path("b.Eps") == OutputFormat::eps);
     CHECK(format_from_path("b.pgf") == OutputFormat::pgf);
     CHECK(format_from_path("b.TikZ") == OutputFormat::tikz);
     const std::string m = error_of([] { format_from_path("fig.jpg"); });
     CHECK(m.find("'.jpg'") != std::string::npos);
-    CHECK(m.find(".png, .svg, .pdf, .pgf or .tikz") != std::string::npos);
+    CHECK(m.find(".png, .svg, .pdf, .eps, .pgf or .tikz") != std::string::npos);
     CHECK(error_of([] { format_from_path("fig"); }).find("unsupported extension ''") !=
           std::string::npos);
   }
@@ -221,15 +225,15 @@ TEST_SUITE("cairo_canvas") {
     const Figure a = samples::two_panels(paper);
     const Figure other = samples::one_panel(web);
     std::vector<std::string> first;
-    for (const OutputFormat fmt : {OutputFormat::png, OutputFormat::svg, OutputFormat::pdf}) {
+    for (const OutputFormat fmt : {OutputFormat::png, OutputFormat::svg, OutputFormat::pdf, OutputFormat::eps}) {
       first.push_back(render_bytes(a, paper, fmt));
     }
     // Draw something else (other fonts, glyphs, surfaces) in between.
-    for (const OutputFormat fmt : {OutputFormat::svg, OutputFormat::pdf, OutputFormat::png}) {
+    for (const OutputFormat fmt : {OutputFormat::svg, OutputFormat::eps, OutputFormat::pdf, OutputFormat::png}) {
       (void)render_bytes(other, web, fmt);
     }
     int k = 0;
-    for (const OutputFormat fmt : {OutputFormat::png, OutputFormat::svg, OutputFormat::pdf}) {
+    for (const OutputFormat fmt : {OutputFormat::png, OutputFormat::svg, OutputFormat::pdf, OutputFormat::eps}) {
       CAPTURE(k);
       CHECK(render_bytes(a, paper, fmt) == first[k]);
       ++k;
@@ -286,6 +290,51 @@ TEST_SUITE("cairo_canvas") {
     CHECK(pdf.find("/CreationDate (D:20000101000000Z)") != std::string::npos);
     CHECK(pdf.find("/ModDate") == std::string::npos);
     check_pdf_xref(pdf);
+  }
+
+  TEST_CASE("render_bytes: EPS opens in Ghostscript at its bounding box, the figure's size, with its fonts embedded") {
+    REQUIRE_MESSAGE(std::system("command -v gs > /dev/null 2>&1") == 0,
+                    "Ghostscript (gs) is missing: install ghostscript (scripts/install-deps.sh)");
+    const Style s = samples::style("paper");
+    const Figure f = samples::two_panels(s);
+    const std::string eps = render_bytes(f, s, OutputFormat::eps);
+    CHECK(eps.rfind("%!PS-Adobe-3.0 EPSF-3.0\n", 0) == 0);
+    CHECK(eps.find("%%CreationDate: 2000-01-01T00:00:00Z\n") != std::string::npos);  // not the clock's
+    // Fonts travel with the file: each is a resource of its own, none is left to the printer.
+    CHECK(eps.find("%%BeginResource: font") != std::string::npos);
+    CHECK(eps.find("%%DocumentNeededResources") == std::string::npos);
+    const RenderSize size = resolve_render(f, s).second;
+    const std::vector<std::string> bbox = values_after(eps, "%%BoundingBox: ", "\n");
+    REQUIRE(bbox.size() == 1);
+    int x0 = -1, y0 = -1, x1 = -1, y1 = -1;
+    REQUIRE(std::sscanf(bbox[0].c_str(), "%d %d %d %d", &x0, &y0, &x1, &y1) == 4);
+    CHECK(x0 == 0);
+    CHECK(y0 == 0);
+    CHECK(x1 == static_cast<int>(std::ceil(size.width_pt)));
+    CHECK(y1 == static_cast<int>(std::ceil(size.height_pt)));
+    // Ghostscript reads it and, cropped to the box at 144 dpi, draws what Cairo draws: the same
+    // size, and the same ink (mean grey) as the PNG render at that resolution.
+    const fs::path dir = out_dir("eps");
+    const fs::path file = dir / "two.eps";
+    std::ofstream(file, std::ios::binary) << eps;
+    const fs::path pgm = dir / "two.pgm";
+    fs::remove(pgm);
+    REQUIRE(std::system(("gs -q -dSAFER -dBATCH -dNOPAUSE -dEPSCrop -r144 -dTextAlphaBits=4 -dGraphicsAlphaBits=4 "
+                         "-sDEVICE=pgmraw -sOutputFile='" + pgm.string() + "' '" + file.string() + "' 2> /dev/null")
+                            .c_str()) == 0);
+    const Grey ghost = read_pgm(pgm);
+    CHECK(ghost.width == 2 * x1);
+    CHECK(ghost.height == 2 * y1);
+    RenderOptions at144;
+    at144.dpi = 144;
+    const Grey cairo = grey_of(render_image(f, s, at144));
+    const auto mean = [](const Grey& g) {
+      double sum = 0;
+      for (const double v : g.v) sum += v;
+      return sum / static_cast<double>(g.v.size());
+    };
+    CHECK(mean(ghost) == doctest::Approx(mean(cairo)).epsilon(0.01));
+    CHECK(mean(ghost) < 0.97);  // it did draw
   }
 
   TEST_CASE("render_file: sample figures in every style (look at them: build/test_cairo_canvas)") {

@@ -13,6 +13,7 @@
 #include "figure_build.hpp"
 #include "figure_job.hpp"
 #include "game_panel.hpp"
+#include "grey_image.hpp"
 #include "paper_figures.hpp"
 #include "test_support.hpp"
 #include "tptdg/error.hpp"
@@ -104,43 +105,6 @@ int pdflatex(const fs::path& dir, const std::string& name) {
 
 std::string plain_text(const std::string& markup) {
   return std::regex_replace(markup, std::regex("<[^>]*>"), "");
-}
-
-// An 8-bit greyscale raster (pdftoppm -gray writes binary PGM).
-struct Grey {
-  int width = 0, height = 0;
-  std::vector<double> v;  // 0 black .. 1 white
-  double at(int x, int y) const { return v[static_cast<std::size_t>(y) * width + x]; }
-};
-
-Grey read_pgm(const fs::path& path) {
-  const std::string bytes = read_file(path);
-  std::istringstream in(bytes);
-  std::string magic;
-  int maxval = 0;
-  Grey g;
-  in >> magic >> g.width >> g.height >> maxval;
-  in.get();
-  REQUIRE(magic == "P5");
-  REQUIRE(maxval == 255);
-  const std::size_t start = static_cast<std::size_t>(in.tellg());
-  REQUIRE(bytes.size() >= start + static_cast<std::size_t>(g.width) * g.height);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(g.width) * g.height; ++i) {
-    g.v.push_back(static_cast<unsigned char>(bytes[start + i]) / 255.0);
-  }
-  return g;
-}
-
-Grey grey_of(const Image& image, int shift_x = 0) {
-  Grey g{image.width, image.height, {}};
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      const std::uint32_t p = image.at(std::clamp(x - shift_x, 0, image.width - 1), y);  // opaque: premultiplied = straight
-      const double r = ((p >> 16) & 255) / 255.0, gr = ((p >> 8) & 255) / 255.0, b = (p & 255) / 255.0;
-      g.v.push_back(0.299 * r + 0.587 * gr + 0.114 * b);
-    }
-  }
-  return g;
 }
 
 struct TileComparison {
