@@ -456,6 +456,74 @@ TEST_SUITE("cli") {
     CHECK(paper.out.find("wrote: fig1") != std::string::npos);
   }
 
+  TEST_CASE("render --caption none: the caption is left out of PNG, SVG, PDF, EPS, PGF and TikZ output") {
+    const std::filesystem::path dir = scratch_dir("cli", "caption_none");
+    const std::string scenario = k_examples + "paper-capture.yaml";
+    // The page height each format states (PNG: its IHDR, in px).
+    const auto height = [](const std::string& bytes, const std::string& ext) {
+      if (ext == "png") {
+        REQUIRE(bytes.size() > 24);
+        double h = 0;
+        for (int i = 20; i < 24; ++i) h = h * 256 + static_cast<unsigned char>(bytes[i]);
+        return h;
+      }
+      const std::string key = ext == "svg" ? "height=\"" : ext == "eps" ? "%%BoundingBox: 0 0 " : " x ";
+      const std::size_t at = bytes.find(key);
+      REQUIRE(at != std::string::npos);
+      std::string rest = bytes.substr(at + key.size(), 40);
+      if (ext == "eps") rest = rest.substr(rest.find(' ') + 1);
+      return std::stod(rest);
+    };
+    for (const std::string ext : {"png", "svg", "pdf", "eps", "pgf", "tikz"}) {
+      CAPTURE(ext);
+      const std::string with = (dir / ("with." + ext)).string(), without = (dir / ("without." + ext)).string();
+      REQUIRE(run_cli({"render", scenario, "-o", with}).status == 0);
+      REQUIRE(run_cli({"render", scenario, "--caption", "none", "-o", without}).status == 0);
+      const std::string a = read_file(with), b = read_file(without);
+      if (ext == "pdf") {
+        // The caption's words are in the PDF's text, and gone with --caption none.
+        const auto text_of = [&](const std::string& pdf) {
+          const std::string txt = pdf + ".txt";
+          REQUIRE(std::system(("pdftotext '" + pdf + "' '" + txt + "'").c_str()) == 0);
+          return read_file(txt);
+        };
+        CHECK(text_of(with).find("capture set") != std::string::npos);
+        CHECK(text_of(without).find("capture set") == std::string::npos);
+        continue;
+      }
+      CHECK(height(b, ext) < height(a, ext) - 10);
+      if (ext == "pgf" || ext == "tikz") {
+        CHECK(a.find("capture set") != std::string::npos);
+        CHECK(b.find("capture set") == std::string::npos);
+      }
+    }
+    // The SVG with real text says it in words.
+    const std::string svg = (dir / "text.svg").string();
+    REQUIRE(run_cli({"render", scenario, "--svg-text", "--caption", "none", "-o", svg}).status == 0);
+    CHECK(read_file(svg).find("<tspan") != std::string::npos);
+    CHECK(read_file(svg).find("capture set") == std::string::npos);
+  }
+
+  TEST_CASE("render --svg-text and --preset: bad combinations and names are one line, exit 2, nothing written") {
+    const std::filesystem::path dir = scratch_dir("cli", "svg_text_preset_bad");
+    const std::string scenario = k_examples + "circle.yaml";
+    for (const char* ext : {"png", "pdf", "eps", "pgf"}) {
+      check_bad_input({"render", scenario, "--svg-text", "-o", (dir / (std::string("x.") + ext)).string()},
+                      "--svg-text applies to .svg output only");
+    }
+    check_bad_input({"render", scenario, "--svg-text", "--view", "tube", "-o", (dir / "t.svg").string()},
+                    "--svg-text applies to --view plane only");
+    check_bad_input({"render", scenario, "--preset", "ieee", "-o", (dir / "p.png").string()},
+                    "unknown preset 'ieee'; use one of: ieee-column, ieee-double, elsevier-single");
+    check_bad_input({"render", scenario, "--preset", "ieee-column", "--size", "wide", "-o", (dir / "p.png").string()},
+                    "not both");
+    CHECK(std::filesystem::is_empty(dir));
+    // A good preset: the IEEE double column's 7.16 in.
+    const std::string wide = (dir / "wide.svg").string();
+    REQUIRE(run_cli({"render", scenario, "--preset", "ieee-double", "-o", wide}).status == 0);
+    CHECK(read_file(wide).find("width=\"515.52pt\"") != std::string::npos);
+  }
+
   TEST_CASE("polygon target: solve, barrier, simulate and render run on examples/polygon.yaml") {
     const std::string scenario = k_examples + "polygon.yaml";
     const CliResult solve = run_cli({"solve", scenario, "--format", "json"});

@@ -56,4 +56,28 @@ TEST_SUITE("determinism") {
     }
     CHECK(pages.size() == 1);
   }
+
+  TEST_CASE("render: EPS, SVG with real text and PGF, and paper --latex's figures.tex: the same bytes in every process") {
+    for (const std::vector<std::string>& extra : {std::vector<std::string>{"f.eps"}, {"f.svg", "--svg-text"}, {"f.pgf"}}) {
+      CAPTURE(extra.front());
+      std::set<std::string> files;
+      for (int i = 0; i < 3; ++i) {
+        TempDir dir("determinism");
+        std::vector<std::string> args{"render", k_examples + "paper-capture.yaml", "--preset", "ieee-column", "-o",
+                                      dir / extra.front()};
+        args.insert(args.end(), extra.begin() + 1, extra.end());
+        REQUIRE(run_cli(args).status == 0);
+        files.insert(read_file(dir / extra.front()));
+      }
+      CHECK(files.size() == 1);
+    }
+    std::set<std::string> texs;
+    for (int i = 0; i < 2; ++i) {
+      TempDir dir("determinism");
+      REQUIRE(run_cli({"paper", "-o", dir / "p", "--formats", "eps", "--latex"}).status == 0);
+      texs.insert(read_file(dir / "p/figures.tex"));
+    }
+    CHECK(texs.size() == 1);
+    CHECK(texs.begin()->find("\\includegraphics{\\tptdgfigures fig1a.eps}") != std::string::npos);
+  }
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "render_samples.hpp"
+#include "test_support.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
 #include "tptdg/render/figure.hpp"
@@ -469,6 +470,27 @@ TEST_SUITE("figure") {
     CHECK(fl.caption->wrap_width_pt > 0.0);
     CHECK(fl.caption->box.width() <= fl.width_pt);
     CHECK(fl.caption->box.height() > 2.0 * s.page.caption_font_size_pt);  // two lines or more
+  }
+
+  TEST_CASE("layout_figure: a style with page.caption: none lays out no caption, the rest as before") {
+    const Style s = samples::style("paper");
+    const std::string text = read_file(std::string(TPTDG_SOURCE_DIR) + "/templates/styles/paper.yaml");
+    const std::string key = "  caption_gap: 4\n";
+    REQUIRE(text.find(key) != std::string::npos);
+    std::string none_text = text;
+    none_text.insert(none_text.find(key) + key.size(), "  caption: none\n");
+    const Style none = load_style_text(none_text, "none.yaml", samples::k_roles);
+    CHECK(none.page.caption == CaptionPosition::none);
+    const Figure f = samples::two_panels(s);
+    const FigureLayout with = layout_figure(f, s), without = layout_figure(f, none);
+    REQUIRE(with.caption);
+    CHECK_FALSE(without.caption);
+    // Only the caption and its gap went: the panels keep their size.
+    CHECK(without.height_pt == doctest::Approx(with.height_pt - with.caption->box.height() - s.page.caption_gap_pt));
+    CHECK(without.panels[0].plot.width() == doctest::Approx(with.panels[0].plot.width()));
+    std::string bad = text;
+    bad.insert(bad.find(key) + key.size(), "  caption: above\n");
+    CHECK_THROWS_WITH_AS(load_style_text(bad, "bad.yaml", samples::k_roles), doctest::Contains("use one of: below, none"), Error);
   }
 
   TEST_CASE("layout_figure: bad input throws tptdg::Error naming the problem") {

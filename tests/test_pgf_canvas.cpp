@@ -392,4 +392,44 @@ TEST_SUITE("pgf_canvas") {
     MESSAGE("tiles compared " << same.compared << " (" << same.inked << " inked), worst difference "
                               << same.worst << ", shifted by 2 px " << shifted.worst);
   }
+
+  TEST_CASE("paper --latex: figures.tex inputs every figure with its caption and label, compiles, is deterministic") {
+    require_tex();
+    const fs::path dir = scratch("figures_tex");
+    const CliResult r = run_cli({"paper", "-o", (dir / "figs").string(), "--formats", "pgf,png", "--latex"});
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("figures.tex") != std::string::npos);
+    const std::string tex = read_file(dir / "figs/figures.tex");
+    const std::vector<figures::FigureJob> jobs = figures::paper_figure_jobs("paper", {"pgf"});
+    for (const figures::FigureJob& job : jobs) {
+      CAPTURE(job.name);
+      CHECK(tex.find("\\input{\\tptdgfigures " + job.name + ".pgf}") != std::string::npos);  // PGF before PNG
+      CHECK(tex.find("\\label{fig:" + job.name + "}") != std::string::npos);
+      // The figure itself carries no caption: it is the document's.
+      const std::string pgf = read_file(dir / "figs" / (job.name + ".pgf"));
+      CHECK(pgf.find("capture set") == std::string::npos);
+      CHECK(pgf.find("Two different outcomes") == std::string::npos);
+    }
+    CHECK(std::count(tex.begin(), tex.end(), '\n') > 0);
+    CHECK(tex.find("\\caption{Fig.") == std::string::npos);  // LaTeX numbers the figures itself
+    // A document in another directory inputs it, the figures' directory set by \tptdgfigures.
+    write(dir / "doc.tex",
+          "\\documentclass{article}\n\\usepackage{pgf}\n\\newcommand{\\tptdgfigures}{figs/}\n\\begin{document}\n"
+          "Figure~\\ref{fig:fig1} and Figure~\\ref{fig:fig2b}.\n\\input{figs/figures.tex}\n\\end{document}\n");
+    REQUIRE(pdflatex(dir, "doc") == 0);
+    REQUIRE(pdflatex(dir, "doc") == 0);  // the references resolve on the second run
+    REQUIRE(std::system(("pdftotext '" + (dir / "doc.pdf").string() + "' '" + (dir / "doc.txt").string() + "'").c_str()) == 0);
+    const std::string text = std::regex_replace(read_file(dir / "doc.txt"), std::regex("\\s+"), " ");
+    CHECK(text.find("Figure 5 and Figure 4.") != std::string::npos);
+    for (int n = 1; n <= 6; ++n) CHECK(text.find("Figure " + std::to_string(n) + ":") != std::string::npos);
+    CHECK(text.find("Two different outcomes of TPTDGs") != std::string::npos);  // Figure 1's caption
+    CHECK(text.find("pursuer pure pursuit, evader optimal") != std::string::npos);  // 1(b)'s scenario line
+    CHECK(text.find("(capture set)") != std::string::npos);
+    // Again, elsewhere: the same bytes.
+    REQUIRE(run_cli({"paper", "-o", (dir / "again").string(), "--formats", "pgf", "--latex"}).status == 0);
+    CHECK(read_file(dir / "again/figures.tex") == tex);
+    // Only SVG: nothing a document can include, refused before any work.
+    check_bad_input({"paper", "-o", (dir / "svg").string(), "--formats", "svg", "--latex"}, "add a .pgf, .tikz, .pdf, .eps or .png");
+    CHECK_FALSE(fs::exists(dir / "svg"));
+  }
 }
