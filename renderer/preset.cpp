@@ -66,10 +66,11 @@ std::vector<Preset> load_presets(const std::string& path) {
   return out;
 }
 
+std::string presets_path() { return (std::filesystem::path(templates_dir()) / "presets.yaml").string(); }
+
 Preset find_preset(const std::string& name) {
-  const std::string path = (std::filesystem::path(templates_dir()) / "presets.yaml").string();
   std::string known;
-  for (Preset& p : load_presets(path)) {
+  for (Preset& p : load_presets(presets_path())) {
     if (p.name == name) return p;
     known += (known.empty() ? "" : ", ") + p.name;
   }

@@ -517,6 +517,7 @@ TEST_SUITE("cli") {
                     "unknown preset 'ieee'; use one of: ieee-column, ieee-double, elsevier-single");
     check_bad_input({"render", scenario, "--preset", "ieee-column", "--size", "wide", "-o", (dir / "p.png").string()},
                     "not both");
+    check_bad_input({"paper", "--preset", "acm", "-o", (dir / "paper").string()}, "unknown preset 'acm'");
     CHECK(std::filesystem::is_empty(dir));
     // A good preset: the IEEE double column's 7.16 in.
     const std::string wide = (dir / "wide.svg").string();

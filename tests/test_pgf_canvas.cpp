@@ -432,4 +432,26 @@ TEST_SUITE("pgf_canvas") {
     check_bad_input({"paper", "-o", (dir / "svg").string(), "--formats", "svg", "--latex"}, "add a .pgf, .tikz, .pdf, .eps or .png");
     CHECK_FALSE(fs::exists(dir / "svg"));
   }
+
+  TEST_CASE("build --latex: a manifest's captions and names become figures.tex, its figures drawn without them") {
+    const fs::path dir = scratch("build_latex");
+    const std::string examples = std::string(TPTDG_SOURCE_DIR) + "/examples/";
+    write(dir / "m.yaml", "output_dir: out\nfigures:\n"
+                          "  - {name: circle, scenario: " + examples + "circle.yaml, caption: \"Fig. 3. A <i>circle</i> &amp; its barrier\", outputs: [c.svg, c.pdf]}\n"
+                          "  - {name: ellipse, scenario: " + examples + "ellipse.yaml, preset: aiaa-column, outputs: [e.tikz]}\n");
+    const CliResult r = run_cli({"build", (dir / "m.yaml").string(), "--latex"});
+    REQUIRE(r.status == 0);
+    const std::string tex = read_file(dir / "out/figures.tex");
+    CHECK(tex.find("\\includegraphics{\\tptdgfigures c.pdf}\n  \\caption{A $circle$ \\& its barrier}\n  \\label{fig:circle}") !=
+          std::string::npos);
+    CHECK(tex.find("\\input{\\tptdgfigures e.tikz}") != std::string::npos);
+    CHECK(tex.find("(attack set)") != std::string::npos);  // the ellipse's scenario line
+    CHECK(tex.find("\\usepackage{tikz} \\usepackage{graphicx}") != std::string::npos);
+    CHECK(read_file(dir / "out/e.tikz").find("capture set") == std::string::npos);
+    CHECK(read_file(dir / "out/e.tikz").find("% tptdg figure, 234 x ") != std::string::npos);  // AIAA's 3.25 in
+    REQUIRE(std::system(("pdftotext '" + (dir / "out/c.pdf").string() + "' '" + (dir / "c.txt").string() + "'").c_str()) == 0);
+    CHECK(read_file(dir / "c.txt").find("barrier") == std::string::npos);
+    check_bad_input({"build", (dir / "m.yaml").string(), "--latex", "--check"}, "without --check");
+  }
 }
+

@@ -45,6 +45,8 @@ int paper_command(int argc, char** argv, std::ostream& out) {
   options.add_options()
       ("o,output", "output directory (created if missing)", cxxopts::value<std::string>())
       ("style", "paper, slides, web, or a style file", cxxopts::value<std::string>()->default_value("paper"))
+      ("preset", "a venue preset (ieee-double, beamer-16x9, ...: templates/presets.yaml) instead of the column size",
+       cxxopts::value<std::string>())
       ("formats", "comma-separated: png, svg, pdf, eps, pgf, tikz", cxxopts::value<std::string>()->default_value("png,svg,pdf"))
       ("latex", "also write DIR/figures.tex, one LaTeX figure environment per figure (its caption, \\label{fig:NAME}) "
                 "to \\input in a document; the figures are then drawn without their captions")
@@ -68,6 +70,14 @@ int paper_command(int argc, char** argv, std::ostream& out) {
   if (latex && args.count("animate")) throw Error("--latex applies to the figures, not to --animate");
   std::vector<figures::FigureJob> jobs = figures::paper_figure_jobs(args["style"].as<std::string>(), formats);
   if (latex) figures::latex_figure_file(jobs.front());  // fails before any work if no format is includable
+  if (args.count("preset")) {
+    if (args.count("animate")) throw Error("--preset applies to the figures, not to --animate");
+    for (figures::FigureJob& job : jobs) {
+      job.preset = args["preset"].as<std::string>();
+      job.size.clear();
+    }
+    figures::find_figure_style(jobs.front().style, "", jobs.front().preset);  // an unknown preset fails here
+  }
   const std::string dir = args["output"].as<std::string>();
   figures::OutputDirectory output_dir(dir);
   if (args.count("animate")) {
@@ -79,13 +89,7 @@ int paper_command(int argc, char** argv, std::ostream& out) {
   build.jobs = figures::parse_jobs(args["jobs"].as<std::string>());
   build.output_dir = dir;
   build.force = args.count("force") > 0;
-  std::string tex;
-  if (latex) {
-    // The captions go to figures.tex, so the figures carry none of their own.
-    figures::PlayCache cache;
-    tex = figures::latex_figures(jobs, cache);
-    for (figures::FigureJob& job : jobs) job.caption = "";
-  }
+  const std::string tex = latex ? figures::move_captions_to_latex(jobs) : "";
   const figures::BuildReport report = figures::build_figures(jobs, build);
   const std::string tex_path = (std::filesystem::path(dir) / "figures.tex").string();
   if (latex) render::write_file_atomically(tex_path, tex);

@@ -20,6 +20,7 @@
 #include "tptdg/render/cairo_canvas.hpp"
 #include "tptdg/render/image.hpp"
 #include "tptdg/render/image_compare.hpp"
+#include "tptdg/render/preset.hpp"
 #include "tptdg/render/style.hpp"
 #include "tptdg/version.hpp"
 #include "tptdg/format.hpp"
@@ -117,6 +118,7 @@ std::string job_fingerprint(const FigureJob& job) {
   ContentHash h;
   h.add(tool_fingerprint()).add(job.name).add(job.size).add(job.caption.value_or("\x01")).add(job.layers.to_string());
   h.add(read_file(render::style_path(job.style)));
+  if (!job.preset.empty()) h.add(job.preset).add(read_file(render::presets_path()));
   // The font files too: a font package upgrade can move every text.
   for (const auto& font : render::find_style(job.style, game_roles()).page.fonts.files) h.add(read_file(font));
   for (const auto& p : job.panels) h.add(scenario_key(p.scenario)).add(p.title);

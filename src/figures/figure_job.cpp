@@ -53,7 +53,7 @@ std::shared_ptr<const GamePlay> PlayCache::get(const Scenario& scenario) {
 void check_job(const FigureJob& job, PlayCache& cache) {
   if (job.outputs.empty()) throw Error("figure '" + job.name + "' lists no outputs");
   for (const auto& o : job.outputs) render::format_from_path(o);
-  render::find_style(job.style, game_roles()).size(job.size);
+  find_figure_style(job.style, job.size, job.preset).size(job.size);
   if (job.panels.empty()) throw Error("figure '" + job.name + "' has no panels");
   for (const PanelJob& p : job.panels) cache.target(p.scenario);
 }
@@ -77,7 +77,7 @@ std::vector<std::string> render_job(const FigureJob& job, PlayCache& cache) {
   if (job.outputs.empty()) throw Error("figure '" + job.name + "' lists no outputs");
   std::vector<render::OutputFormat> formats;
   for (const auto& o : job.outputs) formats.push_back(render::format_from_path(o));  // fail before work
-  const render::Style style = render::find_style(job.style, game_roles());
+  const render::Style style = find_figure_style(job.style, job.size, job.preset);
   const render::Figure fig = make_figure(job, style, cache);
   std::vector<std::string> bytes;
   for (const auto f : formats) bytes.push_back(render::render_bytes(fig, style, f, job.raster));

@@ -23,6 +23,7 @@ struct FigureJob {
   std::vector<PanelJob> panels;   ///< one for a single figure; several side by side
   std::string style = "paper";    ///< a style name or file
   std::string size;               ///< a size of the style; empty: its default
+  std::string preset;             ///< a venue preset over the style (then no size); empty: none
   std::optional<std::string> caption;  ///< unset: one panel's scenario line, or none for several
   Layers layers = all_layers();
   render::RenderOptions raster;   ///< pixel size or dpi for PNG outputs

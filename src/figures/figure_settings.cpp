@@ -101,15 +101,16 @@ FigureSettings read_figure_settings(const Scenario& scenario) {
   return f;
 }
 
-render::Style settings_style(const FigureSettings& settings) {
-  if (settings.preset.empty()) return render::find_style(settings.style, game_roles());
-  if (!settings.size.empty()) {
-    throw Error("a preset sets the figure size: give the preset '" + settings.preset + "' or the size '" + settings.size +
-                "', not both");
+render::Style find_figure_style(const std::string& style, const std::string& size, const std::string& preset) {
+  if (preset.empty()) return render::find_style(style, game_roles());
+  if (!size.empty()) {
+    throw Error("a preset sets the figure size: give the preset '" + preset + "' or the size '" + size + "', not both");
   }
-  const render::Preset preset = render::find_preset(settings.preset);  // an unknown preset fails first
-  return render::with_preset(render::find_style(settings.style, game_roles()), preset);
+  const render::Preset found = render::find_preset(preset);  // an unknown preset fails first
+  return render::with_preset(render::find_style(style, game_roles()), found);
 }
+
+render::Style settings_style(const FigureSettings& s) { return find_figure_style(s.style, s.size, s.preset); }
 
 render::Figure scenario_figure(const GamePlay& play, const render::Style& style, const FigureSettings& settings) {
   render::Figure fig;

@@ -37,8 +37,11 @@ double read_dpi(YamlMap& m);
 /// document sets its own), anything else is markup.
 std::string caption_text(const std::string& given);
 
-/// The style of `settings`, at its preset's size and type sizes if it names one. Throws
-/// tptdg::Error for an unknown style or preset, or a preset together with a size.
+/// The style `style` (a name or a file), at the preset's size and type sizes if `preset` names
+/// one. Throws tptdg::Error for an unknown style or preset, or a preset together with a `size`.
+render::Style find_figure_style(const std::string& style, const std::string& size, const std::string& preset);
+
+/// find_figure_style() of the settings' style, size and preset.
 render::Style settings_style(const FigureSettings& settings);
 
 /// Parses a legend position name ("automatic", "none", "upper_right", ..., "outside_below").

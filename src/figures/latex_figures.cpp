@@ -70,4 +70,11 @@ std::string latex_figures(const std::vector<FigureJob>& jobs, PlayCache& cache) 
          body;
 }
 
+std::string move_captions_to_latex(std::vector<FigureJob>& jobs) {
+  PlayCache cache;
+  std::string tex = latex_figures(jobs, cache);
+  for (FigureJob& job : jobs) job.caption = "";
+  return tex;
+}
+
 }  // namespace tptdg::figures

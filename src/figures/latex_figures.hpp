@@ -23,4 +23,8 @@ std::string latex_caption(const std::string& markup, const render::Style& style)
 /// packages it needs. Throws tptdg::Error for a job with no includable output.
 std::string latex_figures(const std::vector<FigureJob>& jobs, PlayCache& cache);
 
+/// For `--latex`: latex_figures() of `jobs`, whose captions are then emptied, so the figures
+/// carry none of their own (figures.tex gives them to the document).
+std::string move_captions_to_latex(std::vector<FigureJob>& jobs);
+
 }  // namespace tptdg::figures

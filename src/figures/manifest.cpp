@@ -43,6 +43,7 @@ FigureJob read_figure(YamlMap m, const std::string& source, const fs::path& base
   const FigureSettings from_scenario = read_figure_settings(j.panels.front().scenario);
   j.style = m.optional_string("style").value_or(from_scenario.style == "paper" ? default_style : from_scenario.style);
   j.size = m.optional_string("size").value_or(from_scenario.size);
+  j.preset = m.optional_string("preset").value_or(from_scenario.preset);
   j.caption = m.has("caption") ? m.optional_string("caption") : from_scenario.caption;
   if (j.caption) j.caption = caption_text(limits::check_text(*j.caption, m.where() + ": " + m.path() + ".caption"));
   j.layers = from_scenario.layers;

@@ -21,7 +21,7 @@ struct Manifest {
 ///     - name: fig1a
 ///       scenario: paper-capture.yaml          # relative to the manifest
 ///       pursuer_strategy: pure-pursuit        # optional overrides of the scenario
-///       title, caption, style, size, layers, dpi, width, height   # optional
+///       title, caption, style, size, preset, layers, dpi, width, height   # optional
 ///       outputs: [fig1a.png, fig1a.svg, fig1a.pdf]
 ///     - name: fig1
 ///       panels: [{scenario: ..., title: "(a) ..."}, {scenario: ..., pursuer_strategy: ...}]

@@ -29,7 +29,10 @@ struct Preset {
 /// for unknown keys and bad values.
 std::vector<Preset> load_presets(const std::string& path);
 
-/// The preset called `name` in templates_dir()/presets.yaml; throws tptdg::Error listing the
+/// templates_dir()/presets.yaml, the shipped presets.
+std::string presets_path();
+
+/// The preset called `name` in presets_path(); throws tptdg::Error listing the
 /// known presets for any other name.
 Preset find_preset(const std::string& name);
 
