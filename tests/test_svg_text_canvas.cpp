@@ -89,9 +89,13 @@ std::size_t count(const std::string& s, const std::string& what) {
 
 TEST_SUITE("svg_text_canvas") {
   TEST_CASE("render_svg_text: each text of the layout is a <text> with its characters, in the style's fonts, in its box") {
-    for (const char* name : {"paper", "web"}) {
+    // The paper style, the web one (sans, oblique) and the paper's with its y label turned.
+    std::string turned = read_file(fs::path(TPTDG_SOURCE_DIR) / "templates/styles/paper.yaml");
+    REQUIRE(turned.find("rotate_y_label: false") != std::string::npos);
+    turned.replace(turned.find("rotate_y_label: false"), 21, "rotate_y_label: true");
+    for (const std::string name : {"paper", "web", "turned"}) {
       CAPTURE(name);
-      const Style s = samples::style(name);
+      const Style s = name == "turned" ? load_style_text(turned, "turned.yaml", samples::k_roles) : samples::style(name);
       const Figure f = samples::two_panels(s);
       const std::string svg = render_svg_text(f, s);
       const FigureLayout layout = resolve_render(f, s).first;
@@ -100,6 +104,7 @@ TEST_SUITE("svg_text_canvas") {
       REQUIRE(blocks.size() > 20);
       CHECK(texts.size() == blocks.size());
       CHECK(count(svg, "<text") == blocks.size());
+      CHECK(count(svg, "rotate(-90)") == (name == "turned" ? 2u : 0u));  // each panel's y label
       std::multimap<std::string, const TextBlock*> by_text;
       for (const TextBlock& b : blocks) by_text.emplace(shown(b.markup), &b);
       const std::set<std::string> families(s.page.fonts.families.begin(), s.page.fonts.families.end());
