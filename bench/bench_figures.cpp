@@ -59,9 +59,9 @@ void play_and_png_1280x720(benchmark::State& state) {
 }
 BENCHMARK(play_and_png_1280x720)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The paper's Figure 1 (two panels, shared legend, caption) from its played scenarios to PGF text,
-// layout included; the bytes are reported as a counter.
-void pgf_figure_1(benchmark::State& state) {
+// The paper's Figure 1 (two panels, shared legend, caption) from its played scenarios to the bytes
+// of `format`, layout included; the bytes are reported as a counter.
+void encode_figure_1(benchmark::State& state, render::OutputFormat format, const render::RenderOptions& options) {
   PlayCache cache;
   const auto jobs = paper_figure_jobs("paper", {"pgf"});
   const auto job = std::find_if(jobs.begin(), jobs.end(), [](const FigureJob& j) { return j.name == "fig1"; });
@@ -69,13 +69,25 @@ void pgf_figure_1(benchmark::State& state) {
   const render::Figure fig = make_figure(*job, style, cache);
   std::size_t bytes = 0;
   for (auto _ : state) {
-    const std::string pgf = render::render_bytes(fig, style, render::OutputFormat::pgf);
-    bytes = pgf.size();
-    benchmark::DoNotOptimize(pgf);
+    const std::string out = render::render_bytes(fig, style, format, options);
+    bytes = out.size();
+    benchmark::DoNotOptimize(out);
   }
   state.counters["bytes"] = static_cast<double>(bytes);
 }
+
+void pgf_figure_1(benchmark::State& state) { encode_figure_1(state, render::OutputFormat::pgf, {}); }
 BENCHMARK(pgf_figure_1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void eps_figure_1(benchmark::State& state) { encode_figure_1(state, render::OutputFormat::eps, {}); }
+BENCHMARK(eps_figure_1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void svg_text_figure_1(benchmark::State& state) {
+  render::RenderOptions options;
+  options.svg_text = true;
+  encode_figure_1(state, render::OutputFormat::svg, options);
+}
+BENCHMARK(svg_text_figure_1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // pdflatex of one document that inputs all six paper figures as PGF (the files written once).
 void pdflatex_six_pgf_figures(benchmark::State& state) {

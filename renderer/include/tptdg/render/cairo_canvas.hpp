@@ -22,7 +22,7 @@ enum class OutputFormat { png, svg, pdf, eps, pgf, tikz };
 /// tptdg::Error naming the extension and the supported ones.
 OutputFormat format_from_path(const std::string& path);
 
-/// Output size. The figure is laid out at its physical size (the style's size or the figure's
+/// Output size, and the form of SVG text. The figure is laid out at its physical size (the style's size or the figure's
 /// own); a pixel size scales that layout (text stays in proportion) rather than re-flowing it.
 /// Giving both width_px and height_px fixes the aspect: the layout height becomes
 /// width * height_px / width_px. Without pixel sizes, the raster scale is dpi / 72 px per pt.
