@@ -13,6 +13,7 @@
 #include "figure_build.hpp"
 #include "figure_job.hpp"
 #include "game_panel.hpp"
+#include "grey_image.hpp"
 #include "paper_figures.hpp"
 #include "test_support.hpp"
 #include "tptdg/error.hpp"
@@ -104,43 +105,6 @@ int pdflatex(const fs::path& dir, const std::string& name) {
 
 std::string plain_text(const std::string& markup) {
   return std::regex_replace(markup, std::regex("<[^>]*>"), "");
-}
-
-// An 8-bit greyscale raster (pdftoppm -gray writes binary PGM).
-struct Grey {
-  int width = 0, height = 0;
-  std::vector<double> v;  // 0 black .. 1 white
-  double at(int x, int y) const { return v[static_cast<std::size_t>(y) * width + x]; }
-};
-
-Grey read_pgm(const fs::path& path) {
-  const std::string bytes = read_file(path);
-  std::istringstream in(bytes);
-  std::string magic;
-  int maxval = 0;
-  Grey g;
-  in >> magic >> g.width >> g.height >> maxval;
-  in.get();
-  REQUIRE(magic == "P5");
-  REQUIRE(maxval == 255);
-  const std::size_t start = static_cast<std::size_t>(in.tellg());
-  REQUIRE(bytes.size() >= start + static_cast<std::size_t>(g.width) * g.height);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(g.width) * g.height; ++i) {
-    g.v.push_back(static_cast<unsigned char>(bytes[start + i]) / 255.0);
-  }
-  return g;
-}
-
-Grey grey_of(const Image& image, int shift_x = 0) {
-  Grey g{image.width, image.height, {}};
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      const std::uint32_t p = image.at(std::clamp(x - shift_x, 0, image.width - 1), y);  // opaque: premultiplied = straight
-      const double r = ((p >> 16) & 255) / 255.0, gr = ((p >> 8) & 255) / 255.0, b = (p & 255) / 255.0;
-      g.v.push_back(0.299 * r + 0.587 * gr + 0.114 * b);
-    }
-  }
-  return g;
 }
 
 struct TileComparison {
@@ -428,4 +392,66 @@ TEST_SUITE("pgf_canvas") {
     MESSAGE("tiles compared " << same.compared << " (" << same.inked << " inked), worst difference "
                               << same.worst << ", shifted by 2 px " << shifted.worst);
   }
+
+  TEST_CASE("paper --latex: figures.tex inputs every figure with its caption and label, compiles, is deterministic") {
+    require_tex();
+    const fs::path dir = scratch("figures_tex");
+    const CliResult r = run_cli({"paper", "-o", (dir / "figs").string(), "--formats", "pgf,png", "--latex"});
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("figures.tex") != std::string::npos);
+    const std::string tex = read_file(dir / "figs/figures.tex");
+    const std::vector<figures::FigureJob> jobs = figures::paper_figure_jobs("paper", {"pgf"});
+    for (const figures::FigureJob& job : jobs) {
+      CAPTURE(job.name);
+      CHECK(tex.find("\\input{\\tptdgfigures " + job.name + ".pgf}") != std::string::npos);  // PGF before PNG
+      CHECK(tex.find("\\label{fig:" + job.name + "}") != std::string::npos);
+      // The figure itself carries no caption: it is the document's.
+      const std::string pgf = read_file(dir / "figs" / (job.name + ".pgf"));
+      CHECK(pgf.find("capture set") == std::string::npos);
+      CHECK(pgf.find("Two different outcomes") == std::string::npos);
+    }
+    CHECK(std::count(tex.begin(), tex.end(), '\n') > 0);
+    CHECK(tex.find("\\caption{Fig.") == std::string::npos);  // LaTeX numbers the figures itself
+    // A document in another directory inputs it, the figures' directory set by \tptdgfigures.
+    write(dir / "doc.tex",
+          "\\documentclass{article}\n\\usepackage{pgf}\n\\newcommand{\\tptdgfigures}{figs/}\n\\begin{document}\n"
+          "Figure~\\ref{fig:fig1} and Figure~\\ref{fig:fig2b}.\n\\input{figs/figures.tex}\n\\end{document}\n");
+    REQUIRE(pdflatex(dir, "doc") == 0);
+    REQUIRE(pdflatex(dir, "doc") == 0);  // the references resolve on the second run
+    REQUIRE(std::system(("pdftotext '" + (dir / "doc.pdf").string() + "' '" + (dir / "doc.txt").string() + "'").c_str()) == 0);
+    const std::string text = std::regex_replace(read_file(dir / "doc.txt"), std::regex("\\s+"), " ");
+    CHECK(text.find("Figure 5 and Figure 4.") != std::string::npos);
+    for (int n = 1; n <= 6; ++n) CHECK(text.find("Figure " + std::to_string(n) + ":") != std::string::npos);
+    CHECK(text.find("Two different outcomes of TPTDGs") != std::string::npos);  // Figure 1's caption
+    CHECK(text.find("pursuer pure pursuit, evader optimal") != std::string::npos);  // 1(b)'s scenario line
+    CHECK(text.find("(capture set)") != std::string::npos);
+    // Again, elsewhere: the same bytes.
+    REQUIRE(run_cli({"paper", "-o", (dir / "again").string(), "--formats", "pgf", "--latex"}).status == 0);
+    CHECK(read_file(dir / "again/figures.tex") == tex);
+    // Only SVG: nothing a document can include, refused before any work.
+    check_bad_input({"paper", "-o", (dir / "svg").string(), "--formats", "svg", "--latex"}, "add a .pgf, .tikz, .pdf, .eps or .png");
+    CHECK_FALSE(fs::exists(dir / "svg"));
+  }
+
+  TEST_CASE("build --latex: a manifest's captions and names become figures.tex, its figures drawn without them") {
+    const fs::path dir = scratch("build_latex");
+    const std::string examples = std::string(TPTDG_SOURCE_DIR) + "/examples/";
+    write(dir / "m.yaml", "output_dir: out\nfigures:\n"
+                          "  - {name: circle, scenario: " + examples + "circle.yaml, caption: \"Fig. 3. A <i>circle</i> &amp; its barrier\", outputs: [c.svg, c.pdf]}\n"
+                          "  - {name: ellipse, scenario: " + examples + "ellipse.yaml, preset: aiaa-column, outputs: [e.tikz]}\n");
+    const CliResult r = run_cli({"build", (dir / "m.yaml").string(), "--latex"});
+    REQUIRE(r.status == 0);
+    const std::string tex = read_file(dir / "out/figures.tex");
+    CHECK(tex.find("\\includegraphics{\\tptdgfigures c.pdf}\n  \\caption{A $circle$ \\& its barrier}\n  \\label{fig:circle}") !=
+          std::string::npos);
+    CHECK(tex.find("\\input{\\tptdgfigures e.tikz}") != std::string::npos);
+    CHECK(tex.find("(attack set)") != std::string::npos);  // the ellipse's scenario line
+    CHECK(tex.find("\\usepackage{tikz} \\usepackage{graphicx}") != std::string::npos);
+    CHECK(read_file(dir / "out/e.tikz").find("capture set") == std::string::npos);
+    CHECK(read_file(dir / "out/e.tikz").find("% tptdg figure, 234 x ") != std::string::npos);  // AIAA's 3.25 in
+    REQUIRE(std::system(("pdftotext '" + (dir / "out/c.pdf").string() + "' '" + (dir / "c.txt").string() + "'").c_str()) == 0);
+    CHECK(read_file(dir / "c.txt").find("barrier") == std::string::npos);
+    check_bad_input({"build", (dir / "m.yaml").string(), "--latex", "--check"}, "without --check");
+  }
 }
+

@@ -23,6 +23,7 @@ struct FigureJob {
   std::vector<PanelJob> panels;   ///< one for a single figure; several side by side
   std::string style = "paper";    ///< a style name or file
   std::string size;               ///< a size of the style; empty: its default
+  std::string preset;             ///< a venue preset over the style (then no size); empty: none
   std::optional<std::string> caption;  ///< unset: one panel's scenario line, or none for several
   Layers layers = all_layers();
   render::RenderOptions raster;   ///< pixel size or dpi for PNG outputs
@@ -50,6 +51,9 @@ class PlayCache {
 /// Checks what would make `job` fail before any drawing: outputs with known formats, its style
 /// and size, panels with complete scenarios and targets that build. Throws tptdg::Error.
 void check_job(const FigureJob& job, PlayCache& cache);
+
+/// The caption of a job (markup, "" for none): its own, else a single panel's scenario line.
+std::string job_caption(const FigureJob& job, PlayCache& cache);
 
 /// The figure of a job, ready to render.
 render::Figure make_figure(const FigureJob& job, const render::Style& style, PlayCache& cache);

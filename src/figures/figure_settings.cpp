@@ -6,6 +6,7 @@
 #include "game_panel.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/limits.hpp"
+#include "tptdg/render/preset.hpp"
 #include "tptdg/yaml_reader.hpp"
 #include "tptdg/format.hpp"
 
@@ -39,6 +40,8 @@ double read_dpi(YamlMap& m) {
   return dpi;
 }
 
+std::string caption_text(const std::string& given) { return given == "none" ? "" : given; }
+
 LegendPosition parse_legend_position(const std::string& name) {
   std::string names;
   for (const auto& [n, p] : k_legend_positions) {
@@ -54,9 +57,11 @@ FigureSettings read_figure_settings(const Scenario& scenario) {
   YamlMap m(scenario.figure, scenario.source, "figure");
   f.style = m.optional_string("style").value_or(f.style);
   f.size = m.optional_string("size").value_or("");
+  f.preset = m.optional_string("preset").value_or("");
   f.title = limits::check_text(m.optional_string("title").value_or(""), m.where() + ": figure.title");
-  f.caption = m.optional_string("caption");
-  if (f.caption) limits::check_text(*f.caption, m.where() + ": figure.caption");
+  if (const auto caption = m.optional_string("caption")) {
+    f.caption = caption_text(limits::check_text(*caption, m.where() + ": figure.caption"));
+  }
   const auto checked = [&](const char* key, auto parse) {
     try {
       return parse();
@@ -95,6 +100,17 @@ FigureSettings read_figure_settings(const Scenario& scenario) {
   m.finish();
   return f;
 }
+
+render::Style find_figure_style(const std::string& style, const std::string& size, const std::string& preset) {
+  if (preset.empty()) return render::find_style(style, game_roles());
+  if (!size.empty()) {
+    throw Error("a preset sets the figure size: give the preset '" + preset + "' or the size '" + size + "', not both");
+  }
+  const render::Preset found = render::find_preset(preset);  // an unknown preset fails first
+  return render::with_preset(render::find_style(style, game_roles()), found);
+}
+
+render::Style settings_style(const FigureSettings& s) { return find_figure_style(s.style, s.size, s.preset); }
 
 render::Figure scenario_figure(const GamePlay& play, const render::Style& style, const FigureSettings& settings) {
   render::Figure fig;
