@@ -4,7 +4,6 @@
 // with unchanged pixels inside it transparent, so static parts never flicker and files stay small.
 // Identical consecutive frames (and the hold) become one frame with a longer delay.
 #include <fcntl.h>
-#include <gif_lib.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -14,6 +13,7 @@
 #include <vector>
 
 #include "frame_sinks_internal.hpp"
+#include "giflib_library.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/atomic_output.hpp"
 #include "tptdg/render/palette.hpp"
@@ -87,10 +87,10 @@ class GifSink final : public FrameSink {
   void close() override {
     flush_pending();
     int error = 0;
-    const int closed = EGifCloseFile(gif_, &error);  // writes the trailer, frees gif_
+    const int closed = giflib().EGifCloseFile(gif_, &error);  // writes the trailer, frees gif_
     gif_ = nullptr;
     if (closed == GIF_ERROR && io_error_ == 0) {
-      throw EncodeError(write_error(spec().output, GifErrorString(error)));
+      throw EncodeError(write_error(spec().output, giflib().GifErrorString(error)));
     }
     flush_buffer();
     const int fd = fd_;
@@ -112,16 +112,18 @@ class GifSink final : public FrameSink {
     const AnimationSpec& spec = this->spec();
     buffer_.reserve(k_buffer_bytes + 4096);
     int error = 0;
-    gif_ = EGifOpen(this, &GifSink::output, &error);
-    if (gif_ == nullptr) throw EncodeError(write_error(spec.output, GifErrorString(error)));
-    EGifSetGifVersion(gif_, true);  // GIF89a: needed for delays, transparency and looping
-    check(EGifPutScreenDesc(gif_, spec.width, spec.height, 8, 0, nullptr), "screen descriptor");
+    gif_ = giflib().EGifOpen(this, &GifSink::output, &error);
+    if (gif_ == nullptr)
+      throw EncodeError(write_error(spec.output, giflib().GifErrorString(error)));
+    giflib().EGifSetGifVersion(gif_, true);  // GIF89a: needed for delays, transparency and looping
+    check(giflib().EGifPutScreenDesc(gif_, spec.width, spec.height, 8, 0, nullptr),
+          "screen descriptor");
     // NETSCAPE2.0 application extension, loop count 0: loop forever.
-    check(EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE), "loop extension");
-    check(EGifPutExtensionBlock(gif_, 11, "NETSCAPE2.0"), "loop extension");
+    check(giflib().EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE), "loop extension");
+    check(giflib().EGifPutExtensionBlock(gif_, 11, "NETSCAPE2.0"), "loop extension");
     const unsigned char loop[3] = {1, 0, 0};
-    check(EGifPutExtensionBlock(gif_, 3, loop), "loop extension");
-    check(EGifPutExtensionTrailer(gif_), "loop extension");
+    check(giflib().EGifPutExtensionBlock(gif_, 3, loop), "loop extension");
+    check(giflib().EGifPutExtensionTrailer(gif_), "loop extension");
     const std::size_t n = static_cast<std::size_t>(spec.width) * spec.height;
     previous_.assign(n, 0);
     current_.assign(n, 0);
@@ -130,7 +132,7 @@ class GifSink final : public FrameSink {
   }
 
   void release() {
-    if (gif_ != nullptr) EGifCloseFile(gif_, nullptr);
+    if (gif_ != nullptr) giflib().EGifCloseFile(gif_, nullptr);
     gif_ = nullptr;
     if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
@@ -168,8 +170,8 @@ class GifSink final : public FrameSink {
   void check(int status, const char* what) {
     if (status != GIF_ERROR && io_error_ == 0) return;
     if (io_error_ != 0) throw EncodeError(write_error(spec().output, std::strerror(io_error_)));
-    throw EncodeError(write_error(spec().output,
-                                  std::string("GIF ") + what + ": " + GifErrorString(gif_->Error)));
+    throw EncodeError(write_error(
+        spec().output, std::string("GIF ") + what + ": " + giflib().GifErrorString(gif_->Error)));
   }
 
   // Display time of frame k in centiseconds, rounded, so that delays (differences of these)
@@ -251,8 +253,9 @@ class GifSink final : public FrameSink {
     gcb.DelayTime = static_cast<int>(delay);
     gcb.TransparentColor = transparent;
     GifByteType extension[4];
-    const std::size_t length = EGifGCBToExtension(&gcb, extension);
-    check(EGifPutExtension(gif_, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(length), extension),
+    const std::size_t length = giflib().EGifGCBToExtension(&gcb, extension);
+    check(giflib().EGifPutExtension(gif_, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(length),
+                                    extension),
           "graphics control");
   }
 
@@ -264,9 +267,10 @@ class GifSink final : public FrameSink {
     put_control(std::min(delay, k_max_delay_cs), pending_transparent_);
     ColorMapObject map{pending_colour_count_, bits_for(pending_colour_count_), false,
                        pending_colours_};
-    check(EGifPutImageDesc(gif_, b.x, b.y, b.w, b.h, false, &map), "image descriptor");
+    check(giflib().EGifPutImageDesc(gif_, b.x, b.y, b.w, b.h, false, &map), "image descriptor");
     for (int y = 0; y < b.h; ++y) {
-      check(EGifPutLine(gif_, pending_indices_.data() + static_cast<std::size_t>(y) * b.w, b.w),
+      check(giflib().EGifPutLine(gif_, pending_indices_.data() + static_cast<std::size_t>(y) * b.w,
+                                 b.w),
             "image data");
     }
     // Holds longer than 655.35 s: carry on with invisible 1x1 frames.
@@ -276,9 +280,9 @@ class GifSink final : public FrameSink {
       put_control(part, 0);
       GifColorType two[2] = {};
       ColorMapObject tiny{2, 1, false, two};
-      check(EGifPutImageDesc(gif_, 0, 0, 1, 1, false, &tiny), "image descriptor");
+      check(giflib().EGifPutImageDesc(gif_, 0, 0, 1, 1, false, &tiny), "image descriptor");
       GifPixelType pixel = 0;
-      check(EGifPutLine(gif_, &pixel, 1), "image data");
+      check(giflib().EGifPutLine(gif_, &pixel, 1), "image data");
       delay -= part;
     }
   }

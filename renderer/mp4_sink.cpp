@@ -1,18 +1,11 @@
 // MP4 sink: BGRA -> yuv420p (BT.709, limited range) with libswscale, H.264 with libx264, MP4 with
-// libavformat (+faststart so browsers can start playing before the whole file has arrived).
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/avutil.h>
-#include <libavutil/log.h>
-#include <libavutil/opt.h>
-#include <libswscale/swscale.h>
-}
-
+// libavformat (+faststart so browsers can start playing before the whole file has arrived). FFmpeg
+// is loaded when the first MP4 sink opens (ffmpeg_library.hpp).
 #include <cstring>
 #include <mutex>
 #include <vector>
 
+#include "ffmpeg_library.hpp"
 #include "frame_sinks_internal.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/atomic_output.hpp"
@@ -22,7 +15,7 @@ namespace {
 
 std::string av_error(int code) {
   char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
+  ffmpeg().av_strerror(code, buf, sizeof buf);
   return buf;
 }
 
@@ -31,7 +24,7 @@ std::string av_error(int code) {
 void quiet_libav_logging() {
   static std::once_flag once;
   std::call_once(once, [] {
-    if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_QUIET);
+    if (ffmpeg().av_log_get_level() == AV_LOG_INFO) ffmpeg().av_log_set_level(AV_LOG_QUIET);
   });
 }
 
@@ -68,10 +61,10 @@ class Mp4Sink final : public FrameSink {
       src = composite_.data();
     }
     // The encoder may still reference the previous picture; copy-on-write if so.
-    check(av_frame_make_writable(frame_), "cannot allocate a video frame");
+    check(ffmpeg().av_frame_make_writable(frame_), "cannot allocate a video frame");
     const std::uint8_t* planes[1] = {reinterpret_cast<const std::uint8_t*>(src)};
     const int strides[1] = {frame.width * 4};
-    sws_scale(scaler_, planes, strides, 0, frame.height, frame_->data, frame_->linesize);
+    ffmpeg().sws_scale(scaler_, planes, strides, 0, frame.height, frame_->data, frame_->linesize);
     have_frame_ = true;
     encode(frame_);
   }
@@ -83,8 +76,8 @@ class Mp4Sink final : public FrameSink {
 
   void close() override {
     encode(nullptr);  // drain the encoder's delayed frames
-    check(av_write_trailer(format_), "cannot finish the MP4 file");
-    check(avio_closep(&format_->pb), "cannot close the file");
+    check(ffmpeg().av_write_trailer(format_), "cannot finish the MP4 file");
+    check(ffmpeg().avio_closep(&format_->pb), "cannot close the file");
   }
 
   void commit() override {
@@ -97,13 +90,13 @@ class Mp4Sink final : public FrameSink {
 
  private:
   void release() {
-    if (format_ != nullptr && format_->pb != nullptr) avio_closep(&format_->pb);
-    avformat_free_context(format_);
+    if (format_ != nullptr && format_->pb != nullptr) ffmpeg().avio_closep(&format_->pb);
+    ffmpeg().avformat_free_context(format_);
     format_ = nullptr;
-    avcodec_free_context(&codec_);
-    av_frame_free(&frame_);
-    av_packet_free(&packet_);
-    sws_freeContext(scaler_);
+    ffmpeg().avcodec_free_context(&codec_);
+    ffmpeg().av_frame_free(&frame_);
+    ffmpeg().av_packet_free(&packet_);
+    ffmpeg().sws_freeContext(scaler_);
     scaler_ = nullptr;
   }
 
@@ -116,26 +109,27 @@ class Mp4Sink final : public FrameSink {
     const AnimationSpec& s = spec();
     const std::string& path = out_.temp_path();
     // The temporary name does not end in .mp4, so name the muxer explicitly.
-    if (avformat_alloc_output_context2(&format_, nullptr, "mp4", path.c_str()) < 0 || !format_) {
+    if (ffmpeg().avformat_alloc_output_context2(&format_, nullptr, "mp4", path.c_str()) < 0 ||
+        !format_) {
       throw Error(
           "cannot write MP4: FFmpeg has no mp4 muxer; install libavformat "
           "(scripts/install-deps.sh)");
     }
-    const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
+    const AVCodec* codec = ffmpeg().avcodec_find_encoder_by_name("libx264");
     if (codec == nullptr) {
       throw Error(
           "cannot write MP4: FFmpeg was built without libx264; install Debian's "
           "libavcodec (scripts/install-deps.sh)");
     }
-    stream_ = avformat_new_stream(format_, nullptr);
-    codec_ = avcodec_alloc_context3(codec);
-    frame_ = av_frame_alloc();
-    packet_ = av_packet_alloc();
+    stream_ = ffmpeg().avformat_new_stream(format_, nullptr);
+    codec_ = ffmpeg().avcodec_alloc_context3(codec);
+    frame_ = ffmpeg().av_frame_alloc();
+    packet_ = ffmpeg().av_packet_alloc();
     if (!stream_ || !codec_ || !frame_ || !packet_)
       throw EncodeError(write_error(s.output, "out of memory"));
 
     // A rational rate: 30 -> 30/1, 29.97 -> 2997/100. One tick of the time base is one frame.
-    rate_ = av_d2q(s.fps, 1001000);
+    rate_ = ffmpeg().av_d2q(s.fps, 1001000);
     codec_->width = s.width;
     codec_->height = s.height;
     codec_->pix_fmt = AV_PIX_FMT_YUV420P;
@@ -150,15 +144,15 @@ class Mp4Sink final : public FrameSink {
     if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
 
     AVDictionary* codec_options = nullptr;
-    av_dict_set(&codec_options, "preset", options_.preset.c_str(), 0);
-    av_dict_set(&codec_options, "crf", std::to_string(options_.crf).c_str(), 0);
-    const int opened = avcodec_open2(codec_, codec, &codec_options);
-    av_dict_free(&codec_options);
+    ffmpeg().av_dict_set(&codec_options, "preset", options_.preset.c_str(), 0);
+    ffmpeg().av_dict_set(&codec_options, "crf", std::to_string(options_.crf).c_str(), 0);
+    const int opened = ffmpeg().avcodec_open2(codec_, codec, &codec_options);
+    ffmpeg().av_dict_free(&codec_options);
     if (opened < 0) {
       throw EncodeError("cannot open the H.264 encoder for '" + s.output +
                         "': " + av_error(opened));
     }
-    check(avcodec_parameters_from_context(stream_->codecpar, codec_),
+    check(ffmpeg().avcodec_parameters_from_context(stream_->codecpar, codec_),
           "cannot set stream parameters");
     stream_->time_base = codec_->time_base;
     stream_->avg_frame_rate = rate_;
@@ -171,40 +165,41 @@ class Mp4Sink final : public FrameSink {
     frame_->colorspace = codec_->colorspace;
     frame_->color_primaries = codec_->color_primaries;
     frame_->color_trc = codec_->color_trc;
-    check(av_frame_get_buffer(frame_, 0), "cannot allocate a video frame");
+    check(ffmpeg().av_frame_get_buffer(frame_, 0), "cannot allocate a video frame");
 
     // AV_PIX_FMT_RGB32 is native-endian 0xAARRGGBB, exactly Image's layout (BGRA bytes on x86).
-    scaler_ =
-        sws_getContext(s.width, s.height, AV_PIX_FMT_RGB32, s.width, s.height, AV_PIX_FMT_YUV420P,
-                       SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
+    scaler_ = ffmpeg().sws_getContext(
+        s.width, s.height, AV_PIX_FMT_RGB32, s.width, s.height, AV_PIX_FMT_YUV420P,
+        SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
     if (scaler_ == nullptr)
       throw EncodeError(write_error(s.output, "cannot create the colour converter"));
     // Full-range RGB in, BT.709 limited-range YUV out, matching the tags set above.
-    sws_setColorspaceDetails(scaler_, sws_getCoefficients(SWS_CS_ITU709), 1,
-                             sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16, 1 << 16);
+    ffmpeg().sws_setColorspaceDetails(scaler_, ffmpeg().sws_getCoefficients(SWS_CS_ITU709), 1,
+                                      ffmpeg().sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16,
+                                      1 << 16);
 
-    const int io = avio_open(&format_->pb, path.c_str(), AVIO_FLAG_WRITE);
+    const int io = ffmpeg().avio_open(&format_->pb, path.c_str(), AVIO_FLAG_WRITE);
     if (io < 0) throw Error(write_error(s.output, av_error(io) + "; choose another output path"));
     AVDictionary* mux_options = nullptr;
-    av_dict_set(&mux_options, "movflags", "+faststart", 0);
-    const int header = avformat_write_header(format_, &mux_options);
-    av_dict_free(&mux_options);
+    ffmpeg().av_dict_set(&mux_options, "movflags", "+faststart", 0);
+    const int header = ffmpeg().avformat_write_header(format_, &mux_options);
+    ffmpeg().av_dict_free(&mux_options);
     check(header, "cannot write the MP4 header");
   }
 
   void encode(AVFrame* frame) {
     if (frame != nullptr) frame->pts = next_pts_++;
-    check(avcodec_send_frame(codec_, frame), "H.264 encoder failed");
+    check(ffmpeg().avcodec_send_frame(codec_, frame), "H.264 encoder failed");
     for (;;) {
-      const int got = avcodec_receive_packet(codec_, packet_);
+      const int got = ffmpeg().avcodec_receive_packet(codec_, packet_);
       if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) break;
       check(got, "H.264 encoder failed");
       // Constant frame rate: every packet lasts one frame, including the last, so the stream's
       // duration is frames / fps exactly.
       packet_->duration = 1;
-      av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
+      ffmpeg().av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
       packet_->stream_index = stream_->index;
-      check(av_interleaved_write_frame(format_, packet_), "cannot write video data");
+      check(ffmpeg().av_interleaved_write_frame(format_, packet_), "cannot write video data");
       if (format_->pb->error < 0) check(format_->pb->error, "cannot write video data");
     }
   }

@@ -1,6 +1,6 @@
 #pragma once
-// OSMesa, loaded on first use (dlopen): libOSMesa and the LLVM it pulls in cost ~50 MB of memory
-// in every process that links them, and only the 3-D views need them.
+// OSMesa, loaded on first use (shared_library.hpp): libOSMesa and the LLVM it pulls in cost
+// ~50 MB of memory in every process that links them, and only the 3-D views need them.
 
 #include <GL/osmesa.h>
 

@@ -66,6 +66,12 @@ tptdg_add_cli_test(views3d tptdg_figures)
 tptdg_add_cli_test(report_command tptdg_figures nlohmann_json::nlohmann_json)
 # The PGF/TikZ canvas; it compiles the paper's figures with pdflatex (TeX Live from install-deps.sh).
 tptdg_add_cli_test(pgf_canvas tptdg_figures)
+# What each command loads; a preloaded dlopen hides chosen libraries, as if not installed.
+add_library(tptdg_hide_libraries MODULE hide_libraries.cpp)
+target_link_libraries(tptdg_hide_libraries PRIVATE ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:tptdg_warnings>)
+tptdg_add_cli_test(startup)
+target_compile_definitions(test_startup PRIVATE TPTDG_HIDE_LIBRARIES="$<TARGET_FILE:tptdg_hide_libraries>")
+add_dependencies(test_startup tptdg_hide_libraries)
 
 # The installed package: a downstream CMake project (find_package) and a pkg-config build use the
 # solver, a figure and a report; the installed tool reads its installed data. Not under the
