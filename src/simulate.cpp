@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
@@ -177,6 +178,16 @@ void validate(const SimulationOptions& o) {
 
 SimulationResult simulate(const Target& target, const GameState& start, const Speeds& speeds,
                           const Strategy& pursuer, const Strategy& evader, const SimulationOptions& options) {
+  std::vector<TrajectorySample> trajectory;
+  SimulationResult result = simulate(target, start, speeds, pursuer, evader, options,
+                                     [&](const TrajectorySample& s) { trajectory.push_back(s); });
+  result.trajectory = std::move(trajectory);
+  return result;
+}
+
+SimulationResult simulate(const Target& target, const GameState& start, const Speeds& speeds,
+                          const Strategy& pursuer, const Strategy& evader, const SimulationOptions& options,
+                          const TrajectorySink& sink) {
   validate_speeds(speeds);
   validate_state(start);
   validate(options);
@@ -188,7 +199,7 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
   GameState state = start;
   double t = 0.0;
   double b = barrier(target, state, gamma);
-  result.trajectory.push_back({t, state, b});
+  sink({t, state, b});
   auto finish = [&](Outcome o) {
     result.outcome = o;
     result.t_final = t;
@@ -243,7 +254,8 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
     t = t0 + tau;
     state = next;
     b = b_next;
-    result.trajectory.push_back({t, state, b});
+    ++result.steps;
+    sink({t, state, b});
     if (event) return finish(*event);
   }
   return finish(Outcome::timeout);

@@ -231,10 +231,29 @@ TEST_SUITE("cli") {
     REQUIRE(o.status == 0);
     CHECK(nlohmann::json::parse(o.out)["t_switch"].is_null());
 
+    // CSV: the header, the rows as they were computed, then the summary.
     const CliResult c = run_cli({"simulate", k_examples + "circle.yaml", "--dt", "0.01", "--format", "csv"});
     REQUIRE(c.status == 0);
-    CHECK(c.out.rfind("# outcome=capture", 0) == 0);
-    CHECK(c.out.find("\nt,xP,yP,xE,yE,B\n") != std::string::npos);
+    CHECK(c.out.rfind("t,xP,yP,xE,yE,B\n", 0) == 0);
+    const std::size_t last_line = c.out.rfind('\n', c.out.size() - 2) + 1;
+    CHECK(c.out.compare(last_line, 17, "# outcome=capture") == 0);
+  }
+
+  TEST_CASE("simulate: rows are written as they are computed, in memory flat in the number of steps" *
+            doctest::skip(k_sanitized_build)) {  // ASan's quarantine and shadow memory swamp the numbers
+    // Straight-line players that never meet: the game runs to --t-max, 10^5 and 10^6 steps.
+    const auto run = [&](const char* t_max) {
+      const CliResult r = run_cli({"simulate", k_examples + "circle.yaml", "--pursuer-strategy", "straight:0,-3",
+                                   "--evader-strategy", "straight:3,3", "--dt", "1e-5", "--t-max", t_max,
+                                   "--format", "csv"});
+      REQUIRE(r.status == 0);
+      CHECK(std::count(r.out.begin(), r.out.end(), '\n') == std::stol(t_max) * 100000 + 3);
+      return static_cast<double>(r.peak_rss_kb);
+    };
+    const double small = run("1"), large = run("10");
+    MESSAGE("peak RSS: 10^5 steps " << small / 1024 << " MB, 10^6 steps " << large / 1024 << " MB");
+    CHECK(large <= 1.2 * small);
+    CHECK(large < 50 * 1024);
   }
 
   TEST_CASE("simulate: an evader starting inside the target is an attack at t = 0") {

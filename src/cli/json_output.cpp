@@ -38,16 +38,31 @@ Json player_inputs(const PlayerSpec& p) {
 
 bool is_container(const Json& v) { return v.is_object() || v.is_array(); }
 
+void write_value(std::ostream& out, const Json& v, int indent);
+
+void write_key(std::ostream& out, const std::string& key, int indent) {
+  out << std::string(indent, ' ') << Json(key).dump() << ": ";
+}
+
+void write_number(std::ostream& out, double d) {
+  out << (std::isfinite(d) ? format_shortest(d) : "null");  // JSON has no inf or nan
+}
+
+// The members of an object, one a line, at `indent`; each but the last followed by a comma.
+void write_members(std::ostream& out, const Json& object, int indent) {
+  std::size_t i = 0;
+  for (const auto& [key, value] : object.items()) {
+    write_key(out, key, indent);
+    write_value(out, value, indent);
+    out << (++i < object.size() ? ",\n" : "\n");
+  }
+}
+
 void write_value(std::ostream& out, const Json& v, int indent) {
   const std::string inner(indent + 2, ' ');
   if (v.is_object() && !v.empty()) {
     out << "{\n";
-    std::size_t i = 0;
-    for (const auto& [key, value] : v.items()) {
-      out << inner << Json(key).dump() << ": ";
-      write_value(out, value, indent + 2);
-      out << (++i < v.size() ? ",\n" : "\n");
-    }
+    write_members(out, v, indent + 2);
     out << std::string(indent, ' ') << "}";
   } else if (v.is_array() && !v.empty()) {
     // Points and trajectory rows stay on one line; arrays of arrays or objects get a line each.
@@ -61,8 +76,7 @@ void write_value(std::ostream& out, const Json& v, int indent) {
     }
     out << (flat ? "]" : "\n" + std::string(indent, ' ') + "]");
   } else if (v.is_number_float()) {
-    const double d = v.get<double>();
-    out << (std::isfinite(d) ? format_shortest(d) : "null");  // JSON has no inf or nan
+    write_number(out, v.get<double>());
   } else {
     out << v.dump(-1, ' ', false, Json::error_handler_t::replace);  // strings, integers, bools, null, {}, []
   }
@@ -87,6 +101,32 @@ Json json_document(const char* command, const Scenario& scenario) {
 void write_json(std::ostream& out, const Json& document) {
   write_value(out, document, 0);
   out << "\n";
+}
+
+JsonRowStream::JsonRowStream(std::ostream& out, const Json& head, const char* key) : out_(out) {
+  out_ << "{\n";
+  for (const auto& [name, value] : head.items()) {
+    write_key(out_, name, 2);
+    write_value(out_, value, 2);
+    out_ << ",\n";
+  }
+  write_key(out_, key, 2);
+  out_ << "[";
+}
+
+void JsonRowStream::row(std::span<const double> values) {
+  out_ << (rows_++ == 0 ? "\n    [" : ",\n    [");
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out_ << ", ";
+    write_number(out_, values[i]);
+  }
+  out_ << "]";
+}
+
+void JsonRowStream::finish(const Json& tail) {
+  out_ << (rows_ == 0 ? "]" : "\n  ]") << (tail.empty() ? "\n" : ",\n");
+  write_members(out_, tail, 2);
+  out_ << "}\n";
 }
 
 }  // namespace tptdg::cli

@@ -6,7 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
 #include <iosfwd>
+#include <span>
 
 #include "tptdg/scenario.hpp"
 
@@ -23,5 +25,19 @@ Json json_document(const char* command, const Scenario& scenario);
 
 /// Writes `document` in the layout above, then a newline.
 void write_json(std::ostream& out, const Json& document);
+
+/// A document in the same layout, written while it is computed: the keys of `head`, then `key`
+/// holding an array of rows of numbers, each row written as it arrives, then the keys of the tail.
+class JsonRowStream {
+ public:
+  JsonRowStream(std::ostream& out, const Json& head, const char* key);
+  void row(std::span<const double> values);
+  /// Closes the array, writes `tail`'s keys and ends the document.
+  void finish(const Json& tail);
+
+ private:
+  std::ostream& out_;
+  std::size_t rows_ = 0;
+};
 
 }  // namespace tptdg::cli

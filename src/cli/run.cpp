@@ -16,16 +16,23 @@
 namespace tptdg::cli {
 namespace {
 
+// How a subcommand's results reach stdout: held until it succeeds, so that a failure prints only
+// its one-line error; or streamed as computed (a trajectory of 10^6 rows is not held in memory),
+// so that a failure midway leaves the rows before it.
+enum class Output { buffered, streamed };
+
 struct Subcommand {
   const char* name;
   const char* summary;
   int (*run)(int, char**, std::ostream&);
+  Output output = Output::buffered;
 };
 
 constexpr Subcommand k_subcommands[] = {
     {"solve", "solve the game at a state: barrier, winner, value, terminal point, strategies", solve_command},
     {"barrier", "the barrier curve for a fixed pursuer, as points", barrier_command},
-    {"simulate", "play the game with feedback strategies and print the trajectory", simulate_command},
+    {"simulate", "play the game with feedback strategies and print the trajectory", simulate_command,
+     Output::streamed},
     {"render", "draw a scenario as PNG, SVG or PDF", render_command},
     {"paper", "regenerate the paper's Figures 1 and 2 (PNG, SVG, PDF)", paper_command},
     {"build", "render the figures a manifest lists; --check for stale ones", build_command},
@@ -61,17 +68,17 @@ std::string cut(std::string_view message) {
   return message.size() <= k_max ? std::string(message) : std::string(message.substr(0, k_max)) + "...";
 }
 
-// Runs a subcommand (argv[0] its name). Results are buffered and printed only on success, so a
-// failure prints nothing but the one-line error.
+// Runs a subcommand (argv[0] its name).
 int run_subcommand(const Subcommand& c, int argc, char** argv) {
-  std::ostringstream out;
+  std::ostringstream buffer;
+  std::ostream& out = c.output == Output::streamed ? std::cout : buffer;
   // Every message passes through escape_control(): an input echoed in it cannot drive the terminal.
   const auto report = [&](const char* kind, const std::string& message) {
     std::cerr << "tptdg-figure " << c.name << ": " << kind << escape_control(message) << "\n";
   };
   try {
     const int status = c.run(argc, argv, out);
-    std::cout << out.str() << std::flush;
+    std::cout << buffer.str() << std::flush;
     return status;
   } catch (const render::Interrupted& e) {  // SIGINT/SIGTERM between frames; nothing was written
     report("", e.what());

@@ -1,3 +1,5 @@
+#include <array>
+
 #include "json_output.hpp"
 #include "run.hpp"
 #include "scenario_options.hpp"
@@ -25,35 +27,43 @@ int simulate_command(int argc, char** argv, std::ostream& out) {
   const auto evader = make_strategy(Role::evader, sc.evader.strategy);
   const auto target = sc.target->build();
   print_warnings("simulate", target->warnings());
-  const SimulationResult r = simulate(*target, sc.state(), sc.speeds(), *pursuer, *evader, sc.simulation);
+  const GameState start = sc.state();
+  // Checked before the first row goes out: simulate() would only find them after it.
+  validate_speeds(sc.speeds());
+  validate_state(start);
+  const auto run = [&](const TrajectorySink& sink) {
+    return simulate(*target, start, sc.speeds(), *pursuer, *evader, sc.simulation, sink);
+  };
+  const auto row = [](const TrajectorySample& s) {
+    return std::array{s.t, s.state.pursuer.x(), s.state.pursuer.y(), s.state.evader.x(), s.state.evader.y(), s.barrier};
+  };
 
+  // Rows go out as they are computed (this command streams: run.cpp), the summary after them.
   if (format == "json") {
-    Json j = json_document("simulate", sc);
-    j["outcome"] = to_string(r.outcome);
-    j["t_final"] = r.t_final;
-    j["t_switch"] = r.t_switch ? Json(*r.t_switch) : Json(nullptr);
-    j["final"] = {{"pursuer", json_point(r.final_state.pursuer)}, {"evader", json_point(r.final_state.evader)}};
-    j["capture_radius"] = r.capture_radius;
-    j["dt"] = sc.simulation.dt;
-    j["strategies"] = {{"pursuer", pursuer->name()}, {"evader", evader->name()}};
-    Json rows = Json::array();
-    for (const auto& s : r.trajectory) {
-      rows.push_back({s.t, s.state.pursuer.x(), s.state.pursuer.y(), s.state.evader.x(), s.state.evader.y(), s.barrier});
-    }
-    j["trajectory"] = std::move(rows);
-    j["warnings"] = target->warnings();
-    write_json(out, j);
+    Json head = json_document("simulate", sc);
+    head["dt"] = sc.simulation.dt;
+    head["strategies"] = {{"pursuer", pursuer->name()}, {"evader", evader->name()}};
+    JsonRowStream document(out, head, "trajectory");
+    const SimulationResult r = run([&](const TrajectorySample& s) { document.row(row(s)); });
+    Json tail;
+    tail["outcome"] = to_string(r.outcome);
+    tail["t_final"] = r.t_final;
+    tail["t_switch"] = r.t_switch ? Json(*r.t_switch) : Json(nullptr);
+    tail["final"] = {{"pursuer", json_point(r.final_state.pursuer)}, {"evader", json_point(r.final_state.evader)}};
+    tail["capture_radius"] = r.capture_radius;
+    tail["warnings"] = target->warnings();
+    document.finish(tail);
   } else if (format == "csv") {
+    out << "t,xP,yP,xE,yE,B\n";
+    const SimulationResult r = run([&](const TrajectorySample& s) {
+      const auto values = row(s);
+      for (std::size_t i = 0; i < values.size(); ++i) out << (i > 0 ? "," : "") << format_shortest(values[i]);
+      out << "\n";
+    });
     out << "# outcome=" << to_string(r.outcome) << " t_final=" << format_shortest(r.t_final)
         << " t_switch=" << (r.t_switch ? format_shortest(*r.t_switch) : "none") << "\n";
-    out << "t,xP,yP,xE,yE,B\n";
-    for (const auto& s : r.trajectory) {
-      for (const double v : {s.t, s.state.pursuer.x(), s.state.pursuer.y(), s.state.evader.x(), s.state.evader.y()}) {
-        out << format_shortest(v) << ",";
-      }
-      out << format_shortest(s.barrier) << "\n";
-    }
   } else {
+    const SimulationResult r = run([](const TrajectorySample&) {});
     TextTable t;
     t.row("strategies", "pursuer " + pursuer->name() + ", evader " + evader->name());
     t.row("outcome", to_string(r.outcome));
@@ -62,7 +72,7 @@ int simulate_command(int argc, char** argv, std::ostream& out) {
     t.row("pursuer ends at", format_point(r.final_state.pursuer));
     t.row("evader ends at", format_point(r.final_state.evader));
     t.row("capture radius", format_number(r.capture_radius) + " (length units)");
-    t.row("steps", std::to_string(r.trajectory.size() - 1) + " of dt = " + format_shortest(sc.simulation.dt));
+    t.row("steps", std::to_string(r.steps) + " of dt = " + format_shortest(sc.simulation.dt));
     t.print(out);
   }
   return k_exit_ok;

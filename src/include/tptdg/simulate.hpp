@@ -6,6 +6,8 @@
 /// part of any thinness), by sampling h with golden-section refinement otherwise
 /// (docs/math.md, "Simulation").
 
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -42,8 +44,12 @@ struct SimulationResult {
   std::optional<double> t_switch;  ///< first time B changes sign, if it does
   GameState final_state;
   double capture_radius = 0.0;     ///< the radius used
+  std::int64_t steps = 0;          ///< steps taken; the trajectory has steps + 1 samples
   std::vector<TrajectorySample> trajectory;  ///< every step, and the terminal event
 };
+
+/// Receives each trajectory sample as soon as it is computed, in time order.
+using TrajectorySink = std::function<void(const TrajectorySample&)>;
 
 /// Runs the game from `start` until capture (|xP - xE| <= capture radius, with xE outside the
 /// target), attack (h(xE) <= 0) or t_max. An evader starting inside the target is an attack at
@@ -51,5 +57,11 @@ struct SimulationResult {
 SimulationResult simulate(const Target& target, const GameState& start, const Speeds& speeds,
                           const Strategy& pursuer, const Strategy& evader,
                           const SimulationOptions& options);
+
+/// The same game, each sample handed to `sink` instead of kept (result.trajectory stays empty):
+/// memory that does not grow with the number of steps.
+SimulationResult simulate(const Target& target, const GameState& start, const Speeds& speeds,
+                          const Strategy& pursuer, const Strategy& evader,
+                          const SimulationOptions& options, const TrajectorySink& sink);
 
 }  // namespace tptdg
