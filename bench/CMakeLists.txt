@@ -19,3 +19,8 @@ pkg_check_modules(REPORT_BENCH_CAIRO REQUIRED IMPORTED_TARGET cairo)  # bench_re
 tptdg_add_benchmark(report tptdg::report PkgConfig::REPORT_BENCH_CAIRO)
 target_include_directories(bench_report PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/report_fixtures.hpp
 tptdg_add_benchmark(views3d tptdg_figures)
+tptdg_add_benchmark(startup)
+add_executable(startup_hello EXCLUDE_FROM_ALL startup_hello.cpp)
+target_compile_definitions(bench_startup PRIVATE TPTDG_CLI="$<TARGET_FILE:tptdg_figure>" TPTDG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           TPTDG_HELLO="$<TARGET_FILE:startup_hello>")
+add_dependencies(bench_startup tptdg_figure startup_hello)
