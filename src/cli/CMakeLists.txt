@@ -17,6 +17,9 @@ add_library(tptdg_cli STATIC
 target_include_directories(tptdg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tptdg_cli PUBLIC tptdg_figures cxxopts::cxxopts nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:tptdg_warnings>)
+# cxxopts' own parser instead of its std::regex patterns: each file that includes cxxopts.hpp would
+# compile six regular expressions at start-up, half the CPU of `tptdg-figure --version`.
+target_compile_definitions(tptdg_cli PUBLIC CXXOPTS_NO_REGEX)
 
 add_executable(tptdg_figure main.cpp)
 set_target_properties(tptdg_figure PROPERTIES OUTPUT_NAME tptdg-figure RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
