@@ -17,6 +17,7 @@ add_library(tptdg_solver SHARED
   barrier_curve.cpp
   strategy.cpp
   simulate.cpp
+  thinned_trajectory.cpp
   scenario.cpp
   parse.cpp
 )

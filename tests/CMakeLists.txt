@@ -29,6 +29,7 @@ tptdg_add_test(game tptdg::solver)
 tptdg_add_test(attack_point tptdg::solver)
 tptdg_add_test(barrier_curve tptdg::solver)
 tptdg_add_test(simulate tptdg::solver)
+tptdg_add_test(thinned_trajectory tptdg::solver)
 tptdg_add_test(scenario tptdg::solver)
 
 # The renderer.

@@ -63,6 +63,34 @@ void paint(const fs::path& png, int x, int y, int w, int h, std::uint32_t argb) 
 }  // namespace
 
 TEST_SUITE("figures") {
+  TEST_CASE("play: the trajectory figures draw is thinned within its tolerance of every step") {
+    Scenario scenario = load_scenario((k_source / "examples/paper-capture.yaml").string());
+    scenario.pursuer.strategy = "pure-pursuit";  // curved paths: the thinning has work to do
+    scenario.simulation.dt = 1e-4;
+    const GamePlay g = play(scenario);
+    const auto target = scenario.target->build();
+    const SimulationResult whole =
+        simulate(*target, scenario.state(), scenario.speeds(), *make_strategy(Role::pursuer, "pure-pursuit"),
+                 *make_strategy(Role::evader, scenario.evader.strategy), [&] {
+                   SimulationOptions o = scenario.simulation;
+                   o.attack_solver = AttackSolver::newton;
+                   return o;
+                 }());
+    const double tolerance =
+        k_trajectory_tolerance * std::max(target->size(), (g.start.evader - g.start.pursuer).norm());
+    MESSAGE(whole.trajectory.size() << " steps drawn from " << g.simulation.trajectory.size() << " samples");
+    CHECK(g.simulation.trajectory.size() * 20 < whole.trajectory.size());
+    CHECK(g.simulation.t_final == whole.t_final);
+    CHECK(g.dt == 1e-4);
+    double worst = 0.0;
+    for (const auto& row : whole.trajectory) {
+      const GameState at = state_at(g.simulation, row.t);
+      worst = std::max({worst, (at.pursuer - row.state.pursuer).cwiseAbs().maxCoeff(),
+                        (at.evader - row.state.evader).cwiseAbs().maxCoeff()});
+    }
+    CHECK(worst <= tolerance * (1 + 1e-9));
+  }
+
   TEST_CASE("game_panel: markers are where the solver says") {
     const render::Style style = render::find_style("paper", game_roles());
     for (const Scenario& s : {paper_capture_scenario(), paper_attack_scenario()}) {

@@ -34,14 +34,16 @@ const char* const k_capture_point = "<i>x</i>* now";
 const char* const k_attack_point = "<i>x</i><sup>†</sup> now";
 const char* const k_crossed = "Barrier crossed";
 
-std::vector<Vec2> positions_until(const SimulationResult& sim, double t, bool pursuer) {
-  std::vector<Vec2> out;
+// One player's path over the times [from, to]: the samples inside, and the interpolated
+// positions at both ends.
+std::vector<Vec2> path_between(const SimulationResult& sim, double from, double to, bool pursuer) {
+  const auto position = [&](const GameState& s) { return pursuer ? s.pursuer : s.evader; };
+  std::vector<Vec2> out{position(state_at(sim, from))};
   for (const auto& row : sim.trajectory) {
-    if (row.t > t) break;
-    out.push_back(pursuer ? row.state.pursuer : row.state.evader);
+    if (row.t >= to) break;
+    if (row.t > from) out.push_back(position(row.state));
   }
-  const GameState now = state_at(sim, t);
-  out.push_back(pursuer ? now.pursuer : now.evader);
+  out.push_back(position(state_at(sim, to)));
   return out;
 }
 
@@ -50,21 +52,20 @@ Look faded(Look look, double alpha) {
   return look;
 }
 
-// The trail as pieces of rising opacity: old motion faint, the last stretch solid.
-void add_trail(render::Scene& scene, const std::vector<Vec2>& path, const Look& look, std::size_t recent) {
-  if (path.size() < 2) return;
-  const std::size_t start_recent = path.size() > recent ? path.size() - recent : 0;
-  if (start_recent > 0) {
-    scene.add_path({path.begin(), path.begin() + static_cast<long>(start_recent) + 1}, false, faded(look, 0.2), {"", 3});
+// The trail up to time t as pieces of rising opacity: the motion before the last `recent` of
+// game time faint, that last stretch in k_trail_pieces of equal time, ever more solid.
+void add_trail(render::Scene& scene, const SimulationResult& sim, double t, double recent, bool pursuer,
+               const Look& look) {
+  if (!(t > 0.0)) return;
+  const double start_recent = std::max(0.0, t - recent);
+  if (start_recent > 0.0) {
+    scene.add_path(path_between(sim, 0.0, start_recent, pursuer), false, faded(look, 0.2), {"", 3});
   }
-  const std::size_t span = path.size() - start_recent;
   for (int k = 0; k < k_trail_pieces; ++k) {
-    const std::size_t a = start_recent + span * k / k_trail_pieces;
-    const std::size_t b = std::min(path.size() - 1, start_recent + span * (k + 1) / k_trail_pieces);
-    if (b <= a) continue;
+    const double a = start_recent + (t - start_recent) * k / k_trail_pieces;
+    const double b = start_recent + (t - start_recent) * (k + 1) / k_trail_pieces;
     const double alpha = 0.2 + 0.8 * (k + 1.0) / k_trail_pieces;
-    scene.add_path({path.begin() + static_cast<long>(a), path.begin() + static_cast<long>(b) + 1}, false,
-                   faded(look, alpha), {"", 3});
+    scene.add_path(path_between(sim, a, b, pursuer), false, faded(look, alpha), {"", 3});
   }
 }
 
@@ -232,12 +233,10 @@ render::Figure GameAnimation::frame_figure(int index) const {
     s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("apollonius"), {"", 2});
   }
   if (has(layers_, Layer::trajectories)) {
-    // Simulation steps in the last k_trail_seconds_of_video of video.
-    const double dt = g.simulation.trajectory[1].t - g.simulation.trajectory[0].t;
-    const auto recent = static_cast<std::size_t>(
-        std::max(2.0, k_trail_seconds_of_video * clock_.game_time_per_frame * clock_.fps / dt));
-    add_trail(s, positions_until(g.simulation, t, true), style_.role("pursuer_path"), recent);
-    add_trail(s, positions_until(g.simulation, t, false), style_.role("evader_path"), recent);
+    // The game time shown in the last k_trail_seconds_of_video of video.
+    const double recent = k_trail_seconds_of_video * clock_.game_time_per_frame * clock_.fps;
+    add_trail(s, g.simulation, t, recent, true, style_.role("pursuer_path"));
+    add_trail(s, g.simulation, t, recent, false, style_.role("evader_path"));
     s.add_marker(g.start.pursuer, style_.role("pursuer_start"), {"", 5});
     s.add_marker(g.start.evader, style_.role("evader_start"), {"", 5});
     s.add_marker(now.pursuer, style_.role("pursuer_final"), {"", 6});

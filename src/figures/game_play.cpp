@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "tptdg/thinned_trajectory.hpp"
+
 namespace tptdg::figures {
 
 GamePlay play(const Scenario& scenario) { return play(scenario, scenario.target->build()); }
@@ -21,7 +23,12 @@ GamePlay play(const Scenario& scenario, std::shared_ptr<const Target> target) {
   g.barrier = barrier_curve(*g.target, g.start.pursuer, g.speeds.gamma(), k_figure_barrier_points);
   SimulationOptions options = scenario.simulation;
   options.attack_solver = AttackSolver::newton;
-  g.simulation = simulate(*g.target, g.start, g.speeds, *pursuer, *evader, options);
+  g.dt = options.dt;
+  ThinnedTrajectory thinned(k_trajectory_tolerance *
+                            std::max(g.target->size(), (g.start.evader - g.start.pursuer).norm()));
+  g.simulation = simulate(*g.target, g.start, g.speeds, *pursuer, *evader, options,
+                          [&](const TrajectorySample& s) { thinned.add(s); });
+  g.simulation.trajectory = thinned.take();
   return g;
 }
 

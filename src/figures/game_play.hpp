@@ -16,12 +16,18 @@ struct GamePlay {
   std::string pursuer_strategy, evader_strategy;
   GameSolution solution;        ///< at t = 0
   BarrierCurve barrier;         ///< for the pursuer fixed at its start
-  SimulationResult simulation;  ///< under the scenario's strategies
+  SimulationResult simulation;  ///< under the scenario's strategies; the trajectory thinned
+  double dt = 0.0;              ///< the simulation's time step
   std::string title;            ///< the scenario's title, may be empty
 };
 
 /// Points on the barrier curve drawn in figures.
 inline constexpr int k_figure_barrier_points = 800;
+
+/// The trajectory figures keep is thinned (ThinnedTrajectory) to within this fraction of the
+/// scene's size (the larger of the target's size and the players' distance): 0.02 px on a
+/// 2000-px-wide figure of a scene four sizes across, so a 10^6-step game draws as it would whole.
+inline constexpr double k_trajectory_tolerance = 1e-5;
 
 /// Builds the target, solves at the start, traces the barrier curve and simulates. The attack
 /// point at the start comes from Ipopt (the solver of record) unless the scenario asks for

@@ -129,7 +129,7 @@ render::ReportSection report_section(const GamePlay& g, const ReportSettings& se
   p.push_back({"γ = vE/vP", report_number(s.gamma), ""});
   p.push_back({"Pursuer strategy", describe_strategy(g.pursuer_strategy), ""});
   p.push_back({"Evader strategy", describe_strategy(g.evader_strategy), ""});
-  p.push_back({"Time step", report_number(sim.trajectory.size() > 1 ? sim.trajectory[1].t - sim.trajectory[0].t : 0.0), "time"});
+  p.push_back({"Time step", report_number(g.dt), "time"});
   p.push_back({"Capture radius", report_number(sim.capture_radius), "length"});
 
   auto& r = sec.solution.rows;
