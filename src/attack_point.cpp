@@ -167,15 +167,21 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
     const int n = static_cast<int>(ref.size());
     const auto& arc = curve->reference_arc_length();
     for (int i = 0; i < n; ++i) widest_gap = std::max(widest_gap, arc[i + 1] - arc[i]);
-    std::vector<double> values(n);  // gamma f: the same minima and sign, without a division
-    for (int i = 0; i < n; ++i) values[i] = (ref[i].point - evader).norm() - gamma * (ref[i].point - pursuer).norm();
+    // gamma f: the same minima and sign, without a division. A window of three values slides
+    // round the closed curve, so the scan allocates nothing.
+    const auto value = [&](int i) { return (ref[i].point - evader).norm() - gamma * (ref[i].point - pursuer).norm(); };
     const double max_step = 2.0 * curve->length() / n;
+    const double first = value(0);
+    double previous = value(n - 1), current = first;
     for (int i = 0; i < n; ++i) {
-      const double v = values[i];
-      if (!(v <= 0.0 && v <= values[(i + n - 1) % n] && v < values[(i + 1) % n])) continue;
-      ++out.local_minima;
-      const auto bracket = [&curve, i] { return bracket_at(*curve, i); };
-      consider(refine(target, f, ref[i].point, bracket, max_step, tolerance));
+      const double next = i + 1 < n ? value(i + 1) : first;
+      if (current <= 0.0 && current <= previous && current < next) {
+        ++out.local_minima;
+        const auto bracket = [&curve, i] { return bracket_at(*curve, i); };
+        consider(refine(target, f, ref[i].point, bracket, max_step, tolerance));
+      }
+      previous = current;
+      current = next;
     }
     for (const auto& corner : curve->corners()) {
       const double v = f.value(corner.point);

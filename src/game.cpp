@@ -71,10 +71,18 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
                         const SolveOptions& options) {
   validate_speeds(speeds);
   validate_state(state);
+  const ApolloniusCircle a = apollonius_circle(state.pursuer, state.evader, speeds.gamma());
+  return solve_game(target, state, speeds, options, target.project(a.center));
+}
+
+GameSolution solve_game(const Target& target, const GameState& state, const Speeds& speeds,
+                        const SolveOptions& options, const Projection& centre) {
+  validate_speeds(speeds);
+  validate_state(state);
   GameSolution s;
   s.gamma = speeds.gamma();
   s.apollonius = apollonius_circle(state.pursuer, state.evader, s.gamma);
-  s.projection = target.project(s.apollonius.center);
+  s.projection = centre;
   s.barrier = s.projection.distance - s.apollonius.radius;
   s.winner = s.barrier > 0.0 ? Winner::pursuer : Winner::evader;
   if (target.h(state.evader) <= 0.0) {

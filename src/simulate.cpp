@@ -196,9 +196,17 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
   result.capture_radius = options.capture_radius.value_or(1e-3 * (start.evader - start.pursuer).norm());
   const double r = result.capture_radius;
 
+  // B at a state, keeping the projection of its Apollonius centre: when a strategy asks for the
+  // solution at the next step, solve_game is handed it (one projection per step, not two).
+  const auto barrier_at = [&](const GameState& s, Projection& centre) {
+    const ApolloniusCircle a = apollonius_circle(s.pursuer, s.evader, gamma);
+    centre = target.project(a.center);
+    return centre.distance - a.radius;  // as barrier() computes it
+  };
   GameState state = start;
   double t = 0.0;
-  double b = barrier(target, state, gamma);
+  Projection centre;
+  double b = barrier_at(state, centre);
   sink({t, state, b});
   auto finish = [&](Outcome o) {
     result.outcome = o;
@@ -218,7 +226,7 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
     std::optional<GameSolution> solved;
     DecisionContext context{target, speeds, dt,
                             [&]() -> const GameSolution& {
-                              if (!solved) solved = solve_game(target, state, speeds, solve);
+                              if (!solved) solved = solve_game(target, state, speeds, solve, centre);
                               return *solved;
                             },
                             Vec2::Zero()};
@@ -240,7 +248,8 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
     }
 
     const GameState next = step.at(tau);
-    const double b_next = barrier(target, next, gamma);
+    Projection centre_next;
+    const double b_next = barrier_at(next, centre_next);
     if (!result.t_switch && (b > 0.0) != (b_next > 0.0)) {
       const auto side = [&](double s) { return barrier(target, step.at(s), gamma) > 0.0; };
       const bool start_side = b > 0.0;
@@ -253,6 +262,7 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
     }
     t = t0 + tau;
     state = next;
+    centre = centre_next;
     b = b_next;
     ++result.steps;
     sink({t, state, b});

@@ -67,6 +67,11 @@ struct SolveOptions {
 GameSolution solve_game(const Target& target, const GameState& state, const Speeds& speeds,
                         const SolveOptions& options = {});
 
+/// The same, given `centre`, the target's projection of the state's Apollonius centre (a caller
+/// that already has it, like the simulation, which needs B at every step, saves a projection).
+GameSolution solve_game(const Target& target, const GameState& state, const Speeds& speeds,
+                        const SolveOptions& options, const Projection& centre);
+
 /// The value V (Vc or Va) alone, for finite differences: cheaper than solve_game with the
 /// newton attack solver.
 double game_value(const Target& target, const GameState& state, double gamma);
