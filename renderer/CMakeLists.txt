@@ -5,6 +5,7 @@
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo pangoft2)  # pangoft2: the fontconfig font map
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng zlib)  # PNG files (png_encoder.cpp)
 # Loaded at run time (shared_library.hpp), not linked: OSMesa for the 3-D views, FFmpeg for MP4,
 # giflib for GIF. Their headers are compiled against; dlopen asks for the soname of the library
 # pkg-config found, read from the library itself so that it follows the installed version.
@@ -25,7 +26,7 @@ endforeach()
 
 add_library(tptdg_render SHARED
   # files that appear complete or not at all; raster images
-  atomic_output.cpp image.cpp image_compare.cpp
+  atomic_output.cpp image.cpp png_encoder.cpp image_compare.cpp
   # 2-D: scene, styles, layout, the walk both 2-D canvases share, the Cairo canvas (all text
   # through Pango), the PGF/TikZ canvas (texts as LaTeX)
   scene.cpp style.cpp figure.cpp detail/figure_walk.cpp cairo_canvas.cpp detail/text_engine.cpp
@@ -52,7 +53,7 @@ target_compile_definitions(tptdg_render PRIVATE TPTDG_TEMPLATES_DIR="${PROJECT_S
 target_compile_features(tptdg_render PUBLIC cxx_std_20)
 target_link_libraries(tptdg_render
   PUBLIC tptdg::base
-  PRIVATE PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::FONTCONFIG Threads::Threads ${CMAKE_DL_LIBS}
+  PRIVATE PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::FONTCONFIG PkgConfig::LIBPNG Threads::Threads ${CMAKE_DL_LIBS}
           $<BUILD_INTERFACE:tptdg_warnings>)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)

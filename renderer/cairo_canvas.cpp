@@ -195,15 +195,6 @@ Image draw_image(const Figure& figure, const Style& style, const FigureLayout& l
   return image;
 }
 
-std::string encode_png(Image& image) {
-  SurfacePtr surface(cairo_image_surface_create_for_data(
-      reinterpret_cast<unsigned char*>(image.pixels.data()), CAIRO_FORMAT_ARGB32, image.width,
-      image.height, image.width * 4));
-  std::string bytes;
-  check_status(cairo_surface_write_to_png_stream(surface.get(), append_to_string, &bytes), "PNG");
-  return bytes;
-}
-
 std::string draw_vector(OutputFormat format, const Figure& figure, const Style& style,
                         const FigureLayout& layout, const RenderSize& size) {
   std::string bytes;
@@ -241,8 +232,7 @@ std::string encode(const Figure& figure, const Style& style, OutputFormat format
   if (format == OutputFormat::pgf || format == OutputFormat::tikz) return render_pgf(figure, style, format, options);
   const auto [layout, size] = resolve_render(figure, style, options);
   if (format == OutputFormat::png) {
-    Image image = draw_image(figure, style, layout, size);
-    return encode_png(image);
+    return encode_png(draw_image(figure, style, layout, size));
   }
   return draw_vector(format, figure, style, layout, size);
 }

@@ -18,19 +18,6 @@ struct SurfaceDeleter {
 };
 using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
 
-struct PngWriter {
-  std::FILE* file;
-  int error;  // errno of the first failed write
-  static cairo_status_t write(void* closure, const unsigned char* data, unsigned int length) {
-    auto* self = static_cast<PngWriter*>(closure);
-    if (std::fwrite(data, 1, length, self->file) != length) {
-      if (self->error == 0) self->error = errno != 0 ? errno : EIO;
-      return CAIRO_STATUS_WRITE_ERROR;
-    }
-    return CAIRO_STATUS_SUCCESS;
-  }
-};
-
 }  // namespace
 
 Image::Image(int w, int h, std::uint32_t argb)
@@ -48,31 +35,14 @@ void check_image_size(int width, int height, const std::string& what, const limi
 
 void write_png(const Image& image, const std::string& path) {
   check_image_size(image.width, image.height, "PNG '" + path + "'");
+  const std::string bytes = encode_png(image);
   AtomicOutput out(path);
-  // Cairo wants its own stride; copy row by row into a surface it owns.
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height));
-  const int stride = cairo_image_surface_get_stride(surface.get());
-  unsigned char* data = cairo_image_surface_get_data(surface.get());
-  cairo_surface_flush(surface.get());
-  for (int y = 0; y < image.height; ++y) {
-    std::memcpy(data + static_cast<std::size_t>(y) * stride,
-                image.pixels.data() + static_cast<std::size_t>(y) * image.width,
-                static_cast<std::size_t>(image.width) * 4);
-  }
-  cairo_surface_mark_dirty(surface.get());
   // Through our own FILE so the message can say why a write failed (full disk, quota, EFBIG).
-  PngWriter writer{std::fopen(out.temp_path().c_str(), "wb"), 0};
-  if (writer.file == nullptr) {
-    throw Error("cannot write PNG '" + path + "': " + std::strerror(errno));
-  }
-  const cairo_status_t status =
-      cairo_surface_write_to_png_stream(surface.get(), &PngWriter::write, &writer);
-  if (std::fclose(writer.file) != 0 && writer.error == 0) writer.error = errno;
-  if (status != CAIRO_STATUS_SUCCESS || writer.error != 0) {
-    const std::string reason =
-        writer.error != 0 ? std::strerror(writer.error) : cairo_status_to_string(status);
-    throw WriteError("cannot write PNG '" + path + "': " + reason);
-  }
+  std::FILE* file = std::fopen(out.temp_path().c_str(), "wb");
+  if (file == nullptr) throw Error("cannot write PNG '" + path + "': " + std::strerror(errno));
+  int error = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size() ? 0 : (errno != 0 ? errno : EIO);
+  if (std::fclose(file) != 0 && error == 0) error = errno;
+  if (error != 0) throw WriteError("cannot write PNG '" + path + "': " + std::strerror(error));
   out.commit();
 }
 

@@ -32,7 +32,8 @@ tptdg_add_test(simulate tptdg::solver)
 tptdg_add_test(thinned_trajectory tptdg::solver)
 tptdg_add_test(scenario tptdg::solver)
 
-# The renderer.
+# The renderer. test_report draws its SVG/PNG fixtures with Cairo; test_image compares with its PNG writer.
+pkg_check_modules(TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
 tptdg_add_test(atomic_output tptdg::render)
 tptdg_add_test(scene tptdg::render)
 tptdg_add_test(style tptdg::render)
@@ -40,7 +41,7 @@ tptdg_add_test(figure tptdg::render)
 tptdg_add_test(cairo_canvas tptdg::render)
 tptdg_add_test(svg_text_canvas tptdg::render)
 tptdg_add_test(preset tptdg::render)
-tptdg_add_test(image tptdg::render)
+tptdg_add_test(image tptdg::render PkgConfig::TEST_CAIRO)  # compared with Cairo's own PNG writer
 tptdg_add_test(gl_canvas tptdg::render)
 tptdg_add_test(frame_sink tptdg_test_pattern PkgConfig::TPTDG_LIBAV PkgConfig::TPTDG_GIF)
 add_executable(tptdg_animation_driver animation_driver.cpp)
@@ -50,8 +51,7 @@ target_compile_definitions(test_animation PRIVATE TPTDG_ANIMATION_DRIVER="$<TARG
 add_dependencies(test_animation tptdg_animation_driver)
 tptdg_add_test(palette tptdg::render)
 tptdg_add_test(progress tptdg::render)
-pkg_check_modules(REPORT_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)  # test_report draws its SVG/PNG fixtures with Cairo
-tptdg_add_test(report tptdg::report PkgConfig::REPORT_TEST_CAIRO)
+tptdg_add_test(report tptdg::report PkgConfig::TEST_CAIRO)
 # The renderer's libraries, as built, need and use nothing of the solver: only tptdg::base.
 add_test(NAME "layering: the renderer's libraries need no symbol of the solver"
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DREADELF=${CMAKE_READELF} -DSOLVER=$<TARGET_FILE:tptdg_solver>

@@ -35,6 +35,10 @@ inline constexpr int k_max_image_side = static_cast<int>(limits::image_side.valu
 void check_image_size(int width, int height, const std::string& what,
                       const limits::Limit& pixels = limits::image_pixels);
 
+/// The PNG file of `image`: RGB if every pixel is opaque, else RGBA; deterministic bytes
+/// (png_encoder.cpp). Throws tptdg::Error if the size is out of range.
+std::string encode_png(const Image& image);
+
 /// Writes `image` as a PNG file (atomically: temp file in the same directory, then rename).
 /// Deterministic: the same pixels give the same bytes. Throws tptdg::Error on I/O failure.
 void write_png(const Image& image, const std::string& path);
