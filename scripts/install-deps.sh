@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev coinor-libipopt-dev libginac-dev
   libyaml-cpp-dev nlohmann-json3-dev libcxxopts-dev libmstch-dev
-  libcairo2-dev libpango1.0-dev libosmesa6-dev libgif-dev
+  libcairo2-dev libpango1.0-dev libosmesa6-dev libgif-dev libpng-dev zlib1g-dev
   libgl-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   fonts-texgyre fonts-stix fonts-dejavu-core fonts-dejavu-extra  # the styles' fonts, italics included
