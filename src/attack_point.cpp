@@ -8,7 +8,7 @@
 #include "attack_point_ipopt.hpp"
 #include "boundary_newton.hpp"
 #include "golden_section.hpp"
-#include "tptdg/apollonius.hpp"
+#include "tptdg/dominance.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
 
@@ -111,11 +111,11 @@ Candidate refine(const Target& target, const AttackObjective& f, const Vec2& see
 
 // A boundary point in the Apollonius disk whenever B <= 0, however thin the feasible arc: the
 // target's point nearest to C (|p - C| = B + R <= R), or, with C inside the target, the
-// crossing of the boundary on the segment from C to the evader (both ends in the disk).
-Vec2 apollonius_seed(const Target& target, const Projection& nearest_to_centre, const Vec2& centre,
-                     const Vec2& evader) {
-  if (!nearest_to_centre.inside) return nearest_to_centre.point;
-  Vec2 in = centre, out = evader;
+// crossing of the boundary on the segment from C to the evader (both ends in the disk). At
+// gamma = 1 the support point in the direction xE - xP, which lies in the evader's half-plane.
+Vec2 apollonius_seed(const Target& target, const DominanceContact& contact, const Vec2& evader) {
+  if (!contact.centre_inside) return contact.point;
+  Vec2 in = contact.point, out = evader;
   for (int k = 0; k < 200; ++k) {
     const Vec2 mid = 0.5 * (in + out);
     if (mid == in || mid == out) break;
@@ -196,10 +196,9 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
     consider(refine(target, f, near.point, bracket, step, tolerance));
   }
   if (!(best.objective < -(1.0 + 1.0 / gamma) * widest_gap)) {
-    const ApolloniusCircle disk = apollonius_circle(pursuer, evader, gamma);
-    const Projection nearest_to_centre = target.project(disk.center);
-    if (nearest_to_centre.distance <= disk.radius) {  // B <= 0, computed as barrier() does
-      const Vec2 seed = apollonius_seed(target, nearest_to_centre, disk.center, evader);
+    const DominanceContact contact = dominance_contact(target, pursuer, evader, gamma);
+    if (contact.barrier <= 0.0) {  // B <= 0, computed as barrier() does
+      const Vec2 seed = apollonius_seed(target, contact, evader);
       const auto bracket = [&] { return bracket_around(target, seed); };
       consider(refine(target, f, seed, bracket, seed_step, tolerance));
     }

@@ -66,6 +66,10 @@ class Builder {
   // `check` forces the test for points of the own curve too (corner cones, sampled wide).
   Candidate make(const Generator& g, const BoundaryPoint& b, bool check) const {
     Candidate c{g, barrier_point(b.point, b.normal, pursuer_, gamma_), true};
+    if (gamma_ == 1.0) {
+      c.kept = on_bisector_barrier(g, b, c.point, check);
+      return c;
+    }
     const ApolloniusCircle a = apollonius_circle(pursuer_, c.point, gamma_);
     const auto& curves = target_.boundary();
     // Inside another part, C is at distance 0 from the target: not on the barrier. (Tested first:
@@ -85,6 +89,16 @@ class Builder {
       c.kept = project_onto_curve(target_, *curves[k], a.center).distance >= a.radius - tolerance_;
     }
     return c;
+  }
+
+  // At gamma = 1 (docs/math.md, "Equal speeds") xE is the mirror image of xP in the tangent line
+  // at p, and on the barrier iff p is a support point of the whole target in the direction n.
+  // Where n . (p - xP) <= 0 the mirror image is xP itself: no state, no barrier point. A convex
+  // part's smooth points support it, so only cones, bent curves and other parts need the check.
+  bool on_bisector_barrier(const Generator& g, const BoundaryPoint& b, const Vec2& evader, bool check) const {
+    if (evader == pursuer_) return false;
+    if (!check && target_.boundary().size() == 1 && target_.boundary()[g.curve]->convex()) return true;
+    return target_.support(b.normal).value <= b.normal.dot(b.point) + tolerance_;
   }
 
   // Candidates around one curve in parameter order, each corner's cone swept where it sits.
@@ -294,11 +308,14 @@ std::vector<Vec2> resample(const Builder& b, const std::vector<Candidate>& loop,
 }  // namespace
 
 Vec2 barrier_point(const Vec2& p, const Vec2& n, const Vec2& pursuer, double gamma) {
-  const double g2 = gamma * gamma;
+  const double g2 = gamma * gamma, e = (1.0 - gamma) * (1.0 + gamma);
   const Vec2 r = p - pursuer;
-  const double a = n.dot(r);
-  const double d = (g2 * a + std::sqrt(g2 * g2 * a * a + g2 * (1.0 - g2) * r.squaredNorm())) / (1.0 - g2);
-  return (1.0 - g2) * (p + d * n) + g2 * pursuer;
+  const double a = n.dot(r), b2 = r.squaredNorm();
+  const double q = std::sqrt(g2 * g2 * a * a + g2 * e * b2);
+  // e d by the form of the root without cancellation: finite as e -> 0, where it tends to 2a
+  // (a > 0) or 0 (a <= 0).
+  const double ed = a >= 0.0 ? g2 * a + q : g2 * e * b2 / (q - g2 * a);
+  return pursuer + e * r + ed * n;
 }
 
 std::vector<Vec2> BarrierCurve::points() const {

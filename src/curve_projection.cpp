@@ -12,21 +12,43 @@
 namespace tptdg {
 namespace {
 
-// Newton's method for the nearest point: a stationary point of |z - c|^2 / 2 on the boundary
-// whose outward normal points at c.
-std::optional<Vec2> newton_projection(const Target& target, const Vec2& c, const Vec2& z,
-                                      double max_step, double tolerance) {
-  const auto phi = [&c](const Vec2& p) { return Jet{0.5 * (p - c).squaredNorm(), p - c, Mat2::Identity()}; };
+// What a search along a boundary curve minimises. `scan(x, y)` is the value at a sample, whose
+// `level` (a function of it) is 1-Lipschitz in the point, so a sample more than two spacings above
+// the lowest level cannot hide the minimum; `jet` is the smooth objective for Newton, and a local
+// minimiser's outward normal points along `outward(z)` (so a corner is one when that direction
+// lies in its normal cone).
+struct NearestPoint {  // |z - c|: the projection of c
+  Vec2 c;
+  double scan(double x, double y) const { return (x - c.x()) * (x - c.x()) + (y - c.y()) * (y - c.y()); }
+  static double level(double scanned) { return std::sqrt(scanned); }
+  static double scanned(double level) { return level * level; }
+  double level_at(const Vec2& z) const { return (z - c).norm(); }
+  Jet jet(const Vec2& z) const { return {0.5 * (z - c).squaredNorm(), z - c, Mat2::Identity()}; }
+  Vec2 outward(const Vec2& z) const { return c - z; }
+  double reach(const BoundaryCurve& curve) const { return (c - curve.bounding_disk().first).norm(); }
+};
+
+struct SupportPoint {  // -n . z: the support point in the unit direction n
+  Vec2 n;
+  double scan(double x, double y) const { return -(n.x() * x + n.y() * y); }
+  static double level(double scanned) { return scanned; }
+  static double scanned(double level) { return level; }
+  double level_at(const Vec2& z) const { return -n.dot(z); }
+  Jet jet(const Vec2& /*z*/) const { return {0.0, -n, Mat2::Zero()}; }
+  Vec2 outward(const Vec2& /*z*/) const { return n; }
+  double reach(const BoundaryCurve& /*curve*/) const { return 0.0; }
+};
+
+// Newton's method for a stationary point of the objective on the boundary whose outward normal
+// points along objective.outward.
+template <class Objective>
+std::optional<Vec2> newton_on_boundary(const Target& target, const Objective& objective, const Vec2& z,
+                                       double max_step, double tolerance) {
+  const auto phi = [&objective](const Vec2& p) { return objective.jet(p); };
   const auto result = boundary_newton(target, phi, z, max_step, tolerance);
   // The step was tiny, so the last gradient still tells the side of the normal.
-  if (!result || result->target_gradient.dot(c - result->point) <= 0.0) return std::nullopt;
+  if (!result || result->target_gradient.dot(objective.outward(result->point)) <= 0.0) return std::nullopt;
   return result->point;
-}
-
-// Golden section on the curve parameter: slow, but needs no derivatives, so it also finds a
-// nearest point at a corner.
-double golden_projection(const BoundaryCurve& curve, const Vec2& c, double a, double b) {
-  return golden_section_minimum([&](double s) { return (curve.at(s).point - c).squaredNorm(); }, a, b);
 }
 
 // True when direction d lies in the corner's cone, turning counter-clockwise from
@@ -38,58 +60,74 @@ bool in_normal_cone(const Corner& k, const Vec2& d) {
   return wrap(at) <= wrap(span);
 }
 
-}  // namespace
-
-CurveProjection project_onto_curve(const Target& target, const BoundaryCurve& curve, const Vec2& c) {
+// The minimum of the objective along one curve: seeded from the curve's samples, refined by
+// Newton's method on the optimality system and, where Newton cannot certify its answer (near a
+// singular boundary point), by golden section on the curve parameter (slow, but needs no
+// derivatives, so it also finds a minimiser at a corner).
+template <class Objective>
+CurveProjection minimise_on_curve(const Target& target, const BoundaryCurve& curve, const Objective& objective) {
   const auto& samples = curve.samples();
   constexpr int n = BoundaryCurve::k_seed_samples;
-  std::array<double, n> d2;
+  std::array<double, n> v;
   const double* xs = curve.sample_xs().data();
   const double* ys = curve.sample_ys().data();
-  for (int i = 0; i < n; ++i) d2[i] = (xs[i] - c.x()) * (xs[i] - c.x()) + (ys[i] - c.y()) * (ys[i] - c.y());
+  for (int i = 0; i < n; ++i) v[i] = objective.scan(xs[i], ys[i]);
   const double spacing = curve.length() / n;
-  const double scale = curve.bounding_disk().second + (c - curve.bounding_disk().first).norm();
+  const double scale = curve.bounding_disk().second + objective.reach(curve);
   const double tolerance = 1e-11 * scale;  // a Newton step this short leaves ~1e-22 (quadratic)
-  const double d_min = std::sqrt(*std::min_element(d2.begin(), d2.end()));
+  const double level_min = Objective::level(*std::min_element(v.begin(), v.end()));
 
-  // Every sampled local minimum that could hide the nearest point is refined (one for a convex
+  // Every sampled local minimum that could hide the minimiser is refined (one for a convex
   // part, more for a curve that bends inward).
   CurveProjection best{samples[0].point, std::numeric_limits<double>::infinity()};
-  const double reach = (d_min + 2.0 * spacing) * (d_min + 2.0 * spacing);
+  const double reach = Objective::scanned(level_min + 2.0 * spacing);
   for (int i = 0; i < n; ++i) {
-    if (d2[i] > reach) continue;  // most samples: too far to hide the nearest point
-    const double prev = d2[(i + n - 1) % n], next = d2[(i + 1) % n];
-    if (!(d2[i] <= prev && d2[i] <= next)) continue;
-    const double di = std::sqrt(d2[i]);
-    // Start from the vertex of the parabola through the three squared distances around the
-    // sampled minimum, interpolating the points the same way: much closer than the sample.
+    if (v[i] > reach) continue;  // most samples: too far to hide the minimiser
+    const double prev = v[(i + n - 1) % n], next = v[(i + 1) % n];
+    if (!(v[i] <= prev && v[i] <= next)) continue;
+    const double li = Objective::level(v[i]);
+    // Start from the vertex of the parabola through the three values around the sampled
+    // minimum, interpolating the points the same way: much closer than the sample.
     const Vec2& pa = samples[(i + n - 1) % n].point;
     const Vec2& pb = samples[i].point;
     const Vec2& pc = samples[(i + 1) % n].point;
-    const double curvature = prev - 2.0 * d2[i] + next;
+    const double curvature = prev - 2.0 * v[i] + next;
     const double tau = curvature > 0.0 ? std::clamp(0.5 * (prev - next) / curvature, -1.0, 1.0) : 0.0;
     const Vec2 z = pb + 0.5 * tau * (pc - pa) + 0.5 * tau * tau * (pa - 2.0 * pb + pc);
     // Near a singular point Newton's local model is poor: keep its steps short of the corner.
     double max_step = 2.0 * spacing;
     for (const Corner& k : curve.corners()) max_step = std::min(max_step, 0.5 * (k.point - z).norm());
-    std::optional<Vec2> refined = newton_projection(target, c, z, max_step, tolerance);
-    if (refined && (*refined - c).norm() > di + tolerance) refined.reset();
-    // A corner whose normal cone holds the direction to c is a local nearest point where Newton,
-    // needing a smooth boundary, cannot go.
+    std::optional<Vec2> refined = newton_on_boundary(target, objective, z, max_step, tolerance);
+    if (refined && objective.level_at(*refined) > li + tolerance) refined.reset();
+    // A corner whose normal cone holds the objective's direction is a local minimiser where
+    // Newton, needing a smooth boundary, cannot go.
     for (const Corner& k : curve.corners()) {
-      const Vec2 d = c - k.point;
-      if ((k.point - pb).norm() > 3.0 * spacing || !in_normal_cone(k, d)) continue;
-      if (!refined || d.norm() < (*refined - c).norm()) refined = k.point;
+      if ((k.point - pb).norm() > 3.0 * spacing || !in_normal_cone(k, objective.outward(k.point))) continue;
+      if (!refined || objective.level_at(k.point) < objective.level_at(*refined)) refined = k.point;
     }
     if (!refined) {
       const double s0 = samples[(i + n - 1) % n].s, s1 = samples[(i + 1) % n].s;
-      const double s = golden_projection(curve, c, s0, s1 < s0 ? s1 + 1.0 : s1);
-      refined = curve.at(s).point;
+      const auto along = [&](double s) {
+        const Vec2 p = curve.at(s).point;
+        return objective.scan(p.x(), p.y());
+      };
+      refined = curve.at(golden_section_minimum(along, s0, s1 < s0 ? s1 + 1.0 : s1)).point;
     }
-    const double d = (*refined - c).norm();
-    if (d < best.distance) best = {*refined, d};
+    const double level = objective.level_at(*refined);
+    if (level < best.distance) best = {*refined, level};
   }
   return best;
+}
+
+}  // namespace
+
+CurveProjection project_onto_curve(const Target& target, const BoundaryCurve& curve, const Vec2& c) {
+  return minimise_on_curve(target, curve, NearestPoint{c});
+}
+
+Support support_of_curve(const Target& target, const BoundaryCurve& curve, const Vec2& n) {
+  const CurveProjection m = minimise_on_curve(target, curve, SupportPoint{n});
+  return {m.point, -m.distance};
 }
 
 Projection project_onto_boundary(const Target& target, const Vec2& c) {
@@ -100,6 +138,17 @@ Projection project_onto_boundary(const Target& target, const Vec2& c) {
     if ((c - centre).norm() - radius >= best.distance) continue;  // this part cannot be nearer
     const CurveProjection p = project_onto_curve(target, *curve, c);
     if (p.distance < best.distance) best = {p.point, p.distance, false};
+  }
+  return best;
+}
+
+Support support_of_boundary(const Target& target, const Vec2& n) {
+  Support best{target.interior_point(), -std::numeric_limits<double>::infinity()};
+  for (const auto& curve : target.boundary()) {
+    const auto& [centre, radius] = curve->bounding_disk();
+    if (n.dot(centre) + radius <= best.value) continue;  // this part cannot reach further
+    const Support s = support_of_curve(target, *curve, n);
+    if (s.value > best.value) best = s;
   }
   return best;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Nearest point of a boundary curve of a smooth target to a point outside it.
+// Nearest point of a boundary curve of a smooth target to a point outside it, and the support
+// point of a curve in a direction: one search along the curve for both.
 
 #include "tptdg/boundary.hpp"
 #include "tptdg/target.hpp"
@@ -19,5 +20,12 @@ CurveProjection project_onto_curve(const Target& target, const BoundaryCurve& cu
 
 /// The global nearest point of Omega to c, over all boundary curves of `target`.
 Projection project_onto_boundary(const Target& target, const Vec2& c);
+
+/// The point of `curve` furthest in the unit direction n (the largest n . z), found by the same
+/// search as the projection with the objective -n . z.
+Support support_of_curve(const Target& target, const BoundaryCurve& curve, const Vec2& n);
+
+/// The support point of Omega in the unit direction n, over all boundary curves of `target`.
+Support support_of_boundary(const Target& target, const Vec2& n);
 
 }  // namespace tptdg

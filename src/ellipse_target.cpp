@@ -127,6 +127,14 @@ class EllipseTarget final : public Target {
     return {p, (p - c).norm(), false};
   }
 
+  // sigma(n) = n . c + |diag(a, b) Q^T n|, attained at c + Q diag(a, b)^2 Q^T n / that norm.
+  Support support(const Vec2& n) const override {
+    const Vec2 local = rotation_.transpose() * n;
+    const Vec2 w = axes_.cwiseProduct(local);
+    const double r = w.norm();
+    return {centre_ + rotation_ * (axes_.cwiseProduct(w) / r), n.dot(centre_) + r};
+  }
+
   std::string description() const override {
     if (axes_.x() == axes_.y()) {
       return "circle centre " + format_point(centre_) + " radius " + format_number(axes_.x());

@@ -1,7 +1,9 @@
 #include "tptdg/game.hpp"
 
 #include <cmath>
+#include <limits>
 
+#include "tptdg/dominance.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/limits.hpp"
@@ -17,10 +19,11 @@ void validate_speeds(const Speeds& speeds) {
       throw Error(std::string(name) + " speed must be a positive finite number, got " + format_number(value));
     }
   }
-  if (speeds.evader >= speeds.pursuer) {
-    throw Error("evader speed " + format_number(speeds.evader) + " must be below the pursuer speed " +
+  if (speeds.evader > speeds.pursuer) {
+    throw Error("evader speed " + format_number(speeds.evader) + " is above the pursuer speed " +
                 format_number(speeds.pursuer) +
-                ": the solution (Apollonius circle, barrier) needs a slower evader, gamma = vE/vP < 1");
+                ": the solution (Apollonius circle, barrier) needs an evader no faster than the pursuer, "
+                "gamma = vE/vP <= 1");
   }
 }
 
@@ -36,18 +39,29 @@ void validate_state(const GameState& state) {
 }
 
 double barrier(const Target& target, const GameState& state, double gamma) {
-  const ApolloniusCircle a = apollonius_circle(state.pursuer, state.evader, gamma);
-  return target.project(a.center).distance - a.radius;
+  return dominance_contact(target, state.pursuer, state.evader, gamma).barrier;
 }
+
+const char* const k_no_capture_value =
+    "none: at equal speeds (gamma = 1) the pursuer cannot capture the evader without a capture "
+    "radius; it keeps the evader out of the target (B1 > 0), and capture at x* happens only if the "
+    "evader heads there too";
 
 namespace {
 
-// The capture game (docs/math.md): x* = C + R (P - C) / |P - C|, Vc = |P - C| - R.
+// The capture game (docs/math.md): x* = C + R (P - C) / |P - C| = P + B (C - P) / |C - P|, the
+// second form without C and R (which grow like 1 / (1 - gamma^2)); Vc = |P - C| - R = B. At
+// gamma = 1 x* is the point of the bisector nearest the target and there is no value.
 void solve_capture(GameSolution& s, const GameState& state, const Speeds& speeds) {
-  const Vec2 toward = s.projection.point - s.apollonius.center;
   s.game = GameKind::capture;
-  s.value = s.barrier;
-  s.point = s.apollonius.center + s.apollonius.radius * toward / toward.norm();
+  if (s.gamma == 1.0) {
+    s.value = std::numeric_limits<double>::quiet_NaN();
+    s.no_value = k_no_capture_value;
+  } else {
+    s.value = s.barrier;
+  }
+  s.point = s.projection.point +
+            s.barrier * apollonius_direction(s.projection.point, state.pursuer, state.evader, s.gamma);
   s.u_pursuer = unit_or_zero(s.point - state.pursuer);
   s.u_evader = unit_or_zero(s.point - state.evader);
   s.terminal_time = (s.point - state.pursuer).norm() / speeds.pursuer;
@@ -73,9 +87,16 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
   validate_state(state);
   GameSolution s;
   s.gamma = speeds.gamma();
-  s.apollonius = apollonius_circle(state.pursuer, state.evader, s.gamma);
-  s.projection = target.project(s.apollonius.center);
-  s.barrier = s.projection.distance - s.apollonius.radius;
+  const DominanceContact contact = dominance_contact(target, state.pursuer, state.evader, s.gamma);
+  if (s.gamma == 1.0) {
+    s.bisector = perpendicular_bisector(state.pursuer, state.evader);
+    s.projection = {contact.point, std::numeric_limits<double>::infinity(), false};
+  } else {
+    s.apollonius = apollonius_circle(state.pursuer, state.evader, s.gamma);
+    s.projection = {contact.point, contact.centre_inside ? 0.0 : (contact.point - s.apollonius.center).norm(),
+                    contact.centre_inside};
+  }
+  s.barrier = contact.barrier;
   s.winner = s.barrier > 0.0 ? Winner::pursuer : Winner::evader;
   if (target.h(state.evader) <= 0.0) {
     s.game = GameKind::attack;
@@ -96,8 +117,7 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
 }
 
 double game_value(const Target& target, const GameState& state, double gamma) {
-  const ApolloniusCircle a = apollonius_circle(state.pursuer, state.evader, gamma);
-  const double b = target.project(a.center).distance - a.radius;
+  const double b = barrier(target, state, gamma);
   if (b > 0.0) return b;
   return -solve_attack_point(target, state.pursuer, state.evader, gamma, AttackSolver::newton).objective;
 }

@@ -113,6 +113,15 @@ class PolygonTarget final : public Target {
     return {best_point, std::sqrt(best), false};
   }
 
+  // The furthest vertex (the first of equals: along an edge normal the whole edge supports).
+  Support support(const Vec2& n) const override {
+    Support best{edges_.vertices.front(), n.dot(edges_.vertices.front())};
+    for (const Vec2& v : edges_.vertices) {
+      if (n.dot(v) > best.value) best = {v, n.dot(v)};
+    }
+    return best;
+  }
+
   std::string description() const override {
     std::string text = "polygon";
     for (std::size_t i = 0; i < edges_.vertices.size(); ++i) text += (i ? ", " : " ") + format_point(edges_.vertices[i]);

@@ -1,5 +1,6 @@
 #include "tptdg/strategy.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -21,8 +22,10 @@ std::optional<Vec2> interception(const GameState& s, const DecisionContext& c) {
   const Vec2 d0 = s.evader - s.pursuer;
   const Vec2 w = c.speeds.evader * c.evader_control;
   const double vp = c.speeds.pursuer;
-  const double a = vp * vp - w.squaredNorm(), b = d0.dot(w), d2 = d0.squaredNorm();  // a > 0
-  const double root = std::sqrt(b * b + a * d2);
+  const double a = vp * vp - w.squaredNorm(), b = d0.dot(w), d2 = d0.squaredNorm();
+  // At equal speeds (a = 0 to rounding) an evader moving away (b > 0) is never met.
+  if (b > 0.0 && !(a > 0.0)) return std::nullopt;
+  const double root = std::sqrt(std::max(0.0, b * b + a * d2));
   const double t = b > 0.0 ? (b + root) / a : d2 / (root - b);  // the positive root, no cancellation
   if (!(t <= c.dt)) return std::nullopt;
   return unit_or_zero(d0 + t * w);

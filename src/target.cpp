@@ -13,6 +13,8 @@ FirstOrderJet Target::first_order_jet(const Vec2& z) const {
 
 Projection Target::project(const Vec2& c) const { return project_onto_boundary(*this, c); }
 
+Support Target::support(const Vec2& n) const { return support_of_boundary(*this, n); }
+
 void Target::finish_construction() {
   Vec2 lo = boundary_.front()->reference().front().point, hi = lo;
   for (const auto& curve : boundary_) {

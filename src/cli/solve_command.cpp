@@ -11,12 +11,22 @@ namespace {
 Json to_json(const Scenario& sc, const GameSolution& s, const std::vector<std::string>& warnings) {
   Json j = json_document("solve", sc);
   j["gamma"] = s.gamma;
-  j["apollonius"] = {{"center", json_point(s.apollonius.center)}, {"radius", s.apollonius.radius}};
-  j["projection"] = json_point(s.projection.point);
+  if (s.gamma == 1.0) {  // the Apollonius circle is the bisector, its centre at infinity
+    j["bisector"] = {{"normal", json_point(s.bisector.normal)}, {"offset", s.bisector.offset}};
+    j["support_point"] = json_point(s.projection.point);
+  } else {
+    j["apollonius"] = {{"center", json_point(s.apollonius.center)}, {"radius", s.apollonius.radius}};
+    j["projection"] = json_point(s.projection.point);
+  }
   j["barrier"] = s.barrier;
   j["winner"] = to_string(s.winner);
   j["game"] = to_string(s.game);
-  j["value"] = s.value;
+  if (s.no_value.empty()) {
+    j["value"] = s.value;
+  } else {
+    j["value"] = nullptr;
+    j["no_value"] = s.no_value;
+  }
   j[s.game == GameKind::capture ? "capture_point" : "attack_point"] = json_point(s.point);
   j["u_pursuer"] = json_point(s.u_pursuer);
   j["u_evader"] = json_point(s.u_evader);
@@ -36,16 +46,25 @@ void print_text(std::ostream& out, const Scenario& sc, const Target& target, con
   t.row("pursuer", format_shortest_point(*sc.pursuer.position) + ", speed " + format_shortest(*sc.pursuer.speed));
   t.row("evader", format_shortest_point(*sc.evader.position) + ", speed " + format_shortest(*sc.evader.speed));
   t.row("gamma = vE/vP", format_number(s.gamma));
-  t.row("Apollonius circle", "centre " + format_point(s.apollonius.center) + ", radius " +
-                                 format_number(s.apollonius.radius) + " (length units)");
-  t.row("projection of centre", format_point(s.projection.point));
-  t.row("barrier B", format_number(s.barrier) + (s.barrier > 0.0 ? "  (capture set)" : "  (attack set)"));
+  const bool equal = s.gamma == 1.0;
+  if (equal) {
+    t.row("bisector", "evader's half-plane n.z >= c, n = " + format_point(s.bisector.normal) + ", c = " +
+                          format_number(s.bisector.offset));
+    t.row("support point", format_point(s.projection.point) + " (furthest point of the target along n)");
+  } else {
+    t.row("Apollonius circle", "centre " + format_point(s.apollonius.center) + ", radius " +
+                                   format_number(s.apollonius.radius) + " (length units)");
+    t.row("projection of centre", format_point(s.projection.point));
+  }
+  t.row(equal ? "barrier B1" : "barrier B",
+        format_number(s.barrier) + (s.barrier > 0.0 ? "  (capture set)" : "  (attack set)"));
   t.row("winner", to_string(s.winner));
   const bool capture = s.game == GameKind::capture;
   t.row("game", std::string(to_string(s.game)) + " game");
   t.row(capture ? "value Vc" : "value Va",
-        format_number(s.value) + (capture ? " (distance from the target at capture)"
-                                          : " (pursuer's distance to x† when the evader arrives)"));
+        !s.no_value.empty() ? s.no_value
+        : format_number(s.value) + (capture ? " (distance from the target at capture)"
+                                            : " (pursuer's distance to x† when the evader arrives)"));
   t.row(capture ? "capture point x*" : "attack point x†", format_point(s.point));
   t.row("time to terminal point", format_number(s.terminal_time) + " (time units)");
   t.row("pursuer heading", format_point(s.u_pursuer));

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "tptdg/error.hpp"
+
 namespace tptdg::figures {
 
 GamePlay play(const Scenario& scenario) { return play(scenario, scenario.target->build()); }
@@ -12,6 +14,12 @@ GamePlay play(const Scenario& scenario, std::shared_ptr<const Target> target) {
   g.target = std::move(target);
   g.start = scenario.state();
   g.speeds = scenario.speeds();
+  // The figures draw the Apollonius circle, the dominance disk and the capture value, none of
+  // which exists at equal speeds (docs/math.md, "Equal speeds").
+  if (g.speeds.gamma() == 1.0) {
+    throw Error("equal speeds (gamma = vE/vP = 1): figures, animations and reports draw the Apollonius circle, "
+                "which is then the perpendicular bisector; use solve, barrier or simulate, or a slower evader");
+  }
   g.title = scenario.title;
   g.pursuer_strategy = scenario.pursuer.strategy;
   g.evader_strategy = scenario.evader.strategy;

@@ -25,7 +25,8 @@ inline constexpr int k_figure_barrier_points = 800;
 
 /// Builds the target, solves at the start, traces the barrier curve and simulates. The attack
 /// point at the start comes from Ipopt (the solver of record) unless the scenario asks for
-/// another solver; the simulation's per-step feedback uses the Newton path. Throws tptdg::Error.
+/// another solver; the simulation's per-step feedback uses the Newton path. Throws tptdg::Error,
+/// also at equal speeds (gamma = 1: there is no Apollonius circle to draw).
 GamePlay play(const Scenario& scenario);
 
 /// The same with a target already built (so several panels can share one).

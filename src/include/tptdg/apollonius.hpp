@@ -1,6 +1,9 @@
 #pragma once
 /// \file
-/// The Apollonius circle of a pursuer and a slower evader (docs/math.md, "Apollonius circle").
+/// The evader's dominance region: the Apollonius circle of a pursuer and a slower evader, the
+/// perpendicular bisector at equal speeds (docs/math.md, "Apollonius circle", "Equal speeds").
+
+#include <cmath>
 
 #include "tptdg/vec2.hpp"
 
@@ -17,6 +20,44 @@ struct ApolloniusCircle {
 inline ApolloniusCircle apollonius_circle(const Vec2& pursuer, const Vec2& evader, double gamma) {
   const double g2 = gamma * gamma;
   return {(evader - g2 * pursuer) / (1.0 - g2), gamma * (evader - pursuer).norm() / (1.0 - g2)};
+}
+
+/// At gamma = 1 the circle is the perpendicular bisector of xP xE and the evader's region the
+/// closed half-plane normal . z >= offset: normal = (xE - xP) / |xE - xP|,
+/// offset = normal . (xE + xP) / 2.
+struct Bisector {
+  Vec2 normal;
+  double offset = 0.0;
+};
+
+inline Bisector perpendicular_bisector(const Vec2& pursuer, const Vec2& evader) {
+  const Vec2 n = (evader - pursuer).normalized();
+  return {n, n.dot(0.5 * (evader + pursuer))};
+}
+
+/// e (|z - C|^2 - R^2) with e = (1 - gamma)(1 + gamma), written without C and R (which grow like
+/// 1 / e): e |z - xP|^2 + D . ((xE - z) + (xP - z)), D = xE - xP. Every term keeps its digits as
+/// gamma -> 1; at gamma = 1 it is 2 |D| times the bisector's margin offset - normal . z.
+inline double apollonius_power(const Vec2& z, const Vec2& pursuer, const Vec2& evader, double gamma) {
+  const double e = (1.0 - gamma) * (1.0 + gamma);
+  const Vec2 from_pursuer = pursuer - z;
+  return e * from_pursuer.squaredNorm() + (evader - pursuer).dot((evader - z) + from_pursuer);
+}
+
+/// |z - C| - R (0 < gamma < 1: the signed distance of z from the Apollonius circle) as
+/// apollonius_power / (e (|z - C| + R)) with e |z - C| = |D + e (xP - z)| and e R = gamma |D|;
+/// at gamma = 1 the bisector's margin offset - normal . z (docs/math.md, "Equal speeds").
+inline double apollonius_margin(const Vec2& z, const Vec2& pursuer, const Vec2& evader, double gamma) {
+  const double e = (1.0 - gamma) * (1.0 + gamma);
+  const Vec2 d = evader - pursuer;
+  return apollonius_power(z, pursuer, evader, gamma) / ((d + e * (pursuer - z)).norm() + gamma * d.norm());
+}
+
+/// The unit vector from z towards the Apollonius centre C, (D + e (xP - z)) normalised; the
+/// bisector's normal at gamma = 1 (C is then at infinity in that direction).
+inline Vec2 apollonius_direction(const Vec2& z, const Vec2& pursuer, const Vec2& evader, double gamma) {
+  const double e = (1.0 - gamma) * (1.0 + gamma);
+  return ((evader - pursuer) + e * (pursuer - z)).normalized();
 }
 
 }  // namespace tptdg

@@ -11,7 +11,9 @@ namespace tptdg {
 
 /// The evader position on the barrier whose Apollonius centre projects onto boundary point p with
 /// outward unit normal n:  d = (g^2 a + sqrt(g^4 a^2 + g^2 (1 - g^2) |p - xP|^2)) / (1 - g^2),
-/// a = n . (p - xP),  xE = (1 - g^2)(p + d n) + g^2 xP,  with g = gamma.
+/// a = n . (p - xP),  xE = (1 - g^2)(p + d n) + g^2 xP,  with g = gamma, evaluated as
+/// xP + (1 - g^2)(p - xP) + (1 - g^2) d n without cancellation. At gamma = 1 it is
+/// xP + 2 max(a, 0) n: the mirror image of xP in the tangent line at p (docs/math.md, "Equal speeds").
 Vec2 barrier_point(const Vec2& p, const Vec2& n, const Vec2& pursuer, double gamma);
 
 /// The barrier curve as closed polylines (the last point joins the first). One loop for a convex

@@ -23,32 +23,41 @@ struct GameState {
   Vec2 evader;
 };
 
-/// Maximum speeds in length units per time unit; the evader must be slower.
+/// Maximum speeds in length units per time unit; the evader must not be faster.
 struct Speeds {
   double pursuer = 1.0;
   double evader = 0.5;
   double gamma() const { return evader / pursuer; }
 };
 
-/// Throws tptdg::Error unless both speeds are finite and positive and the evader is slower.
+/// Throws tptdg::Error unless both speeds are finite and positive and the evader is no faster
+/// (gamma = 1, equal speeds, is allowed: docs/math.md, "Equal speeds").
 void validate_speeds(const Speeds& speeds);
 /// Throws tptdg::Error unless both positions are finite and distinct.
 void validate_state(const GameState& state);
 
-/// B(x) = dist(C, Omega) - R (docs/math.md): > 0 in the capture set, <= 0 in the attack set.
+/// B(x) = dist(C, Omega) - R (docs/math.md): > 0 in the capture set, <= 0 in the attack set. At
+/// gamma = 1, B1 = c - sigma(n) for the bisector half-plane n . z >= c, the limit of B. Evaluated
+/// without C and R, so it keeps its digits as gamma -> 1.
 double barrier(const Target& target, const GameState& state, double gamma);
 
 /// The solution of the game at one state.
 struct GameSolution {
   double gamma = 0.0;
-  ApolloniusCircle apollonius;
-  Projection projection;            ///< of the Apollonius centre onto the target
+  ApolloniusCircle apollonius;      ///< gamma < 1 (at gamma = 1 its centre is at infinity: unset)
+  Bisector bisector;                ///< gamma = 1: the evader's region is normal . z >= offset
+  /// Of the Apollonius centre onto the target; at gamma = 1 the support point of the target in
+  /// the bisector's normal direction (distance infinite).
+  Projection projection;
   double barrier = 0.0;             ///< B
   Winner winner = Winner::pursuer;  ///< pursuer iff B > 0
   GameKind game = GameKind::capture;
   /// Capture game: Vc = dist(x*, Omega) = B. Attack game: Va = |x+ - xP| - |x+ - xE| / gamma,
   /// the pursuer's distance to x+ when the evader arrives there.
   double value = 0.0;
+  /// Why the game of degree has no value (then `value` is NaN): the capture game at gamma = 1
+  /// with point capture. Empty otherwise.
+  std::string no_value;
   Vec2 point;                       ///< x* (capture game) or x+ (attack game)
   Vec2 u_pursuer, u_evader;         ///< optimal headings (unit vectors; zero where undefined)
   double terminal_time = 0.0;       ///< time to reach `point` under optimal play

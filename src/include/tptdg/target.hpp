@@ -20,6 +20,13 @@ struct Projection {
   bool inside = false;    ///< the query point lies in Omega (h <= 0)
 };
 
+/// A support point of Omega in a unit direction n: a point p of Omega with
+/// n . p = sigma(n) = max over Omega of n . z (the support function).
+struct Support {
+  Vec2 point;
+  double value = 0.0;  ///< sigma(n)
+};
+
 /// How an expression target is loaded.
 struct TargetOptions {
   /// A point with h < 0, used instead of searching for one.
@@ -42,6 +49,10 @@ class Target {
   virtual FirstOrderJet first_order_jet(const Vec2& z) const;
   /// The global nearest point of Omega to `c`, exact to about 1e-12 relative to the target size.
   virtual Projection project(const Vec2& c) const;
+  /// The support point in the unit direction n (docs/math.md, "Equal speeds"): closed forms for
+  /// the circle, the ellipse and the polygon, a search along the boundary otherwise (global over
+  /// every part).
+  virtual Support support(const Vec2& n) const;
   /// One line saying what the target is ("circle centre (0, 0) radius 1", "h(x, y) = ...").
   virtual std::string description() const = 0;
 
