@@ -187,6 +187,35 @@ TEST_SUITE("cli") {
     CHECK(ja.find("capture_point") == ja.end());
   }
 
+  TEST_CASE("solve --ve 1: equal speeds give B1 and the winner, and say the capture game has no value") {
+    // Unit disk, xP = (0, -2): the bisector half-plane of xE = (0, 5) is y >= 1.5, B1 = 0.5.
+    const std::vector<std::string> equal = {"solve", "--target", "x^2 + y^2 - 1", "--pursuer", "0,-2", "--vp", "1", "--ve", "1"};
+    const CliResult r = run_cli(with(equal, {"--evader", "0,5", "--format", "json"}));
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["gamma"].get<double>() == 1.0);
+    CHECK(j.find("apollonius") == j.end());
+    CHECK(j["bisector"]["offset"].get<double>() == doctest::Approx(1.5));
+    CHECK(j["support_point"][1].get<double>() == doctest::Approx(1.0));
+    CHECK(j["barrier"].get<double>() == doctest::Approx(0.5));
+    CHECK(j["winner"] == "pursuer");
+    CHECK(j["value"].is_null());
+    CHECK(j["no_value"].get<std::string>().find("cannot capture the evader without a capture radius") != std::string::npos);
+    CHECK(j["capture_point"][1].get<double>() == doctest::Approx(1.5));
+    const CliResult t = run_cli(with(equal, {"--evader", "0,5", "--format", "text"}));
+    REQUIRE(t.status == 0);
+    CHECK(t.out.find("barrier B1") != std::string::npos);
+    CHECK(t.out.find("value Vc                none: at equal speeds") != std::string::npos);
+    // In the attack set the attack game keeps its value: x = (0.6, 0.8) direction, B1 = -0.1.
+    const CliResult a = run_cli(with(equal, {"--evader", "3,2", "--format", "json"}));
+    REQUIRE(a.status == 0);
+    const auto ja = nlohmann::json::parse(a.out);
+    CHECK(ja["barrier"].get<double>() == doctest::Approx(-0.1));
+    CHECK(ja["winner"] == "evader");
+    CHECK(ja["value"].get<double>() > 0.0);
+    CHECK(ja.find("no_value") == ja.end());
+  }
+
   TEST_CASE("solve: flags override the scenario file") {
     const CliResult r = run_cli({"solve", k_examples + "paper-capture.yaml", "--evader", "2.5,1", "--format", "json"});
     REQUIRE(r.status == 0);
@@ -254,8 +283,9 @@ TEST_SUITE("cli") {
     check_bad_input(with({"solve", "--target", "x**2 + y^2 - 1"}, state), "use ^ for powers");
     check_bad_input(with({"solve", "--target", "x^2 + y^2 + 1"}, state), "target is empty");
     check_bad_input(with({"solve", "--target", "x - y"}, state), "target is unbounded");
-    check_bad_input(circle("solve", {"--ve", "1"}), "slower evader");
-    check_bad_input(circle("solve", {"--ve", "2"}), "slower evader");
+    check_bad_input(circle("solve", {"--ve", "2"}), "an evader no faster than the pursuer");
+    check_bad_input(circle("barrier", {"--ve", "1.5"}), "an evader no faster than the pursuer");
+    check_bad_input(circle("simulate", {"--ve", "1.5"}), "an evader no faster than the pursuer");
     check_bad_input(circle("solve", {"--vp", "0"}), "positive finite");
     check_bad_input(circle("solve", {"--ve", "-0.5"}), "positive finite");
     check_bad_input(circle("solve", {"--ve", "inf"}), "finite number");
@@ -496,6 +526,8 @@ TEST_SUITE("cli") {
     check_bad_input({"render", scenario, "-o", png, "--width", "20000"}, "from 1 to 16384");
     check_bad_input({"render", scenario, "-o", png, "--what", "targets"}, "unknown figure layer");
     check_bad_input({"render", scenario, "-o", png, "--view", "side"}, "unknown --view");
+    check_bad_input({"render", scenario, "-o", png, "--ve", "1"}, "equal speeds (gamma = vE/vP = 1)");
+    check_bad_input({"animate", scenario, "-o", (dir / "x.mp4").string(), "--ve", "1"}, "equal speeds (gamma = vE/vP = 1)");
     check_bad_input({"render", scenario, "-o", png, "--style", "poster"}, "poster");
     check_bad_input({"render", scenario}, "no output file");
     // A copied style with an unknown key, and one with an unknown colour.

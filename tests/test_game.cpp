@@ -1,5 +1,9 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <functional>
+#include <numbers>
+#include <memory>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -62,6 +66,103 @@ Vec2 brute_force_attack_point(const Target& t, const GameState& s, double gamma)
     }
   }
   return best_point;
+}
+
+
+// Targets with a support function sigma(n) = max over Omega of n . z computed independently: the
+// circle's closed form, the largest n . z over a polygon's vertices, over 200,000 points of an
+// ellipse's parametrisation.
+struct SupportCase {
+  const char* name;
+  std::shared_ptr<const Target> target;
+  std::vector<Vec2> points;  // sigma(n) = max over these of n . z (to ~1e-10)
+};
+
+std::vector<Vec2> ellipse_points(const Vec2& c, const Vec2& axes, double degrees, int count) {
+  const double a = degrees * std::numbers::pi / 180.0;
+  std::vector<Vec2> out;
+  for (int k = 0; k < count; ++k) {
+    const double t = 2.0 * std::numbers::pi * k / count;
+    const Vec2 local(axes.x() * std::cos(t), axes.y() * std::sin(t));
+    out.push_back(c + Vec2(std::cos(a) * local.x() - std::sin(a) * local.y(), std::sin(a) * local.x() + std::cos(a) * local.y()));
+  }
+  return out;
+}
+
+double sigma(const SupportCase& c, const Vec2& n) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (const Vec2& p : c.points) best = std::max(best, n.dot(p));
+  return best;
+}
+
+const std::vector<Vec2> k_pentagon = {{-1, -1}, {2, -0.5}, {2.5, 1}, {0, 2}, {-1.5, 0.5}};
+
+std::vector<SupportCase> support_cases() {
+  return {
+      {"circle", make_circle_target({0.5, -0.3}, 1.2), ellipse_points({0.5, -0.3}, {1.2, 1.2}, 0, 200000)},
+      {"ellipse", make_ellipse_target({0.5, -1}, {3, 1}, 35), ellipse_points({0.5, -1}, {3, 1}, 35, 200000)},
+      {"polygon", make_polygon_target(k_pentagon), k_pentagon},
+      // The boundary search (no closed form): an ellipse and a diamond written as expressions.
+      {"expression ellipse", make_expression_target("(x - 0.2)^2/4 + (y + 0.1)^2 - 1"),
+       ellipse_points({0.2, -0.1}, {2, 1}, 0, 200000)},
+      {"expression diamond", make_expression_target("abs(x - 0.3) + abs(y) - 1"), {{1.3, 0}, {0.3, 1}, {-0.7, 0}, {0.3, -1}}},
+  };
+}
+
+// B by the textbook formula dist(C, Omega) - R in long double (64-bit mantissa, ~19 digits;
+// C and R ~1e6 at gamma = 0.999999 leave ~13), with each target's nearest point found in long
+// double too: the circle's closed form, the nearest edge point of a polygon, and for the ellipse
+// Newton's method on the parameter t of (a cos t, b sin t) from the best of 4096 samples.
+using LD = long double;
+struct LdVec {
+  LD x, y;
+};
+LD ld_norm(LD x, LD y) { return std::sqrt(x * x + y * y); }
+
+struct LdApollonius {
+  LdVec c;
+  LD r;
+};
+LdApollonius ld_apollonius(const GameState& s, double gamma) {
+  const LD g = gamma, g2 = g * g, e = 1.0L - g2;
+  return {{(s.evader.x() - g2 * s.pursuer.x()) / e, (s.evader.y() - g2 * s.pursuer.y()) / e},
+          g * ld_norm(LD(s.evader.x()) - s.pursuer.x(), LD(s.evader.y()) - s.pursuer.y()) / e};
+}
+
+LD ld_distance_circle(const LdVec& q, const Vec2& centre, double radius) {
+  return ld_norm(q.x - centre.x(), q.y - centre.y()) - radius;
+}
+
+LD ld_distance_polygon(const LdVec& q, const std::vector<Vec2>& v) {
+  LD best = std::numeric_limits<LD>::infinity();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const LdVec a{v[i].x(), v[i].y()}, b{v[(i + 1) % v.size()].x(), v[(i + 1) % v.size()].y()};
+    const LD dx = b.x - a.x, dy = b.y - a.y;
+    LD t = ((q.x - a.x) * dx + (q.y - a.y) * dy) / (dx * dx + dy * dy);
+    t = std::clamp(t, 0.0L, 1.0L);
+    best = std::min(best, ld_norm(q.x - a.x - t * dx, q.y - a.y - t * dy));
+  }
+  return best;
+}
+
+LD ld_distance_ellipse(const LdVec& q, const Vec2& centre, const Vec2& axes, double degrees) {
+  const LD angle = LD(degrees) * std::numbers::pi_v<LD> / 180.0L;
+  const LD dx = q.x - centre.x(), dy = q.y - centre.y();
+  const LD u = std::cos(angle) * dx + std::sin(angle) * dy, v = -std::sin(angle) * dx + std::cos(angle) * dy;
+  const LD a = axes.x(), b = axes.y();
+  const auto squared = [&](LD t) { return (u - a * std::cos(t)) * (u - a * std::cos(t)) + (v - b * std::sin(t)) * (v - b * std::sin(t)); };
+  LD t = 0.0L;
+  for (int k = 0; k < 4096; ++k) {
+    const LD s = 2.0L * std::numbers::pi_v<LD> * k / 4096;
+    if (squared(s) < squared(t)) t = s;
+  }
+  for (int i = 0; i < 60; ++i) {  // Newton on the derivative of the squared distance
+    const LD c = std::cos(t), sn = std::sin(t);
+    const LD d1 = 2.0L * (u - a * c) * a * sn - 2.0L * (v - b * sn) * b * c;
+    const LD d2 = 2.0L * a * a * sn * sn + 2.0L * (u - a * c) * a * c + 2.0L * b * b * c * c + 2.0L * (v - b * sn) * b * sn;
+    t -= d1 / d2;
+  }
+  return std::sqrt(squared(t));
 }
 
 }  // namespace
@@ -242,12 +343,139 @@ TEST_SUITE("game") {
   TEST_CASE("solve_game: bad speeds and states are errors") {
     const auto t = make_circle_target({0, 0}, 1);
     const GameState ok{{0, 3}, {3, 0}};
-    CHECK_THROWS_WITH_AS(solve_game(*t, ok, {1.0, 1.0}), doctest::Contains("slower evader"), Error);
-    CHECK_THROWS_WITH_AS(solve_game(*t, ok, {1.0, 1.5}), doctest::Contains("slower evader"), Error);
+    CHECK_NOTHROW(solve_game(*t, ok, {1.0, 1.0}));  // equal speeds: below
+    CHECK_THROWS_WITH_AS(solve_game(*t, ok, {1.0, 1.5}), doctest::Contains("no faster than the pursuer"), Error);
+    CHECK_THROWS_WITH_AS(solve_game(*t, ok, {1.0, 1.0 + 1e-15}), doctest::Contains("gamma = vE/vP <= 1"), Error);
     CHECK_THROWS_AS(solve_game(*t, ok, {0.0, 0.5}), Error);
     CHECK_THROWS_AS(solve_game(*t, ok, {1.0, -0.5}), Error);
     CHECK_THROWS_AS(solve_game(*t, ok, {std::nan(""), 0.5}), Error);
     CHECK_THROWS_WITH_AS(solve_game(*t, {{1, 2}, {1, 2}}, {1.0, 0.5}), doctest::Contains("same point"), Error);
     CHECK_THROWS_AS(solve_game(*t, {{std::numeric_limits<double>::infinity(), 2}, {1, 2}}, {1.0, 0.5}), Error);
+  }
+
+  TEST_CASE("barrier: at gamma = 1, B1 = c - sigma(n), the bisector half-plane against the target") {
+    for (const SupportCase& c : support_cases()) {
+      CAPTURE(std::string(c.name));
+      std::mt19937 rng(7);
+      std::uniform_real_distribution<double> u(-4.0, 4.0);
+      for (int k = 0; k < 200; ++k) {
+        const GameState s{{u(rng), u(rng)}, {u(rng), u(rng)}};
+        if ((s.evader - s.pursuer).norm() < 0.1) continue;
+        const Vec2 n = (s.evader - s.pursuer).normalized();
+        const double offset = n.dot(0.5 * (s.evader + s.pursuer));
+        CAPTURE(s.pursuer);
+        CAPTURE(s.evader);
+        CHECK(std::abs(barrier(*c.target, s, 1.0) - (offset - sigma(c, n))) <= 1e-8);
+      }
+    }
+  }
+
+  TEST_CASE("barrier: continuous as gamma -> 1 (0.999, 0.99999), converging linearly in 1 - gamma") {
+    for (const SupportCase& c : support_cases()) {
+      CAPTURE(std::string(c.name));
+      std::mt19937 rng(11);
+      std::uniform_real_distribution<double> u(-4.0, 4.0);
+      for (int k = 0; k < 100; ++k) {
+        const GameState s{{u(rng), u(rng)}, {u(rng), u(rng)}};
+        if ((s.evader - s.pursuer).norm() < 0.5 || c.target->h(s.evader) <= 0.0) continue;
+        CAPTURE(s.pursuer);
+        CAPTURE(s.evader);
+        const double b1 = barrier(*c.target, s, 1.0);
+        const double far = std::abs(barrier(*c.target, s, 0.999) - b1);
+        const double near = std::abs(barrier(*c.target, s, 0.99999) - b1);
+        CHECK(far < 0.1);
+        CHECK(near <= 0.02 * far + 1e-9);  // (1 - gamma) is 100 times smaller
+      }
+    }
+  }
+
+  TEST_CASE("barrier: at gamma = 0.999999 within 1e-9 relative of a long-double evaluation of dist(C, Omega) - R") {
+    const double gamma = 0.999999;
+    struct Case {
+      const char* name;
+      std::shared_ptr<const Target> target;
+      std::function<LD(const LdVec&)> distance;
+    };
+    const std::vector<Case> cases = {
+        {"circle", make_circle_target({0.5, -0.3}, 1.2), [](const LdVec& q) { return ld_distance_circle(q, {0.5, -0.3}, 1.2); }},
+        {"ellipse", make_ellipse_target({0.5, -1}, {3, 1}, 35),
+         [](const LdVec& q) { return ld_distance_ellipse(q, {0.5, -1}, {3, 1}, 35); }},
+        {"polygon", make_polygon_target(k_pentagon), [](const LdVec& q) { return ld_distance_polygon(q, k_pentagon); }},
+    };
+    for (const Case& c : cases) {
+      CAPTURE(std::string(c.name));
+      std::mt19937 rng(5);
+      std::uniform_real_distribution<double> u(-5.0, 5.0);
+      int tested = 0;
+      double naive_worst = 0.0;  // the same formula in double, for comparison
+      while (tested < 100) {
+        const GameState s{{u(rng), u(rng)}, {u(rng), u(rng)}};
+        if ((s.evader - s.pursuer).norm() < 1.0 || c.target->h(s.evader) <= 0.0) continue;
+        const LdApollonius a = ld_apollonius(s, gamma);
+        const LD exact = c.distance(a.c) - a.r;
+        if (!(std::abs(exact) >= 0.01L && std::abs(exact) <= 2.0L)) continue;
+        ++tested;
+        CAPTURE(s.pursuer);
+        CAPTURE(s.evader);
+        const double b = barrier(*c.target, s, gamma);
+        CHECK(std::abs(b - exact) <= 1e-9L * std::abs(exact));
+        const ApolloniusCircle d = apollonius_circle(s.pursuer, s.evader, gamma);
+        const double naive = c.target->project(d.center).distance - d.radius;
+        naive_worst = std::max(naive_worst, static_cast<double>(std::abs(naive - exact) / std::abs(exact)));
+      }
+      // dist(C, Omega) - R in double loses ~6 digits to the cancellation: the test can tell.
+      CHECK(naive_worst > 1e-9);
+    }
+  }
+
+  TEST_CASE("solve_game: at gamma = 1 the capture game has no value; x* is the bisector's point nearest the target") {
+    for (const SupportCase& c : support_cases()) {
+      CAPTURE(std::string(c.name));
+      for (const RandomState& r : random_states(*c.target, 1.0, true, 20, 3)) {
+        const GameState& s = r.state;
+        CAPTURE(s.pursuer);
+        CAPTURE(s.evader);
+        const GameSolution g = solve_game(*c.target, s, {1.0, 1.0});
+        CHECK(g.winner == Winner::pursuer);
+        CHECK(g.game == GameKind::capture);
+        CHECK(std::isnan(g.value));
+        CHECK(g.no_value.find("without a capture radius") != std::string::npos);
+        const Vec2 n = (s.evader - s.pursuer).normalized();
+        CHECK((g.bisector.normal - n).norm() < 1e-15);
+        CHECK(std::abs(n.dot(g.point) - n.dot(0.5 * (s.evader + s.pursuer))) < 1e-12);  // on the bisector
+        CHECK(std::abs(n.dot(g.projection.point) - sigma(c, n)) < 1e-8);                 // the support point
+        CHECK(std::abs((g.point - s.pursuer).norm() - (g.point - s.evader).norm()) < 1e-12);
+        CHECK((g.u_pursuer - (g.point - s.pursuer).normalized()).norm() < 1e-12);
+        CHECK((g.u_evader - (g.point - s.evader).normalized()).norm() < 1e-12);
+        // The limit of x* as gamma -> 1, where the value is B.
+        const GameSolution far = solve_game(*c.target, s, {1.0, 0.999});
+        const GameSolution near = solve_game(*c.target, s, {1.0, 0.99999});
+        CHECK(near.value == doctest::Approx(g.barrier).epsilon(1e-3));
+        CHECK((near.point - g.point).norm() <= 0.02 * (far.point - g.point).norm() + 1e-9);
+      }
+    }
+  }
+
+  TEST_CASE("solve_game: at gamma = 1 the attack game is solved as below 1: x+ against brute force, the limit as gamma -> 1") {
+    for (const SupportCase& c : support_cases()) {
+      CAPTURE(std::string(c.name));
+      for (const RandomState& r : random_states(*c.target, 1.0, false, 10, 4)) {
+        const GameState& s = r.state;
+        CAPTURE(s.pursuer);
+        CAPTURE(s.evader);
+        const GameSolution g = solve_game(*c.target, s, {1.0, 1.0}, {AttackSolver::newton});
+        CHECK(g.winner == Winner::evader);
+        CHECK(g.no_value.empty());
+        const Vec2 bf = brute_force_attack_point(*c.target, s, 1.0);
+        const double bf_value = (bf - s.pursuer).norm() - (bf - s.evader).norm();
+        CHECK(g.value >= bf_value - 1e-9);
+        // The brute force's samples are length / 100000 apart and f is 2-Lipschitz: at a corner
+        // (polygon, diamond) its best sample can be that far above the minimum.
+        CHECK(g.value <= bf_value + 2.0 * c.target->boundary().front()->length() / 100000);
+        const double far = solve_game(*c.target, s, {1.0, 0.999}, {AttackSolver::newton}).value;
+        const double near = solve_game(*c.target, s, {1.0, 0.99999}, {AttackSolver::newton}).value;
+        CHECK(std::abs(near - g.value) <= 0.02 * std::abs(far - g.value) + 1e-9);
+      }
+    }
   }
 }
