@@ -193,6 +193,44 @@ TEST_SUITE("barrier_curve") {
     CHECK(farthest < 0.4);  // within two grid cells of 0.2
   }
 
+  TEST_CASE("barrier_curve: at gamma = 1 the curve is on B1 = 0, along a grid contour of B1, and the limit of gamma -> 1") {
+    const auto paper = make_expression_target(k_paper);
+    const auto ellipse = make_ellipse_target({1, 0.5}, {1.5, 0.7}, -40);
+    const auto circle = make_circle_target({0, 0}, 1);
+    const auto pentagon = make_polygon_target({{-1, -1}, {2, -0.5}, {2.5, 1}, {0, 2}, {-1.5, 0.5}});
+    const auto diamond = make_expression_target("abs(x) + abs(y) - 1");
+    struct Case {
+      const Target* target;
+      Vec2 pursuer;
+    };
+    // The pursuer outside the target (the curve pinches to xP between the tangent lines through
+    // it) and inside (every tangent line has xP behind it: a closed curve round the target).
+    for (const Case& c : {Case{circle.get(), {0, -2}}, Case{circle.get(), {0.2, 0.3}}, Case{ellipse.get(), {3, 3}},
+                          Case{pentagon.get(), {3, -2}}, Case{diamond.get(), {3, 0}}, Case{paper.get(), {1, -0.5}}}) {
+      CAPTURE(c.target->description());
+      CAPTURE(c.pursuer);
+      const BarrierCurve curve = barrier_curve(*c.target, c.pursuer, 1.0, 1000);
+      CHECK(curve.points().size() == 1000);
+      REQUIRE(curve.loops.size() == 1);
+      double worst = 0.0;
+      for (const Vec2& e : curve.points()) {
+        if ((e - c.pursuer).norm() > 1e-6) worst = std::max(worst, std::abs(barrier(*c.target, {c.pursuer, e}, 1.0)));
+      }
+      CHECK(worst <= 1e-9);
+      const std::vector<Vec2> zeros = grid_contour(*c.target, c.pursuer, 1.0, {-7, -7}, {7, 7}, 70);
+      REQUIRE(zeros.size() > 30);
+      // Within one spacing: the points, at equal arc length, cut the curve's kinks (an edge of a
+      // polygon maps to one point, the mirror image of xP in its line, where two corner arcs meet).
+      double farthest = 0.0;
+      for (const Vec2& z : zeros) farthest = std::max(farthest, distance_to_polyline(z, curve.loops));
+      CHECK(farthest < loop_length(curve.loops.front()) / 1000);
+      const BarrierCurve near = barrier_curve(*c.target, c.pursuer, 0.99999, 4000);
+      double gap = 0.0;
+      for (const Vec2& e : curve.points()) gap = std::max(gap, distance_to_polyline(e, near.loops));
+      CHECK(gap < 1e-2);
+    }
+  }
+
   TEST_CASE("barrier_curve: the circle's curve matches the closed form (Garcia et al.)") {
     const auto t = make_circle_target({0, 0}, 1);
     const Vec2 xP(0, -2);

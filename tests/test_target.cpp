@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -466,6 +467,56 @@ TEST_SUITE("target") {
         CHECK(what.find(c.message) != std::string::npos);
         CHECK(what.find("target.polygon.vertices") != std::string::npos);
         CHECK(what.find('\n') == std::string::npos);
+      }
+    }
+  }
+
+  TEST_CASE("Target::support: closed forms and the boundary search against brute force, global over a union's parts") {
+    struct Case {
+      std::shared_ptr<const Target> target;
+      std::function<double(const Vec2&)> sigma;  // independent
+    };
+    const std::vector<Vec2> square = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+    const auto max_over = [](const std::vector<Vec2>& ps, const Vec2& n) {
+      double best = -std::numeric_limits<double>::infinity();
+      for (const Vec2& p : ps) best = std::max(best, n.dot(p));
+      return best;
+    };
+    const auto dense = [&](const Target& t) {  // the traced boundary, densely
+      std::vector<Vec2> ps;
+      for (const auto& curve : t.boundary()) {
+        for (const auto& b : curve->sample(100000)) ps.push_back(b.point);
+      }
+      return ps;
+    };
+    const auto paper = make_expression_target(k_paper);
+    const std::vector<Vec2> paper_points = dense(*paper);
+    const std::vector<Case> cases = {
+        {make_circle_target({0.5, -0.3}, 1.2), [](const Vec2& n) { return n.dot(Vec2(0.5, -0.3)) + 1.2; }},
+        // sigma of the ellipse (x/a)^2 + (y/b)^2 <= 1 rotated by 30 degrees: |diag(a, b) R^T n|.
+        {make_ellipse_target({1, 2}, {3, 0.5}, 30),
+         [](const Vec2& n) {
+           const Vec2 local = brute_force::rotated(n, -30);
+           return n.dot(Vec2(1, 2)) + std::hypot(3 * local.x(), 0.5 * local.y());
+         }},
+        {make_polygon_target(square), [&](const Vec2& n) { return max_over(square, n); }},
+        {make_expression_target("max(abs(x), abs(y)) - 1"), [&](const Vec2& n) { return max_over(square, n); }},
+        {make_expression_target("(x - 1)^2/9 + (y - 2)^2/0.25 - 1"),
+         [](const Vec2& n) { return n.dot(Vec2(1, 2)) + std::hypot(3 * n.x(), 0.5 * n.y()); }},
+        // Two disjoint discs: the support is the larger of theirs.
+        {make_expression_target("min(x^2 + y^2 - 1, (x - 3)^2 + y^2 - 0.25)"),
+         [](const Vec2& n) { return std::max(n.norm(), n.dot(Vec2(3, 0)) + 0.5); }},
+        {paper, [&](const Vec2& n) { return max_over(paper_points, n); }},
+    };
+    for (const Case& c : cases) {
+      CAPTURE(c.target->description());
+      for (int k = 0; k < 360; k += 7) {
+        const Vec2 n = brute_force::rotated({1, 0}, k + 0.5);
+        CAPTURE(n);
+        const Support s = c.target->support(n);
+        CHECK(s.value == doctest::Approx(c.sigma(n)).epsilon(1e-9));
+        CHECK(std::abs(n.dot(s.point) - s.value) < 1e-12);
+        CHECK(std::abs(c.target->h(s.point)) < 1e-9);
       }
     }
   }
