@@ -105,6 +105,38 @@ TEST_SUITE("simulate") {
     for (const auto& row : r.trajectory) CHECK(row.barrier == doctest::Approx(g.barrier).epsilon(1e-9));
   }
 
+  TEST_CASE("simulate: at equal speeds the optimal pursuer keeps B1 > 0 against every evader tried; optimal play meets at x*") {
+    const auto t = make_circle_target({0, 0}, 1);
+    const Speeds equal{1.0, 1.0};
+    const GameState s{{0, -2}, {0.5, 5}};
+    const GameSolution g = solve_game(*t, s, equal);
+    REQUIRE(g.barrier > 0.0);
+    SimulationOptions o;
+    o.t_max = 30;
+    o.capture_radius = 1e-6;
+    const auto optimal = make_strategy(Role::pursuer, "optimal");
+    for (const char* evader : {"optimal", "pure-evasion", "straight:0,1", "straight:0.9,0.3", "straight:-0.7,0.7"}) {
+      CAPTURE(evader);
+      const SimulationResult r = simulate(*t, s, equal, *optimal, *make_strategy(Role::evader, evader), o);
+      CHECK(r.outcome != Outcome::attack);
+      CHECK(!r.t_switch);
+      for (const auto& row : r.trajectory) CHECK(row.barrier > 0.0);
+      if (std::string(evader) == "optimal") {
+        CHECK(r.outcome == Outcome::capture);  // both head for x* and arrive together
+        CHECK((r.final_state.evader - g.point).norm() < 1e-5);
+      }
+      if (std::string(evader) == "pure-evasion") CHECK(r.outcome == Outcome::timeout);  // never caught
+    }
+    // From the attack set the optimal evader reaches its attack point first.
+    const GameState a{{0, -2}, {3, 2}};
+    const GameSolution ga = solve_game(*t, a, equal);
+    REQUIRE(ga.barrier < 0.0);
+    const SimulationResult r = simulate(*t, a, equal, *optimal, *make_strategy(Role::evader, "optimal"), o);
+    CHECK(r.outcome == Outcome::attack);
+    CHECK((r.final_state.evader - ga.point).norm() < 1e-6);
+    CHECK((r.final_state.evader - r.final_state.pursuer).norm() == doctest::Approx(ga.value).epsilon(1e-6));
+  }
+
   TEST_CASE("simulate: optimal play ends at the attack point; B stays <= 0") {
     const auto t = make_expression_target(k_paper);
     const GameState s{{1, -0.5}, {2.5, 1}};
