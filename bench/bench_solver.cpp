@@ -1,5 +1,5 @@
 // Solver speed targets (issue 2): B for the quartic >= 1e6 evaluations/s per core (issue 10: on a
-// 12-vertex polygon >= 5e6/s); projection onto
+// 12-vertex polygon >= 5e6/s; B1 at gamma = 1 at least as fast as B); projection onto
 // an ellipse < 1 us; barrier curve of 1000 points < 2 ms for the quartic; attack point with Ipopt
 // < 3 ms median and with the Newton fast path < 30 us. Whole simulated games (issue 15): no
 // regression beyond 5%.
@@ -34,35 +34,53 @@ std::vector<Vec2> evaders(int n) {
   return out;
 }
 
-void barrier_quartic(benchmark::State& state) {
+// B (or B1 at gamma = 1) from the pursuer (1, -0.5) to the evaders above, in turn.
+void barrier_loop(benchmark::State& state, const Target& target, double gamma) {
   const auto es = evaders(1024);
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(barrier(paper(), {{1, -0.5}, es[i++ & 1023]}, 0.7));
+    benchmark::DoNotOptimize(barrier(target, {{1, -0.5}, es[i++ & 1023]}, gamma));
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+const Target& polygon_12() {
+  static const auto t = [] {
+    std::vector<Vec2> vertices;
+    for (int k = 0; k < 12; ++k) vertices.emplace_back(1.2 * std::cos(k * M_PI / 6.0), 1.2 * std::sin(k * M_PI / 6.0));
+    return make_polygon_target(vertices);
+  }();
+  return *t;
+}
+
+const Target& ellipse() {
+  static const auto t = make_ellipse_target({0.5, -1}, {3, 1}, 35);
+  return *t;
+}
+
+void barrier_quartic(benchmark::State& state) { barrier_loop(state, paper(), 0.7); }
 BENCHMARK(barrier_quartic);
 
 // B on a regular 12-gon of radius 1.2 (issue 10: >= 5 M/s per core), the same evaders.
-void barrier_polygon_12(benchmark::State& state) {
-  std::vector<Vec2> vertices;
-  for (int k = 0; k < 12; ++k) vertices.emplace_back(1.2 * std::cos(k * M_PI / 6.0), 1.2 * std::sin(k * M_PI / 6.0));
-  const auto t = make_polygon_target(vertices);
-  const auto es = evaders(1024);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(barrier(*t, {{1, -0.5}, es[i++ & 1023]}, 0.7));
-  }
-  state.SetItemsProcessed(state.iterations());
-}
+void barrier_polygon_12(benchmark::State& state) { barrier_loop(state, polygon_12(), 0.7); }
 BENCHMARK(barrier_polygon_12);
 
+void barrier_ellipse(benchmark::State& state) { barrier_loop(state, ellipse(), 0.7); }
+BENCHMARK(barrier_ellipse);
+
+// B1 at equal speeds (issue 10: at least as fast as B): the support point instead of the
+// projection of the Apollonius centre.
+void barrier1_quartic(benchmark::State& state) { barrier_loop(state, paper(), 1.0); }
+BENCHMARK(barrier1_quartic);
+void barrier1_polygon_12(benchmark::State& state) { barrier_loop(state, polygon_12(), 1.0); }
+BENCHMARK(barrier1_polygon_12);
+void barrier1_ellipse(benchmark::State& state) { barrier_loop(state, ellipse(), 1.0); }
+BENCHMARK(barrier1_ellipse);
+
 void projection_ellipse(benchmark::State& state) {
-  const auto t = make_ellipse_target({0.5, -1}, {3, 1}, 35);
   const auto cs = evaders(1024);
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(t->project(cs[i++ & 1023] * 2.0));
+  for (auto _ : state) benchmark::DoNotOptimize(ellipse().project(cs[i++ & 1023] * 2.0));
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(projection_ellipse);

@@ -13,7 +13,6 @@ add_library(tptdg_solver SHARED
   polygon_target.cpp
   attack_point.cpp
   attack_point_ipopt.cpp
-  dominance.cpp
   game.cpp
   barrier_curve.cpp
   strategy.cpp

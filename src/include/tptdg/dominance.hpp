@@ -19,7 +19,21 @@ struct DominanceContact {
 };
 
 /// For 0 < gamma <= 1 and xP != xE. B is evaluated without C and R (apollonius_power), so it
-/// keeps its digits as gamma -> 1.
-DominanceContact dominance_contact(const Target& target, const Vec2& pursuer, const Vec2& evader, double gamma);
+/// keeps its digits as gamma -> 1. Inline: B is the solver's innermost loop.
+inline DominanceContact dominance_contact(const Target& target, const Vec2& pursuer, const Vec2& evader, double gamma) {
+  if (gamma == 1.0) {
+    const Support s = target.support(perpendicular_bisector(pursuer, evader).normal);
+    return {s.point, apollonius_margin(s.point, pursuer, evader, 1.0), false};
+  }
+  const double span = (evader - pursuer).norm();
+  const Vec2 centre = apollonius_circle(pursuer, evader, gamma).center;
+  const Projection p = target.project(centre);
+  if (p.inside) return {centre, -apollonius_circle(pursuer, evader, gamma).radius, true};
+  // |P - C| - R = e (|P - C|^2 - R^2) / (e |P - C| + e R) with e R = gamma |xE - xP|: the large
+  // parts cancel in the numerator analytically; the denominator is a sum of positive terms. (As
+  // many divisions as dist(C, Omega) - R: R itself is not needed.)
+  const double e = (1.0 - gamma) * (1.0 + gamma);
+  return {p.point, apollonius_power(p.point, pursuer, evader, gamma) / (e * p.distance + gamma * span), false};
+}
 
 }  // namespace tptdg
