@@ -64,8 +64,10 @@ bool in_normal_cone(const Corner& k, const Vec2& d) {
 // Newton's method on the optimality system and, where Newton cannot certify its answer (near a
 // singular boundary point), by golden section on the curve parameter (slow, but needs no
 // derivatives, so it also finds a minimiser at a corner).
+// Every refined local minimum is also appended to `minima` when given.
 template <class Objective>
-CurveProjection minimise_on_curve(const Target& target, const BoundaryCurve& curve, const Objective& objective) {
+CurveProjection minimise_on_curve(const Target& target, const BoundaryCurve& curve, const Objective& objective,
+                                  std::vector<CurveProjection>* minima = nullptr) {
   const auto& samples = curve.samples();
   constexpr int n = BoundaryCurve::k_seed_samples;
   std::array<double, n> v;
@@ -114,6 +116,7 @@ CurveProjection minimise_on_curve(const Target& target, const BoundaryCurve& cur
       refined = curve.at(golden_section_minimum(along, s0, s1 < s0 ? s1 + 1.0 : s1)).point;
     }
     const double level = objective.level_at(*refined);
+    if (minima) minima->push_back({*refined, level});
     if (level < best.distance) best = {*refined, level};
   }
   return best;
@@ -140,6 +143,22 @@ Projection project_onto_boundary(const Target& target, const Vec2& c) {
     if (p.distance < best.distance) best = {p.point, p.distance, false};
   }
   return best;
+}
+
+std::vector<Vec2> nearest_points_of_boundary(const Target& target, const Vec2& c, double tolerance) {
+  if (target.h(c) <= 0.0) return {c};
+  std::vector<CurveProjection> minima;
+  for (const auto& curve : target.boundary()) minimise_on_curve(target, *curve, NearestPoint{c}, &minima);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& m : minima) nearest = std::min(nearest, m.distance);
+  // Two seeds can refine to the same point: points closer than this are one.
+  const double same = 1e-6 * target.size();
+  std::vector<Vec2> out;
+  for (const auto& m : minima) {
+    if (m.distance > nearest + tolerance) continue;
+    if (std::none_of(out.begin(), out.end(), [&](const Vec2& q) { return (q - m.point).norm() <= same; })) out.push_back(m.point);
+  }
+  return out;
 }
 
 Support support_of_boundary(const Target& target, const Vec2& n) {

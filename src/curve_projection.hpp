@@ -2,6 +2,8 @@
 // Nearest point of a boundary curve of a smooth target to a point outside it, and the support
 // point of a curve in a direction: one search along the curve for both.
 
+#include <vector>
+
 #include "tptdg/boundary.hpp"
 #include "tptdg/target.hpp"
 
@@ -20,6 +22,11 @@ CurveProjection project_onto_curve(const Target& target, const BoundaryCurve& cu
 
 /// The global nearest point of Omega to c, over all boundary curves of `target`.
 Projection project_onto_boundary(const Target& target, const Vec2& c);
+
+/// Every point of Omega whose distance from c is within `tolerance` of dist(c, Omega), one per
+/// local minimum of the distance along the boundary (c itself when inside): more than one where
+/// c has several nearest points.
+std::vector<Vec2> nearest_points_of_boundary(const Target& target, const Vec2& c, double tolerance);
 
 /// The point of `curve` furthest in the unit direction n (the largest n . z), found by the same
 /// search as the projection with the objective -n . z.

@@ -97,6 +97,19 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
                     contact.centre_inside};
   }
   s.barrier = contact.barrier;
+  if (s.gamma < 1.0 && !contact.centre_inside && !target.is_convex()) {
+    // Equal distances to rounding: 1e-9 of the scale of the distances compared.
+    const double tolerance = 1e-9 * (target.size() + s.projection.distance);
+    std::vector<Vec2> nearest = target.nearest_points(s.apollonius.center, tolerance);
+    if (nearest.size() > 1) {
+      s.dispersal = std::move(nearest);
+      std::string where;
+      for (const Vec2& p : s.dispersal) where += (where.empty() ? "" : ", ") + format_point(p);
+      s.warnings.push_back("dispersal: the Apollonius centre has " + std::to_string(s.dispersal.size()) +
+                           " nearest points on the target (" + where +
+                           "): B is exact, the capture point and the optimal strategies are not unique");
+    }
+  }
   s.winner = s.barrier > 0.0 ? Winner::pursuer : Winner::evader;
   if (target.h(state.evader) <= 0.0) {
     s.game = GameKind::attack;

@@ -13,6 +13,11 @@ FirstOrderJet Target::first_order_jet(const Vec2& z) const {
 
 Projection Target::project(const Vec2& c) const { return project_onto_boundary(*this, c); }
 
+std::vector<Vec2> Target::nearest_points(const Vec2& c, double tolerance) const {
+  if (is_convex()) return {project(c).point};
+  return nearest_points_of_boundary(*this, c, tolerance);
+}
+
 Support Target::support(const Vec2& n) const { return support_of_boundary(*this, n); }
 
 void Target::finish_construction() {

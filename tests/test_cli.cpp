@@ -216,6 +216,20 @@ TEST_SUITE("cli") {
     CHECK(ja.find("no_value") == ja.end());
   }
 
+  TEST_CASE("solve --format json: dispersal and its points where the Apollonius centre has two nearest points") {
+    const std::vector<std::string> discs = {"solve", "--target", "min((x - 1.5)^2 + y^2 - 1, (x + 1.5)^2 + y^2 - 1)",
+                                            "--pursuer", "0,-3", "--vp", "1", "--ve", "0.5", "--format", "json"};
+    const CliResult r = run_cli(with(discs, {"--evader", "0,4"}));
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["dispersal"] == true);
+    REQUIRE(j["dispersal_points"].size() == 2);
+    CHECK(j["dispersal_points"][0][0].get<double>() == doctest::Approx(-j["dispersal_points"][1][0].get<double>()));
+    CHECK(r.err.find("warning: dispersal: the Apollonius centre has 2 nearest points") != std::string::npos);
+    const auto off = nlohmann::json::parse(run_cli(with(discs, {"--evader", "0.3,4"})).out);
+    CHECK(off.find("dispersal") == off.end());
+  }
+
   TEST_CASE("solve: flags override the scenario file") {
     const CliResult r = run_cli({"solve", k_examples + "paper-capture.yaml", "--evader", "2.5,1", "--format", "json"});
     REQUIRE(r.status == 0);

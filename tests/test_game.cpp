@@ -478,4 +478,44 @@ TEST_SUITE("game") {
       }
     }
   }
+
+  TEST_CASE("solve_game: dispersal on two disjoint discs and a dumbbell, where C has two nearest points") {
+    const double gamma = 0.5;
+    {
+      // Discs of radius 1 at (-1.5, 0) and (1.5, 0): C on the y axis is equally near both.
+      const auto t = make_expression_target("min((x - 1.5)^2 + y^2 - 1, (x + 1.5)^2 + y^2 - 1)");
+      const GameSolution s = solve_game(*t, {{0, -3}, {0, 4}}, {1.0, gamma});
+      REQUIRE(s.dispersal.size() == 2);
+      CHECK(s.winner == Winner::pursuer);
+      const Vec2 c = s.apollonius.center;
+      for (const Vec2& centre : {Vec2(-1.5, 0), Vec2(1.5, 0)}) {
+        const Vec2 expected = centre + (c - centre).normalized();
+        const bool found = std::any_of(s.dispersal.begin(), s.dispersal.end(), [&](const Vec2& p) { return (p - expected).norm() < 1e-9; });
+        CHECK(found);
+      }
+      CHECK(s.barrier == doctest::Approx((c - Vec2(1.5, 0)).norm() - 1.0 - s.apollonius.radius).epsilon(1e-12));
+      CHECK(std::any_of(s.warnings.begin(), s.warnings.end(), [](const std::string& w) { return w.find("dispersal") == 0; }));
+      // Off the axis one disc is nearer: no dispersal.
+      CHECK(solve_game(*t, {{0, -3}, {0.3, 4}}, {1.0, gamma}).dispersal.empty());
+    }
+    {
+      // A dumbbell (Cassini oval, waist at x = 0): C above the waist is nearest to both lobes.
+      const auto t = make_expression_target("((x - 1)^2 + y^2)*((x + 1)^2 + y^2) - 1.1");
+      const GameSolution s = solve_game(*t, {{0, -3}, {0, 3}}, {1.0, gamma});
+      REQUIRE(s.dispersal.size() == 2);
+      const Vec2 c = s.apollonius.center;
+      double brute = std::numeric_limits<double>::infinity();
+      for (const auto& b : t->boundary().front()->sample(100000)) brute = std::min(brute, (b.point - c).norm());
+      for (const Vec2& p : s.dispersal) {
+        CHECK((p - c).norm() <= brute + 1e-12);
+        CHECK((p - c).norm() >= brute - 1e-8);
+        CHECK(std::abs(p.x()) > 0.5);  // on a lobe, not at the waist
+      }
+      CHECK(s.dispersal[0].x() == doctest::Approx(-s.dispersal[1].x()).epsilon(1e-9));
+      CHECK(s.dispersal[0].y() == doctest::Approx(s.dispersal[1].y()).epsilon(1e-9));
+      CHECK(solve_game(*t, {{0, -3}, {0.4, 3}}, {1.0, gamma}).dispersal.empty());
+    }
+    // A convex target's projection is unique.
+    CHECK(solve_game(*make_circle_target({0, 0}, 1), {{0, -3}, {0, 4}}, {1.0, gamma}).dispersal.empty());
+  }
 }

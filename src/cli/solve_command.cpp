@@ -19,6 +19,11 @@ Json to_json(const Scenario& sc, const GameSolution& s, const std::vector<std::s
     j["projection"] = json_point(s.projection.point);
   }
   j["barrier"] = s.barrier;
+  if (!s.dispersal.empty()) {
+    j["dispersal"] = true;
+    j["dispersal_points"] = Json::array();
+    for (const Vec2& p : s.dispersal) j["dispersal_points"].push_back(json_point(p));
+  }
   j["winner"] = to_string(s.winner);
   j["game"] = to_string(s.game);
   if (s.no_value.empty()) {
@@ -58,6 +63,11 @@ void print_text(std::ostream& out, const Scenario& sc, const Target& target, con
   }
   t.row(equal ? "barrier B1" : "barrier B",
         format_number(s.barrier) + (s.barrier > 0.0 ? "  (capture set)" : "  (attack set)"));
+  if (!s.dispersal.empty()) {
+    std::string points;
+    for (const Vec2& p : s.dispersal) points += (points.empty() ? "" : ", ") + format_point(p);
+    t.row("dispersal", std::to_string(s.dispersal.size()) + " nearest points: " + points);
+  }
   t.row("winner", to_string(s.winner));
   const bool capture = s.game == GameKind::capture;
   t.row("game", std::string(to_string(s.game)) + " game");

@@ -50,6 +50,10 @@ struct GameSolution {
   /// the bisector's normal direction (distance infinite).
   Projection projection;
   double barrier = 0.0;             ///< B
+  /// The nearest points of the target to the Apollonius centre when there are several (a
+  /// dispersal state of a non-convex target: B is exact, but x* and the optimal strategies are
+  /// not unique; `projection` is the first). Empty otherwise.
+  std::vector<Vec2> dispersal;
   Winner winner = Winner::pursuer;  ///< pursuer iff B > 0
   GameKind game = GameKind::capture;
   /// Capture game: Vc = dist(x*, Omega) = B. Attack game: Va = |x+ - xP| - |x+ - xE| / gamma,

@@ -49,6 +49,10 @@ class Target {
   virtual FirstOrderJet first_order_jet(const Vec2& z) const;
   /// The global nearest point of Omega to `c`, exact to about 1e-12 relative to the target size.
   virtual Projection project(const Vec2& c) const;
+  /// Every nearest point of Omega to c: those within `tolerance` of dist(c, Omega), found by the
+  /// global boundary search (several where c lies where the projection is not unique: a
+  /// dispersal point; one for a convex target, which has a unique projection).
+  std::vector<Vec2> nearest_points(const Vec2& c, double tolerance) const;
   /// The support point in the unit direction n (docs/math.md, "Equal speeds"): closed forms for
   /// the circle, the ellipse and the polygon, a search along the boundary otherwise (global over
   /// every part).
