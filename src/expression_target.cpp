@@ -18,6 +18,10 @@
 namespace tptdg {
 namespace {
 
+// The openings of the two kinds of warning a scenario can accept (TargetOptions).
+const std::string k_not_convex = "target is not convex: ";
+const std::string k_not_smooth = "target boundary is not smooth";
+
 // Moves from a point with h < 0 towards a minimum of h (damped Newton, gradient steps where the
 // Hessian is not positive definite), so that the interior point sits well inside. h only falls.
 Vec2 deepen(const Expression& e, Vec2 z, double max_step) {
@@ -121,6 +125,7 @@ class ExpressionTarget final : public Target {
     find_other_parts();
     check_curvature();
     finish_construction();
+    accept(options);
     if (options.strict && !warnings_.empty()) {
       throw Error(warnings_.front() + " (an error under --strict; drop --strict to solve anyway)");
     }
@@ -132,6 +137,17 @@ class ExpressionTarget final : public Target {
   std::string description() const override { return "h(x, y) = " + e_.text(); }
 
  private:
+  // Moves the warnings of the properties the options acknowledge to accepted_warnings_.
+  void accept(const TargetOptions& options) {
+    std::vector<std::string> kept;
+    for (auto& w : warnings_) {
+      const bool accepted = (options.accept_non_convex && w.rfind(k_not_convex, 0) == 0) ||
+                            (options.accept_non_smooth && w.rfind(k_not_smooth, 0) == 0);
+      (accepted ? accepted_warnings_ : kept).push_back(std::move(w));
+    }
+    warnings_ = std::move(kept);
+  }
+
   const RadialCurve& curve(std::size_t i) const { return static_cast<const RadialCurve&>(*boundary_[i]); }
 
   // Parts of {h <= 0} outside the main one, from a grid over the main part's neighbourhood;
@@ -166,7 +182,7 @@ class ExpressionTarget final : public Target {
       }
     }
     if (has_hole) {
-      warnings_.push_back("target is not convex: h > 0 at " + format_point(hole, 3) +
+      warnings_.push_back(k_not_convex + "h > 0 at " + format_point(hole, 3) +
                           ", inside the main part of {h <= 0} (a hole or a dent)");
     }
     // Flood fill each cluster of outside points; the cluster's lowest point seeds a new part.
@@ -226,7 +242,7 @@ class ExpressionTarget final : public Target {
       }
     }
     const Vec2 where = centroid(part->reference());
-    std::string message = "target is not convex: a second lobe of {h <= 0} near " + format_point(where, 2);
+    std::string message = k_not_convex + "a second lobe of {h <= 0} near " + format_point(where, 2);
     const double size = boundary_.front()->length() / std::numbers::pi;
     if (gap < 1e-2 * size) {
       // Snap to the singular point where the parts meet, if one was found.
@@ -276,7 +292,7 @@ class ExpressionTarget final : public Target {
       }
       if (worst < -1e-6) {
         static_cast<RadialCurve&>(*boundary_[k]).set_convex(false);
-        warnings_.push_back("target is not convex: its boundary curves inward near " +
+        warnings_.push_back(k_not_convex + "its boundary curves inward near " +
                             format_point(worst_at, 3));
       }
       for (const auto& corner : c.corners()) {
@@ -288,13 +304,13 @@ class ExpressionTarget final : public Target {
         // two parts of a union min(h1, h2) meet): the set is not convex there.
         if (cross(corner.normal_before, corner.normal_after) < 0.0) {
           static_cast<RadialCurve&>(*boundary_[k]).set_convex(false);
-          warnings_.push_back("target is not convex: its boundary turns inward at a corner at " +
+          warnings_.push_back(k_not_convex + "its boundary turns inward at a corner at " +
                               format_point(corner.point, 3, 1e-9 * size));
         } else {
           const bool singular = e_.first_order_jet(corner.point).gradient.norm() < 1e-6 * mean_gradient(c);
           const double degrees = std::atan2(std::abs(cross(corner.normal_before, corner.normal_after)),
                                             corner.normal_before.dot(corner.normal_after)) * 180.0 / M_PI;
-          warnings_.push_back("target boundary is not smooth at " + format_point(corner.point, 3, 1e-9 * size) +
+          warnings_.push_back(k_not_smooth + " at " + format_point(corner.point, 3, 1e-9 * size) +
                               (singular ? ": grad h = 0 there"
                                         : ": a corner, where the normal turns by " +
                                               format_number(std::round(degrees)) + " degrees"));

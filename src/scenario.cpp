@@ -1,6 +1,7 @@
 #include "tptdg/scenario.hpp"
 
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 #include "tptdg/limits.hpp"
 #include "tptdg/yaml_reader.hpp"
 
@@ -38,6 +39,16 @@ TargetSpec read_target(YamlMap m) {
   }
   t.interior_point = m.optional_point("interior_point");
   t.strict = m.optional_boolean("strict").value_or(false);
+  if (m.has("accept")) {
+    const YAML::Node list = m.node("accept");
+    if (!list.IsSequence()) m.fail("accept", "expected a list such as [non-convex], found " + std::string(list.IsMap() ? "a mapping" : "a single value"));
+    for (const auto& item : list) {
+      const std::string name = item.IsScalar() ? item.Scalar() : "";
+      if (name == "non-convex") t.accept_non_convex = true;
+      else if (name == "non-smooth") t.accept_non_smooth = true;
+      else m.fail("accept", "unknown warning " + quote_input(item.IsScalar() ? name : "a non-string") + "; accept non-convex or non-smooth");
+    }
+  }
   m.finish();
   return t;
 }
@@ -60,7 +71,12 @@ std::shared_ptr<const Target> TargetSpec::build() const {
     case Kind::polygon: return make_polygon_target(vertices);
     case Kind::expression: break;
   }
-  return make_expression_target(expression, {interior_point, strict});
+  TargetOptions options;
+  options.interior_point = interior_point;
+  options.strict = strict;
+  options.accept_non_convex = accept_non_convex;
+  options.accept_non_smooth = accept_non_smooth;
+  return make_expression_target(expression, options);
 }
 
 Scenario load_scenario(const std::string& path) {

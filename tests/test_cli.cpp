@@ -230,6 +230,22 @@ TEST_SUITE("cli") {
     CHECK(off.find("dispersal") == off.end());
   }
 
+  TEST_CASE("solve: a scenario's target accept: [non-convex] runs the paper's scenario quietly") {
+    const std::filesystem::path dir = scratch_dir("cli", "accept");
+    std::string text = read_file(k_examples + "paper-capture.yaml");
+    text.replace(text.find("  expression:"), 0, "  accept: [non-convex]\n");
+    const std::string path = (dir / "paper-accepted.yaml").string();
+    std::ofstream(path) << text;
+    const CliResult r = run_cli({"solve", path, "--format", "json"});
+    REQUIRE(r.status == 0);
+    CHECK(r.err.empty());
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["warnings"].empty());
+    REQUIRE(j["accepted_warnings"].size() == 1);
+    CHECK(j["accepted_warnings"][0].get<std::string>().find("target is not convex") == 0);
+    CHECK(j["barrier"].get<double>() == doctest::Approx(0.140051).epsilon(1e-5));
+  }
+
   TEST_CASE("solve: flags override the scenario file") {
     const CliResult r = run_cli({"solve", k_examples + "paper-capture.yaml", "--evader", "2.5,1", "--format", "json"});
     REQUIRE(r.status == 0);

@@ -101,6 +101,27 @@ figure: {anything: 1}
     CHECK(error_of("target: {polygon: {points: []}}\n").find("missing key 'vertices'") != std::string::npos);
   }
 
+  TEST_CASE("load_scenario: target accept: [non-convex] acknowledges the paper's warning; unknown names are errors") {
+    const std::string paper = "target:\n  expression: \"x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4\"\n";
+    const std::string players = "pursuer: {position: [1, -0.5], speed: 1}\nevader: {position: [3, 1], speed: 0.7}\n";
+    const auto plain = load_scenario(write_temp("paper_plain", paper + players)).target->build();
+    REQUIRE(plain->warnings().size() == 1);
+    CHECK(plain->accepted_warnings().empty());
+    TargetSpec strict = *load_scenario(write_temp("paper_strict", paper + "  strict: true\n" + players)).target;
+    CHECK_THROWS_WITH_AS(strict.build(), doctest::Contains("not convex"), Error);
+    const Scenario accepted = load_scenario(write_temp("paper_accept", paper + "  accept: [non-convex]\n  strict: true\n" + players));
+    CHECK(accepted.target->accept_non_convex);
+    const auto quiet = accepted.target->build();  // strict, yet no error: the warning is acknowledged
+    CHECK(quiet->warnings().empty());
+    CHECK(quiet->accepted_warnings() == plain->warnings());
+    CHECK(!quiet->is_convex());  // still treated as non-convex (global projection, arrival by sampling)
+    // non-smooth is a separate kind: accepting it leaves the non-convexity warning.
+    const auto other = load_scenario(write_temp("paper_smooth", paper + "  accept: [non-smooth]\n" + players)).target->build();
+    CHECK(other->warnings().size() == 1);
+    CHECK(error_of(paper + "  accept: [convex]\n" + players).find(":3:11: target.accept: unknown warning 'convex'; accept non-convex or non-smooth") != std::string::npos);
+    CHECK(error_of(paper + "  accept: non-convex\n" + players).find("target.accept: expected a list such as [non-convex]") != std::string::npos);
+  }
+
   TEST_CASE("load_scenario: a missing file is an error naming it") {
     CHECK_THROWS_WITH_AS(load_scenario("/nonexistent/scenario.yaml"), doctest::Contains("/nonexistent/scenario.yaml"), Error);
   }

@@ -8,7 +8,7 @@
 namespace tptdg::cli {
 namespace {
 
-Json to_json(const Scenario& sc, const GameSolution& s, const std::vector<std::string>& warnings) {
+Json to_json(const Scenario& sc, const Target& target, const GameSolution& s, const std::vector<std::string>& warnings) {
   Json j = json_document("solve", sc);
   j["gamma"] = s.gamma;
   if (s.gamma == 1.0) {  // the Apollonius circle is the bisector, its centre at infinity
@@ -42,6 +42,7 @@ Json to_json(const Scenario& sc, const GameSolution& s, const std::vector<std::s
                           {"local_minima", s.attack.local_minima}};
   }
   j["warnings"] = warnings;
+  if (!target.accepted_warnings().empty()) j["accepted_warnings"] = target.accepted_warnings();
   return j;
 }
 
@@ -101,7 +102,7 @@ int solve_command(int argc, char** argv, std::ostream& out) {
   std::vector<std::string> warnings = target->warnings();
   warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
   print_warnings("solve", warnings);
-  if (format == "json") write_json(out, to_json(sc, s, warnings));
+  if (format == "json") write_json(out, to_json(sc, *target, s, warnings));
   else print_text(out, sc, *target, s);
   return k_exit_ok;
 }

@@ -26,6 +26,10 @@ struct TargetSpec {
   std::vector<Vec2> vertices;    ///< polygon, in order round it
   std::optional<Vec2> interior_point;
   bool strict = false;           ///< warnings about the target are errors
+  /// `accept: [non-convex, non-smooth]`: acknowledged properties, whose warnings are kept quiet
+  /// (TargetOptions::accept_non_convex, accept_non_smooth).
+  bool accept_non_convex = false;
+  bool accept_non_smooth = false;
 
   /// Builds the target (parsing, checks); throws tptdg::Error.
   std::shared_ptr<const Target> build() const;

@@ -33,6 +33,10 @@ struct TargetOptions {
   std::optional<Vec2> interior_point;
   /// Turn the non-convexity and singular-boundary warnings into errors.
   bool strict = false;
+  /// Known properties the user acknowledges (a scenario's `target: {accept: [...]}`): their
+  /// warnings move to accepted_warnings(), are not printed, and do not fail under `strict`.
+  bool accept_non_convex = false;  ///< "non-convex"
+  bool accept_non_smooth = false;  ///< "non-smooth"
 };
 
 /// A compact target set. Built once (with its checks), then immutable and safe to share between
@@ -68,10 +72,13 @@ class Target {
   double size() const { return size_; }
   /// Smallest axis-aligned box holding the boundary samples: {min, max}.
   const std::pair<Vec2, Vec2>& bounding_box() const { return box_; }
-  /// False when the checks found Omega non-convex or its boundary non-smooth.
-  bool is_convex() const { return warnings_.empty(); }
-  /// What the load-time checks found (non-convexity, singular boundary points), one line each.
+  /// False when the checks found Omega non-convex or its boundary non-smooth (accepted or not).
+  bool is_convex() const { return warnings_.empty() && accepted_warnings_.empty(); }
+  /// What the load-time checks found (non-convexity, singular boundary points), one line each,
+  /// less what the options accepted.
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// The warnings that TargetOptions accepted.
+  const std::vector<std::string>& accepted_warnings() const { return accepted_warnings_; }
 
  protected:
   /// Subclasses fill the boundary and the interior point, then call finish_construction().
@@ -80,6 +87,7 @@ class Target {
   std::vector<std::unique_ptr<BoundaryCurve>> boundary_;
   Vec2 interior_ = Vec2::Zero();
   std::vector<std::string> warnings_;
+  std::vector<std::string> accepted_warnings_;
 
  private:
   double size_ = 0.0;
