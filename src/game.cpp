@@ -97,7 +97,7 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
                     contact.centre_inside};
   }
   s.barrier = contact.barrier;
-  if (s.gamma < 1.0 && !contact.centre_inside && !target.is_convex()) {
+  if (options.detect_dispersal && s.gamma < 1.0 && !contact.centre_inside && !target.is_convex()) {
     // Equal distances to rounding: 1e-9 of the scale of the distances compared.
     const double tolerance = 1e-9 * (target.size() + s.projection.distance);
     std::vector<Vec2> nearest = target.nearest_points(s.apollonius.center, tolerance);

@@ -199,7 +199,7 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
   if ((state.evader - state.pursuer).norm() <= r) return finish(Outcome::capture);
 
   const auto steps = static_cast<std::int64_t>(std::ceil(options.t_max / options.dt - 1e-9));
-  const SolveOptions solve{options.attack_solver};
+  const SolveOptions solve{options.attack_solver, false};  // the headings need no dispersal search
   ArrivalLocator arrival(target);
   for (std::int64_t k = 0; k < steps; ++k) {
     const double t0 = static_cast<double>(k) * options.dt;  // not a running sum: no drift

@@ -170,7 +170,7 @@ std::vector<render::LegendEntry> GameAnimation::legend_rows() const {
   for (int i = 0; i < clock_.frames; ++i) {
     const bool last = i + 1 >= clock_.frames;
     const GameState now = last ? g.simulation.final_state : state_at(g.simulation, clock_.time_of(i));
-    const GameSolution sol = solve_game(*g.target, now, g.speeds, {AttackSolver::newton});
+    const GameSolution sol = solve_game(*g.target, now, g.speeds, {AttackSolver::newton, false});
     projection |= !sol.projection.inside;
     capture_point |= !last && sol.game == GameKind::capture;
     attack_point |= !last && sol.game == GameKind::attack;
@@ -214,7 +214,7 @@ render::Figure GameAnimation::frame_figure(int index) const {
   panel.x_label = "<i>x</i>";
   panel.y_label = "<i>y</i>";
   render::Scene& s = panel.scene;
-  const GameSolution sol = solve_game(*g.target, now, g.speeds, {AttackSolver::newton});
+  const GameSolution sol = solve_game(*g.target, now, g.speeds, {AttackSolver::newton, false});
   if (has(layers_, Layer::dominance)) s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("dominance"), {"", -20});
   if (has(layers_, Layer::target)) {
     for (const auto& curve : g.target->boundary()) {

@@ -72,6 +72,9 @@ struct GameSolution {
 /// How solve_game works.
 struct SolveOptions {
   AttackSolver attack_solver = AttackSolver::ipopt;
+  /// Look for several nearest points of C on a non-convex target (GameSolution::dispersal): a
+  /// second search of the boundary, which the simulation's solve at every step does without.
+  bool detect_dispersal = true;
 };
 
 /// Solves the game at `state`. Validates speeds and state (tptdg::Error). An evader that starts
