@@ -428,7 +428,7 @@ TEST_SUITE("game") {
     }
   }
 
-  TEST_CASE("solve_game: at gamma = 1 the capture game has no value; x* is the bisector's point nearest the target") {
+  TEST_CASE("solve_game: at gamma = 1 the capture game has no value, and x* is the bisector's point nearest the target") {
     for (const SupportCase& c : support_cases()) {
       CAPTURE(std::string(c.name));
       for (const RandomState& r : random_states(*c.target, 1.0, true, 20, 3)) {

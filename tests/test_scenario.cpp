@@ -101,7 +101,7 @@ figure: {anything: 1}
     CHECK(error_of("target: {polygon: {points: []}}\n").find("missing key 'vertices'") != std::string::npos);
   }
 
-  TEST_CASE("load_scenario: target accept: [non-convex] acknowledges the paper's warning; unknown names are errors") {
+  TEST_CASE("load_scenario: target accept: [non-convex] acknowledges the paper's warning, unknown names are errors") {
     const std::string paper = "target:\n  expression: \"x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4\"\n";
     const std::string players = "pursuer: {position: [1, -0.5], speed: 1}\nevader: {position: [3, 1], speed: 0.7}\n";
     const auto plain = load_scenario(write_temp("paper_plain", paper + players)).target->build();

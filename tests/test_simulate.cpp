@@ -105,7 +105,7 @@ TEST_SUITE("simulate") {
     for (const auto& row : r.trajectory) CHECK(row.barrier == doctest::Approx(g.barrier).epsilon(1e-9));
   }
 
-  TEST_CASE("simulate: at equal speeds the optimal pursuer keeps B1 > 0 against every evader tried; optimal play meets at x*") {
+  TEST_CASE("simulate: at equal speeds the optimal pursuer keeps B1 > 0 against every evader tried, optimal play meets at x*") {
     const auto t = make_circle_target({0, 0}, 1);
     const Speeds equal{1.0, 1.0};
     const GameState s{{0, -2}, {0.5, 5}};
