@@ -196,17 +196,14 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
   result.capture_radius = options.capture_radius.value_or(1e-3 * (start.evader - start.pursuer).norm());
   const double r = result.capture_radius;
 
-  // B at a state, keeping the projection of its Apollonius centre: when a strategy asks for the
-  // solution at the next step, solve_game is handed it (one projection per step, not two).
-  const auto barrier_at = [&](const GameState& s, Projection& centre) {
-    const ApolloniusCircle a = apollonius_circle(s.pursuer, s.evader, gamma);
-    centre = target.project(a.center);
-    return centre.distance - a.radius;  // as barrier() computes it
-  };
+  // B at a state comes with the point of the target nearest the dominance region; when a
+  // strategy asks for the solution at the next step, solve_game is handed it (one projection per
+  // step, not two).
+  const auto contact_at = [&](const GameState& s) { return dominance_contact(target, s.pursuer, s.evader, gamma); };
   GameState state = start;
   double t = 0.0;
-  Projection centre;
-  double b = barrier_at(state, centre);
+  DominanceContact contact = contact_at(state);
+  double b = contact.barrier;
   sink({t, state, b});
   auto finish = [&](Outcome o) {
     result.outcome = o;
@@ -218,7 +215,7 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
   if ((state.evader - state.pursuer).norm() <= r) return finish(Outcome::capture);
 
   const auto steps = static_cast<std::int64_t>(std::ceil(options.t_max / options.dt - 1e-9));
-  const SolveOptions solve{options.attack_solver};
+  const SolveOptions solve{options.attack_solver, false};  // the headings need no dispersal search
   ArrivalLocator arrival(target);
   for (std::int64_t k = 0; k < steps; ++k) {
     const double t0 = static_cast<double>(k) * options.dt;  // not a running sum: no drift
@@ -226,7 +223,7 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
     std::optional<GameSolution> solved;
     DecisionContext context{target, speeds, dt,
                             [&]() -> const GameSolution& {
-                              if (!solved) solved = solve_game(target, state, speeds, solve, centre);
+                              if (!solved) solved = solve_game(target, state, speeds, solve, contact);
                               return *solved;
                             },
                             Vec2::Zero()};
@@ -248,8 +245,8 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
     }
 
     const GameState next = step.at(tau);
-    Projection centre_next;
-    const double b_next = barrier_at(next, centre_next);
+    const DominanceContact contact_next = contact_at(next);
+    const double b_next = contact_next.barrier;
     if (!result.t_switch && (b > 0.0) != (b_next > 0.0)) {
       const auto side = [&](double s) { return barrier(target, step.at(s), gamma) > 0.0; };
       const bool start_side = b > 0.0;
@@ -262,7 +259,7 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
     }
     t = t0 + tau;
     state = next;
-    centre = centre_next;
+    contact = contact_next;
     b = b_next;
     ++result.steps;
     sink({t, state, b});

@@ -20,12 +20,23 @@ struct Projection {
   bool inside = false;    ///< the query point lies in Omega (h <= 0)
 };
 
+/// A support point of Omega in a unit direction n: a point p of Omega with
+/// n . p = sigma(n) = max over Omega of n . z (the support function).
+struct Support {
+  Vec2 point;
+  double value = 0.0;  ///< sigma(n)
+};
+
 /// How an expression target is loaded.
 struct TargetOptions {
   /// A point with h < 0, used instead of searching for one.
   std::optional<Vec2> interior_point;
   /// Turn the non-convexity and singular-boundary warnings into errors.
   bool strict = false;
+  /// Known properties the user acknowledges (a scenario's `target: {accept: [...]}`): their
+  /// warnings move to accepted_warnings(), are not printed, and do not fail under `strict`.
+  bool accept_non_convex = false;  ///< "non-convex"
+  bool accept_non_smooth = false;  ///< "non-smooth"
 };
 
 /// A compact target set. Built once (with its checks), then immutable and safe to share between
@@ -42,6 +53,14 @@ class Target {
   virtual FirstOrderJet first_order_jet(const Vec2& z) const;
   /// The global nearest point of Omega to `c`, exact to about 1e-12 relative to the target size.
   virtual Projection project(const Vec2& c) const;
+  /// Every nearest point of Omega to c: those within `tolerance` of dist(c, Omega), found by the
+  /// global boundary search (several where c lies where the projection is not unique: a
+  /// dispersal point; one for a convex target, which has a unique projection).
+  std::vector<Vec2> nearest_points(const Vec2& c, double tolerance) const;
+  /// The support point in the unit direction n (docs/math.md, "Equal speeds"): closed forms for
+  /// the circle, the ellipse and the polygon, a search along the boundary otherwise (global over
+  /// every part).
+  virtual Support support(const Vec2& n) const;
   /// One line saying what the target is ("circle centre (0, 0) radius 1", "h(x, y) = ...").
   virtual std::string description() const = 0;
 
@@ -53,10 +72,13 @@ class Target {
   double size() const { return size_; }
   /// Smallest axis-aligned box holding the boundary samples: {min, max}.
   const std::pair<Vec2, Vec2>& bounding_box() const { return box_; }
-  /// False when the checks found Omega non-convex or its boundary non-smooth.
-  bool is_convex() const { return warnings_.empty(); }
-  /// What the load-time checks found (non-convexity, singular boundary points), one line each.
+  /// False when the checks found Omega non-convex or its boundary non-smooth (accepted or not).
+  bool is_convex() const { return warnings_.empty() && accepted_warnings_.empty(); }
+  /// What the load-time checks found (non-convexity, singular boundary points), one line each,
+  /// less what the options accepted.
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// The warnings that TargetOptions accepted.
+  const std::vector<std::string>& accepted_warnings() const { return accepted_warnings_; }
 
  protected:
   /// Subclasses fill the boundary and the interior point, then call finish_construction().
@@ -65,6 +87,7 @@ class Target {
   std::vector<std::unique_ptr<BoundaryCurve>> boundary_;
   Vec2 interior_ = Vec2::Zero();
   std::vector<std::string> warnings_;
+  std::vector<std::string> accepted_warnings_;
 
  private:
   double size_ = 0.0;
