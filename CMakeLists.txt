@@ -13,6 +13,7 @@ endif()
 option(TPTDG_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(TPTDG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TPTDG_BUILD_TESTS "Build the doctest suites and register them with CTest" ON)
+option(TPTDG_PYTHON "Build the Python package tptdg (python/; pybind11 and NumPy); not with TPTDG_SANITIZE" ON)
 option(TPTDG_FUZZ "Also build the libFuzzer targets (tests/fuzz; clang only); implies TPTDG_SANITIZE" OFF)
 
 include(GNUInstallDirs)
@@ -47,6 +48,10 @@ add_subdirectory(renderer)
 add_subdirectory(src/figures)
 add_subdirectory(src/cli)
 add_subdirectory(bench)
+# A Python extension built with the sanitizers would need an instrumented interpreter to load.
+if(TPTDG_PYTHON AND NOT TPTDG_SANITIZE)
+  add_subdirectory(python)
+endif()
 
 if(TPTDG_BUILD_TESTS)
   enable_testing()

@@ -34,7 +34,8 @@ add_library(tptdg_report STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/report_util.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_builtin_templates.cpp)
 add_library(tptdg::report ALIAS tptdg_report)
-set_target_properties(tptdg_report PROPERTIES EXPORT_NAME report)
+# Position-independent: the Python extension (python/) links it through tptdg::figures.
+set_target_properties(tptdg_report PROPERTIES EXPORT_NAME report POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tptdg_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(tptdg_report PUBLIC cxx_std_20)
 target_link_libraries(tptdg_report

@@ -15,6 +15,7 @@ packages=(
   chromium poppler-utils  # the report: HTML printed to PDF and checked headless; pdftotext/pdfinfo in its tests
   texlive-latex-base texlive-pictures texlive-latex-recommended  # pdflatex with pgf: the PGF/TikZ output tests compile the figures
   clang-14 libclang-rt-14-dev  # the fuzzers: clang with libFuzzer and its sanitizer runtimes
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python package tptdg (python/) and its pytest suites
 )
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -40,6 +40,8 @@ double barrier(const Target& target, const GameState& state, double gamma) {
   return target.project(a.center).distance - a.radius;
 }
 
+Winner winner_from_barrier(double barrier_value) { return barrier_value > 0.0 ? Winner::pursuer : Winner::evader; }
+
 namespace {
 
 // The capture game (docs/math.md): x* = C + R (P - C) / |P - C|, Vc = |P - C| - R.
@@ -76,7 +78,7 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
   s.apollonius = apollonius_circle(state.pursuer, state.evader, s.gamma);
   s.projection = target.project(s.apollonius.center);
   s.barrier = s.projection.distance - s.apollonius.radius;
-  s.winner = s.barrier > 0.0 ? Winner::pursuer : Winner::evader;
+  s.winner = winner_from_barrier(s.barrier);
   if (target.h(state.evader) <= 0.0) {
     s.game = GameKind::attack;
     s.point = state.evader;

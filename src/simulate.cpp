@@ -213,7 +213,10 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
                             Vec2::Zero()};
     // The evader decides first; the pursuer sees its control (to intercept within the step).
     context.evader_control = evader.control(state, context);
-    const Step step{state, speeds.pursuer * pursuer.control(state, context), speeds.evader * context.evader_control};
+    const Vec2 u_pursuer = pursuer.control(state, context);
+    result.trajectory.back().u_pursuer = u_pursuer;
+    result.trajectory.back().u_evader = context.evader_control;
+    const Step step{state, speeds.pursuer * u_pursuer, speeds.evader * context.evader_control};
 
     const std::optional<double> caught = capture_time(step, dt, r);
     const std::optional<double> reached = arrival.first_arrival(step.start.evader, step.velocity_evader, dt);

@@ -1,3 +1,11 @@
+# The --format json documents, shared by the CLI and the Python package (python/), hence
+# position-independent code.
+add_library(tptdg_json_output STATIC json_output.cpp)
+set_target_properties(tptdg_json_output PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(tptdg_json_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tptdg_json_output PUBLIC tptdg::solver nlohmann_json::nlohmann_json
+                      PRIVATE $<BUILD_INTERFACE:tptdg_warnings>)
+
 # tptdg-figure: a thin main() over run(argc, argv), one file per subcommand. The subcommands are a
 # static library of their own so the fuzzers (tests/fuzz) can call run() as main() does.
 add_library(tptdg_cli STATIC
@@ -6,7 +14,6 @@ add_library(tptdg_cli STATIC
   solve_command.cpp
   barrier_command.cpp
   simulate_command.cpp
-  json_output.cpp
   figure_options.cpp
   render_command.cpp
   paper_command.cpp
@@ -15,7 +22,7 @@ add_library(tptdg_cli STATIC
   report_command.cpp
 )
 target_include_directories(tptdg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tptdg_cli PUBLIC tptdg_figures cxxopts::cxxopts nlohmann_json::nlohmann_json
+target_link_libraries(tptdg_cli PUBLIC tptdg_figures tptdg_json_output cxxopts::cxxopts nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:tptdg_warnings>)
 
 add_executable(tptdg_figure main.cpp)

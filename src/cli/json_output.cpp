@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tptdg/format.hpp"
+#include "tptdg/game.hpp"
 #include "tptdg/version.hpp"
 
 namespace tptdg::cli {
@@ -81,6 +82,28 @@ Json json_document(const char* command, const Scenario& scenario) {
   inputs["target"] = scenario.target ? target_inputs(*scenario.target) : Json(nullptr);
   inputs["pursuer"] = player_inputs(scenario.pursuer);
   inputs["evader"] = player_inputs(scenario.evader);
+  return j;
+}
+
+Json solve_json(const Scenario& sc, const GameSolution& s, const std::vector<std::string>& warnings) {
+  Json j = json_document("solve", sc);
+  j["gamma"] = s.gamma;
+  j["apollonius"] = {{"center", json_point(s.apollonius.center)}, {"radius", s.apollonius.radius}};
+  j["projection"] = json_point(s.projection.point);
+  j["barrier"] = s.barrier;
+  j["winner"] = to_string(s.winner);
+  j["game"] = to_string(s.game);
+  j["value"] = s.value;
+  j[s.game == GameKind::capture ? "capture_point" : "attack_point"] = json_point(s.point);
+  j["u_pursuer"] = json_point(s.u_pursuer);
+  j["u_evader"] = json_point(s.u_evader);
+  j["terminal_time"] = s.terminal_time;
+  if (s.game == GameKind::attack) {
+    j["attack_solver"] = {{"solver", to_string(s.attack.solver)}, {"converged", s.attack.converged},
+                          {"status", s.attack.status}, {"iterations", s.attack.iterations},
+                          {"local_minima", s.attack.local_minima}};
+  }
+  j["warnings"] = warnings;
   return j;
 }
 

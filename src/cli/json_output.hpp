@@ -8,6 +8,10 @@
 
 #include <iosfwd>
 
+#include <string>
+#include <vector>
+
+#include "tptdg/game.hpp"
 #include "tptdg/scenario.hpp"
 
 namespace tptdg::cli {
@@ -20,6 +24,10 @@ Json json_point(const Vec2& p);
 /// {"tptdg": version, "command": command, "inputs": {...}}; the evader's position is null when
 /// the command does not need it and none was given.
 Json json_document(const char* command, const Scenario& scenario);
+
+/// The document of `solve --format json` (also the dict of the Python package's tptdg.solve):
+/// the game's solution at the scenario's state, then `warnings` (the target's and the state's).
+Json solve_json(const Scenario& scenario, const GameSolution& solution, const std::vector<std::string>& warnings);
 
 /// Writes `document` in the layout above, then a newline.
 void write_json(std::ostream& out, const Json& document);

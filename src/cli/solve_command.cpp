@@ -8,28 +8,6 @@
 namespace tptdg::cli {
 namespace {
 
-Json to_json(const Scenario& sc, const GameSolution& s, const std::vector<std::string>& warnings) {
-  Json j = json_document("solve", sc);
-  j["gamma"] = s.gamma;
-  j["apollonius"] = {{"center", json_point(s.apollonius.center)}, {"radius", s.apollonius.radius}};
-  j["projection"] = json_point(s.projection.point);
-  j["barrier"] = s.barrier;
-  j["winner"] = to_string(s.winner);
-  j["game"] = to_string(s.game);
-  j["value"] = s.value;
-  j[s.game == GameKind::capture ? "capture_point" : "attack_point"] = json_point(s.point);
-  j["u_pursuer"] = json_point(s.u_pursuer);
-  j["u_evader"] = json_point(s.u_evader);
-  j["terminal_time"] = s.terminal_time;
-  if (s.game == GameKind::attack) {
-    j["attack_solver"] = {{"solver", to_string(s.attack.solver)}, {"converged", s.attack.converged},
-                          {"status", s.attack.status}, {"iterations", s.attack.iterations},
-                          {"local_minima", s.attack.local_minima}};
-  }
-  j["warnings"] = warnings;
-  return j;
-}
-
 void print_text(std::ostream& out, const Scenario& sc, const Target& target, const GameSolution& s) {
   TextTable t;
   t.row("target", target.description());
@@ -72,7 +50,7 @@ int solve_command(int argc, char** argv, std::ostream& out) {
   std::vector<std::string> warnings = target->warnings();
   warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
   print_warnings("solve", warnings);
-  if (format == "json") write_json(out, to_json(sc, s, warnings));
+  if (format == "json") write_json(out, solve_json(sc, s, warnings));
   else print_text(out, sc, *target, s);
   return k_exit_ok;
 }

@@ -19,7 +19,8 @@ add_library(tptdg_figures STATIC
   tube.cpp
 )
 add_library(tptdg::figures ALIAS tptdg_figures)
-set_target_properties(tptdg_figures PROPERTIES EXPORT_NAME figures)
+# Position-independent: the Python extension (python/) links it.
+set_target_properties(tptdg_figures PROPERTIES EXPORT_NAME figures POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tptdg_figures PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_compile_features(tptdg_figures PUBLIC cxx_std_20)
 target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render tptdg::report

@@ -38,6 +38,9 @@ void validate_state(const GameState& state);
 /// B(x) = dist(C, Omega) - R (docs/math.md): > 0 in the capture set, <= 0 in the attack set.
 double barrier(const Target& target, const GameState& state, double gamma);
 
+/// Who wins where the barrier is `barrier_value`: the pursuer iff B > 0 (B = 0 is the evader's).
+Winner winner_from_barrier(double barrier_value);
+
 /// The solution of the game at one state.
 struct GameSolution {
   double gamma = 0.0;

@@ -34,6 +34,9 @@ struct TrajectorySample {
   double t = 0.0;
   GameState state;
   double barrier = 0.0;  ///< B at this state
+  /// The controls (|u| <= 1, fractions of top speed) held from this sample to the next; zero at
+  /// the last sample.
+  Vec2 u_pursuer = Vec2::Zero(), u_evader = Vec2::Zero();
 };
 
 struct SimulationResult {

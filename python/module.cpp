@@ -1,0 +1,325 @@
+// tptdg._tptdg: the Python bindings, a thin layer over the libraries. Argument checks that only
+// Python needs (array shapes and dtypes, broadcasting) are in tptdg/__init__.py; here the arrays
+// arrive as C-contiguous float64 (n, 2).
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "figure_settings.hpp"
+#include "game_panel.hpp"
+#include "json_output.hpp"
+#include "parallel_states.hpp"
+#include "tptdg/barrier_curve.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/game.hpp"
+#include "tptdg/render/style.hpp"
+#include "tptdg/scenario.hpp"
+#include "tptdg/simulate.hpp"
+#include "tptdg/version.hpp"
+
+namespace py = pybind11;
+
+namespace tptdg::python {
+namespace {
+
+// A target as given (for the "inputs" of solve's dict) and as built.
+struct PyTarget {
+  TargetSpec spec;
+  std::shared_ptr<const Target> built;
+  explicit PyTarget(TargetSpec s) : spec(std::move(s)), built(spec.build()) {}
+};
+
+Vec2 to_vec(const std::pair<double, double>& p) { return {p.first, p.second}; }
+py::tuple to_tuple(const Vec2& v) { return py::make_tuple(v.x(), v.y()); }
+
+// nlohmann's JSON as Python objects (non-finite numbers stay floats, unlike the CLI's null).
+py::object to_python(const cli::Json& j) {
+  if (j.is_object()) {
+    py::dict d;
+    for (const auto& [key, value] : j.items()) d[py::str(key)] = to_python(value);
+    return d;
+  }
+  if (j.is_array()) {
+    py::list l;
+    for (const auto& e : j) l.append(to_python(e));
+    return l;
+  }
+  if (j.is_number_float()) return py::float_(j.get<double>());
+  if (j.is_number_integer()) return py::int_(j.get<long long>());
+  if (j.is_boolean()) return py::bool_(j.get<bool>());
+  if (j.is_string()) return py::str(j.get<std::string>());
+  return py::none();
+}
+
+Scenario scenario_of(const PyTarget& target, const Vec2& pursuer, const std::optional<Vec2>& evader, double vp,
+                     double ve) {
+  Scenario sc;
+  sc.source = "python";
+  sc.target = target.spec;
+  sc.pursuer.position = pursuer;
+  sc.pursuer.speed = vp;
+  sc.evader.position = evader;
+  sc.evader.speed = ve;
+  return sc;
+}
+
+py::dict solve_scenario(const Scenario& sc) {
+  sc.require_complete();
+  const auto target = sc.target->build();
+  const GameSolution s = solve_game(*target, sc.state(), sc.speeds(), {sc.attack_solver.value_or(AttackSolver::ipopt)});
+  std::vector<std::string> warnings = target->warnings();
+  warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
+  return to_python(cli::solve_json(sc, s, warnings));
+}
+
+py::array_t<double> points_array(const std::vector<Vec2>& points) {
+  py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
+  auto o = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    o(i, 0) = points[i].x();
+    o(i, 1) = points[i].y();
+  }
+  return out;
+}
+
+enum class Quantity { barrier, value, winner };
+
+// One quantity at every state: pursuers and evaders are (n, 2) or (1, 2) (broadcast); a state
+// with a non-finite coordinate gives NaN.
+py::array_t<double> per_state(Quantity quantity, const PyTarget& target,
+                              const py::array_t<double, py::array::c_style>& pursuers,
+                              const py::array_t<double, py::array::c_style>& evaders, double vp, double ve,
+                              std::optional<int> threads) {
+  const Speeds speeds{vp, ve};
+  validate_speeds(speeds);
+  if (pursuers.ndim() != 2 || pursuers.shape(1) != 2 || evaders.ndim() != 2 || evaders.shape(1) != 2) {
+    throw Error("pursuers and evaders must be arrays of shape (n, 2)");
+  }
+  const auto np = static_cast<std::size_t>(pursuers.shape(0));
+  const auto ne = static_cast<std::size_t>(evaders.shape(0));
+  if (np != ne && np != 1 && ne != 1) {
+    throw Error("pursuers (" + std::to_string(np) + " points) and evaders (" + std::to_string(ne) +
+                " points) do not broadcast; give the same number of each, or one of either");
+  }
+  if (threads && *threads < 1) throw Error("threads must be at least 1, or None for all cores");
+  const std::size_t n = np == 1 ? ne : np;
+  py::array_t<double> out(static_cast<py::ssize_t>(n));
+  double* result = out.mutable_data();
+  const double* p = pursuers.data();
+  const double* e = evaders.data();
+  const Target& t = *target.built;
+  const double gamma = speeds.gamma();
+  {
+    py::gil_scoped_release release;
+    for_each_state(n, threads.value_or(static_cast<int>(std::thread::hardware_concurrency())), [&](std::size_t i) {
+      const double* pi = p + 2 * (np == 1 ? 0 : i);
+      const double* ei = e + 2 * (ne == 1 ? 0 : i);
+      if (!(std::isfinite(pi[0]) && std::isfinite(pi[1]) && std::isfinite(ei[0]) && std::isfinite(ei[1]))) {
+        result[i] = std::numeric_limits<double>::quiet_NaN();
+        return;
+      }
+      const GameState state{{pi[0], pi[1]}, {ei[0], ei[1]}};
+      try {
+        switch (quantity) {
+          case Quantity::barrier: result[i] = barrier(t, state, gamma); break;
+          case Quantity::value: result[i] = game_value(t, state, gamma); break;
+          case Quantity::winner:
+            result[i] = winner_from_barrier(barrier(t, state, gamma)) == Winner::pursuer ? 1.0 : -1.0;
+            break;
+        }
+      } catch (const Error& error) {
+        throw Error("state " + std::to_string(i) + ": " + error.what());
+      }
+    });
+  }
+  return out;
+}
+
+py::dict simulate_scenario(Scenario sc) {
+  sc.require_complete();
+  sc.simulation.attack_solver = sc.attack_solver.value_or(AttackSolver::newton);
+  validate(sc.simulation);
+  const auto pursuer = make_strategy(Role::pursuer, sc.pursuer.strategy);
+  const auto evader = make_strategy(Role::evader, sc.evader.strategy);
+  const auto target = sc.target->build();
+  SimulationResult r;
+  {
+    py::gil_scoped_release release;
+    r = simulate(*target, sc.state(), sc.speeds(), *pursuer, *evader, sc.simulation);
+  }
+  const auto n = static_cast<py::ssize_t>(r.trajectory.size());
+  py::array_t<double> trajectory({n, py::ssize_t{6}});
+  py::array_t<double> u_pursuer({n, py::ssize_t{2}});
+  py::array_t<double> u_evader({n, py::ssize_t{2}});
+  auto tr = trajectory.mutable_unchecked<2>();
+  auto up = u_pursuer.mutable_unchecked<2>();
+  auto ue = u_evader.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const TrajectorySample& s = r.trajectory[static_cast<std::size_t>(i)];
+    const double row[6] = {s.t, s.state.pursuer.x(), s.state.pursuer.y(), s.state.evader.x(), s.state.evader.y(), s.barrier};
+    for (int k = 0; k < 6; ++k) tr(i, k) = row[k];
+    for (int k = 0; k < 2; ++k) {
+      up(i, k) = s.u_pursuer[k];
+      ue(i, k) = s.u_evader[k];
+    }
+  }
+  py::dict d;
+  d["outcome"] = to_string(r.outcome);
+  d["t_final"] = r.t_final;
+  d["t_switch"] = r.t_switch ? py::object(py::float_(*r.t_switch)) : py::object(py::none());
+  d["final"] = py::dict(py::arg("pursuer") = to_tuple(r.final_state.pursuer),
+                        py::arg("evader") = to_tuple(r.final_state.evader));
+  d["capture_radius"] = r.capture_radius;
+  d["dt"] = sc.simulation.dt;
+  d["strategies"] = py::dict(py::arg("pursuer") = pursuer->name(), py::arg("evader") = evader->name());
+  d["trajectory"] = trajectory;
+  d["u_pursuer"] = u_pursuer;
+  d["u_evader"] = u_evader;
+  d["warnings"] = target->warnings();
+  return d;
+}
+
+// The plane view of `render`: the scenario's figure: section, its style unless `style` is given.
+struct SceneFigure {
+  render::Figure figure;
+  render::Style style;
+  render::RenderOptions output;
+};
+
+SceneFigure scene_figure(const Scenario& sc, const std::optional<std::string>& style_name) {
+  sc.require_complete();
+  figures::FigureSettings settings = figures::read_figure_settings(sc);
+  if (style_name) settings.style = *style_name;
+  render::Style style = render::find_style(settings.style, figures::game_roles());
+  const figures::GamePlay play = figures::play(sc);
+  render::Figure figure = figures::scenario_figure(play, style, settings);
+  return {std::move(figure), std::move(style), settings.output};
+}
+
+render::OutputFormat format_named(const std::string& name) {
+  if (name == "png") return render::OutputFormat::png;
+  if (name == "svg") return render::OutputFormat::svg;
+  if (name == "pdf") return render::OutputFormat::pdf;
+  throw Error("unknown figure format '" + name + "'; use png, svg or pdf");
+}
+
+}  // namespace
+}  // namespace tptdg::python
+
+PYBIND11_MODULE(_tptdg, m) {
+  using namespace tptdg;
+  using namespace tptdg::python;
+  m.doc() = "The compiled core of the tptdg package; use the functions of `tptdg` itself.";
+  py::register_exception<Error>(m, "Error", PyExc_ValueError);
+  m.attr("__version__") = std::string(version());
+
+  py::class_<PyTarget, std::shared_ptr<PyTarget>>(m, "Target")
+      .def(py::init([](const std::string& expression, std::optional<std::pair<double, double>> interior_point,
+                       bool strict) {
+             TargetSpec s;
+             s.kind = TargetSpec::Kind::expression;
+             s.expression = expression;
+             if (interior_point) s.interior_point = to_vec(*interior_point);
+             s.strict = strict;
+             return std::make_shared<PyTarget>(s);
+           }),
+           py::arg("expression"), py::arg("interior_point") = py::none(), py::arg("strict") = false)
+      .def_static("circle", [](std::pair<double, double> center, double radius) {
+             TargetSpec s;
+             s.kind = TargetSpec::Kind::circle;
+             s.center = to_vec(center);
+             s.radius = radius;
+             return std::make_shared<PyTarget>(s);
+           }, py::arg("center"), py::arg("radius"))
+      .def_static("ellipse", [](std::pair<double, double> center, std::pair<double, double> semi_axes, double rotation_deg) {
+             TargetSpec s;
+             s.kind = TargetSpec::Kind::ellipse;
+             s.center = to_vec(center);
+             s.semi_axes = to_vec(semi_axes);
+             s.rotation_deg = rotation_deg;
+             return std::make_shared<PyTarget>(s);
+           }, py::arg("center"), py::arg("semi_axes"), py::arg("rotation_deg") = 0.0)
+      .def_static("polygon", [](const std::vector<std::pair<double, double>>& vertices) {
+             TargetSpec s;
+             s.kind = TargetSpec::Kind::polygon;
+             for (const auto& v : vertices) s.vertices.push_back(to_vec(v));
+             return std::make_shared<PyTarget>(s);
+           }, py::arg("vertices"))
+      .def("h", [](const PyTarget& t, double x, double y) { return t.built->h({x, y}); }, py::arg("x"), py::arg("y"))
+      .def_property_readonly("description", [](const PyTarget& t) { return t.built->description(); })
+      .def_property_readonly("warnings", [](const PyTarget& t) { return t.built->warnings(); })
+      .def("__repr__", [](const PyTarget& t) { return "<tptdg.Target " + t.built->description() + ">"; });
+
+  auto optional_point = [](const std::optional<Vec2>& v) { return v ? py::object(to_tuple(*v)) : py::object(py::none()); };
+  py::class_<Scenario>(m, "Scenario")
+      .def_readonly("source", &Scenario::source)
+      .def_readonly("title", &Scenario::title)
+      .def_property_readonly("target", [](const Scenario& s) {
+        return s.target ? py::cast(std::make_shared<PyTarget>(*s.target)) : py::object(py::none());
+      })
+      .def_property_readonly("pursuer", [=](const Scenario& s) { return optional_point(s.pursuer.position); })
+      .def_property_readonly("evader", [=](const Scenario& s) { return optional_point(s.evader.position); })
+      .def_property_readonly("vp", [](const Scenario& s) { return s.pursuer.speed; })
+      .def_property_readonly("ve", [](const Scenario& s) { return s.evader.speed; })
+      .def("__repr__", [](const Scenario& s) { return "<tptdg.Scenario from " + s.source + ">"; });
+
+  m.def("load_scenario", &load_scenario, py::arg("path"));
+  m.def("solve_scenario", &solve_scenario, py::arg("scenario"));
+  m.def("solve", [](const PyTarget& t, std::pair<double, double> p, std::pair<double, double> e, double vp, double ve,
+                    const std::string& attack_solver) {
+          Scenario sc = scenario_of(t, to_vec(p), to_vec(e), vp, ve);
+          sc.attack_solver = parse_attack_solver(attack_solver);
+          return solve_scenario(sc);
+        }, py::arg("target"), py::arg("pursuer"), py::arg("evader"), py::arg("vp"), py::arg("ve"),
+        py::arg("attack_solver"));
+  for (const auto& [name, quantity] : {std::pair{"barrier", Quantity::barrier}, std::pair{"value", Quantity::value},
+                                       std::pair{"winner", Quantity::winner}}) {
+    m.def(name, [q = quantity](const PyTarget& t, const py::array_t<double, py::array::c_style>& p,
+                               const py::array_t<double, py::array::c_style>& e, double vp, double ve,
+                               std::optional<int> threads) { return per_state(q, t, p, e, vp, ve, threads); },
+          py::arg("target"), py::arg("pursuers"), py::arg("evaders"), py::arg("vp"), py::arg("ve"), py::arg("threads"));
+  }
+  m.def("barrier_curve", [](const PyTarget& t, std::pair<double, double> p, double vp, double ve, int points) {
+          const Speeds speeds{vp, ve};
+          validate_speeds(speeds);
+          return points_array(barrier_curve(*t.built, to_vec(p), speeds.gamma(), points).points());
+        }, py::arg("target"), py::arg("pursuer"), py::arg("vp"), py::arg("ve"), py::arg("points"));
+  m.def("simulate_scenario", &simulate_scenario, py::arg("scenario"));
+  m.def("simulate", [](const PyTarget& t, std::pair<double, double> p, std::pair<double, double> e, double vp,
+                       double ve, const std::string& pursuer_strategy, const std::string& evader_strategy, double dt,
+                       double t_max, std::optional<double> capture_radius, const std::string& attack_solver) {
+          Scenario sc = scenario_of(t, to_vec(p), to_vec(e), vp, ve);
+          sc.pursuer.strategy = pursuer_strategy;
+          sc.evader.strategy = evader_strategy;
+          sc.simulation.dt = dt;
+          sc.simulation.t_max = t_max;
+          sc.simulation.capture_radius = capture_radius;
+          sc.attack_solver = parse_attack_solver(attack_solver);
+          return simulate_scenario(sc);
+        }, py::arg("target"), py::arg("pursuer"), py::arg("evader"), py::arg("vp"), py::arg("ve"),
+        py::arg("pursuer_strategy"), py::arg("evader_strategy"), py::arg("dt"), py::arg("t_max"),
+        py::arg("capture_radius"), py::arg("attack_solver"));
+  m.def("render", [](const Scenario& sc, const std::string& path, std::optional<std::string> style) {
+          const SceneFigure f = scene_figure(sc, style);
+          py::gil_scoped_release release;
+          render::render_file(f.figure, f.style, path, f.output);
+        }, py::arg("scenario"), py::arg("path"), py::arg("style"));
+  m.def("render_bytes", [](const Scenario& sc, const std::string& format, std::optional<std::string> style) {
+          const render::OutputFormat f = format_named(format);
+          const SceneFigure scene = scene_figure(sc, style);
+          std::string bytes;
+          {
+            py::gil_scoped_release release;
+            bytes = render::render_bytes(scene.figure, scene.style, f, scene.output);
+          }
+          return py::bytes(bytes);
+        }, py::arg("scenario"), py::arg("format"), py::arg("style"));
+}

@@ -1,0 +1,140 @@
+"""tptdg: the two-player target-defense game (Lee & Bakolas), solved exactly.
+
+A thin front end over the C++ libraries of the tptdg-figure tool: the same solver, the same
+figures and the same error messages (``tptdg.Error``, a ``ValueError``).
+
+Positions are pairs ``(x, y)``; speeds ``vp > ve > 0``. The vectorised functions (``barrier``,
+``value``, ``winner``) take NumPy arrays of points of shape ``(n, 2)`` or one point ``(2,)``, which
+broadcasts against the other argument, and return float64 arrays.
+"""
+
+import numpy as _np
+
+from ._tptdg import Error, Scenario, Target, __version__, load_scenario
+from . import _tptdg
+
+__all__ = ["Error", "Figure", "Scenario", "Target", "__version__", "barrier", "barrier_curve", "figure",
+           "load_scenario", "render", "simulate", "solve", "value", "winner"]
+
+
+def solve(target, pursuer=None, evader=None, vp=None, ve=None, attack_solver="ipopt"):
+    """Solves the game at one state: a dict with the keys of ``tptdg-figure solve --format json``.
+
+    ``solve(scenario)`` solves a loaded scenario (its ``attack_solver`` if set);
+    ``solve(target, pursuer, evader, vp, ve)`` a state given here. Non-finite numbers stay floats
+    (the CLI writes them as null).
+    """
+    if isinstance(target, Scenario):
+        if pursuer is not None or evader is not None or vp is not None or ve is not None:
+            raise Error("solve(scenario) takes no positions or speeds; they come from the scenario")
+        return _tptdg.solve_scenario(target)
+    return _tptdg.solve(target, pursuer, evader, vp, ve, attack_solver)
+
+
+def _points(name, a):
+    """``a`` as C-contiguous float64 points (m, 2), and whether it was a single point."""
+    a = _np.asarray(a)
+    if a.dtype.kind not in "fiu":
+        raise Error(f"{name}: dtype {a.dtype} is not a real number type; pass float64 coordinates")
+    if a.ndim not in (1, 2) or a.shape[-1] != 2:
+        raise Error(f"{name}: shape {a.shape}; pass an array of points of shape (n, 2) or one point of shape (2,)")
+    return _np.ascontiguousarray(a, dtype=_np.float64).reshape(-1, 2), a.ndim == 1
+
+
+def _per_state(quantity, target, pursuers, evaders, vp, ve, threads):
+    p, p_single = _points("pursuers", pursuers)
+    e, e_single = _points("evaders", evaders)
+    if len(p) != len(e) and not p_single and not e_single and len(p) != 1 and len(e) != 1:
+        raise Error(f"pursuers {p.shape} and evaders {e.shape} do not broadcast; "
+                    "give the same number of each, or one of either")
+    result = quantity(target, p, e, float(vp), float(ve), threads)
+    return result.reshape(()) if p_single and e_single else result
+
+
+_VECTORISED_DOC = """
+
+    ``pursuers`` and ``evaders`` are points of shape ``(n, 2)`` or a single point ``(2,)`` (or
+    ``(1, 2)``), broadcast as NumPy does; the result has shape ``(n,)`` (``()`` for two single
+    points), float64. A state with a NaN or infinite coordinate gives NaN. Computed on ``threads``
+    threads (None: all cores) with the GIL released; the result does not depend on the thread
+    count. Arrays of another shape or of a non-real dtype raise ``tptdg.Error``.
+    """
+
+
+def barrier(target, pursuers, evaders, vp, ve, threads=None):
+    return _per_state(_tptdg.barrier, target, pursuers, evaders, vp, ve, threads)
+
+
+def value(target, pursuers, evaders, vp, ve, threads=None):
+    return _per_state(_tptdg.value, target, pursuers, evaders, vp, ve, threads)
+
+
+def winner(target, pursuers, evaders, vp, ve, threads=None):
+    return _per_state(_tptdg.winner, target, pursuers, evaders, vp, ve, threads)
+
+
+barrier.__doc__ = ("The barrier B = dist(C, target) - R at each state: > 0 where the pursuer wins "
+                   "(capture), <= 0 where the evader does (attack)." + _VECTORISED_DOC)
+value.__doc__ = ("The game's value at each state: Vc = B in the capture set, Va (the pursuer's distance "
+                 "to the attack point when the evader arrives, by the newton attack-point solver) in "
+                 "the attack set." + _VECTORISED_DOC)
+winner.__doc__ = ("Who wins at each state: +1.0 the pursuer (B > 0), -1.0 the evader (B <= 0)."
+                  + _VECTORISED_DOC)
+
+
+def barrier_curve(target, pursuer, vp, ve, points=400):
+    """The evader positions where B = 0 for the pursuer at ``pursuer``: an array ``(points, 2)``,
+    nearly equally spaced along the curve (all loops in order for a non-convex target)."""
+    return _tptdg.barrier_curve(target, pursuer, vp, ve, points)
+
+
+def simulate(target, pursuer=None, evader=None, vp=None, ve=None, *, pursuer_strategy="optimal",
+             evader_strategy="optimal", dt=1e-3, t_max=100.0, capture_radius=None, attack_solver="newton"):
+    """Plays the game as ``tptdg-figure simulate`` does: ``simulate(scenario)`` or
+    ``simulate(target, pursuer, evader, vp, ve, ...)``.
+
+    Returns a dict: ``outcome`` (capture, attack or timeout), ``t_final``, ``t_switch`` (None if B
+    never changes sign), ``final``, ``capture_radius``, ``dt``, ``strategies``, ``warnings``,
+    ``trajectory`` (an ``(n, 6)`` array of rows ``[t, xP, yP, xE, yE, B]``), and ``u_pursuer``,
+    ``u_evader`` (``(n, 2)``: the controls, fractions of top speed, held from each row to the next;
+    zero on the last row).
+    """
+    if isinstance(target, Scenario):
+        if pursuer is not None or evader is not None or vp is not None or ve is not None:
+            raise Error("simulate(scenario) takes no positions or speeds; they come from the scenario")
+        return _tptdg.simulate_scenario(target)
+    return _tptdg.simulate(target, pursuer, evader, vp, ve, pursuer_strategy, evader_strategy, dt, t_max,
+                           capture_radius, attack_solver)
+
+
+def render(scenario, path, style=None):
+    """Draws the scenario's plane figure to ``path`` (.png, .svg, .pdf, .pgf or .tikz) as
+    ``tptdg-figure render SCENARIO -o PATH`` does; ``style`` overrides its ``figure: style``."""
+    _tptdg.render(scenario, str(path), style)
+
+
+class Figure:
+    """A scenario's figure, drawn on demand; shows itself in Jupyter (PNG and SVG)."""
+
+    def __init__(self, scenario, style=None):
+        self.scenario = scenario
+        self.style = style
+
+    def to_bytes(self, format="png"):
+        """The figure as ``png``, ``svg`` or ``pdf`` bytes."""
+        return _tptdg.render_bytes(self.scenario, format, self.style)
+
+    def _repr_png_(self):
+        return self.to_bytes("png")
+
+    def _repr_svg_(self):
+        return self.to_bytes("svg").decode("utf-8")
+
+    def save(self, path):
+        """Writes the figure to ``path`` (format by extension), as ``render`` does."""
+        render(self.scenario, path, self.style)
+
+
+def figure(scenario, style=None):
+    """The scenario's plane figure as a ``Figure`` (``_repr_png_``, ``_repr_svg_``, ``to_bytes``)."""
+    return Figure(scenario, style)
