@@ -75,3 +75,18 @@ if(NOT TPTDG_SANITIZE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/downstream_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/downstream)
 endif()
+
+# The Python package's pytest suites (tests/python/test_*.py), one CTest test each, run by the
+# interpreter the package was built for (never the python3 on PATH) on build/python. Not under the
+# sanitizers, where the package is not built (an instrumented extension needs an instrumented python).
+if(TARGET tptdg_python)
+  file(GLOB tptdg_pytest_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file IN LISTS tptdg_pytest_files)
+    get_filename_component(suite ${file} NAME_WE)
+    add_test(NAME "python: ${suite}"
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties("python: ${suite}" PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;TPTDG_SOURCE_DIR=${PROJECT_SOURCE_DIR};TPTDG_CLI=$<TARGET_FILE:tptdg_figure>")
+  endforeach()
+endif()

@@ -1,0 +1,45 @@
+# tptdg.simulate against the CLI's `simulate --format json`, and the controls along the trajectory.
+import numpy as np
+import pytest
+
+import tptdg
+from conftest import SOURCE_DIR, cli_json
+
+CIRCLE = str(SOURCE_DIR / "examples" / "circle.yaml")
+
+
+def test_simulate_equals_the_cli_json():
+    expected = cli_json("simulate", CIRCLE)
+    got = tptdg.simulate(tptdg.load_scenario(CIRCLE))
+    assert got["trajectory"].shape == (len(expected["trajectory"]), 6)
+    assert np.array_equal(got["trajectory"], np.array(expected["trajectory"]))
+    for key in ("outcome", "t_final", "t_switch", "capture_radius", "dt", "strategies", "warnings"):
+        assert got[key] == expected[key], key
+    assert [list(got["final"][k]) for k in ("pursuer", "evader")] == [expected["final"][k] for k in ("pursuer", "evader")]
+
+
+def test_the_controls_move_the_players_along_the_trajectory():
+    sc = tptdg.load_scenario(CIRCLE)
+    r = tptdg.simulate(sc)
+    tr, up, ue = r["trajectory"], r["u_pursuer"], r["u_evader"]
+    assert up.shape == ue.shape == (len(tr), 2)
+    step = np.diff(tr[:, 0])[:, None]
+    # Controls are held over each step, so the motion is exactly speed * control * dt.
+    assert np.allclose(np.diff(tr[:, 1:3], axis=0), sc.vp * up[:-1] * step, atol=1e-12)
+    assert np.allclose(np.diff(tr[:, 3:5], axis=0), sc.ve * ue[:-1] * step, atol=1e-12)
+    assert np.all(np.linalg.norm(up, axis=1) <= 1 + 1e-12)
+    assert not up[-1].any() and not ue[-1].any()
+
+
+def test_simulate_from_arguments_with_strategies():
+    target = tptdg.Target.circle((0, 0), 1)
+    r = tptdg.simulate(target, (0, -3), (3, 2), 1, 0.5, pursuer_strategy="pure-pursuit",
+                       evader_strategy="straight:0,0", dt=0.01, t_max=30)
+    assert r["strategies"] == {"pursuer": "pure-pursuit", "evader": "straight:0,0"}
+    heading = -r["trajectory"][:-1, 3:5] / np.linalg.norm(r["trajectory"][:-1, 3:5], axis=1)[:, None]
+    assert np.allclose(r["u_evader"][:-1], heading, atol=1e-9)
+    assert r["outcome"] in ("capture", "attack")
+    with pytest.raises(tptdg.Error, match="strategy"):
+        tptdg.simulate(target, (0, -3), (3, 2), 1, 0.5, evader_strategy="teleport")
+    with pytest.raises(tptdg.Error, match="dt"):
+        tptdg.simulate(target, (0, -3), (3, 2), 1, 0.5, dt=-1)
