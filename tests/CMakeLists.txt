@@ -73,7 +73,8 @@ tptdg_add_cli_test(pgf_canvas tptdg_figures)
 if(NOT TPTDG_SANITIZE)
   add_test(NAME "install: downstream CMake and pkg-config consumers, the installed tool's data"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/downstream_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/downstream)
+                   ${CMAKE_CURRENT_BINARY_DIR}/downstream
+                   $<$<TARGET_EXISTS:tptdg_python>:${Python3_EXECUTABLE}> $<$<TARGET_EXISTS:tptdg_python>:${TPTDG_PYTHON_INSTALL_DIR}>)
 endif()
 
 # The Python package's pytest suites (tests/python/test_*.py), one CTest test each, run by the

@@ -3,9 +3,11 @@
 # meet it: a CMake project that finds it with find_package(tptdg) and sets no C++ standard, the
 # same program built with `pkg-config --cflags --libs tptdg`, the installed tool reading its
 # installed data although the source tree exists, and no test helper installed.
-# Arguments: BUILD_DIR SOURCE_DIR SCRATCH_DIR.
+# With PYTHON and PYTHON_DIR (the package's interpreter and install directory under the prefix),
+# the installed Python package is imported from there and draws and solves.
+# Arguments: BUILD_DIR SOURCE_DIR SCRATCH_DIR [PYTHON PYTHON_DIR].
 set -euo pipefail
-build=$1 source=$2 scratch=$3
+build=$1 source=$2 scratch=$3 python=${4:-} python_dir=${5:-}
 prefix=$scratch/prefix
 rm -rf "$scratch" && mkdir -p "$scratch"
 
@@ -49,4 +51,14 @@ step run-pkg-config-consumer env LD_LIBRARY_PATH="$prefix/lib" "$scratch/pkg-con
 cp "$prefix/share/tptdg/templates/styles/web.yaml" "$prefix/share/tptdg/templates/styles/installed-only.yaml"
 step installed-tool "$prefix/bin/tptdg-figure" render "$source/examples/circle.yaml" --style installed-only \
   -o "$scratch/installed-tool.svg"
+if [[ -n $python ]]; then
+  # From another directory, so neither build/python nor the source tree can be imported instead.
+  (cd "$scratch" && step python-package env PYTHONPATH="$prefix/$python_dir" "$python" -c "
+import tptdg
+assert tptdg.__file__.startswith('$prefix/'), tptdg.__file__
+print(tptdg.solve(tptdg.load_scenario('$source/examples/circle.yaml'))['winner'])
+assert tptdg.figure(tptdg.load_scenario('$source/examples/circle.yaml'))._repr_png_().startswith(b'\\x89PNG')
+")
+  echo "downstream test: the installed Python package in $prefix/$python_dir imports, solves and draws"
+fi
 echo "downstream test: CMake and pkg-config consumers built and ran; the installed tool reads $prefix/share"
