@@ -8,6 +8,8 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 find_package(pybind11 2.10 REQUIRED CONFIG)
+# For the tests (tests/CMakeLists.txt): they run with this interpreter, never the one on PATH.
+set(TPTDG_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "The interpreter of the Python package")
 
 # NO_EXTRAS: no link-time optimisation of the one binding file (slow links for nothing).
 pybind11_add_module(tptdg_python MODULE NO_EXTRAS module.cpp)

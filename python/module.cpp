@@ -221,7 +221,11 @@ PYBIND11_MODULE(_tptdg, m) {
   py::register_exception<Error>(m, "Error", PyExc_ValueError);
   m.attr("__version__") = std::string(version());
 
-  py::class_<PyTarget, std::shared_ptr<PyTarget>>(m, "Target")
+  py::class_<PyTarget, std::shared_ptr<PyTarget>>(m, "Target", R"(A compact target set {h(x, y) <= 0}, built and checked once.
+
+Target(expression, interior_point=None, strict=False): h as text ("x^2 + y^2 - 1"), as the
+CLI's --target takes it; the built-in shapes are Target.circle, Target.ellipse, Target.polygon.
+A non-convex or non-smooth target has warnings (errors with strict=True).)")
       .def(py::init([](const std::string& expression, std::optional<std::pair<double, double>> interior_point,
                        bool strict) {
              TargetSpec s;
@@ -231,14 +235,15 @@ PYBIND11_MODULE(_tptdg, m) {
              s.strict = strict;
              return std::make_shared<PyTarget>(s);
            }),
-           py::arg("expression"), py::arg("interior_point") = py::none(), py::arg("strict") = false)
+           py::arg("expression"), py::arg("interior_point") = py::none(), py::arg("strict") = false,
+           "A target from an expression h(x, y); interior_point: a point with h < 0 (else searched for).")
       .def_static("circle", [](std::pair<double, double> center, double radius) {
              TargetSpec s;
              s.kind = TargetSpec::Kind::circle;
              s.center = to_vec(center);
              s.radius = radius;
              return std::make_shared<PyTarget>(s);
-           }, py::arg("center"), py::arg("radius"))
+           }, py::arg("center"), py::arg("radius"), "The disc of `radius` about `center`.")
       .def_static("ellipse", [](std::pair<double, double> center, std::pair<double, double> semi_axes, double rotation_deg) {
              TargetSpec s;
              s.kind = TargetSpec::Kind::ellipse;
@@ -246,20 +251,22 @@ PYBIND11_MODULE(_tptdg, m) {
              s.semi_axes = to_vec(semi_axes);
              s.rotation_deg = rotation_deg;
              return std::make_shared<PyTarget>(s);
-           }, py::arg("center"), py::arg("semi_axes"), py::arg("rotation_deg") = 0.0)
+           }, py::arg("center"), py::arg("semi_axes"), py::arg("rotation_deg") = 0.0,
+           "The ellipse with these semi-axes, turned counter-clockwise by rotation_deg degrees.")
       .def_static("polygon", [](const std::vector<std::pair<double, double>>& vertices) {
              TargetSpec s;
              s.kind = TargetSpec::Kind::polygon;
              for (const auto& v : vertices) s.vertices.push_back(to_vec(v));
              return std::make_shared<PyTarget>(s);
-           }, py::arg("vertices"))
-      .def("h", [](const PyTarget& t, double x, double y) { return t.built->h({x, y}); }, py::arg("x"), py::arg("y"))
+           }, py::arg("vertices"), "The convex polygon through `vertices`, in order round it.")
+      .def("h", [](const PyTarget& t, double x, double y) { return t.built->h({x, y}); }, py::arg("x"), py::arg("y"),
+           "h(x, y): negative inside the target, zero on its boundary.")
       .def_property_readonly("description", [](const PyTarget& t) { return t.built->description(); })
       .def_property_readonly("warnings", [](const PyTarget& t) { return t.built->warnings(); })
       .def("__repr__", [](const PyTarget& t) { return "<tptdg.Target " + t.built->description() + ">"; });
 
   auto optional_point = [](const std::optional<Vec2>& v) { return v ? py::object(to_tuple(*v)) : py::object(py::none()); };
-  py::class_<Scenario>(m, "Scenario")
+  py::class_<Scenario>(m, "Scenario", "A scenario file as loaded (tptdg.load_scenario): target, players, speeds, settings.")
       .def_readonly("source", &Scenario::source)
       .def_readonly("title", &Scenario::title)
       .def_property_readonly("target", [](const Scenario& s) {
@@ -271,7 +278,8 @@ PYBIND11_MODULE(_tptdg, m) {
       .def_property_readonly("ve", [](const Scenario& s) { return s.evader.speed; })
       .def("__repr__", [](const Scenario& s) { return "<tptdg.Scenario from " + s.source + ">"; });
 
-  m.def("load_scenario", &load_scenario, py::arg("path"));
+  m.def("load_scenario", &load_scenario, py::arg("path"),
+        "Reads and checks a scenario file (YAML); errors name FILE:LINE:COLUMN as the CLI's do.");
   m.def("solve_scenario", &solve_scenario, py::arg("scenario"));
   m.def("solve", [](const PyTarget& t, std::pair<double, double> p, std::pair<double, double> e, double vp, double ve,
                     const std::string& attack_solver) {

@@ -74,7 +74,7 @@ if(NOT TPTDG_SANITIZE)
   add_test(NAME "install: downstream CMake and pkg-config consumers, the installed tool's data"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/downstream_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/downstream
-                   $<$<TARGET_EXISTS:tptdg_python>:${Python3_EXECUTABLE}> $<$<TARGET_EXISTS:tptdg_python>:${TPTDG_PYTHON_INSTALL_DIR}>)
+                   $<$<TARGET_EXISTS:tptdg_python>:${TPTDG_PYTHON_EXECUTABLE}> $<$<TARGET_EXISTS:tptdg_python>:${TPTDG_PYTHON_INSTALL_DIR}>)
 endif()
 
 # The Python package's pytest suites (tests/python/test_*.py), one CTest test each, run by the
@@ -85,7 +85,7 @@ if(TARGET tptdg_python)
   foreach(file IN LISTS tptdg_pytest_files)
     get_filename_component(suite ${file} NAME_WE)
     add_test(NAME "python: ${suite}"
-             COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${file}
+             COMMAND ${TPTDG_PYTHON_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${file}
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties("python: ${suite}" PROPERTIES ENVIRONMENT
       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;TPTDG_SOURCE_DIR=${PROJECT_SOURCE_DIR};TPTDG_CLI=$<TARGET_FILE:tptdg_figure>")

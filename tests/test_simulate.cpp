@@ -118,6 +118,26 @@ TEST_SUITE("simulate") {
     for (const auto& row : r.trajectory) CHECK(row.barrier <= 0.0);
   }
 
+  TEST_CASE("simulate: each sample records the controls that move the players to the next") {
+    const auto t = make_expression_target(k_paper);
+    const GameState s{{1, -0.5}, {2.5, 1}};
+    const SimulationResult r = play(*t, s, "optimal", "optimal");
+    REQUIRE(r.trajectory.size() > 2);
+    // The optimal headings at the start are solve_game's.
+    const GameSolution g = solve_game(*t, s, k_speeds, {AttackSolver::newton});
+    CHECK((r.trajectory.front().u_pursuer - g.u_pursuer).norm() < 1e-9);
+    CHECK((r.trajectory.front().u_evader - g.u_evader).norm() < 1e-9);
+    for (std::size_t k = 0; k + 1 < r.trajectory.size(); ++k) {
+      const TrajectorySample& a = r.trajectory[k];
+      const TrajectorySample& b = r.trajectory[k + 1];
+      const double dt = b.t - a.t;
+      CHECK((b.state.pursuer - a.state.pursuer - k_speeds.pursuer * dt * a.u_pursuer).norm() < 1e-12);
+      CHECK((b.state.evader - a.state.evader - k_speeds.evader * dt * a.u_evader).norm() < 1e-12);
+    }
+    CHECK(r.trajectory.back().u_pursuer == Vec2::Zero());
+    CHECK(r.trajectory.back().u_evader == Vec2::Zero());
+  }
+
   TEST_CASE("simulate: pure pursuit lets the state cross the barrier (paper, Figure 1(b))") {
     const auto t = make_expression_target(k_paper);
     const SimulationResult r = play(*t, {{1, -0.5}, {3, 1}}, "pure-pursuit", "optimal");
