@@ -44,7 +44,7 @@ def _points(name, a):
 def _per_state(quantity, target, pursuers, evaders, vp, ve, threads):
     p, p_single = _points("pursuers", pursuers)
     e, e_single = _points("evaders", evaders)
-    if len(p) != len(e) and not p_single and not e_single and len(p) != 1 and len(e) != 1:
+    if len(p) != len(e) and 1 not in (len(p), len(e)):
         raise Error(f"pursuers {p.shape} and evaders {e.shape} do not broadcast; "
                     "give the same number of each, or one of either")
     result = quantity(target, p, e, float(vp), float(ve), threads)
