@@ -16,6 +16,7 @@ packages=(
   texlive-latex-base texlive-pictures texlive-latex-recommended  # pdflatex with pgf: the PGF/TikZ output tests compile the figures
   ghostscript  # the EPS output tests open the .eps files and check their bounding boxes
   clang-14 libclang-rt-14-dev  # the fuzzers: clang with libFuzzer and its sanitizer runtimes
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python package tptdg (python/) and its pytest suites
 )
 
 if [ "$(id -u)" -ne 0 ]; then

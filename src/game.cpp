@@ -42,6 +42,8 @@ double barrier(const Target& target, const GameState& state, double gamma) {
   return dominance_contact(target, state.pursuer, state.evader, gamma).barrier;
 }
 
+Winner winner_from_barrier(double barrier_value) { return barrier_value > 0.0 ? Winner::pursuer : Winner::evader; }
+
 const char* const k_no_capture_value =
     "none: at equal speeds (gamma = 1) the pursuer cannot capture the evader without a capture "
     "radius; it keeps the evader out of the target (B1 > 0), and capture at x* happens only if the "
@@ -117,7 +119,7 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
                            "): B is exact, the capture point and the optimal strategies are not unique");
     }
   }
-  s.winner = s.barrier > 0.0 ? Winner::pursuer : Winner::evader;
+  s.winner = winner_from_barrier(s.barrier);
   if (target.h(state.evader) <= 0.0) {
     s.game = GameKind::attack;
     s.point = state.evader;

@@ -204,8 +204,11 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
   double t = 0.0;
   DominanceContact contact = contact_at(state);
   double b = contact.barrier;
-  sink({t, state, b});
+  // Each sample goes to the sink once the controls held from it to the next are known; the last
+  // keeps zero controls.
+  TrajectorySample pending{t, state, b};
   auto finish = [&](Outcome o) {
+    sink(pending);
     result.outcome = o;
     result.t_final = t;
     result.final_state = state;
@@ -229,7 +232,11 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
                             Vec2::Zero()};
     // The evader decides first; the pursuer sees its control (to intercept within the step).
     context.evader_control = evader.control(state, context);
-    const Step step{state, speeds.pursuer * pursuer.control(state, context), speeds.evader * context.evader_control};
+    const Vec2 u_pursuer = pursuer.control(state, context);
+    pending.u_pursuer = u_pursuer;
+    pending.u_evader = context.evader_control;
+    sink(pending);
+    const Step step{state, speeds.pursuer * u_pursuer, speeds.evader * context.evader_control};
 
     const std::optional<double> caught = capture_time(step, dt, r);
     const std::optional<double> reached = arrival.first_arrival(step.start.evader, step.velocity_evader, dt);
@@ -262,7 +269,7 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
     contact = contact_next;
     b = b_next;
     ++result.steps;
-    sink({t, state, b});
+    pending = {t, state, b};
     if (event) return finish(*event);
   }
   return finish(Outcome::timeout);

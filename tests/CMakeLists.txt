@@ -82,5 +82,21 @@ add_dependencies(test_startup tptdg_hide_libraries)
 if(NOT TPTDG_SANITIZE)
   add_test(NAME "install: downstream CMake and pkg-config consumers, the installed tool's data"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/downstream_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/downstream)
+                   ${CMAKE_CURRENT_BINARY_DIR}/downstream
+                   $<$<TARGET_EXISTS:tptdg_python>:${TPTDG_PYTHON_EXECUTABLE}> $<$<TARGET_EXISTS:tptdg_python>:${TPTDG_PYTHON_INSTALL_DIR}>)
+endif()
+
+# The Python package's pytest suites (tests/python/test_*.py), one CTest test each, run by the
+# interpreter the package was built for (never the python3 on PATH) on build/python. Not under the
+# sanitizers, where the package is not built (an instrumented extension needs an instrumented python).
+if(TARGET tptdg_python)
+  file(GLOB tptdg_pytest_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file IN LISTS tptdg_pytest_files)
+    get_filename_component(suite ${file} NAME_WE)
+    add_test(NAME "python: ${suite}"
+             COMMAND ${TPTDG_PYTHON_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties("python: ${suite}" PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;TPTDG_SOURCE_DIR=${PROJECT_SOURCE_DIR};TPTDG_CLI=$<TARGET_FILE:tptdg_figure>")
+  endforeach()
 endif()

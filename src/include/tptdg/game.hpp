@@ -42,6 +42,9 @@ void validate_state(const GameState& state);
 /// without C and R, so it keeps its digits as gamma -> 1.
 double barrier(const Target& target, const GameState& state, double gamma);
 
+/// Who wins where the barrier is `barrier_value`: the pursuer iff B > 0 (B = 0 is the evader's).
+Winner winner_from_barrier(double barrier_value);
+
 /// The solution of the game at one state.
 struct GameSolution {
   double gamma = 0.0;
