@@ -128,7 +128,9 @@ TEST_SUITE("preset") {
         {"beamer-4x3", 128 * k_mm, 96 * k_mm, 11}};
     REQUIRE(presets.size() == expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) {
-      const auto& [name, width, height, font] = expected[i];
+      // Plain locals, not a structured binding: clang 14 cannot capture one in CAPTURE.
+      const std::string& name = std::get<0>(expected[i]);
+      const double width = std::get<1>(expected[i]), height = std::get<2>(expected[i]), font = std::get<3>(expected[i]);
       CAPTURE(name);
       CHECK(presets[i].name == name);
       CHECK(presets[i].size.width_pt == doctest::Approx(width));
