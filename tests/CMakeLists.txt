@@ -72,6 +72,9 @@ tptdg_add_cli_test(pgf_canvas tptdg_figures)
 # What each command loads; a preloaded dlopen hides chosen libraries, as if not installed.
 add_library(tptdg_hide_libraries MODULE hide_libraries.cpp)
 target_link_libraries(tptdg_hide_libraries PRIVATE ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:tptdg_warnings>)
+# Never instrumented: the preload reaches every child process, the sanitizers' symbolizer included,
+# which has no sanitizer runtime to resolve an instrumented library's symbols.
+set_target_properties(tptdg_hide_libraries PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "")
 tptdg_add_cli_test(startup)
 target_compile_definitions(test_startup PRIVATE TPTDG_HIDE_LIBRARIES="$<TARGET_FILE:tptdg_hide_libraries>")
 add_dependencies(test_startup tptdg_hide_libraries)
