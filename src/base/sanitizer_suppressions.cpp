@@ -17,5 +17,9 @@ extern "C" const char* __lsan_default_suppressions() {
          "leak:libgallium\n"
          "leak:libOSMesa.so\n"
          "leak:libLLVM\n"
-         "leak:libx264.so\n";
+         "leak:libx264.so\n"
+         // Cairo 1.16's PostScript surface (EPS output) loses about 2 KB per object inside the
+         // library, with every surface of ours finished and destroyed (renderer/cairo_canvas.cpp).
+         // Debian ships no symbols for libcairo, so the entry names the whole library.
+         "leak:libcairo.so\n";
 }
