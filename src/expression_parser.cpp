@@ -173,8 +173,18 @@ class Parser {
     const GiNaC::ex exponent = unary();
     if (GiNaC::is_a<GiNaC::numeric>(base) && GiNaC::is_a<GiNaC::numeric>(exponent)) {
       check_power(GiNaC::ex_to<GiNaC::numeric>(base), GiNaC::ex_to<GiNaC::numeric>(exponent), at);
+    } else if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
+      check_exponent(GiNaC::ex_to<GiNaC::numeric>(exponent), at);
     }
     return checked(GiNaC::pow(base, exponent), at);
+  }
+  // A constant power of a variable: GiNaC's exact arithmetic on a huge exponent (y^2^64, found by
+  // fuzzing) runs for ever in its derivatives' coefficients, and no target needs one.
+  void check_exponent(const GiNaC::numeric& exponent, std::size_t at) const {
+    constexpr double k_max_exponent = 1e4;
+    if (!exponent.is_real() || std::abs(exponent.to_double()) <= k_max_exponent) return;
+    fail_at(at, "the exponent " + format_number(exponent.to_double(), 6) + " is too large",
+            "a power of a variable takes an exponent from -10000 to 10000");
   }
   // A constant power, before GiNaC computes it: a pole (0^-1) or a result out of range (10^10^10).
   void check_power(const GiNaC::numeric& base, const GiNaC::numeric& exponent, std::size_t at) const {

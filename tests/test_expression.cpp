@@ -171,4 +171,14 @@ TEST_SUITE("expression") {
       CHECK(std::string(e.what()).find("'0^-x^2 - y^2'") != std::string::npos);
     }
   }
+
+  TEST_CASE("parse: a variable to a huge constant power is refused at once (found by fuzzing)") {
+    // (y + 0.5)^2^64 kept GiNaC's exact arithmetic busy for ever; an exponent up to 10^4 is fine.
+    CHECK_THROWS_WITH_AS((void)tptdg::Expression::parse("(y + 0.5)^2.^064/3 - 1"),
+                         doctest::Contains("the exponent 1.84467e+19 is too large at column 10"), tptdg::Error);
+    CHECK_THROWS_WITH_AS((void)tptdg::Expression::parse("x^-20000 + y^2 - 1"), doctest::Contains("too large"),
+                         tptdg::Error);
+    const auto e = tptdg::Expression::parse("x^10000 + y^2 - 1");
+    CHECK(e.value({0.5, 0.5}) == doctest::Approx(-0.75));
+  }
 }
