@@ -188,7 +188,8 @@ class Parser {
   }
   // A constant power, before GiNaC computes it: a pole (0^-1) or a result out of range (10^10^10).
   void check_power(const GiNaC::numeric& base, const GiNaC::numeric& exponent, std::size_t at) const {
-    if (!base.is_real() || !exponent.is_real()) return;
+    if (!exponent.is_real()) return;
+    if (!base.is_real()) return check_exponent(exponent, at);  // sqrt(-2^44)^32^9, found by fuzzing
     if (base.is_zero()) {
       if (!exponent.is_positive()) fail_at(at, "0 to a power <= 0 cannot be evaluated (a division by zero)");
       return;

@@ -178,6 +178,9 @@ TEST_SUITE("expression") {
                          doctest::Contains("the exponent 1.84467e+19 is too large at column 10"), tptdg::Error);
     CHECK_THROWS_WITH_AS((void)tptdg::Expression::parse("x^-20000 + y^2 - 1"), doctest::Contains("too large"),
                          tptdg::Error);
+    // A complex constant to a huge power (sqrt of a negative number): the same bound.
+    CHECK_THROWS_WITH_AS((void)tptdg::Expression::parse("sqrt(-2^44)^32^3^2 + x^2 + y^2 - 1"),
+                         doctest::Contains("too large"), tptdg::Error);
     const auto e = tptdg::Expression::parse("x^10000 + y^2 - 1");
     CHECK(e.value({0.5, 0.5}) == doctest::Approx(-0.75));
   }
