@@ -17,6 +17,9 @@ packages=(
   ghostscript  # the EPS output tests open the .eps files and check their bounding boxes
   clang-14 libclang-rt-14-dev  # the fuzzers: clang with libFuzzer and its sanitizer runtimes
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python package tptdg (python/) and its pytest suites
+  libhdf5-dev libmatio-dev  # grid and compare: value arrays as HDF5 and MATLAB files
+  python3-h5py python3-scipy python3-distributed  # the grid tests read files back with h5py/scipy.io; tptdg.dask on dask.distributed
+  libboost-graph-dev coinor-libcbc-dev  # teams: the assignment (maximum matching; the set-packing integer program)
 )
 
 if [ "$(id -u)" -ne 0 ]; then
