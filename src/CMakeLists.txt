@@ -15,6 +15,7 @@ add_library(tptdg_solver SHARED
   attack_point_ipopt.cpp
   game.cpp
   barrier_curve.cpp
+  dispersal_curve.cpp
   strategy.cpp
   simulate.cpp
   thinned_trajectory.cpp

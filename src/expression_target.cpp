@@ -150,8 +150,10 @@ class ExpressionTarget final : public Target {
 
   const RadialCurve& curve(std::size_t i) const { return static_cast<const RadialCurve&>(*boundary_[i]); }
 
-  // Parts of {h <= 0} outside the main one, from a grid over the main part's neighbourhood;
-  // each becomes one more boundary curve and a warning.
+  // Parts of {h <= 0} outside the main one, from grids over the main part's neighbourhood: a fine
+  // one reaching one target size beyond it, then a coarser one reaching eight (two discs of radius
+  // 1 four apart touch the first box only at a point where h = 0). Each part found becomes one more
+  // boundary curve and a warning.
   void find_other_parts() {
     const RadialCurve& main = curve(0);
     Vec2 lo = main.reference().front().point, hi = lo;
@@ -160,11 +162,21 @@ class ExpressionTarget final : public Target {
       hi = hi.cwiseMax(r.point);
     }
     const double extent = (hi - lo).maxCoeff();
-    lo -= Vec2::Constant(extent);
-    hi += Vec2::Constant(extent);
+    scan_for_parts(lo - Vec2::Constant(extent), hi + Vec2::Constant(extent), true);
+    scan_for_parts(lo - Vec2::Constant(8.0 * extent), hi + Vec2::Constant(8.0 * extent), false);
+  }
+
+  // One grid over [lo, hi]: clusters of points with h < 0 outside every part found so far seed new
+  // parts; with look_for_hole, also a point with h > 0 inside the main part.
+  void scan_for_parts(const Vec2& lo, const Vec2& hi, bool look_for_hole) {
+    const RadialCurve& main = curve(0);
     constexpr int n = 384;
     const Vec2 step = (hi - lo) / n;
     auto point = [&](int i, int j) { return Vec2(lo.x() + i * step.x(), lo.y() + j * step.y()); };
+    auto in_a_part = [&](const Vec2& q) {
+      return std::any_of(boundary_.begin(), boundary_.end(),
+                         [&](const auto& c) { return static_cast<const RadialCurve&>(*c).contains(q, 1e-4); });
+    };
 
     // 1 = h < 0 outside every part found so far.
     std::vector<char> outside((n + 1) * (n + 1), 0);
@@ -174,8 +186,8 @@ class ExpressionTarget final : public Target {
       for (int j = 0; j <= n; ++j) {
         const Vec2 q = point(i, j);
         const double v = e_.value(q);
-        if (v < 0.0 && !main.contains(q, 1e-4)) outside[i * (n + 1) + j] = 1;
-        if (v > 0.0 && !has_hole && main.contains(q, -1e-3)) {
+        if (v < 0.0 && !in_a_part(q)) outside[i * (n + 1) + j] = 1;
+        if (look_for_hole && v > 0.0 && !has_hole && main.contains(q, -1e-3)) {
           hole = q;
           has_hole = true;
         }
@@ -215,10 +227,7 @@ class ExpressionTarget final : public Target {
           }
         }
       }
-      if (std::any_of(boundary_.begin(), boundary_.end(),
-                      [&](const auto& c) { return static_cast<const RadialCurve&>(*c).contains(lowest, 1e-4); })) {
-        continue;
-      }
+      if (in_a_part(lowest)) continue;
       add_part(deepen(e_, lowest, step.norm()), step.norm());
     }
   }

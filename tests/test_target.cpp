@@ -160,6 +160,24 @@ TEST_SUITE("target") {
     CHECK(t->boundary()[0]->corners()[0].point.norm() < 1e-12);
   }
 
+  TEST_CASE("make_expression_target: parts of a union far from each other are all found") {
+    // Discs of radius 1 with centres 4 and 12 apart: the second meets the first search box at
+    // most at a point where h = 0, or not at all; the wider box finds it.
+    for (const double half_gap : {2.0, 6.0}) {
+      CAPTURE(half_gap);
+      const std::string g = std::to_string(static_cast<int>(half_gap));
+      const auto t = make_expression_target("min((x - " + g + ")^2 + y^2 - 1, (x + " + g + ")^2 + y^2 - 1)");
+      REQUIRE(t->boundary().size() == 2);
+      CHECK(first_warning(*t).find("second lobe") != std::string::npos);
+      CHECK(first_warning(*t).find("apart from the main one") != std::string::npos);
+      // Each part is its own unit disc, and the projection sees both.
+      for (const double x : {-half_gap, half_gap}) {
+        const Vec2 c(x, 3.0);
+        CHECK(t->project(c).distance == doctest::Approx(2.0).epsilon(1e-12));
+      }
+    }
+  }
+
   TEST_CASE("make_expression_target: --strict turns the warning into an error") {
     TargetOptions strict;
     strict.strict = true;
