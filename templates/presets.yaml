@@ -72,8 +72,10 @@ presets:
 # Dash patterns every preset gives these roles, in multiples of the role's line width, so that
 # each curve differs from the others in its dashes or in its grey (tests/test_preset.cpp checks
 # it for every shipped style): the target and the barrier stay solid (black and red differ in
-# grey), the Apollonius circle dashed, the pursuer dash-dotted, the evader dotted.
+# grey), the Apollonius circle dashed, the pursuer dash-dotted, the evader dotted, the dispersal
+# curve in long dashes.
 dashes:
   apollonius: [4, 2.5]
+  dispersal: [7, 2]
   pursuer_path: [8, 2.5, 2, 2.5]
   evader_path: [1.5, 1.5]

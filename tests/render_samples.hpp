@@ -14,7 +14,7 @@ namespace tptdg::render::samples {
 
 /// The roles the figure builders draw with; every shipped style defines exactly these.
 inline const std::vector<std::string> k_roles{
-    "target",        "barrier",       "apollonius",    "dominance",     "pursuer_path",
+    "target",        "barrier",       "dispersal",     "apollonius",    "dominance",     "pursuer_path",
     "evader_path",   "pursuer_start", "evader_start",  "pursuer_final", "evader_final",
     "capture_point", "projection",    "attack_point",  "crossing"};
 

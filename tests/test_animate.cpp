@@ -136,7 +136,7 @@ TEST_SUITE("animate") {
     REQUIRE(play->simulation.t_switch);
     const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {});
     const render::Style style = render::find_style("slides", figures::game_roles());
-    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360);
+    const figures::GameAnimation animation(play, style, clock, figures::default_layers(), 640, 360);
     int before = 0, after = 0;
     while (clock.time_of(before + 1) < *play->simulation.t_switch) ++before;
     after = before + 1;
@@ -177,8 +177,8 @@ TEST_SUITE("animate") {
     const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {});
     const render::Style style = render::find_style("slides", figures::game_roles());
     const render::Rect wanted = render::Rect::from_corners({-0.5, -1.0}, {3.5, 1.5});
-    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360, wanted);
-    const figures::GameAnimation fitted(play, style, clock, figures::all_layers(), 640, 360);
+    const figures::GameAnimation animation(play, style, clock, figures::default_layers(), 640, 360, wanted);
+    const figures::GameAnimation fitted(play, style, clock, figures::default_layers(), 640, 360);
     for (const int frame : {0, clock.frames / 2, clock.frames - 1}) {
       CAPTURE(frame);
       const std::optional<render::Rect> shown = animation.frame_figure(frame).panels.front().bounds;
@@ -230,7 +230,7 @@ TEST_SUITE("animate") {
     REQUIRE(play->simulation.t_switch);
     const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {8.0, std::nullopt, std::nullopt});
     const render::Style style = render::find_style("slides", figures::game_roles());
-    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360);
+    const figures::GameAnimation animation(play, style, clock, figures::default_layers(), 640, 360);
     // Each row as laid out: its label, and its samples' kinds and looks.
     const auto rows = [&](int frame) {
       const auto layout = render::resolve_render(animation.frame_figure(frame), style, {640, 360, std::nullopt}).first;
@@ -265,7 +265,7 @@ TEST_SUITE("animate") {
     for (const char* name : {"slides", "web", "paper"}) {
       CAPTURE(name);
       const render::Style style = render::find_style(name, figures::game_roles());
-      const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360);
+      const figures::GameAnimation animation(play, style, clock, figures::default_layers(), 640, 360);
       const auto [layout, size] = render::resolve_render(animation.frame_figure(clock.frames - 1), style, {640, 360, std::nullopt});
       CHECK(size.width_px == 640);
       CHECK(size.height_px == 360);
@@ -314,7 +314,7 @@ TEST_SUITE("animate") {
     const auto play = std::make_shared<const figures::GamePlay>(figures::play(s));
     const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {4.0, std::nullopt, std::nullopt});
     const render::Style style = render::find_style("slides", figures::game_roles());
-    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360);
+    const figures::GameAnimation animation(play, style, clock, figures::default_layers(), 640, 360);
     const render::Figure fig = animation.frame_figure(0);
     const auto layout = render::resolve_render(fig, style, {640, 360, std::nullopt}).first;
     const auto& panel = layout.panels.front();
@@ -346,7 +346,7 @@ TEST_SUITE("animate") {
     REQUIRE(play->solution.barrier < 0.0);
     const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {4.0, std::nullopt, std::nullopt});
     const render::Style style = render::find_style("slides", figures::game_roles());
-    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 640, 360);
+    const figures::GameAnimation animation(play, style, clock, figures::default_layers(), 640, 360);
     const auto layout = render::resolve_render(animation.frame_figure(0), style, {640, 360, std::nullopt}).first;
     std::vector<std::string> texts{layout.caption->markup};
     for (const auto& t : layout.panels.front().scene_texts) texts.push_back(t.markup);
@@ -361,7 +361,7 @@ TEST_SUITE("animate") {
     CHECK(any_minus);
     CHECK(layout.panels.front().scene_texts.front().markup.find("\u2212" "0.305") != std::string::npos);
     // A report captions the video itself: its frames then carry no caption of their own.
-    const figures::GameAnimation uncaptioned(play, style, clock, figures::all_layers(), 640, 360, std::nullopt, false);
+    const figures::GameAnimation uncaptioned(play, style, clock, figures::default_layers(), 640, 360, std::nullopt, false);
     CHECK(uncaptioned.frame_figure(0).caption.empty());
     CHECK(!animation.frame_figure(0).caption.empty());
   }

@@ -95,7 +95,7 @@ TEST_SUITE("figures") {
     const render::Style style = render::find_style("paper", game_roles());
     for (const Scenario& s : {paper_capture_scenario(), paper_attack_scenario()}) {
       const GamePlay g = play(s);
-      const render::Panel p = game_panel(g, style, all_layers());
+      const render::Panel p = game_panel(g, style, default_layers());
       CHECK(has_marker_at(p.scene, style.role("projection"), g.solution.projection.point));
       CHECK(has_marker_at(p.scene, style.role(g.solution.game == GameKind::capture ? "capture_point" : "attack_point"),
                           g.solution.point));
@@ -108,8 +108,38 @@ TEST_SUITE("figures") {
     pure.pursuer.strategy = "pure-pursuit";
     const GamePlay g = play(pure);
     REQUIRE(g.simulation.t_switch);
-    CHECK(has_marker_at(game_panel(g, style, all_layers()).scene, style.role("crossing"),
+    CHECK(has_marker_at(game_panel(g, style, default_layers()).scene, style.role("crossing"),
                         state_at(g.simulation, *g.simulation.t_switch).evader));
+  }
+
+  TEST_CASE("game_panel: the dispersal curve is drawn when asked for, on the solver's curve") {
+    const render::Style style = render::find_style("paper", game_roles());
+    const auto dispersal_paths = [&](const render::Scene& scene) {
+      std::vector<const render::PathShape*> out;
+      for (const auto& item : scene.items()) {
+        if (const auto* p = std::get_if<render::PathShape>(&item.shape); p && item.look == style.role("dispersal")) out.push_back(p);
+      }
+      return out;
+    };
+    Scenario discs = paper_capture_scenario();
+    discs.target = TargetSpec{};
+    discs.target->expression = "min((x - 1.5)^2 + y^2 - 1, (x + 1.5)^2 + y^2 - 1)";
+    discs.pursuer.position = {0.5, -3};
+    discs.evader.position = {-1, 4};
+    const GamePlay g = play(discs);
+    CHECK(dispersal_paths(game_panel(g, style, default_layers()).scene).empty());
+    const render::Panel p = game_panel(g, style, parse_layers("all,dispersal"));
+    const auto paths = dispersal_paths(p.scene);
+    REQUIRE(!paths.empty());
+    // Between the discs: C on the y axis, so xE on the vertical line x = gamma^2 xP.
+    const double gamma = g.speeds.gamma();
+    for (const auto* path : paths) {
+      for (const Vec2& e : path->points) CHECK(e.x() == doctest::Approx(gamma * gamma * 0.5).epsilon(1e-9));
+    }
+    // The paper's target has one (from the corner where its parts meet); a convex target none.
+    CHECK(!dispersal_paths(game_panel(play(paper_capture_scenario()), style, parse_layers("all,dispersal")).scene).empty());
+    const GamePlay circle = play(load_scenario((k_source / "examples/circle.yaml").string()));
+    CHECK(dispersal_paths(game_panel(circle, style, parse_layers("all,dispersal")).scene).empty());
   }
 
   TEST_CASE("paper figures: every marker stays visible and no start label sits on a marker") {
@@ -152,7 +182,7 @@ TEST_SUITE("figures") {
   }
 
   TEST_CASE("parse_layers: lists, removals and errors") {
-    CHECK(parse_layers("all") == all_layers());
+    CHECK(parse_layers("all") == default_layers());
     const Layers no_disk = parse_layers("-dominance");
     CHECK(!has(no_disk, Layer::dominance));
     CHECK(has(no_disk, Layer::barrier));

@@ -26,7 +26,7 @@ std::vector<Preset> shipped_presets() {
 }
 
 // The curves the figures draw with lines.
-const std::vector<std::string> k_line_roles{"target", "barrier", "apollonius", "pursuer_path", "evader_path"};
+const std::vector<std::string> k_line_roles{"target", "barrier", "dispersal", "apollonius", "pursuer_path", "evader_path"};
 
 // How a curve looks once printed in grey, measured along its middle row.
 struct GreyLook {
@@ -208,8 +208,9 @@ TEST_SUITE("preset") {
     // And it sees the dashes it is given: dash-dot is two kinds, dotted one, solid none.
     const std::vector<GreyLook> looks = grey_looks(with_preset(samples::style("paper"), shipped_presets().front()));
     CHECK(looks[0].solid);
-    CHECK(looks[3].dash_kinds == 2);
-    CHECK(looks[4].dash_kinds == 1);
-    CHECK(looks[2].longest_dash_pt == doctest::Approx(4 * 0.6).epsilon(0.15));
+    CHECK(looks[4].dash_kinds == 2);                                              // pursuer_path
+    CHECK(looks[5].dash_kinds == 1);                                              // evader_path
+    CHECK(looks[3].longest_dash_pt == doctest::Approx(4 * 0.6).epsilon(0.15));  // apollonius
+    CHECK(looks[2].longest_dash_pt == doctest::Approx(7 * 0.8).epsilon(0.15));  // dispersal
   }
 }

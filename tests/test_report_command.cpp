@@ -141,7 +141,7 @@ TEST_SUITE("report_command") {
     const render::Style style = render::find_style(settings.style, figures::game_roles());
     // The plane figure's SVG is as high as the panel laid out without a caption, not with one.
     render::Figure plain;
-    plain.panels.push_back(figures::game_panel(g, style, figures::all_layers()));
+    plain.panels.push_back(figures::game_panel(g, style, figures::default_layers()));
     render::Figure captioned = plain;
     captioned.caption = figures::scenario_caption(g);
     const double without = render::layout_figure(plain, style).height_pt;

@@ -24,7 +24,7 @@ void animate_paper(const std::string& dir, const std::string& style_name, std::o
     if (job.panels.size() != 1) continue;
     const auto play = cache.get(job.panels.front().scenario);
     const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {});
-    const figures::GameAnimation animation(play, style, clock, figures::all_layers(), 1280, 720);
+    const figures::GameAnimation animation(play, style, clock, figures::default_layers(), 1280, 720);
     render::AnimationSpec spec;
     spec.output = (std::filesystem::path(dir) / job.outputs.front()).string();
     spec.width = 1280;

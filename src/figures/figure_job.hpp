@@ -25,7 +25,7 @@ struct FigureJob {
   std::string size;               ///< a size of the style; empty: its default
   std::string preset;             ///< a venue preset over the style (then no size); empty: none
   std::optional<std::string> caption;  ///< unset: one panel's scenario line, or none for several
-  Layers layers = all_layers();
+  Layers layers = default_layers();
   render::RenderOptions raster;   ///< pixel size or dpi for PNG outputs
   std::vector<std::string> outputs;  ///< files to write, the format by extension
 };

@@ -16,7 +16,7 @@ struct FigureSettings {
   std::string style = "paper";              ///< a style name or a style file
   std::string size;                         ///< a size of the style ("column"); empty: its default
   std::string preset;                       ///< a venue preset (render/preset.hpp); empty: none
-  Layers layers = all_layers();
+  Layers layers = default_layers();
   std::string title;                        ///< panel title (markup)
   std::optional<std::string> caption;       ///< figure caption (markup); unset: the scenario line
   render::LegendPosition legend = render::LegendPosition::automatic;

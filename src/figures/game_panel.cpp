@@ -1,5 +1,6 @@
 #include "game_panel.hpp"
 
+#include "tptdg/dispersal_curve.hpp"
 #include "tptdg/format.hpp"
 
 namespace tptdg::figures {
@@ -33,7 +34,7 @@ std::string with_minus_signs(const std::string& s) {
 
 const std::vector<std::string>& game_roles() {
   static const std::vector<std::string> roles{
-      "target", "barrier", "apollonius", "dominance", "pursuer_path", "evader_path", "pursuer_start",
+      "target", "barrier", "dispersal", "apollonius", "dominance", "pursuer_path", "evader_path", "pursuer_start",
       "evader_start", "pursuer_final", "evader_final", "capture_point", "projection", "attack_point", "crossing"};
   return roles;
 }
@@ -118,6 +119,17 @@ render::Panel game_panel(const GamePlay& g, const render::Style& style, const La
   }
   if (sol.game == GameKind::attack && has(layers, Layer::attack_point)) {
     s.add_marker(sol.point, style.role("attack_point"), {k_attack_point, 10});
+  }
+  if (has(layers, Layer::dispersal) && !g.target->is_convex()) {
+    // The curve runs off to infinity: drawn over the rest of the scene, a twentieth beyond it.
+    const render::Rect r = s.bounds();
+    const Vec2 margin = 0.05 * Vec2(r.width(), r.height());
+    bool first = true;
+    for (const auto& branch : dispersal_curve(*g.target, g.start.pursuer, g.speeds.gamma(), r.min - margin,
+                                              r.max + margin, k_figure_dispersal_points).branches) {
+      s.add_path(branch, false, style.role("dispersal"), {first ? "Dispersal curve at <i>t</i><sub>0</sub>" : "", 1});
+      first = false;
+    }
   }
   return panel;
 }

@@ -23,6 +23,8 @@ struct GamePlay {
 
 /// Points on the barrier curve drawn in figures.
 inline constexpr int k_figure_barrier_points = 800;
+/// Boundary samples whose medial points make the dispersal curve drawn in figures.
+inline constexpr int k_figure_dispersal_points = 1600;
 
 /// The trajectory figures keep is thinned (ThinnedTrajectory) to within this fraction of the
 /// scene's size (the larger of the target's size and the players' distance): 0.02 px on a

@@ -82,7 +82,7 @@ render::ReportVideo video_of(const GamePlay& play, const render::Style& style) {
   const auto shared = std::make_shared<const GamePlay>(play);
   const FrameClock clock = make_frame_clock(play.simulation, {});
   // No caption in the frames: the report's own caption is the video's only one.
-  const GameAnimation animation(shared, style, clock, all_layers(), k_width, k_height, std::nullopt, false);
+  const GameAnimation animation(shared, style, clock, default_layers(), k_width, k_height, std::nullopt, false);
   static std::atomic<int> counter{0};
   const fs::path mp4 = fs::temp_directory_path() /
                        ("tptdg-report-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".mp4");
@@ -156,7 +156,7 @@ render::ReportSection report_section(const GamePlay& g, const ReportSettings& se
 
   // One caption per figure: the report's (HTML) caption; the images carry none.
   render::Figure fig;
-  fig.panels.push_back(game_panel(g, style, all_layers()));
+  fig.panels.push_back(game_panel(g, style, default_layers()));
   sec.figures.push_back(render::svg_figure(render::render_bytes(fig, style, render::OutputFormat::svg),
                                            "The evader's plane with the pursuer fixed at its start. " +
                                                plain_text(scenario_caption(g)),

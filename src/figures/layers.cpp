@@ -11,12 +11,12 @@ namespace tptdg::figures {
 namespace {
 
 constexpr std::array<const char*, static_cast<std::size_t>(Layer::count)> k_names = {
-    "target", "barrier", "apollonius", "dominance", "trajectories", "capture-point", "projection",
+    "target", "barrier", "dispersal", "apollonius", "dominance", "trajectories", "capture-point", "projection",
     "attack-point", "final-positions", "crossing", "labels", "legend"};
 
 }  // namespace
 
-Layers all_layers() { return Layers().set(); }
+Layers default_layers() { return Layers().set().reset(static_cast<std::size_t>(Layer::dispersal)); }
 
 std::string layer_names() {
   std::string out;
@@ -34,7 +34,7 @@ Layers parse_layers(const std::string& list) {
     const bool remove = !item.empty() && item.front() == '-';
     const std::string name = remove ? item.substr(1) : item;
     if (name == "all" && !remove) {
-      out.set();
+      out = default_layers();
       only_removals = false;
       continue;
     }
@@ -50,7 +50,7 @@ Layers parse_layers(const std::string& list) {
     changes.emplace_back(remove, index);
   }
   if (changes.empty() && out.none()) throw Error("empty list of figure layers; use all or " + layer_names());
-  if (only_removals) out.set();
+  if (only_removals) out = default_layers();
   for (const auto& [remove, index] : changes) out.set(index, !remove);
   return out;
 }

@@ -65,6 +65,7 @@ legend:
 roles:
   target:        {stroke: black, width: 1.0}
   barrier:       {stroke: "#d00000", width: 1.0}
+  dispersal:     {stroke: "#7b3294", width: 0.8, dash: [0.8, 1.2]}
   apollonius:    {stroke: black, width: 0.6, dash: [2.5, 1.5]}
   dominance:     {stroke: none, fill: black, fill_alpha: 0.12}
   pursuer_path:  {stroke: "#1f4fbf", width: 0.8, arrow_size: 4.5}

@@ -70,6 +70,7 @@ legend:
 roles:
   target:        {stroke: black, width: 3}
   barrier:       {stroke: "#d00000", width: 3}
+  dispersal:     {stroke: "#7b3294", width: 2.5, dash: [2, 3]}
   apollonius:    {stroke: black, width: 2, dash: [8, 5]}
   dominance:     {stroke: none, fill: black, fill_alpha: 0.1}
   pursuer_path:  {stroke: "#1f4fbf", width: 2.5, arrow_size: 14}

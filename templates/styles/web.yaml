@@ -67,6 +67,7 @@ legend:
 roles:
   target:        {stroke: "#111111", width: 2px}
   barrier:       {stroke: "#d62728", width: 2px}
+  dispersal:     {stroke: "#9467bd", width: 1.5px, dash: [2px, 3px]}
   apollonius:    {stroke: "#444444", width: 1.5px, dash: [6px, 4px]}
   dominance:     {stroke: none, fill: "#1f77b4", fill_alpha: 0.1}
   pursuer_path:  {stroke: "#1f77b4", width: 2px, arrow_size: 11px}
