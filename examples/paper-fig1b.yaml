@@ -1,6 +1,9 @@
 # Figure 1(b) of the paper: the capture-set state, the pursuer playing pure pursuit.
 title: "Paper scenario, pure pursuit"
 target:
+  # Not convex: {h <= 0} also has a small lobe touching the main one at (0, 0), where grad h = 0
+  # (docs/math.md). Acknowledged, so the scenario runs quietly; without the line the tool warns.
+  accept: [non-convex]
   expression: "x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4"
 pursuer: {position: [1, -0.5], speed: 1, strategy: pure-pursuit}
 evader: {position: [3, 1], speed: 0.7, strategy: optimal}

@@ -173,9 +173,11 @@ TEST_SUITE("cli") {
     CHECK(j["capture_point"][0].get<double>() == doctest::Approx(1.533015).epsilon(1e-6));
     CHECK(j["u_pursuer"].size() == 2);
     CHECK(j["u_evader"].size() == 2);
-    REQUIRE(j["warnings"].size() == 1);
-    CHECK(j["warnings"][0].get<std::string>().find("not convex") != std::string::npos);
-    CHECK(r.err.find("warning: target is not convex") != std::string::npos);
+    // The example acknowledges the non-convexity (target: {accept: [non-convex]}).
+    CHECK(j["warnings"].empty());
+    REQUIRE(j["accepted_warnings"].size() == 1);
+    CHECK(j["accepted_warnings"][0].get<std::string>().find("not convex") != std::string::npos);
+    CHECK(r.err.empty());
 
     const CliResult a = run_cli({"solve", k_examples + "paper-attack.yaml", "--format", "json"});
     REQUIRE(a.status == 0);
@@ -230,19 +232,21 @@ TEST_SUITE("cli") {
     CHECK(off.find("dispersal") == off.end());
   }
 
-  TEST_CASE("solve: a scenario's target accept: [non-convex] runs the paper's scenario quietly") {
+  TEST_CASE("solve: without its accept: [non-convex], the paper's scenario warns") {
     const std::filesystem::path dir = scratch_dir("cli", "accept");
     std::string text = read_file(k_examples + "paper-capture.yaml");
-    text.replace(text.find("  expression:"), 0, "  accept: [non-convex]\n");
-    const std::string path = (dir / "paper-accepted.yaml").string();
+    const std::string accept = "  accept: [non-convex]\n";
+    REQUIRE(text.find(accept) != std::string::npos);
+    text.erase(text.find(accept), accept.size());
+    const std::string path = (dir / "paper-unaccepted.yaml").string();
     std::ofstream(path) << text;
     const CliResult r = run_cli({"solve", path, "--format", "json"});
     REQUIRE(r.status == 0);
-    CHECK(r.err.empty());
+    CHECK(r.err.find("warning: target is not convex") != std::string::npos);
     const auto j = nlohmann::json::parse(r.out);
-    CHECK(j["warnings"].empty());
-    REQUIRE(j["accepted_warnings"].size() == 1);
-    CHECK(j["accepted_warnings"][0].get<std::string>().find("target is not convex") == 0);
+    REQUIRE(j["warnings"].size() == 1);
+    CHECK(j["warnings"][0].get<std::string>().find("target is not convex") == 0);
+    CHECK(j["accepted_warnings"].empty());
     CHECK(j["barrier"].get<double>() == doctest::Approx(0.140051).epsilon(1e-5));
   }
 

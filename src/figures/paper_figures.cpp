@@ -9,6 +9,7 @@ Scenario paper_scenario(const Vec2& evader, const std::string& title) {
   s.title = title;
   s.target = TargetSpec{};
   s.target->expression = "x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4";
+  s.target->accept_non_convex = true;  // as the examples: the lobe at (0, 0) is known
   s.pursuer = {Vec2(1.0, -0.5), 1.0, "optimal"};
   s.evader = {evader, 0.7, "optimal"};
   s.simulation.dt = 1e-3;
