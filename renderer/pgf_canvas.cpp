@@ -39,13 +39,7 @@ class PgfPen final : public detail::Pen {
   const std::string& body() const { return body_; }
   const std::string& colors() const { return color_defs_; }
 
-  void paint(const Color& color) override {
-    box(Vec2(0.0, 0.0), width_, height_);
-    Look look;
-    look.stroke.reset();
-    look.fill = color;
-    draw(look, false);
-  }
+  void paint(const Color& color) override { fill_page(color, width_, height_); }
   void save() override { body_ += tikz_ ? "\\begin{scope}\n" : "\\begin{pgfscope}\n"; }
   void restore() override { body_ += tikz_ ? "\\end{scope}\n" : "\\end{pgfscope}\n"; }
   void clip(const Rect& r) override {

@@ -52,13 +52,7 @@ class SvgPen final : public detail::Pen {
   const std::string& defs() const { return defs_; }
   const std::string& body() const { return body_; }
 
-  void paint(const Color& color) override {
-    box(Vec2(0.0, 0.0), width_, height_);
-    Look look;
-    look.stroke.reset();
-    look.fill = color;
-    draw(look, false);
-  }
+  void paint(const Color& color) override { fill_page(color, width_, height_); }
   void save() override { open_groups_.push_back(0); }
   void restore() override {
     if (open_groups_.empty()) return;

@@ -275,6 +275,14 @@ void walk_figure(const Figure& figure, const FigureLayout& layout, const Style& 
   Walk(pen, style).figure(figure, layout);
 }
 
+void Pen::fill_page(const Color& color, double width_pt, double height_pt) {
+  box(Vec2(0.0, 0.0), width_pt, height_pt);
+  Look look;
+  look.stroke.reset();
+  look.fill = color;
+  draw(look, false);
+}
+
 Vec2 anchor_point(const Rect& box, Anchor anchor) {
   const Vec2 c = box.center();
   switch (anchor) {

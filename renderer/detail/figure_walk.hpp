@@ -38,6 +38,10 @@ class Pen {
   virtual void text(const TextBlock& block, Anchor anchor) = 0;
   /// A raster layer stretched from `top_left` to `bottom_right`.
   virtual void raster(const RasterShape& shape, const Vec2& top_left, const Vec2& bottom_right) = 0;
+
+ protected:
+  /// paint() for a pen that writes paths: the page, `width_pt` x `height_pt`, as a filled box.
+  void fill_page(const Color& color, double width_pt, double height_pt);
 };
 
 /// Draws `figure` as laid out by `layout` in `style` with `pen`.
