@@ -11,6 +11,9 @@ target_compile_definitions(bench_solver PRIVATE TPTDG_SOURCE_DIR="${PROJECT_SOUR
 tptdg_add_benchmark(gl tptdg::render)
 tptdg_add_benchmark(render tptdg::render)
 tptdg_add_benchmark(encode tptdg_test_pattern)
+pkg_check_modules(BENCH_SWSCALE REQUIRED IMPORTED_TARGET libswscale)  # bench_colour: the converter it replaced
+tptdg_add_benchmark(colour tptdg_test_pattern PkgConfig::BENCH_SWSCALE)
+target_include_directories(bench_colour PRIVATE ${PROJECT_SOURCE_DIR}/renderer)  # yuv420.hpp
 tptdg_add_benchmark(figures tptdg_figures)
 tptdg_add_benchmark(animate)
 target_compile_definitions(bench_animate PRIVATE TPTDG_CLI="$<TARGET_FILE:tptdg_figure>" TPTDG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,7 +10,7 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng zlib)  # PNG files (png
 # giflib for GIF. Their headers are compiled against; dlopen asks for the soname of the library
 # pkg-config found, read from the library itself so that it follows the installed version.
 pkg_check_modules(OSMESA REQUIRED osmesa)
-pkg_check_modules(TPTDG_LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil libswscale)
+pkg_check_modules(TPTDG_LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
 pkg_check_modules(TPTDG_GIF REQUIRED IMPORTED_TARGET GLOBAL libgif)
 set(tptdg_sonames)
 foreach(library IN LISTS OSMESA_LINK_LIBRARIES TPTDG_LIBAV_LINK_LIBRARIES TPTDG_GIF_LINK_LIBRARIES)
@@ -24,6 +24,8 @@ foreach(library IN LISTS OSMESA_LINK_LIBRARIES TPTDG_LIBAV_LINK_LIBRARIES TPTDG_
   list(APPEND tptdg_sonames "TPTDG_SONAME_${name}=\"${CMAKE_MATCH_1}\"")
 endforeach()
 
+# The MP4 colour conversion runs over every pixel of every frame: -O3 vectorises its chroma loop too.
+set_source_files_properties(yuv420.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 add_library(tptdg_render SHARED
   # files that appear complete or not at all; raster images
   atomic_output.cpp image.cpp png_encoder.cpp image_compare.cpp
@@ -36,7 +38,7 @@ add_library(tptdg_render SHARED
   # libraries loaded on first use
   shared_library.cpp osmesa_library.cpp ffmpeg_library.cpp giflib_library.cpp
   # animation: frame pipeline and sinks
-  animation.cpp animation_spec.cpp frame_sink.cpp gif_sink.cpp mp4_sink.cpp palette.cpp png_frames_sink.cpp
+  animation.cpp animation_spec.cpp frame_sink.cpp gif_sink.cpp mp4_sink.cpp yuv420.cpp palette.cpp png_frames_sink.cpp
   progress.cpp
 )
 add_library(tptdg::render ALIAS tptdg_render)

@@ -10,7 +10,6 @@ FfmpegApi load() {
   const SharedLibrary avutil(feature, TPTDG_SONAME_LIBAVUTIL, "libavutil-dev");
   const SharedLibrary avcodec(feature, TPTDG_SONAME_LIBAVCODEC, "libavcodec-dev");
   const SharedLibrary avformat(feature, TPTDG_SONAME_LIBAVFORMAT, "libavformat-dev");
-  const SharedLibrary swscale(feature, TPTDG_SONAME_LIBSWSCALE, "libswscale-dev");
   FfmpegApi api;
 #define TPTDG_FFMPEG_BIND(library, function) library.bind(api.function, #function);
   TPTDG_FFMPEG_FUNCTIONS(TPTDG_FFMPEG_BIND)

@@ -1,5 +1,5 @@
 #pragma once
-// FFmpeg (libavformat, libavcodec, libavutil, libswscale), loaded on first use (shared_library.hpp):
+// FFmpeg (libavformat, libavcodec, libavutil), loaded on first use (shared_library.hpp):
 // only MP4 output needs it. The MP4 sink calls FFmpeg through this table alone.
 
 extern "C" {
@@ -8,7 +8,6 @@ extern "C" {
 #include <libavutil/avutil.h>
 #include <libavutil/log.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 // X(library, function): each FFmpeg function the MP4 sink calls, with the library that exports it.
@@ -24,9 +23,7 @@ extern "C" {
   X(avformat, avformat_alloc_output_context2) X(avformat, avformat_free_context)                  \
   X(avformat, avformat_new_stream) X(avformat, avformat_write_header)                             \
   X(avformat, av_interleaved_write_frame) X(avformat, av_write_trailer) X(avformat, avio_open)    \
-  X(avformat, avio_closep)                                                                        \
-  X(swscale, sws_getContext) X(swscale, sws_freeContext) X(swscale, sws_scale)                    \
-  X(swscale, sws_setColorspaceDetails) X(swscale, sws_getCoefficients)
+  X(avformat, avio_closep)
 
 namespace tptdg::render::detail {
 

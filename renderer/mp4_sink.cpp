@@ -1,4 +1,4 @@
-// MP4 sink: BGRA -> yuv420p (BT.709, limited range) with libswscale, H.264 with libx264, MP4 with
+// MP4 sink: BGRA -> yuv420p (BT.709, limited range, yuv420.hpp), H.264 with libx264, MP4 with
 // libavformat (+faststart so browsers can start playing before the whole file has arrived). FFmpeg
 // is loaded when the first MP4 sink opens (ffmpeg_library.hpp).
 #include <cstring>
@@ -9,6 +9,7 @@
 #include "frame_sinks_internal.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/atomic_output.hpp"
+#include "yuv420.hpp"
 
 namespace tptdg::render::detail {
 namespace {
@@ -62,9 +63,9 @@ class Mp4Sink final : public FrameSink {
     }
     // The encoder may still reference the previous picture; copy-on-write if so.
     check(ffmpeg().av_frame_make_writable(frame_), "cannot allocate a video frame");
-    const std::uint8_t* planes[1] = {reinterpret_cast<const std::uint8_t*>(src)};
-    const int strides[1] = {frame.width * 4};
-    ffmpeg().sws_scale(scaler_, planes, strides, 0, frame.height, frame_->data, frame_->linesize);
+    bt709_yuv420(src, frame.width, frame.height,
+                 {frame_->data[0], frame_->linesize[0], frame_->data[1], frame_->linesize[1], frame_->data[2],
+                  frame_->linesize[2]});
     have_frame_ = true;
     encode(frame_);
   }
@@ -96,8 +97,6 @@ class Mp4Sink final : public FrameSink {
     ffmpeg().avcodec_free_context(&codec_);
     ffmpeg().av_frame_free(&frame_);
     ffmpeg().av_packet_free(&packet_);
-    ffmpeg().sws_freeContext(scaler_);
-    scaler_ = nullptr;
   }
 
   void check(int code, const char* what) const {
@@ -167,16 +166,6 @@ class Mp4Sink final : public FrameSink {
     frame_->color_trc = codec_->color_trc;
     check(ffmpeg().av_frame_get_buffer(frame_, 0), "cannot allocate a video frame");
 
-    // AV_PIX_FMT_RGB32 is native-endian 0xAARRGGBB, exactly Image's layout (BGRA bytes on x86).
-    scaler_ = ffmpeg().sws_getContext(
-        s.width, s.height, AV_PIX_FMT_RGB32, s.width, s.height, AV_PIX_FMT_YUV420P,
-        SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
-    if (scaler_ == nullptr)
-      throw EncodeError(write_error(s.output, "cannot create the colour converter"));
-    // Full-range RGB in, BT.709 limited-range YUV out, matching the tags set above.
-    ffmpeg().sws_setColorspaceDetails(scaler_, ffmpeg().sws_getCoefficients(SWS_CS_ITU709), 1,
-                                      ffmpeg().sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16,
-                                      1 << 16);
 
     const int io = ffmpeg().avio_open(&format_->pb, path.c_str(), AVIO_FLAG_WRITE);
     if (io < 0) throw Error(write_error(s.output, av_error(io) + "; choose another output path"));
@@ -212,7 +201,6 @@ class Mp4Sink final : public FrameSink {
   AVCodecContext* codec_ = nullptr;
   AVFrame* frame_ = nullptr;
   AVPacket* packet_ = nullptr;
-  SwsContext* scaler_ = nullptr;
   std::int64_t next_pts_ = 0;
   bool have_frame_ = false;
   std::vector<std::uint32_t> composite_;

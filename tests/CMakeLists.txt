@@ -44,7 +44,10 @@ tptdg_add_test(svg_text_canvas tptdg::render)
 tptdg_add_test(preset tptdg::render)
 tptdg_add_test(image tptdg::render PkgConfig::TEST_CAIRO)  # compared with Cairo's own PNG writer
 tptdg_add_test(gl_canvas tptdg::render)
-tptdg_add_test(frame_sink tptdg_test_pattern PkgConfig::TPTDG_LIBAV PkgConfig::TPTDG_GIF)
+# test_frame_sink decodes the videos back to RGB with libswscale (the sink itself does not use it).
+pkg_check_modules(TEST_SWSCALE REQUIRED IMPORTED_TARGET libswscale)
+tptdg_add_test(frame_sink tptdg_test_pattern PkgConfig::TPTDG_LIBAV PkgConfig::TEST_SWSCALE PkgConfig::TPTDG_GIF)
+target_include_directories(test_frame_sink PRIVATE ${PROJECT_SOURCE_DIR}/renderer)  # yuv420.hpp
 add_executable(tptdg_animation_driver animation_driver.cpp)
 target_link_libraries(tptdg_animation_driver PRIVATE tptdg_test_pattern $<BUILD_INTERFACE:tptdg_warnings>)
 tptdg_add_test(animation tptdg_test_pattern)

@@ -31,6 +31,7 @@ extern "C" {
 #include "tptdg/render/frame_sink.hpp"
 #include "tptdg/render/image.hpp"
 #include "tptdg/render/test_pattern.hpp"
+#include "yuv420.hpp"
 
 namespace fs = std::filesystem;
 using namespace tptdg::render;
@@ -283,6 +284,65 @@ AnimationSpec valid_spec(const std::string& output) {
 }  // namespace
 
 TEST_SUITE("frame_sink") {
+  TEST_CASE("bt709_yuv420: within 1 of the exact BT.709 limited-range formula, chroma from 2x2 means") {
+    // The reference: the formula in doubles, rounded once.
+    const double kr = 0.2126, kb = 0.0722, kg = 1.0 - kr - kb;
+    const auto luma = [&](double r, double g, double b) { return kr * r + kg * g + kb * b; };
+    for (const auto& [w, h] : {std::pair{64, 48}, std::pair{37, 21}, std::pair{1, 1}, std::pair{2, 3}}) {
+      CAPTURE(w);
+      CAPTURE(h);
+      Image image(w, h);
+      std::uint32_t state = 12345u;
+      for (auto& p : image.pixels) {
+        state = state * 1664525u + 1013904223u;  // every channel value, spread at random
+        p = 0xFF000000u | (state >> 8);
+      }
+      // And the extremes: black, white and the primaries.
+      const std::uint32_t extremes[] = {0xFF000000u, 0xFFFFFFFFu, 0xFFFF0000u, 0xFF00FF00u, 0xFF0000FFu};
+      for (std::size_t i = 0; i < std::size(extremes) && i < image.pixels.size(); ++i) image.pixels[i] = extremes[i];
+      const int cw = (w + 1) / 2, ch = (h + 1) / 2;
+      std::vector<std::uint8_t> y(static_cast<std::size_t>(w * h)), cb(static_cast<std::size_t>(cw * ch)), cr(cb.size());
+      tptdg::render::detail::bt709_yuv420(image.pixels.data(), w, h, {y.data(), w, cb.data(), cw, cr.data(), cw});
+      const auto channel = [&](int x, int row, int shift) {
+        return static_cast<double>((image.pixels[static_cast<std::size_t>(row * w + x)] >> shift) & 0xFF);
+      };
+      int worst = 0;
+      for (int row = 0; row < h; ++row) {
+        for (int x = 0; x < w; ++x) {
+          const double exact = 16.0 + 219.0 / 255.0 * luma(channel(x, row, 16), channel(x, row, 8), channel(x, row, 0));
+          worst = std::max(worst, std::abs(y[static_cast<std::size_t>(row * w + x)] - static_cast<int>(std::lround(exact))));
+        }
+      }
+      for (int row = 0; row < ch; ++row) {
+        for (int x = 0; x < cw; ++x) {
+          double r = 0, g = 0, b = 0;
+          for (const int dy : {0, 1}) {
+            for (const int dx : {0, 1}) {
+              const int px = std::min(2 * x + dx, w - 1), py = std::min(2 * row + dy, h - 1);
+              r += channel(px, py, 16) / 4;
+              g += channel(px, py, 8) / 4;
+              b += channel(px, py, 0) / 4;
+            }
+          }
+          const double l = luma(r, g, b);
+          const double exact_cb = 128.0 + 224.0 / 255.0 * (b - l) / (2.0 * (1.0 - kb));
+          const double exact_cr = 128.0 + 224.0 / 255.0 * (r - l) / (2.0 * (1.0 - kr));
+          const std::size_t i = static_cast<std::size_t>(row * cw + x);
+          worst = std::max({worst, std::abs(cb[i] - static_cast<int>(std::lround(exact_cb))),
+                            std::abs(cr[i] - static_cast<int>(std::lround(exact_cr)))});
+        }
+      }
+      CHECK(worst <= 1);
+    }
+    // The ends of the ranges exactly: black 16/128/128, white 235/128/128.
+    const std::uint32_t bw[] = {0xFF000000u, 0xFF000000u, 0xFFFFFFFFu, 0xFFFFFFFFu};
+    std::uint8_t y[4], cb[2], cr[2];
+    tptdg::render::detail::bt709_yuv420(bw, 4, 1, {y, 4, cb, 2, cr, 2});
+    CHECK(std::vector<int>(y, y + 4) == std::vector<int>{16, 16, 235, 235});
+    CHECK(std::vector<int>(cb, cb + 2) == std::vector<int>{128, 128});
+    CHECK(std::vector<int>(cr, cr + 2) == std::vector<int>{128, 128});
+  }
+
   TEST_CASE("make_frame_sink: MP4 decodes to the PNG frames with the right count, size and rate") {
     SuiteDir dir;
     const auto frames = test_frames(60, 640, 360);

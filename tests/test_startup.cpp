@@ -88,7 +88,7 @@ TEST_SUITE("startup") {
       std::string output, hidden, message;
     } cases[] = {
         {"a.mp4", "libavformat", "MP4 output: cannot load libavformat.so"},
-        {"a.mp4", "libswscale", "MP4 output: cannot load libswscale.so"},
+        {"a.mp4", "libavcodec", "MP4 output: cannot load libavcodec.so"},
         {"a.gif", "libgif", "GIF output: cannot load libgif.so"},
     };
     for (const auto& c : cases) {
