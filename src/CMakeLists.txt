@@ -14,6 +14,7 @@ add_library(tptdg_solver SHARED
   attack_point.cpp
   attack_point_ipopt.cpp
   game.cpp
+  capture_radius.cpp
   barrier_curve.cpp
   strategy.cpp
   simulate.cpp

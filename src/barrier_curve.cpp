@@ -7,6 +7,7 @@
 
 #include "curve_projection.hpp"
 #include "tptdg/apollonius.hpp"
+#include "tptdg/capture_radius.hpp"
 #include "tptdg/error.hpp"
 
 namespace tptdg {
@@ -47,8 +48,8 @@ Vec2 rotate_towards(const Vec2& from, const Vec2& to, double t) {
 
 class Builder {
  public:
-  Builder(const Target& target, const Vec2& pursuer, double gamma)
-      : target_(target), pursuer_(pursuer), gamma_(gamma),
+  Builder(const Target& target, const Vec2& pursuer, double gamma, double capture_radius = 0.0)
+      : target_(target), pursuer_(pursuer), gamma_(gamma), capture_radius_(capture_radius),
         tolerance_(1e-9 * (target.size() + (pursuer - target.interior_point()).norm())) {}
 
   BoundaryPoint boundary(const Generator& g) const {
@@ -65,6 +66,7 @@ class Builder {
   // that could come within d of C (sample-based lower bound first, a projection if that fails).
   // `check` forces the test for points of the own curve too (corner cones, sampled wide).
   Candidate make(const Generator& g, const BoundaryPoint& b, bool check) const {
+    if (capture_radius_ > 0.0) return make_with_radius(g, b, check);
     Candidate c{g, barrier_point(b.point, b.normal, pursuer_, gamma_), true};
     if (gamma_ == 1.0) {
       c.kept = on_bisector_barrier(g, b, c.point, check);
@@ -87,6 +89,20 @@ class Builder {
       if ((a.center - centre).norm() - radius > a.radius) continue;
       if (curves[k]->distance_lower_bound(a.center) > a.radius) continue;
       c.kept = project_onto_curve(target_, *curves[k], a.center).distance >= a.radius - tolerance_;
+    }
+    return c;
+  }
+
+  // With a capture radius (docs/math.md, "Capture radius") the evader whose oval touches the
+  // target at p with normal n. A convex target's smooth points are the oval's nearest points
+  // (the tangent line at p separates the two); cones, which are sampled wide, and targets that
+  // are not convex are checked: B_l = 0 there. No state where p is within l of the pursuer.
+  Candidate make_with_radius(const Generator& g, const BoundaryPoint& b, bool check) const {
+    const std::optional<Vec2> evader = capture_barrier_point(b.point, b.normal, pursuer_, gamma_, capture_radius_);
+    Candidate c{g, evader.value_or(b.point), evader.has_value()};
+    const bool convex = target_.boundary().size() == 1 && target_.boundary()[g.curve]->convex();
+    if (c.kept && (check || !convex)) {
+      c.kept = std::abs(capture_contact(target_, pursuer_, c.point, gamma_, capture_radius_).barrier) <= tolerance_;
     }
     return c;
   }
@@ -205,6 +221,7 @@ class Builder {
   const Target& target_;
   Vec2 pursuer_;
   double gamma_;
+  double capture_radius_;
   double tolerance_;
 };
 
@@ -325,8 +342,13 @@ std::vector<Vec2> BarrierCurve::points() const {
 }
 
 BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points) {
+  return barrier_curve(target, pursuer, gamma, points, 0.0);
+}
+
+BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points, double capture_radius) {
   if (points < 8) throw Error("barrier curve needs at least 8 points, got " + std::to_string(points));
-  const Builder b(target, pursuer, gamma);
+  validate_capture_radius(capture_radius);
+  const Builder b(target, pursuer, gamma, capture_radius);
   std::vector<std::vector<Candidate>> candidates;
   double length = 0.0;  // of the kept candidates' polylines: short of the curve's, never over
   for (int k = 0; k < static_cast<int>(target.boundary().size()); ++k) {

@@ -53,8 +53,10 @@ namespace {
 
 // The capture game (docs/math.md): x* = C + R (P - C) / |P - C| = P + B (C - P) / |C - P|, the
 // second form without C and R (which grow like 1 / (1 - gamma^2)); Vc = |P - C| - R = B. At
-// gamma = 1 x* is the point of the bisector nearest the target and there is no value.
-void solve_capture(GameSolution& s, const GameState& state, const Speeds& speeds) {
+// gamma = 1 x* is the point of the bisector nearest the target and there is no value. With a
+// capture radius l > 0 the capture point (the oval's point nearest the target) is given, and the
+// pursuer comes within l of it as the evader arrives.
+void solve_capture(GameSolution& s, const GameState& state, const Speeds& speeds, const Vec2* capture_point) {
   s.game = GameKind::capture;
   if (s.gamma == 1.0) {
     s.value = std::numeric_limits<double>::quiet_NaN();
@@ -62,23 +64,53 @@ void solve_capture(GameSolution& s, const GameState& state, const Speeds& speeds
   } else {
     s.value = s.barrier;
   }
-  s.point = s.projection.point +
-            s.barrier * apollonius_direction(s.projection.point, state.pursuer, state.evader, s.gamma);
+  s.point = capture_point ? *capture_point
+                          : Vec2(s.projection.point + s.barrier * apollonius_direction(s.projection.point, state.pursuer,
+                                                                                      state.evader, s.gamma));
   s.u_pursuer = unit_or_zero(s.point - state.pursuer);
   s.u_evader = unit_or_zero(s.point - state.evader);
-  s.terminal_time = (s.point - state.pursuer).norm() / speeds.pursuer;
+  s.terminal_time = ((s.point - state.pursuer).norm() - s.capture_radius) / speeds.pursuer;
 }
 
+// The attack point minimises f(z) = -|z - xP| + |z - xE| / gamma along the boundary whatever
+// the capture radius: the pursuer's margin at the evader's arrival is -f - l (docs/math.md,
+// "Capture radius"), the same minimiser, the value less l.
 void solve_attack(GameSolution& s, const Target& target, const GameState& state, const Speeds& speeds,
                   AttackSolver solver) {
   s.game = GameKind::attack;
   s.attack = solve_attack_point(target, state.pursuer, state.evader, s.gamma, solver);
   if (!s.attack.converged) s.warnings.push_back("attack point: " + s.attack.status);
   s.point = s.attack.point;
-  s.value = -s.attack.objective;
+  s.value = -s.attack.objective - s.capture_radius;
+  if (s.capture_radius > 0.0 && s.value < 0.0) {
+    s.warnings.push_back("attack point: the evader reaches it only " + format_number(s.value + s.capture_radius) +
+                         " ahead of the pursuer, within the capture radius; B_l and the attack search disagree");
+  }
   s.u_pursuer = unit_or_zero(s.point - state.pursuer);
   s.u_evader = unit_or_zero(s.point - state.evader);
   s.terminal_time = (s.point - state.evader).norm() / speeds.evader;
+}
+
+// Everything after the barrier: who wins, and the game of degree that follows.
+GameSolution& finish_solution(GameSolution& s, const Target& target, const GameState& state, const Speeds& speeds,
+                              const SolveOptions& options, const Vec2* capture_point) {
+  s.winner = winner_from_barrier(s.barrier);
+  if (target.h(state.evader) <= 0.0) {
+    s.game = GameKind::attack;
+    s.point = state.evader;
+    s.value = (state.evader - state.pursuer).norm() - s.capture_radius;
+    s.u_pursuer = unit_or_zero(state.evader - state.pursuer);
+    s.u_evader = Vec2::Zero();
+    s.attack.point = state.evader;
+    s.attack.converged = true;
+    s.attack.status = "evader starts inside the target";
+    s.warnings.push_back("evader starts inside the target at " + format_point(state.evader) +
+                         ": the attack happens at t = 0");
+    return s;
+  }
+  if (s.winner == Winner::pursuer) solve_capture(s, state, speeds, capture_point);
+  else solve_attack(s, target, state, speeds, options.attack_solver);
+  return s;
 }
 
 }  // namespace
@@ -87,6 +119,11 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
                         const SolveOptions& options) {
   validate_speeds(speeds);
   validate_state(state);
+  if (options.capture_radius != 0.0) {  // NaN too: validated
+    validate_capture_radius(options.capture_radius, state.pursuer, state.evader);
+    return solve_game(target, state, speeds, options,
+                      capture_contact(target, state.pursuer, state.evader, speeds.gamma(), options.capture_radius));
+  }
   return solve_game(target, state, speeds, options,
                     dominance_contact(target, state.pursuer, state.evader, speeds.gamma()));
 }
@@ -97,6 +134,7 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
   validate_state(state);
   GameSolution s;
   s.gamma = speeds.gamma();
+  s.capture_pursuer_point = state.pursuer;
   if (s.gamma == 1.0) {
     s.bisector = perpendicular_bisector(state.pursuer, state.evader);
     s.projection = {contact.point, std::numeric_limits<double>::infinity(), false};
@@ -119,23 +157,46 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
                            "): B is exact, the capture point and the optimal strategies are not unique");
     }
   }
-  s.winner = winner_from_barrier(s.barrier);
-  if (target.h(state.evader) <= 0.0) {
-    s.game = GameKind::attack;
-    s.point = state.evader;
-    s.value = (state.evader - state.pursuer).norm();
-    s.u_pursuer = unit_or_zero(state.evader - state.pursuer);
-    s.u_evader = Vec2::Zero();
-    s.attack.point = state.evader;
-    s.attack.converged = true;
-    s.attack.status = "evader starts inside the target";
-    s.warnings.push_back("evader starts inside the target at " + format_point(state.evader) +
-                         ": the attack happens at t = 0");
-    return s;
+  return finish_solution(s, target, state, speeds, options, nullptr);
+}
+
+GameSolution solve_game(const Target& target, const GameState& state, const Speeds& speeds,
+                        const SolveOptions& options, const CaptureContact& contact) {
+  validate_speeds(speeds);
+  validate_state(state);
+  validate_capture_radius(options.capture_radius, state.pursuer, state.evader);
+  GameSolution s;
+  s.gamma = speeds.gamma();
+  s.capture_radius = options.capture_radius;
+  s.capture_pursuer_point = contact.pursuer_point;
+  const DominanceContact& c = contact.contact;
+  if (s.gamma == 1.0) {
+    s.bisector = perpendicular_bisector(state.pursuer, state.evader);
+    s.projection = {c.point, std::numeric_limits<double>::infinity(), false};
+  } else {
+    s.apollonius = apollonius_circle(state.pursuer, state.evader, s.gamma);
+    const Vec2 centre = apollonius_circle(contact.pursuer_point, state.evader, s.gamma).center;
+    s.projection = {c.point, c.centre_inside ? 0.0 : (c.point - centre).norm(), c.centre_inside};
   }
-  if (s.winner == Winner::pursuer) solve_capture(s, state, speeds);
-  else solve_attack(s, target, state, speeds, options.attack_solver);
-  return s;
+  s.barrier = contact.barrier;
+  if (s.capture_radius > 0.0 && !contact.certified) {
+    s.warnings.push_back("capture radius: the sign of B_l = " + format_number(s.barrier) +
+                         " was found by a scan of the pursuer's capture circle and is not proven "
+                         "(docs/math.md, \"Capture radius\")");
+  }
+  if (s.capture_radius > 0.0 && !target.is_convex()) {
+    s.warnings.push_back(
+        "capture radius on a target that is not convex: B_l > 0 still proves the capture set, but the "
+        "capture value and point are those of the best Apollonius disk holding the oval (a lower bound), "
+        "and dispersal is not searched (docs/math.md, \"Capture radius\")");
+  }
+  return finish_solution(s, target, state, speeds, options, &contact.capture_point);
+}
+
+double barrier(const Target& target, const GameState& state, double gamma, double capture_radius) {
+  if (capture_radius == 0.0) return barrier(target, state, gamma);
+  validate_capture_radius(capture_radius, state.pursuer, state.evader);
+  return capture_contact(target, state.pursuer, state.evader, gamma, capture_radius).barrier;
 }
 
 double game_value(const Target& target, const GameState& state, double gamma) {

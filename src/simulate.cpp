@@ -198,11 +198,30 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
 
   // B at a state comes with the point of the target nearest the dominance region; when a
   // strategy asks for the solution at the next step, solve_game is handed it (one projection per
-  // step, not two).
-  const auto contact_at = [&](const GameState& s) { return dominance_contact(target, s.pursuer, s.evader, gamma); };
+  // step, not two). A capture radius that is set is the game's: B is then B_l and the optimal
+  // strategies are those of the game with radius l (docs/math.md, "Capture radius"); unset, the
+  // default radius only stands in for point capture.
+  const double l = options.capture_radius.value_or(0.0);
+  struct Contact {
+    DominanceContact point_capture;
+    CaptureContact with_radius;
+    double barrier = 0.0;
+  };
+  const auto contact_at = [&](const GameState& s) {
+    Contact c;
+    if (l > 0.0) {
+      c.with_radius = capture_contact(target, s.pursuer, s.evader, gamma, l);
+      c.barrier = c.with_radius.barrier;
+    } else {
+      c.point_capture = dominance_contact(target, s.pursuer, s.evader, gamma);
+      c.barrier = c.point_capture.barrier;
+    }
+    return c;
+  };
+  const auto barrier_at = [&](const GameState& s) { return contact_at(s).barrier; };
   GameState state = start;
   double t = 0.0;
-  DominanceContact contact = contact_at(state);
+  Contact contact = contact_at(state);
   double b = contact.barrier;
   // Each sample goes to the sink once the controls held from it to the next are known; the last
   // keeps zero controls.
@@ -218,7 +237,7 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
   if ((state.evader - state.pursuer).norm() <= r) return finish(Outcome::capture);
 
   const auto steps = static_cast<std::int64_t>(std::ceil(options.t_max / options.dt - 1e-9));
-  const SolveOptions solve{options.attack_solver, false};  // the headings need no dispersal search
+  const SolveOptions solve{options.attack_solver, false, l};  // the headings need no dispersal search
   ArrivalLocator arrival(target);
   for (std::int64_t k = 0; k < steps; ++k) {
     const double t0 = static_cast<double>(k) * options.dt;  // not a running sum: no drift
@@ -226,7 +245,10 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
     std::optional<GameSolution> solved;
     DecisionContext context{target, speeds, dt,
                             [&]() -> const GameSolution& {
-                              if (!solved) solved = solve_game(target, state, speeds, solve, contact);
+                              if (!solved) {
+                                solved = l > 0.0 ? solve_game(target, state, speeds, solve, contact.with_radius)
+                                                 : solve_game(target, state, speeds, solve, contact.point_capture);
+                              }
                               return *solved;
                             },
                             Vec2::Zero()};
@@ -252,10 +274,10 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
     }
 
     const GameState next = step.at(tau);
-    const DominanceContact contact_next = contact_at(next);
+    const Contact contact_next = contact_at(next);
     const double b_next = contact_next.barrier;
     if (!result.t_switch && (b > 0.0) != (b_next > 0.0)) {
-      const auto side = [&](double s) { return barrier(target, step.at(s), gamma) > 0.0; };
+      const auto side = [&](double s) { return barrier_at(step.at(s)) > 0.0; };
       const bool start_side = b > 0.0;
       double lo = 0.0, hi = tau;
       for (int i = 0; i < 60 && hi - lo > 1e-15 * dt; ++i) {

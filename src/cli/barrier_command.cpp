@@ -16,6 +16,7 @@ int barrier_command(int argc, char** argv, std::ostream& out) {
                            "The barrier curve B = 0 for the pursuer fixed at its position: the evader "
                            "starts from which the pursuer can no longer win.");
   add_scenario_options(options);
+  add_capture_radius_option(options);
   options.add_options()
       ("points", "number of points (>= 8), spaced evenly along the curve",
        cxxopts::value<std::string>()->default_value("400"))
@@ -31,11 +32,13 @@ int barrier_command(int argc, char** argv, std::ostream& out) {
   const auto target = sc.target->build();
   validate_speeds(sc.speeds());
   print_warnings("barrier", target->warnings());
-  const BarrierCurve curve = barrier_curve(*target, *sc.pursuer.position, sc.speeds().gamma(), points);
+  const double radius = sc.simulation.capture_radius.value_or(0.0);
+  const BarrierCurve curve = barrier_curve(*target, *sc.pursuer.position, sc.speeds().gamma(), points, radius);
 
   if (format == "json") {
     Json j = json_document("barrier", sc);
     j["gamma"] = sc.speeds().gamma();
+    if (radius > 0.0) j["capture_radius"] = radius;  // absent for point capture: output unchanged
     const auto to_array = [](const std::vector<Vec2>& ps) {
       Json a = Json::array();
       for (const auto& p : ps) a.push_back(json_point(p));
@@ -56,6 +59,7 @@ int barrier_command(int argc, char** argv, std::ostream& out) {
     TextTable t;
     t.row("pursuer (fixed)", format_shortest_point(*sc.pursuer.position));
     t.row("gamma = vE/vP", format_number(sc.speeds().gamma()));
+    if (radius > 0.0) t.row("capture radius l", format_number(radius) + " (the curve B_l = 0)");
     t.row("closed loops", std::to_string(curve.loops.size()));
     t.row("points", std::to_string(curve.points().size()));
     t.print(out);

@@ -110,6 +110,10 @@ Json solve_json(const Scenario& sc, const Target& target, const GameSolution& s,
     j["apollonius"] = {{"center", json_point(s.apollonius.center)}, {"radius", s.apollonius.radius}};
     j["projection"] = json_point(s.projection.point);
   }
+  if (s.capture_radius > 0.0) {  // point capture (l = 0) writes neither: its output is unchanged
+    j["capture_radius"] = s.capture_radius;
+    j["capture_pursuer_point"] = json_point(s.capture_pursuer_point);
+  }
   j["barrier"] = s.barrier;
   if (!s.dispersal.empty()) {
     j["dispersal"] = true;

@@ -29,8 +29,14 @@ void add_simulation_options(cxxopts::Options& options) {
       ("pursuer-strategy", "optimal | pure-pursuit | straight:X,Y", cxxopts::value<std::string>())
       ("evader-strategy", "optimal | pure-evasion | straight:X,Y", cxxopts::value<std::string>())
       ("dt", "time step (> 0)", cxxopts::value<std::string>())
-      ("t-max", "stop at this time (> 0)", cxxopts::value<std::string>())
-      ("capture-radius", "capture when |xP - xE| <= this (default 1e-3 x initial distance)",
+      ("t-max", "stop at this time (> 0)", cxxopts::value<std::string>());
+  add_capture_radius_option(options, "simulation");
+}
+
+void add_capture_radius_option(cxxopts::Options& options, const std::string& group) {
+  options.add_options(group)
+      ("capture-radius", "capture when |xP - xE| <= this; when given, the solution uses it too "
+                         "(default: point capture, simulated with 1e-3 x initial distance)",
        cxxopts::value<std::string>());
 }
 

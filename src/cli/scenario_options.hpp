@@ -12,6 +12,8 @@ namespace tptdg::cli {
 void add_scenario_options(cxxopts::Options& options);
 /// Also --pursuer-strategy, --evader-strategy, --dt, --t-max, --capture-radius.
 void add_simulation_options(cxxopts::Options& options);
+/// --capture-radius alone (for solve and barrier), in the help's `group`.
+void add_capture_radius_option(cxxopts::Options& options, const std::string& group = "");
 
 /// Loads the scenario file (if given), applies the flags on top and checks that nothing the
 /// command needs is missing.

@@ -24,7 +24,13 @@ void print_text(std::ostream& out, const Scenario& sc, const Target& target, con
                                    format_number(s.apollonius.radius) + " (length units)");
     t.row("projection of centre", format_point(s.projection.point));
   }
-  t.row(equal ? "barrier B1" : "barrier B",
+  const bool radius = s.capture_radius > 0.0;
+  if (radius) {
+    t.row("capture radius l", format_number(s.capture_radius) +
+                                  " (evader's region: the oval |z - xE| <= gamma (|z - xP| - l))");
+    t.row("best capture-circle point", format_point(s.capture_pursuer_point) + " (B_l = B with the pursuer there)");
+  }
+  t.row(radius ? (equal ? "barrier B1_l" : "barrier B_l") : equal ? "barrier B1" : "barrier B",
         format_number(s.barrier) + (s.barrier > 0.0 ? "  (capture set)" : "  (attack set)"));
   if (!s.dispersal.empty()) {
     std::string points;
@@ -54,13 +60,16 @@ void print_text(std::ostream& out, const Scenario& sc, const Target& target, con
 int solve_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure solve", "Solves the target-defense game at one state.");
   add_scenario_options(options);
+  add_capture_radius_option(options);
   options.add_options()("format", "json or text", cxxopts::value<std::string>()->default_value("text"));
   cxxopts::ParseResult args;
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
   const std::string format = format_from(args, {"json", "text"});
   const Scenario sc = scenario_from(args);
   const auto target = sc.target->build();
-  const GameSolution s = solve_game(*target, sc.state(), sc.speeds(), {sc.attack_solver.value_or(AttackSolver::ipopt)});
+  const GameSolution s = solve_game(*target, sc.state(), sc.speeds(),
+                                    {sc.attack_solver.value_or(AttackSolver::ipopt), true,
+                                     sc.simulation.capture_radius.value_or(0.0)});
   std::vector<std::string> warnings = target->warnings();
   warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
   print_warnings("solve", warnings);

@@ -1,5 +1,6 @@
 #include "game_panel.hpp"
 
+#include "tptdg/capture_radius.hpp"
 #include "tptdg/format.hpp"
 
 namespace tptdg::figures {
@@ -13,6 +14,8 @@ using render::Scene;
 const char* k_capture_point = "<i>x</i>*(<i>t</i><sub>0</sub>)";
 const char* k_attack_point = "<i>x</i><sup>†</sup>(<i>t</i><sub>0</sub>)";
 const char* k_projection = "Proj(<i>C</i>(<b><i>x</i></b><sub>0</sub>))";
+// The oval is smooth and strictly convex: 720 points (every half degree about the evader).
+constexpr int k_oval_points = 720;
 
 std::vector<Vec2> boundary_points(const BoundaryCurve& curve) {
   std::vector<Vec2> out;
@@ -55,7 +58,16 @@ render::Panel game_panel(const GamePlay& g, const render::Style& style, const La
   Scene& s = panel.scene;
   const GameSolution& sol = g.solution;
 
-  if (has(layers, Layer::dominance)) s.add_circle(sol.apollonius.center, sol.apollonius.radius, style.role("dominance"), {"", -20});
+  // With a capture radius the evader's region is the oval |z - xE| <= gamma (|z - xP| - l)
+  // (docs/math.md, "Capture radius"), drawn in place of the Apollonius circle.
+  const bool oval = sol.capture_radius > 0.0;
+  const auto region = [&] {
+    return dominance_oval(g.start.pursuer, g.start.evader, sol.gamma, sol.capture_radius, k_oval_points);
+  };
+  if (has(layers, Layer::dominance)) {
+    if (oval) s.add_path(region(), true, style.role("dominance"), {"", -20});
+    else s.add_circle(sol.apollonius.center, sol.apollonius.radius, style.role("dominance"), {"", -20});
+  }
   if (has(layers, Layer::target)) {
     bool first = true;
     for (const auto& curve : g.target->boundary()) {
@@ -71,7 +83,8 @@ render::Panel game_panel(const GamePlay& g, const render::Style& style, const La
     }
   }
   if (has(layers, Layer::apollonius)) {
-    s.add_circle(sol.apollonius.center, sol.apollonius.radius, style.role("apollonius"), {"Apollonius circle", 2});
+    if (oval) s.add_path(region(), true, style.role("apollonius"), {"Dominance oval (capture radius)", 2});
+    else s.add_circle(sol.apollonius.center, sol.apollonius.radius, style.role("apollonius"), {"Apollonius circle", 2});
   }
   std::vector<Vec2> pursuer, evader;
   for (const auto& row : g.simulation.trajectory) {

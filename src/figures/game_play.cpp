@@ -26,8 +26,12 @@ GamePlay play(const Scenario& scenario, std::shared_ptr<const Target> target) {
   g.evader_strategy = scenario.evader.strategy;
   const auto pursuer = make_strategy(Role::pursuer, g.pursuer_strategy);
   const auto evader = make_strategy(Role::evader, g.evader_strategy);
-  g.solution = solve_game(*g.target, g.start, g.speeds, {scenario.attack_solver.value_or(AttackSolver::ipopt)});
-  g.barrier = barrier_curve(*g.target, g.start.pursuer, g.speeds.gamma(), k_figure_barrier_points);
+  // A capture radius that is set is the game's (docs/math.md, "Capture radius"): the solution,
+  // the barrier B_l = 0 and the oval use it; unset, the game is point capture.
+  const double radius = scenario.simulation.capture_radius.value_or(0.0);
+  g.solution = solve_game(*g.target, g.start, g.speeds,
+                          {scenario.attack_solver.value_or(AttackSolver::ipopt), true, radius});
+  g.barrier = barrier_curve(*g.target, g.start.pursuer, g.speeds.gamma(), k_figure_barrier_points, radius);
   SimulationOptions options = scenario.simulation;
   options.attack_solver = AttackSolver::newton;
   g.dt = options.dt;

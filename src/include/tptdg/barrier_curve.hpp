@@ -31,4 +31,11 @@ struct BarrierCurve {
 /// pieces are joined where two parts of the target are equally near.
 BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points);
 
+/// The curve B_l = 0 with a capture radius l >= 0 (docs/math.md, "Capture radius"): each boundary
+/// point p with normal n maps to the evader position whose oval touches the target at p
+/// (capture_barrier_point), sampled and resampled as above; l = 0 is the curve above. Boundary
+/// points within l of the pursuer give no state. Throws tptdg::Error for a negative or
+/// non-finite l.
+BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points, double capture_radius);
+
 }  // namespace tptdg

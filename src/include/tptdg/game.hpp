@@ -8,6 +8,7 @@
 
 #include "tptdg/apollonius.hpp"
 #include "tptdg/attack_point.hpp"
+#include "tptdg/capture_radius.hpp"
 #include "tptdg/dominance.hpp"
 #include "tptdg/target.hpp"
 
@@ -70,6 +71,14 @@ struct GameSolution {
   Vec2 u_pursuer, u_evader;         ///< optimal headings (unit vectors; zero where undefined)
   double terminal_time = 0.0;       ///< time to reach `point` under optimal play
   AttackPoint attack;               ///< how x+ was found (attack game only)
+  /// The capture radius l of the solution (SolveOptions::capture_radius). For l > 0 `barrier` is
+  /// B_l, the evader's region is the oval |z - xE| <= gamma (|z - xP| - l) (`apollonius` stays the
+  /// point-capture circle, which holds it), `projection` is the target's point nearest the
+  /// Apollonius centre of `capture_pursuer_point`, values are those of the game with radius l.
+  double capture_radius = 0.0;
+  /// l > 0: the point k* of the pursuer's capture circle where B_l = B(k*, xE) (docs/math.md,
+  /// "Capture radius"); xP otherwise.
+  Vec2 capture_pursuer_point;
   std::vector<std::string> warnings;
 };
 
@@ -79,6 +88,8 @@ struct SolveOptions {
   /// Look for several nearest points of C on a non-convex target (GameSolution::dispersal): a
   /// second search of the boundary, which the simulation's solve at every step does without.
   bool detect_dispersal = true;
+  /// The capture radius l >= 0 (docs/math.md, "Capture radius"); 0 is point capture.
+  double capture_radius = 0.0;
 };
 
 /// Solves the game at `state`. Validates speeds and state (tptdg::Error). An evader that starts
@@ -91,6 +102,13 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
 /// simulation, which needs B at every step, saves a projection).
 GameSolution solve_game(const Target& target, const GameState& state, const Speeds& speeds,
                         const SolveOptions& options, const DominanceContact& contact);
+
+/// The same with a capture radius options.capture_radius > 0, given the state's capture_contact().
+GameSolution solve_game(const Target& target, const GameState& state, const Speeds& speeds,
+                        const SolveOptions& options, const CaptureContact& contact);
+
+/// B_l (docs/math.md, "Capture radius"), = barrier() at l = 0. Validates l (tptdg::Error).
+double barrier(const Target& target, const GameState& state, double gamma, double capture_radius);
 
 /// The value V (Vc or Va) alone, for finite differences: cheaper than solve_game with the
 /// newton attack solver.
