@@ -1,5 +1,6 @@
 // Solver speed targets (issue 2): B for the quartic >= 1e6 evaluations/s per core (issue 10: on a
-// 12-vertex polygon >= 5e6/s; B1 at gamma = 1 at least as fast as B); projection onto
+// 12-vertex polygon >= 5e6/s; B1 at gamma = 1 at least as fast as B; B_l with a capture radius
+// >= 5e5/s); projection onto
 // an ellipse < 1 us; barrier curve of 1000 points < 2 ms for the quartic; attack point with Ipopt
 // < 3 ms median and with the Newton fast path < 30 us. Whole simulated games (issue 15): no
 // regression beyond 5%.
@@ -76,6 +77,23 @@ void barrier1_polygon_12(benchmark::State& state) { barrier_loop(state, polygon_
 BENCHMARK(barrier1_polygon_12);
 void barrier1_ellipse(benchmark::State& state) { barrier_loop(state, ellipse(), 1.0); }
 BENCHMARK(barrier1_ellipse);
+
+// B_l with a capture radius (issue 10: >= 500,000/s per core): l = 0.2 on the same states, to be
+// read beside barrier_* (the l = 0 path) from the same run.
+void barrier_radius_loop(benchmark::State& state, const Target& target, double gamma, double l) {
+  const auto es = evaders(1024);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(barrier(target, {{1, -0.5}, es[i++ & 1023]}, gamma, l));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+void barrier_radius_quartic(benchmark::State& state) { barrier_radius_loop(state, paper(), 0.7, 0.2); }
+BENCHMARK(barrier_radius_quartic);
+void barrier_radius_polygon_12(benchmark::State& state) { barrier_radius_loop(state, polygon_12(), 0.7, 0.2); }
+BENCHMARK(barrier_radius_polygon_12);
+void barrier_radius_ellipse(benchmark::State& state) { barrier_radius_loop(state, ellipse(), 0.7, 0.2); }
+BENCHMARK(barrier_radius_ellipse);
 
 void projection_ellipse(benchmark::State& state) {
   const auto cs = evaders(1024);

@@ -198,7 +198,7 @@ TEST_SUITE("capture_radius") {
     }
   }
 
-  TEST_CASE("capture_barrier_point: the oval of each curve point touches the target; l = 0 is barrier_point") {
+  TEST_CASE("capture_barrier_point: the oval of each curve point touches the target, and l = 0 is barrier_point") {
     for (const auto& [name, t] : convex_targets()) {
       CAPTURE(name);
       const Vec2 pursuer{2.5, -2.0};
@@ -275,7 +275,7 @@ TEST_SUITE("capture_radius") {
     CHECK_THROWS_AS((void)solve_game(*t, s, {0.5, 1.0}, {AttackSolver::newton, true, 1.0}), Error);  // vE > vP
   }
 
-  TEST_CASE("simulate: the oval decides the winner; the winner's optimal play beats 200 deviations per state on 50 states") {
+  TEST_CASE("simulate: the oval decides the winner: the winner's optimal play beats 200 deviations per state on 50 states") {
     // 25 capture-set and 25 attack-set states on an ellipse, l from 0.05 to 0.9 |xE - xP|. Capture
     // set: the optimal pursuer (playing the game with radius l) against the optimal evader and 200
     // deviations (100 fixed headings, 100 headings turned from the optimal) always captures, and

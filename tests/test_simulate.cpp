@@ -95,7 +95,8 @@ TEST_SUITE("simulate") {
   TEST_CASE("simulate: optimal play ends at the capture point and keeps B constant") {
     const auto t = make_expression_target(k_paper);
     const GameState s{{1, -0.5}, {3, 1}};
-    const GameSolution g = solve_game(*t, s, k_speeds);
+    // A capture radius that is set is the game's: B is B_l, with the same radius as the solution.
+    const GameSolution g = solve_game(*t, s, k_speeds, {AttackSolver::ipopt, true, 1e-7});
     const SimulationResult r = play(*t, s, "optimal", "optimal", 1e-3, 1e-7);
     CHECK(r.outcome == Outcome::capture);
     CHECK(!r.t_switch);
