@@ -103,7 +103,12 @@ TEST_SUITE("simulate") {
     CHECK((r.final_state.evader - g.point).norm() < 1e-6);
     CHECK((r.final_state.pursuer - g.point).norm() < 1e-6);
     CHECK(r.t_final == doctest::Approx(g.terminal_time).epsilon(1e-6));
-    for (const auto& row : r.trajectory) CHECK(row.barrier == doctest::Approx(g.barrier).epsilon(1e-9));
+    // The last row is the captured state (|xE - xP| <= l), where B_l is its limit dist(xE, Omega):
+    // the evader is caught up to l short of x*.
+    for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
+      CHECK(r.trajectory[i].barrier == doctest::Approx(g.barrier).epsilon(1e-9));
+    }
+    CHECK(r.trajectory.back().barrier == doctest::Approx(g.barrier).epsilon(1e-6));
   }
 
   TEST_CASE("simulate: at equal speeds the optimal pursuer keeps B1 > 0 against every evader tried, optimal play meets at x*") {
