@@ -191,6 +191,7 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
   validate_speeds(speeds);
   validate_state(start);
   validate(options);
+  if (options.capture_radius) validate_capture_radius(*options.capture_radius, start.pursuer, start.evader);
   const double gamma = speeds.gamma();
   SimulationResult result;
   result.capture_radius = options.capture_radius.value_or(1e-3 * (start.evader - start.pursuer).norm());

@@ -187,6 +187,39 @@ TEST_SUITE("cli") {
     CHECK(ja.find("capture_point") == ja.end());
   }
 
+  TEST_CASE("solve, barrier, render --capture-radius: B_l, the oval's capture point and B_l = 0, and radius 0 changes nothing in solve and barrier") {
+    const CliResult r = run_cli(circle("solve", {"--capture-radius", "1", "--format", "json"}));
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    const auto j0 = nlohmann::json::parse(run_cli(circle("solve", {"--format", "json"})).out);
+    CHECK(j["capture_radius"].get<double>() == 1.0);
+    CHECK(j["barrier"].get<double>() > j0["barrier"].get<double>());
+    CHECK(j0.find("capture_radius") == j0.end());
+    if (j["game"] == "capture") {
+      // x* on the oval: |x* - xE| = 0.5 (|x* - xP| - 1).
+      const double x = j["capture_point"][0].get<double>(), y = j["capture_point"][1].get<double>();
+      CHECK(std::hypot(x - 3, y - 2) == doctest::Approx(0.5 * (std::hypot(x, y + 2) - 1)).epsilon(1e-9));
+    }
+    const double kx = j["capture_pursuer_point"][0].get<double>(), ky = j["capture_pursuer_point"][1].get<double>();
+    CHECK(std::hypot(kx, ky + 2) == doctest::Approx(1.0).epsilon(1e-12));
+    const CliResult text = run_cli(circle("solve", {"--capture-radius", "1"}));
+    CHECK(text.out.find("barrier B_l") != std::string::npos);
+    // Radius 0 is point capture: the very same bytes, for solve, barrier and a rendered figure.
+    for (const std::string command : {"solve", "barrier"}) {
+      CHECK(run_cli(circle(command, {"--capture-radius", "0", "--format", "json"})).out ==
+            run_cli(circle(command, {"--format", "json"})).out);
+    }
+    const auto b = nlohmann::json::parse(run_cli(circle("barrier", {"--capture-radius", "1", "--points", "50"})).out);
+    CHECK(b["capture_radius"].get<double>() == 1.0);
+    CHECK(b["points"].size() == 50);
+    const std::filesystem::path dir = scratch_dir("cli", "capture_radius");
+    const std::string scenario = k_examples + "circle.yaml";
+    // (render without the flag is checked against the committed figures by build --check.)
+    REQUIRE(run_cli({"render", scenario, "-o", (dir / "plain.svg").string()}).status == 0);
+    REQUIRE(run_cli({"render", scenario, "-o", (dir / "oval.svg").string(), "--capture-radius", "0.5"}).status == 0);
+    CHECK(read_file(dir / "oval.svg") != read_file(dir / "plain.svg"));
+  }
+
   TEST_CASE("solve --ve 1: equal speeds give B1 and the winner, and say the capture game has no value") {
     // Unit disk, xP = (0, -2): the bisector half-plane of xE = (0, 5) is y >= 1.5, B1 = 0.5.
     const std::vector<std::string> equal = {"solve", "--target", "x^2 + y^2 - 1", "--pursuer", "0,-2", "--vp", "1", "--ve", "1"};
@@ -341,6 +374,14 @@ TEST_SUITE("cli") {
     check_bad_input(circle("solve", {"--evader", "nan,1"}), "two finite numbers");
     check_bad_input(circle("solve", {"--evader", "1"}), "two finite numbers");
     check_bad_input(circle("solve", {"--evader", "0,-2"}), "same point");
+    check_bad_input(circle("solve", {"--capture-radius", "-1"}),
+                    "capture radius must be a finite number >= 0, got -1; use 0 for point capture");
+    check_bad_input(circle("solve", {"--capture-radius", "inf"}), "finite number");
+    check_bad_input(circle("solve", {"--capture-radius", "5"}),
+                    "capture radius 5 covers the evader (|xE - xP| = 5): it is captured before the game starts");
+    check_bad_input(circle("barrier", {"--capture-radius", "-0.5"}), "capture radius must be a finite number >= 0");
+    check_bad_input(circle("simulate", {"--capture-radius", "-1"}), "capture radius must be a finite number >= 0");
+    check_bad_input(circle("simulate", {"--capture-radius", "6"}), "covers the evader");
     check_bad_input(circle("simulate", {"--dt", "0"}), "dt must be a positive");
     check_bad_input(circle("simulate", {"--dt", "-1"}), "dt must be a positive");
     check_bad_input(circle("simulate", {"--pursuer-strategy", "greedy"}), "unknown pursuer strategy");
@@ -645,6 +686,7 @@ TEST_SUITE("cli") {
     check_bad_input({"render", scenario, "-o", png, "--what", "targets"}, "unknown figure layer");
     check_bad_input({"render", scenario, "-o", png, "--view", "side"}, "unknown --view");
     check_bad_input({"render", scenario, "-o", png, "--ve", "1"}, "equal speeds (gamma = vE/vP = 1)");
+    check_bad_input({"render", scenario, "-o", png, "--capture-radius", "100"}, "covers the evader");
     check_bad_input({"animate", scenario, "-o", (dir / "x.mp4").string(), "--ve", "1"}, "equal speeds (gamma = vE/vP = 1)");
     check_bad_input({"render", scenario, "-o", png, "--style", "poster"}, "poster");
     check_bad_input({"render", scenario}, "no output file");

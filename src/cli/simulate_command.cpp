@@ -4,6 +4,7 @@
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "text_table.hpp"
+#include "tptdg/capture_radius.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/simulate.hpp"
 
@@ -31,6 +32,7 @@ int simulate_command(int argc, char** argv, std::ostream& out) {
   // Checked before the first row goes out: simulate() would only find them after it.
   validate_speeds(sc.speeds());
   validate_state(start);
+  if (sc.simulation.capture_radius) validate_capture_radius(*sc.simulation.capture_radius, start.pursuer, start.evader);
   const auto run = [&](const TrajectorySink& sink) {
     return simulate(*target, start, sc.speeds(), *pursuer, *evader, sc.simulation, sink);
   };

@@ -22,7 +22,8 @@ const char* to_string(Outcome o);
 struct SimulationOptions {
   double dt = 1e-3;                      ///< step; > 0
   double t_max = 100.0;                  ///< give up (outcome timeout) at this time; > 0
-  /// Capture when |xP - xE| <= this; unset: 1e-3 times the initial distance.
+  /// Capture when |xP - xE| <= this; unset: 1e-3 times the initial distance, a stand-in for point
+  /// capture (the strategies and B are then those of point capture).
   std::optional<double> capture_radius;
   AttackSolver attack_solver = AttackSolver::newton;  ///< for the optimal strategies' attack points
 };
@@ -56,7 +57,9 @@ using TrajectorySink = std::function<void(const TrajectorySample&)>;
 
 /// Runs the game from `start` until capture (|xP - xE| <= capture radius, with xE outside the
 /// target), attack (h(xE) <= 0) or t_max. An evader starting inside the target is an attack at
-/// t = 0. Validates speeds, state and options (tptdg::Error).
+/// t = 0. Validates speeds, state and options (tptdg::Error; a set capture radius must not cover
+/// the evader at the start). A set capture radius is the game's: B is B_l and the optimal
+/// strategies play the game with it (docs/math.md, "Capture radius").
 SimulationResult simulate(const Target& target, const GameState& start, const Speeds& speeds,
                           const Strategy& pursuer, const Strategy& evader,
                           const SimulationOptions& options);
