@@ -27,6 +27,7 @@ constexpr double k_text_room_pt = 10.0;
 const char* const k_target = "Target";
 const char* const k_barrier = "Barrier now";
 const char* const k_apollonius = "Apollonius circle";
+const char* const k_oval = "Dominance oval";
 const char* const k_pursuer = "Pursuer";
 const char* const k_evader = "Evader";
 const char* const k_projection = "Proj(<i>C</i>)";
@@ -155,7 +156,8 @@ render::Rect GameAnimation::action_box() const {
   if (has(layers_, Layer::barrier)) {
     for (int k = 0; k <= 8; ++k) {
       const GameState s = state_at(g.simulation, clock_.t_final * k / 8.0);
-      for (const auto& loop : barrier_curve(*g.target, s.pursuer, g.speeds.gamma(), 100).loops) {
+      const double l = g.solution.capture_radius;
+      for (const auto& loop : barrier_curve(*g.target, s.pursuer, g.speeds.gamma(), 100, l).loops) {
         for (const Vec2& p : loop) box.add(p);
       }
     }
@@ -171,7 +173,7 @@ std::vector<render::LegendEntry> GameAnimation::legend_rows() const {
   for (int i = 0; i < clock_.frames; ++i) {
     const bool last = i + 1 >= clock_.frames;
     const GameState now = last ? g.simulation.final_state : state_at(g.simulation, clock_.time_of(i));
-    const GameSolution sol = solve_game(*g.target, now, g.speeds, {AttackSolver::newton, false});
+    const GameSolution sol = solve_game(*g.target, now, g.speeds, later_solve_options(g, now));
     projection |= !sol.projection.inside;
     capture_point |= !last && sol.game == GameKind::capture;
     attack_point |= !last && sol.game == GameKind::attack;
@@ -181,7 +183,9 @@ std::vector<render::LegendEntry> GameAnimation::legend_rows() const {
   const Vec2 at{0.0, 0.0};
   if (has(layers_, Layer::target)) rows.add_path(line, false, style_.role("target"), {k_target});
   if (has(layers_, Layer::barrier)) rows.add_path(line, false, style_.role("barrier"), {k_barrier});
-  if (has(layers_, Layer::apollonius)) rows.add_circle(at, 1.0, style_.role("apollonius"), {k_apollonius});
+  if (has(layers_, Layer::apollonius)) {
+    rows.add_circle(at, 1.0, style_.role("apollonius"), {g.solution.capture_radius > 0.0 ? k_oval : k_apollonius});
+  }
   if (has(layers_, Layer::trajectories)) {
     rows.add_path(line, false, style_.role("pursuer_path"), {k_pursuer});
     rows.add_marker(at, style_.role("pursuer_final"), {k_pursuer});
@@ -215,8 +219,12 @@ render::Figure GameAnimation::frame_figure(int index) const {
   panel.x_label = "<i>x</i>";
   panel.y_label = "<i>y</i>";
   render::Scene& s = panel.scene;
-  const GameSolution sol = solve_game(*g.target, now, g.speeds, {AttackSolver::newton, false});
-  if (has(layers_, Layer::dominance)) s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("dominance"), {"", -20});
+  const GameSolution sol = solve_game(*g.target, now, g.speeds, later_solve_options(g, now));
+  const bool oval = sol.capture_radius > 0.0;  // docs/math.md, "Capture radius"
+  if (has(layers_, Layer::dominance)) {
+    if (oval) s.add_path(dominance_oval_points(sol, now), true, style_.role("dominance"), {"", -20});
+    else s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("dominance"), {"", -20});
+  }
   if (has(layers_, Layer::target)) {
     for (const auto& curve : g.target->boundary()) {
       std::vector<Vec2> ring;
@@ -225,12 +233,14 @@ render::Figure GameAnimation::frame_figure(int index) const {
     }
   }
   if (has(layers_, Layer::barrier)) {
-    for (const auto& loop : barrier_curve(*g.target, now.pursuer, gamma, k_frame_barrier_points).loops) {
+    const double l = g.solution.capture_radius;
+    for (const auto& loop : barrier_curve(*g.target, now.pursuer, gamma, k_frame_barrier_points, l).loops) {
       s.add_path(loop, true, style_.role("barrier"), {"", 1});
     }
   }
   if (has(layers_, Layer::apollonius)) {
-    s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("apollonius"), {"", 2});
+    if (oval) s.add_path(dominance_oval_points(sol, now), true, style_.role("apollonius"), {"", 2});
+    else s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("apollonius"), {"", 2});
   }
   if (has(layers_, Layer::trajectories)) {
     // The game time shown in the last k_trail_seconds_of_video of video.

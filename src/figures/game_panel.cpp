@@ -1,6 +1,5 @@
 #include "game_panel.hpp"
 
-#include "tptdg/capture_radius.hpp"
 #include "tptdg/format.hpp"
 
 namespace tptdg::figures {
@@ -14,8 +13,6 @@ using render::Scene;
 const char* k_capture_point = "<i>x</i>*(<i>t</i><sub>0</sub>)";
 const char* k_attack_point = "<i>x</i><sup>†</sup>(<i>t</i><sub>0</sub>)";
 const char* k_projection = "Proj(<i>C</i>(<b><i>x</i></b><sub>0</sub>))";
-// The oval is smooth and strictly convex: 720 points (every half degree about the evader).
-constexpr int k_oval_points = 720;
 
 std::vector<Vec2> boundary_points(const BoundaryCurve& curve) {
   std::vector<Vec2> out;
@@ -61,9 +58,7 @@ render::Panel game_panel(const GamePlay& g, const render::Style& style, const La
   // With a capture radius the evader's region is the oval |z - xE| <= gamma (|z - xP| - l)
   // (docs/math.md, "Capture radius"), drawn in place of the Apollonius circle.
   const bool oval = sol.capture_radius > 0.0;
-  const auto region = [&] {
-    return dominance_oval(g.start.pursuer, g.start.evader, sol.gamma, sol.capture_radius, k_oval_points);
-  };
+  const auto region = [&] { return dominance_oval_points(sol, g.start); };
   if (has(layers, Layer::dominance)) {
     if (oval) s.add_path(region(), true, style.role("dominance"), {"", -20});
     else s.add_circle(sol.apollonius.center, sol.apollonius.radius, style.role("dominance"), {"", -20});
@@ -141,7 +136,10 @@ std::string scenario_caption(const GamePlay& g) {
                     format_number(g.speeds.evader, 4) + " (γ = " + format_number(s.gamma, 4) + "); " +
                     "<i>x</i><sub>P</sub>(0) = " + with_minus_signs(format_point(g.start.pursuer, 4)) +
                     ", <i>x</i><sub>E</sub>(0) = " + with_minus_signs(format_point(g.start.evader, 4)) + "; " +
-                    "<i>B</i>(<b><i>x</i></b><sub>0</sub>) = " + with_minus_signs(format_number(s.barrier, 3)) +
+                    (s.capture_radius > 0.0 ? "capture radius <i>l</i> = " + format_number(s.capture_radius, 4) +
+                                                  ", <i>B</i><sub><i>l</i></sub>"
+                                            : std::string("<i>B</i>")) +
+                    "(<b><i>x</i></b><sub>0</sub>) = " + with_minus_signs(format_number(s.barrier, 3)) +
                     " (" + (s.game == GameKind::capture ? "capture" : "attack") + " set); pursuer " +
                     describe_strategy(g.pursuer_strategy) + ", evader " + describe_strategy(g.evader_strategy) + "; " +
                     to_string(g.simulation.outcome) + " at <i>t</i> = " + format_number(g.simulation.t_final, 3);

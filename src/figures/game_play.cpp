@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "tptdg/capture_radius.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/thinned_trajectory.hpp"
 
@@ -41,6 +42,15 @@ GamePlay play(const Scenario& scenario, std::shared_ptr<const Target> target) {
                           [&](const TrajectorySample& s) { thinned.add(s); });
   g.simulation.trajectory = thinned.take();
   return g;
+}
+
+std::vector<Vec2> dominance_oval_points(const GameSolution& solution, const GameState& state) {
+  return dominance_oval(state.pursuer, state.evader, solution.gamma, solution.capture_radius, 720);
+}
+
+SolveOptions later_solve_options(const GamePlay& g, const GameState& now) {
+  const double l = g.solution.capture_radius;
+  return {AttackSolver::newton, false, (now.evader - now.pursuer).norm() > l ? l : 0.0};
 }
 
 GameState state_at(const SimulationResult& simulation, double t) {

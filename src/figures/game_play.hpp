@@ -38,6 +38,16 @@ GamePlay play(const Scenario& scenario);
 /// The same with a target already built (so several panels can share one).
 GamePlay play(const Scenario& scenario, std::shared_ptr<const Target> target);
 
+/// The boundary of the evader's region with the solution's capture radius l > 0, the oval
+/// |z - xE| <= gamma (|z - xP| - l) at `state` (docs/math.md, "Capture radius"): 720 points at
+/// equal angles about the evader, drawn in place of the Apollonius circle.
+std::vector<Vec2> dominance_oval_points(const GameSolution& solution, const GameState& state);
+
+/// How to solve at a later state of the play (frames): the newton attack path, no dispersal
+/// search, the game's capture radius while the players are farther apart than it (the captured
+/// end is drawn as point capture).
+SolveOptions later_solve_options(const GamePlay& g, const GameState& now);
+
 /// The state at time t of the simulation (interpolated between recorded steps; clamped).
 GameState state_at(const SimulationResult& simulation, double t);
 
