@@ -130,7 +130,9 @@ void simulate_game(benchmark::State& state, GameState start, const char* pursuer
   const auto e = make_strategy(Role::evader, evader);
   SimulationOptions o;
   o.t_max = 20;
-  o.capture_radius = 1e-7;
+  // Point capture (a radius that is set is the game's and costs B_l per step: issue 10); 0 is met
+  // exactly by the interception within a step, as 1e-7 was before.
+  o.capture_radius = 0.0;
   for (auto _ : state) benchmark::DoNotOptimize(simulate(paper(), start, {1.0, 0.7}, *p, *e, o));
 }
 BENCHMARK_CAPTURE(simulate_game, optimal_capture, GameState{{1, -0.5}, {3, 1}}, "optimal", "optimal")->Unit(benchmark::kMillisecond);
