@@ -56,7 +56,14 @@ render::Panel game_panel(const GamePlay& g, const render::Style& style, const La
   Scene& s = panel.scene;
   const GameSolution& sol = g.solution;
 
-  if (has(layers, Layer::dominance)) s.add_circle(sol.apollonius.center, sol.apollonius.radius, style.role("dominance"), {"", -20});
+  // With a capture radius the evader's region is the oval |z - xE| <= gamma (|z - xP| - l)
+  // (docs/math.md, "Capture radius"), drawn in place of the Apollonius circle.
+  const bool oval = sol.capture_radius > 0.0;
+  const auto region = [&] { return dominance_oval_points(sol, g.start); };
+  if (has(layers, Layer::dominance)) {
+    if (oval) s.add_path(region(), true, style.role("dominance"), {"", -20});
+    else s.add_circle(sol.apollonius.center, sol.apollonius.radius, style.role("dominance"), {"", -20});
+  }
   if (has(layers, Layer::target)) {
     bool first = true;
     for (const auto& curve : g.target->boundary()) {
@@ -72,7 +79,8 @@ render::Panel game_panel(const GamePlay& g, const render::Style& style, const La
     }
   }
   if (has(layers, Layer::apollonius)) {
-    s.add_circle(sol.apollonius.center, sol.apollonius.radius, style.role("apollonius"), {"Apollonius circle", 2});
+    if (oval) s.add_path(region(), true, style.role("apollonius"), {"Dominance oval (capture radius)", 2});
+    else s.add_circle(sol.apollonius.center, sol.apollonius.radius, style.role("apollonius"), {"Apollonius circle", 2});
   }
   std::vector<Vec2> pursuer, evader;
   for (const auto& row : g.simulation.trajectory) {
@@ -140,7 +148,10 @@ std::string scenario_caption(const GamePlay& g) {
                     format_number(g.speeds.evader, 4) + " (γ = " + format_number(s.gamma, 4) + "); " +
                     "<i>x</i><sub>P</sub>(0) = " + with_minus_signs(format_point(g.start.pursuer, 4)) +
                     ", <i>x</i><sub>E</sub>(0) = " + with_minus_signs(format_point(g.start.evader, 4)) + "; " +
-                    "<i>B</i>(<b><i>x</i></b><sub>0</sub>) = " + with_minus_signs(format_number(s.barrier, 3)) +
+                    (s.capture_radius > 0.0 ? "capture radius <i>l</i> = " + format_number(s.capture_radius, 4) +
+                                                  ", <i>B</i><sub><i>l</i></sub>"
+                                            : std::string("<i>B</i>")) +
+                    "(<b><i>x</i></b><sub>0</sub>) = " + with_minus_signs(format_number(s.barrier, 3)) +
                     " (" + (s.game == GameKind::capture ? "capture" : "attack") + " set); pursuer " +
                     describe_strategy(g.pursuer_strategy) + ", evader " + describe_strategy(g.evader_strategy) + "; " +
                     to_string(g.simulation.outcome) + " at <i>t</i> = " + format_number(g.simulation.t_final, 3);

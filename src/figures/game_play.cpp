@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "tptdg/capture_radius.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/thinned_trajectory.hpp"
 
@@ -26,8 +27,12 @@ GamePlay play(const Scenario& scenario, std::shared_ptr<const Target> target) {
   g.evader_strategy = scenario.evader.strategy;
   const auto pursuer = make_strategy(Role::pursuer, g.pursuer_strategy);
   const auto evader = make_strategy(Role::evader, g.evader_strategy);
-  g.solution = solve_game(*g.target, g.start, g.speeds, {scenario.attack_solver.value_or(AttackSolver::ipopt)});
-  g.barrier = barrier_curve(*g.target, g.start.pursuer, g.speeds.gamma(), k_figure_barrier_points);
+  // A capture radius that is set is the game's (docs/math.md, "Capture radius"): the solution,
+  // the barrier B_l = 0 and the oval use it; unset, the game is point capture.
+  const double radius = scenario.simulation.capture_radius.value_or(0.0);
+  g.solution = solve_game(*g.target, g.start, g.speeds,
+                          {scenario.attack_solver.value_or(AttackSolver::ipopt), true, radius});
+  g.barrier = barrier_curve(*g.target, g.start.pursuer, g.speeds.gamma(), k_figure_barrier_points, radius);
   SimulationOptions options = scenario.simulation;
   options.attack_solver = AttackSolver::newton;
   g.dt = options.dt;
@@ -37,6 +42,15 @@ GamePlay play(const Scenario& scenario, std::shared_ptr<const Target> target) {
                           [&](const TrajectorySample& s) { thinned.add(s); });
   g.simulation.trajectory = thinned.take();
   return g;
+}
+
+std::vector<Vec2> dominance_oval_points(const GameSolution& solution, const GameState& state) {
+  return dominance_oval(state.pursuer, state.evader, solution.gamma, solution.capture_radius, 720);
+}
+
+SolveOptions later_solve_options(const GamePlay& g, const GameState& now) {
+  const double l = g.solution.capture_radius;
+  return {AttackSolver::newton, false, (now.evader - now.pursuer).norm() > l ? l : 0.0};
 }
 
 GameState state_at(const SimulationResult& simulation, double t) {
