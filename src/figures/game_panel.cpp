@@ -128,8 +128,9 @@ render::Panel game_panel(const GamePlay& g, const render::Style& style, const La
   if (sol.game == GameKind::attack && has(layers, Layer::attack_point)) {
     s.add_marker(sol.point, style.role("attack_point"), {k_attack_point, 10});
   }
-  if (has(layers, Layer::dispersal) && !g.target->is_convex()) {
+  if (has(layers, Layer::dispersal) && !g.target->is_convex() && !oval) {
     // The curve runs off to infinity: drawn over the rest of the scene, a twentieth beyond it.
+    // (With a capture radius there is no Apollonius centre, and no dispersal curve of it.)
     const render::Rect r = s.bounds();
     const Vec2 margin = 0.05 * Vec2(r.width(), r.height());
     bool first = true;
