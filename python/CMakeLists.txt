@@ -14,7 +14,7 @@ set(TPTDG_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "The interprete
 # NO_EXTRAS: no link-time optimisation of the one binding file (slow links for nothing).
 pybind11_add_module(tptdg_python MODULE NO_EXTRAS module.cpp)
 set_target_properties(tptdg_python PROPERTIES OUTPUT_NAME _tptdg LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/tptdg)
-target_link_libraries(tptdg_python PRIVATE tptdg_figures tptdg_json_output Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)
+target_link_libraries(tptdg_python PRIVATE tptdg_figures tptdg_grid tptdg_json_output Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)
 
 # The pure-Python files are copied next to the extension, so build/python/tptdg is the package.
 set(tptdg_python_files __init__.py __init__.pyi py.typed)

@@ -16,7 +16,7 @@
 #include "figure_settings.hpp"
 #include "game_panel.hpp"
 #include "json_output.hpp"
-#include "parallel_states.hpp"
+#include "tptdg/grid/parallel_states.hpp"
 #include "tptdg/barrier_curve.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/game.hpp"
@@ -119,7 +119,7 @@ py::array_t<double> per_state(Quantity quantity, const PyTarget& target,
   const double gamma = speeds.gamma();
   {
     py::gil_scoped_release release;
-    for_each_state(n, threads.value_or(static_cast<int>(std::thread::hardware_concurrency())), [&](std::size_t i) {
+    grid::for_each_state(n, threads.value_or(static_cast<int>(std::thread::hardware_concurrency())), [&](std::size_t i) {
       const double* pi = p + 2 * (np == 1 ? 0 : i);
       const double* ei = e + 2 * (ne == 1 ? 0 : i);
       if (!(std::isfinite(pi[0]) && std::isfinite(pi[1]) && std::isfinite(ei[0]) && std::isfinite(ei[1]))) {

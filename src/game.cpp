@@ -144,6 +144,23 @@ double game_value(const Target& target, const GameState& state, double gamma) {
   return -solve_attack_point(target, state.pursuer, state.evader, gamma, AttackSolver::newton).objective;
 }
 
+double signed_value(const Target& target, const Vec2& pursuer, const Vec2& evader, double gamma,
+                    bool* converged) {
+  if (converged) *converged = true;
+  constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
+  if (!(target.h(evader) > 0.0)) return k_nan;
+  // docs/math.md: B = dist(C, Omega) - R; Vc = B in the capture set, Va = -f(x†) in the attack set.
+  const ApolloniusCircle a = apollonius_circle(pursuer, evader, gamma);
+  const double b = target.project(a.center).distance - a.radius;
+  if (b > 0.0) return b;
+  const AttackPoint ap = solve_attack_point(target, pursuer, evader, gamma, AttackSolver::newton);
+  if (!ap.converged) {
+    if (converged) *converged = false;
+    return k_nan;
+  }
+  return ap.objective;
+}
+
 HjiCheck hji_check(const Target& target, const GameState& state, const Speeds& speeds, double step) {
   const double gamma = speeds.gamma();
   HjiCheck c;

@@ -61,22 +61,6 @@ bool clip_to_box(render::GlPolyline& line, const render::GlBox& box) {
 
 }  // namespace
 
-double signed_value(const Target& target, const Vec2& pursuer, const Vec2& evader, double gamma,
-                    bool* converged) {
-  if (converged) *converged = true;
-  if (!(target.h(evader) > 0.0)) return k_nan;
-  // docs/math.md: B = dist(C, Omega) - R; Vc = B in the capture set, Va = -f(x†) in the attack set.
-  const ApolloniusCircle a = apollonius_circle(pursuer, evader, gamma);
-  const double b = target.project(a.center).distance - a.radius;
-  if (b > 0.0) return b;
-  const AttackPoint ap = solve_attack_point(target, pursuer, evader, gamma, AttackSolver::newton);
-  if (!ap.converged) {
-    if (converged) *converged = false;
-    return k_nan;
-  }
-  return ap.objective;
-}
-
 render::Rect landscape_extent(const GamePlay& play) {
   render::Rect r;
   for (const Vec2& p : play.barrier.points()) r.add(p);

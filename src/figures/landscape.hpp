@@ -22,13 +22,8 @@ inline constexpr int k_landscape_default_grid = 200;
 inline constexpr int k_landscape_min_grid = 8;
 inline constexpr int k_landscape_max_grid = static_cast<int>(limits::grid_side.value);
 
-/// The signed value of the game with the pursuer at `pursuer` and the evader at `evader`:
-/// Vc = B > 0 in the capture set, -Va <= 0 in the attack set (Newton attack-point path; thread
-/// safe). An evader in the target (h <= 0) gives NaN, as does an attack solve that does not
-/// converge (then `converged`, if given, is set false). Continuous across the barrier (0 there)
-/// and equal to -|xE - xP| on the target's boundary.
-double signed_value(const Target& target, const Vec2& pursuer, const Vec2& evader, double gamma,
-                    bool* converged = nullptr);
+/// The height of the surface: the game's signed value (tptdg/game.hpp).
+using tptdg::signed_value;
 
 /// The value over the evader's plane and what is drawn with it.
 struct LandscapeData {

@@ -96,6 +96,14 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
 /// newton attack solver.
 double game_value(const Target& target, const GameState& state, double gamma);
 
+/// The signed value with the pursuer at `pursuer` and the evader at `evader`: Vc = B > 0 in the
+/// capture set, -Va <= 0 in the attack set (Newton attack-point path; thread safe), so that it is
+/// continuous across the barrier (0 there) and equal to -|xE - xP| on the target's boundary. An
+/// evader in the target (h <= 0) gives NaN, as does an attack solve that does not converge (then
+/// `converged`, if given, is set false). The value landscape and value grids (--quantity value).
+double signed_value(const Target& target, const Vec2& pursuer, const Vec2& evader, double gamma,
+                    bool* converged = nullptr);
+
 /// The HJI equation checked by central differences of the value at a state (docs/math.md, "Checks"):
 /// the gradients of V with respect to each player's position, and the residual
 /// vP |grad_P V| - vE |grad_E V|, which vanishes for the true value.

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 // Runs f(i) for i in [0, n) on `threads` threads, in blocks taken in increasing order. Each f(i)
 // writes only its own result, so the output does not depend on the thread count. An exception
 // stops the handing out of blocks; the one of the lowest index is rethrown (so the same input
@@ -12,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-namespace tptdg::python {
+namespace tptdg::grid {
 
 template <class F>
 void for_each_state(std::size_t n, int threads, const F& f) {
@@ -51,4 +52,4 @@ void for_each_state(std::size_t n, int threads, const F& f) {
   if (error) std::rethrow_exception(error);
 }
 
-}  // namespace tptdg::python
+}  // namespace tptdg::grid

@@ -1,0 +1,273 @@
+// Value grids (src/grid/): lattices, shards, metadata, the readers and writers of every format,
+// the computed values against the closed form and one-by-one solves, and the grid command.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "cli_runner.hpp"
+#include "temp_dir.hpp"
+#include "test_support.hpp"
+#include "tptdg/apollonius.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/grid/compute_grid.hpp"
+#include "tptdg/grid/grid_metadata.hpp"
+#include "tptdg/grid/grid_reader.hpp"
+#include "tptdg/grid/grid_writer.hpp"
+#include "tptdg/grid/lattice.hpp"
+
+using namespace tptdg;
+using namespace tptdg::grid;
+namespace fs = std::filesystem;
+
+namespace {
+
+Lattice evader_lattice() { return {Over::evader, {-3.0, -2.5, 4.0, 3.0}, {7, 5}}; }
+Lattice state_lattice() { return {Over::state, {-3.0, -3.0, 3.0, 3.0}, {3, 4, 5, 6}}; }
+
+GridMetadata metadata_of(const Lattice& l, Quantity q = Quantity::barrier) {
+  return {l, q, R"({"target":{"circle":{"center":[0,0],"radius":1}}})", std::nullopt};
+}
+
+// Values that differ at every node and are exact in float64.
+std::vector<double> ramp(std::uint64_t n) {
+  std::vector<double> v(n);
+  for (std::uint64_t i = 0; i < n; ++i) v[i] = static_cast<double>(i) * 0.25 - 3.0;
+  return v;
+}
+
+// Writes `values` for `m` to `path`, in pieces of `piece` values.
+void write_grid(const std::string& path, const GridMetadata& m, const std::vector<double>& values, std::size_t piece) {
+  const auto w = open_grid_writer(path, grid_format_of(path, "-o"), m);
+  for (std::size_t at = 0; at < values.size(); at += piece) {
+    w->write(std::span<const double>(values).subspan(at, std::min(piece, values.size() - at)));
+  }
+  w->finish();
+  if (grid_format_of(path, "-o") == GridFormat::npy) {
+    std::ofstream(npy_sidecar_path(path)) << to_json(m);
+  }
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+
+// The closed form of the circle's barrier (Garcia et al.): B = |C - c| - rho - R, with the
+// distance to the disc 0 for C inside it.
+double circle_barrier(const Vec2& centre, double rho, const GameState& s, double gamma) {
+  const ApolloniusCircle a = apollonius_circle(s.pursuer, s.evader, gamma);
+  return std::max((a.center - centre).norm() - rho, 0.0) - a.radius;
+}
+
+}  // namespace
+
+TEST_SUITE("grid") {
+  TEST_CASE("Lattice: nodes are NumPy's linspace, both ends exact, and flat indices are C order") {
+    const Lattice l = evader_lattice();
+    validate(l);
+    CHECK(l.node_count() == 35);
+    const auto x = l.axis_nodes(0);
+    REQUIRE(x.size() == 7);
+    CHECK(x.front() == -3.0);
+    CHECK(x.back() == 4.0);
+    // linspace: min + i * ((max - min) / (N - 1)) below the last node
+    CHECK(x[3] == 3.0 * (7.0 / 6.0) + -3.0);
+    CHECK(l.axis_nodes(1)[4] == 3.0);
+    const GameState s = l.state_at(2 * 5 + 3, {1.0, 2.0});
+    CHECK(s.pursuer == Vec2(1.0, 2.0));
+    CHECK(s.evader == Vec2(x[2], l.coordinate(1, 3)));
+    const Lattice f = state_lattice();
+    const GameState t = f.state_at(((1 * 4 + 2) * 5 + 3) * 6 + 4, {9.0, 9.0});
+    CHECK(t.pursuer == Vec2(f.coordinate(0, 1), f.coordinate(1, 2)));
+    CHECK(t.evader == Vec2(f.coordinate(2, 3), f.coordinate(3, 4)));
+    CHECK(f.axis_names() == std::vector<std::string>{"xP", "yP", "xE", "yE"});
+  }
+
+  TEST_CASE("validate: a box with min >= max, a wrong axis count or an overflowing shape is refused") {
+    CHECK(error_of([] { validate({Over::evader, {1, 0, 1, 1}, {3, 3}}); }).find("XMIN < XMAX") != std::string::npos);
+    CHECK(error_of([] { validate({Over::evader, {0, 2, 1, 1}, {3, 3}}); }).find("YMIN < YMAX") != std::string::npos);
+    CHECK(error_of([] { validate({Over::evader, {0, 0, 1, 1}, {3, 3, 3, 3}}); }).find("--over evader needs 2") != std::string::npos);
+    CHECK(error_of([] { validate({Over::state, {0, 0, 1, 1}, {3, 3}}); }).find("--over state needs 4") != std::string::npos);
+    CHECK(error_of([] { validate({Over::state, {0, 0, 1, 1}, {1u << 20, 1u << 20, 1u << 20, 1u << 20}}); })
+              .find("overflows") != std::string::npos);
+    CHECK(error_of([] { validate({Over::evader, {0, 0, 1e300, 1}, {3, 3}}); }).find("--box") != std::string::npos);
+    CHECK(error_of([] { parse_shape("3,1"); }).find("at least 2") != std::string::npos);
+    CHECK(error_of([] { parse_shape("3,2.5"); }).find("whole number") != std::string::npos);
+    CHECK(error_of([] { parse_box("0,0,1"); }).find("four numbers") != std::string::npos);
+    CHECK(parse_box("-1,-2,3,4.5") == Box{-1, -2, 3, 4.5});
+    CHECK(parse_shape("49,49,49,49") == std::vector<std::uint64_t>{49, 49, 49, 49});
+  }
+
+  TEST_CASE("shard_range: the shards in order cover the nodes once, sizes differing by at most one") {
+    for (const std::uint64_t nodes : {std::uint64_t{1}, std::uint64_t{7}, std::uint64_t{1000003}, std::uint64_t{1} << 61}) {
+      for (const int count : {1, 2, 3, 7, 1000}) {
+        std::uint64_t next = 0, lo = nodes, hi = 0;
+        for (int k = 0; k < count; ++k) {
+          const auto [first, end] = shard_range(nodes, k, count);
+          CHECK(first == next);
+          lo = std::min(lo, end - first);
+          hi = std::max(hi, end - first);
+          next = end;
+        }
+        CHECK(next == nodes);
+        CHECK(hi - lo <= 1);
+      }
+    }
+  }
+
+  TEST_CASE("metadata: to_json and metadata_from_json round-trip; other JSON is refused") {
+    GridMetadata m = metadata_of(state_lattice(), Quantity::winner);
+    CHECK(metadata_from_json(to_json(m), "m") == m);
+    const auto [first, end] = shard_range(m.lattice.node_count(), 1, 3);
+    m.shard = Shard{1, 3, first, end};
+    CHECK(metadata_from_json(to_json(m), "m") == m);
+    CHECK(array_shape(m) == std::vector<std::uint64_t>{end - first});
+    CHECK(error_of([] { metadata_from_json("[1]", "f"); }).rfind("f: ", 0) == 0);
+    CHECK(error_of([] { metadata_from_json(R"({"format":"tptdg-grid","version":1})", "f"); }).find("missing") != std::string::npos);
+    m.shard->end += 1;
+    CHECK(error_of([&] { metadata_from_json(to_json(m), "f"); }).find("shard") != std::string::npos);
+  }
+
+  TEST_CASE("readers: every format reads back what its writer wrote, with the metadata, from any pieces") {
+    TempDir dir("grid-formats");
+    for (const Lattice& l : {evader_lattice(), state_lattice()}) {
+      const GridMetadata m = metadata_of(l, Quantity::value);
+      std::vector<double> values = ramp(l.node_count());
+      values[3] = std::numeric_limits<double>::quiet_NaN();
+      for (const char* ext : {".npy", ".h5", ".mat"}) {
+        CAPTURE(ext);
+        const std::string a = dir / (std::string("a") + ext), b = dir / (std::string("b") + ext);
+        write_grid(a, m, values, 4);
+        write_grid(b, m, values, 1000);
+        CHECK(read_file(a) == read_file(b));  // the same bytes whatever the pieces
+        const GridArray g = read_grid(a);
+        CHECK(g.shape == l.shape);
+        REQUIRE(g.values.size() == values.size());
+        CHECK(std::isnan(g.values[3]));
+        for (std::size_t i = 0; i < values.size(); ++i) {
+          if (i != 3) CHECK(g.values[i] == values[i]);
+        }
+        REQUIRE(g.metadata);
+        CHECK(*g.metadata == m);
+        // A piece from the middle.
+        const auto reader = open_grid_reader(a);
+        std::vector<double> piece(9);
+        reader->read(11, piece);
+        CHECK(piece == std::vector<double>(values.begin() + 11, values.begin() + 20));
+        CHECK(error_of([&] { reader->read(values.size() - 2, piece); }).find("past the end") != std::string::npos);
+      }
+    }
+  }
+
+  TEST_CASE("writers: a shard is a 1-D array with its K/N; the CSV has one row per node") {
+    TempDir dir("grid-shard");
+    GridMetadata m = metadata_of(evader_lattice());
+    const auto [first, end] = shard_range(35, 1, 2);
+    m.shard = Shard{1, 2, first, end};
+    const std::vector<double> values = ramp(end - first);
+    for (const char* ext : {".npy", ".h5", ".mat"}) {
+      const std::string path = dir / (std::string("s") + ext);
+      write_grid(path, m, values, 5);
+      const GridArray g = read_grid(path);
+      CHECK(g.shape == std::vector<std::uint64_t>{end - first});
+      CHECK(g.values == values);
+      REQUIRE(g.metadata);
+      CHECK(g.metadata->shard == m.shard);
+    }
+    m.shard.reset();
+    write_grid(dir / "g.csv", m, ramp(35), 6);
+    const std::string csv = read_file(dir / "g.csv");
+    CHECK(csv.rfind("x,y,barrier\n-3,-2.5,-3\n-3,-1.125,-2.75\n", 0) == 0);
+    CHECK(std::count(csv.begin(), csv.end(), '\n') == 36);
+    CHECK(csv.find("\n4,3,5.5\n") != std::string::npos);  // the last node
+  }
+
+  TEST_CASE("readers: corrupt, truncated or foreign files are one-line errors naming the file") {
+    TempDir dir("grid-corrupt");
+    const GridMetadata m = metadata_of(evader_lattice());
+    for (const char* ext : {".npy", ".h5", ".mat"}) {
+      CAPTURE(ext);
+      const std::string good = dir / (std::string("good") + ext);
+      write_grid(good, m, ramp(35), 35);
+      const std::string bytes = read_file(good);
+      const std::string bad = dir / (std::string("bad") + ext);
+      for (const std::size_t keep : {std::size_t{0}, std::size_t{5}, std::size_t{100}, bytes.size() / 2, bytes.size() - 8}) {
+        CAPTURE(keep);
+        write_bytes(bad, bytes.substr(0, keep));
+        const std::string e = error_of([&] { read_grid(bad); });
+        CHECK(e.find("bad") != std::string::npos);
+        CHECK(e.find('\n') == std::string::npos);
+      }
+      write_bytes(bad, std::string(bytes.size(), 'x'));
+      CHECK(error_of([&] { read_grid(bad); }).find("bad") != std::string::npos);
+    }
+    // A .npy whose header promises more data than it holds; one of an unsupported dtype.
+    std::string npy = read_file(dir / "good.npy");
+    const auto at = npy.find("(7, 5)");
+    REQUIRE(at != std::string::npos);
+    write_bytes(dir / "big.npy", npy.substr(0, at) + "(9, 9)" + npy.substr(at + 6));
+    CHECK(error_of([&] { read_grid(dir / "big.npy"); }).find("truncated") != std::string::npos);
+    write_bytes(dir / "c16.npy", npy.replace(npy.find("<f8"), 3, "<c8"));
+    CHECK(error_of([&] { read_grid(dir / "c16.npy"); }).find("dtype") != std::string::npos);
+    CHECK(error_of([&] { read_grid(dir / "none.h5"); }).find("no such file") != std::string::npos);
+    CHECK(error_of([&] { read_grid(dir / "x.csv"); }).find("unknown grid format") != std::string::npos);
+    // A sidecar that does not match the array.
+    std::ofstream(npy_sidecar_path(dir / "good.npy")) << to_json(metadata_of(state_lattice()));
+    CHECK(error_of([&] { read_grid(dir / "good.npy"); }).find("does not match") != std::string::npos);
+  }
+
+  TEST_CASE("compute_values: the barrier and winner of a circle are the closed form; the value is signed") {
+    const auto target = make_circle_target({0.5, -0.25}, 1.0);
+    const Lattice l = state_lattice();
+    const double gamma = 0.6;
+    for (const Quantity q : {Quantity::barrier, Quantity::winner, Quantity::value}) {
+      std::vector<double> one(l.node_count()), two(l.node_count());
+      const GridProblem p{*target, l, q, {}, gamma};
+      compute_values(p, 0, one, 1);
+      compute_values(p, 0, two, 2);
+      CHECK(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)) == 0);  // NaN too
+      for (std::uint64_t i = 0; i < l.node_count(); ++i) {
+        const GameState s = l.state_at(i, {});
+        const double b = circle_barrier({0.5, -0.25}, 1.0, s, gamma);
+        if (q == Quantity::barrier) CHECK(one[i] == doctest::Approx(b).epsilon(1e-12));
+        if (q == Quantity::winner && std::abs(b) > 1e-9) CHECK(one[i] == (b > 0 ? 1.0 : -1.0));
+        if (q == Quantity::value) {
+          if (target->h(s.evader) <= 0.0) {
+            CHECK(std::isnan(one[i]));
+          } else if (std::abs(b) > 1e-9) {
+            CHECK((one[i] > 0) == (b > 0));
+            if (b > 0) CHECK(one[i] == doctest::Approx(b).epsilon(1e-12));
+            else CHECK(one[i] == doctest::Approx(-solve_game(*target, s, {1.0, gamma}).value).epsilon(1e-6));
+          }
+        }
+      }
+    }
+    std::vector<double> out(3);
+    CHECK(error_of([&] { compute_values({*target, l, Quantity::barrier, {}, gamma}, l.node_count() - 2, out); })
+              .find("outside the lattice") != std::string::npos);
+  }
+
+  TEST_CASE("compute_grid: the pieces arrive in order and are compute_values' values") {
+    const auto target = make_circle_target({0, 0}, 1.0);
+    const Lattice l{Over::state, {-2, -2, 2, 2}, {17, 17, 17, 17}};  // 83521 nodes: two pieces
+    const GridProblem p{*target, l, Quantity::barrier, {}, 0.5};
+    std::vector<double> whole(l.node_count()), streamed;
+    compute_values(p, 0, whole);
+    std::vector<std::uint64_t> done;
+    compute_grid(p, 0, l.node_count(), 2, [&](std::span<const double> v) { streamed.insert(streamed.end(), v.begin(), v.end()); },
+                 [&](std::uint64_t n) { done.push_back(n); });
+    CHECK(streamed == whole);
+    CHECK(done == std::vector<std::uint64_t>{k_grid_piece, l.node_count()});
+  }
+}
