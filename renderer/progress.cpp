@@ -38,20 +38,21 @@ bool stderr_is_terminal() {
   return ::isatty(STDERR_FILENO) == 1;
 }
 
-std::string ProgressBar::format_line(int done, int total, double elapsed_seconds, int width) {
+std::string ProgressBar::format_line(int done, int total, double elapsed_seconds, int width, const char* unit,
+                                     const char* rate_unit) {
   total = std::max(total, 1);
   done = std::clamp(done, 0, total);
   const double rate = elapsed_seconds > 0.0 ? done / elapsed_seconds : 0.0;
   const double eta = rate > 0.0 ? (total - done) / rate : -1.0;
   const int percent = static_cast<int>(100.0 * done / total);
-  char head[64], tail[96];
+  char head[96], tail[128];
   const int digits = static_cast<int>(std::to_string(total).size());
-  std::snprintf(head, sizeof head, "frames %*d/%d ", digits, done, total);
+  std::snprintf(head, sizeof head, "%.20s %*d/%d ", unit, digits, done, total);
   if (done == total) {
-    std::snprintf(tail, sizeof tail, " %3d%%  %5.1f fps  %s", percent, rate,
+    std::snprintf(tail, sizeof tail, " %3d%%  %5.1f %.20s  %s", percent, rate, rate_unit,
                   clock_text(elapsed_seconds).c_str());
   } else {
-    std::snprintf(tail, sizeof tail, " %3d%%  %5.1f fps  ETA %s", percent, rate,
+    std::snprintf(tail, sizeof tail, " %3d%%  %5.1f %.20s  ETA %s", percent, rate, rate_unit,
                   clock_text(eta).c_str());
   }
   std::string line = head;
@@ -75,11 +76,14 @@ std::string ProgressBar::format_line(int done, int total, double elapsed_seconds
   return line;
 }
 
-ProgressBar::ProgressBar(std::ostream& out, bool enabled, int total, int width)
+ProgressBar::ProgressBar(std::ostream& out, bool enabled, int total, int width, const char* unit,
+                         const char* rate_unit)
     : out_(out),
       enabled_(enabled),
       total_(std::max(total, 1)),
       width_(width > 0 ? width : terminal_width()),
+      unit_(unit),
+      rate_unit_(rate_unit),
       start_(Clock::now()) {}
 
 ProgressBar::~ProgressBar() = default;
@@ -87,7 +91,7 @@ ProgressBar::~ProgressBar() = default;
 void ProgressBar::draw(int done) {
   const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
   // "\r" back to the line start, the bar, then erase whatever a longer earlier line left.
-  out_ << '\r' << format_line(done, total_, elapsed, width_) << "\x1b[K" << std::flush;
+  out_ << '\r' << format_line(done, total_, elapsed, width_, unit_, rate_unit_) << "\x1b[K" << std::flush;
   drawn_ = true;
   last_draw_ = Clock::now();
 }

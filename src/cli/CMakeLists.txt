@@ -20,9 +20,10 @@ add_library(tptdg_cli STATIC
   build_command.cpp
   animate_command.cpp
   report_command.cpp
+  grid_command.cpp
 )
 target_include_directories(tptdg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tptdg_cli PUBLIC tptdg_figures tptdg_json_output cxxopts::cxxopts nlohmann_json::nlohmann_json
+target_link_libraries(tptdg_cli PUBLIC tptdg_figures tptdg_grid tptdg_json_output cxxopts::cxxopts nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:tptdg_warnings>)
 # cxxopts' own parser instead of its std::regex patterns: each file that includes cxxopts.hpp would
 # compile six regular expressions at start-up, half the CPU of `tptdg-figure --version`.

@@ -38,6 +38,7 @@ constexpr Subcommand k_subcommands[] = {
     {"build", "render the figures a manifest lists; --check for stale ones", build_command},
     {"animate", "animate a simulated game: MP4, GIF or PNG frames", animate_command},
     {"report", "compile an HTML and PDF report of one or more scenarios", report_command},
+    {"grid", "barrier, value or winner on a lattice of states: .npy, .h5, .mat, .csv; shards", grid_command},
 };
 
 // cxxopts quotes names with typographic quotes; every other message uses plain ones.

@@ -24,5 +24,6 @@ int paper_command(int argc, char** argv, std::ostream& out);
 int build_command(int argc, char** argv, std::ostream& out);
 int animate_command(int argc, char** argv, std::ostream& out);
 int report_command(int argc, char** argv, std::ostream& out);
+int grid_command(int argc, char** argv, std::ostream& out);
 
 }  // namespace tptdg::cli

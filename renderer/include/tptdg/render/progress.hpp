@@ -15,8 +15,10 @@ class ProgressBar {
   using Clock = std::chrono::steady_clock;
 
   /// A bar for `total` items (>= 1) that starts its clock now; `width` is the line's maximum
-  /// length in columns (<= 0: the terminal's width, 80 if unknown).
-  ProgressBar(std::ostream& out, bool enabled, int total, int width = 0);
+  /// length in columns (<= 0: the terminal's width, 80 if unknown); `unit` names the items and
+  /// `rate_unit` their rate ("frames", "fps"; a value grid's "blocks", "blocks/s").
+  ProgressBar(std::ostream& out, bool enabled, int total, int width = 0, const char* unit = "frames",
+              const char* rate_unit = "fps");
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -32,7 +34,8 @@ class ProgressBar {
   bool enabled() const { return enabled_; }
 
   /// The text of one bar state, at most `width` columns, no control characters.
-  static std::string format_line(int done, int total, double elapsed_seconds, int width);
+  static std::string format_line(int done, int total, double elapsed_seconds, int width, const char* unit = "frames",
+                                 const char* rate_unit = "fps");
 
  private:
   void draw(int done);
@@ -41,6 +44,8 @@ class ProgressBar {
   bool enabled_;
   int total_;
   int width_;
+  const char* unit_;
+  const char* rate_unit_;
   Clock::time_point start_;
   Clock::time_point last_draw_{};
   bool drawn_ = false;
