@@ -17,7 +17,7 @@ set_target_properties(tptdg_python PROPERTIES OUTPUT_NAME _tptdg LIBRARY_OUTPUT_
 target_link_libraries(tptdg_python PRIVATE tptdg_figures tptdg_grid tptdg_json_output Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)
 
 # The pure-Python files are copied next to the extension, so build/python/tptdg is the package.
-set(tptdg_python_files __init__.py __init__.pyi py.typed)
+set(tptdg_python_files __init__.py __init__.pyi dask.py dask.pyi py.typed)
 foreach(file IN LISTS tptdg_python_files)
   configure_file(tptdg/${file} ${PROJECT_BINARY_DIR}/python/tptdg/${file} COPYONLY)
 endforeach()

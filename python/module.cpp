@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <thread>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "figure_settings.hpp"
 #include "game_panel.hpp"
 #include "json_output.hpp"
+#include "tptdg/grid/compute_grid.hpp"
 #include "tptdg/grid/parallel_states.hpp"
 #include "tptdg/barrier_curve.hpp"
 #include "tptdg/error.hpp"
@@ -139,6 +141,34 @@ py::array_t<double> per_state(Quantity quantity, const PyTarget& target,
         throw Error("state " + std::to_string(i) + ": " + error.what());
       }
     });
+  }
+  return out;
+}
+
+// The values of flat C-order nodes [first, first + count) of a lattice (the whole of it from
+// `first` when count is None), as the CLI's grid computes them: a 1-D float64 array.
+py::array_t<double> grid_values(const Scenario& sc, const std::string& over, const grid::Box& box,
+                                const std::vector<std::uint64_t>& shape, const std::string& quantity,
+                                std::uint64_t first, std::optional<std::uint64_t> count, std::optional<int> threads) {
+  grid::Lattice lattice{grid::parse_over(over), box, shape};
+  grid::validate(lattice);
+  const grid::Quantity q = grid::parse_quantity(quantity);
+  if (threads && *threads < 1) throw Error("threads must be at least 1, or None for all cores");
+  sc.require_complete(Scenario::EvaderPosition::not_needed);
+  validate_speeds(sc.speeds());
+  const std::uint64_t nodes = lattice.node_count();
+  if (first > nodes || (count && *count > nodes - first)) {
+    throw Error("nodes " + std::to_string(first) + " + " + std::to_string(count.value_or(0)) + " are outside the lattice of " +
+                std::to_string(nodes) + " nodes");
+  }
+  const std::uint64_t n = count.value_or(nodes - first);
+  const auto target = sc.target->build();
+  const grid::GridProblem problem{*target, lattice, q, *sc.pursuer.position, sc.speeds().gamma()};
+  py::array_t<double> out(static_cast<py::ssize_t>(n));
+  const std::span<double> values(out.mutable_data(), static_cast<std::size_t>(n));
+  {
+    py::gil_scoped_release release;
+    grid::compute_values(problem, first, values, threads.value_or(0));
   }
   return out;
 }
@@ -300,6 +330,8 @@ A non-convex or non-smooth target has warnings (errors with strict=True).)")
           validate_speeds(speeds);
           return points_array(barrier_curve(*t.built, to_vec(p), speeds.gamma(), points).points());
         }, py::arg("target"), py::arg("pursuer"), py::arg("vp"), py::arg("ve"), py::arg("points"));
+  m.def("grid_values", &grid_values, py::arg("scenario"), py::arg("over"), py::arg("box"), py::arg("shape"),
+        py::arg("quantity"), py::arg("first"), py::arg("count"), py::arg("threads"));
   m.def("simulate_scenario", &simulate_scenario, py::arg("scenario"));
   m.def("simulate", [](const PyTarget& t, std::pair<double, double> p, std::pair<double, double> e, double vp,
                        double ve, const std::string& pursuer_strategy, const std::string& evader_strategy, double dt,

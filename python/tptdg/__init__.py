@@ -8,12 +8,14 @@ Positions are pairs ``(x, y)``; speeds ``vp > ve > 0``. The vectorised functions
 broadcasts against the other argument, and return float64 arrays.
 """
 
+import operator as _operator
+
 import numpy as _np
 
 from ._tptdg import Error, Scenario, Target, __version__, load_scenario
 from . import _tptdg
 
-__all__ = ["Error", "Figure", "Scenario", "Target", "__version__", "barrier", "barrier_curve", "figure",
+__all__ = ["Error", "Figure", "Scenario", "Target", "__version__", "barrier", "barrier_curve", "figure", "grid",
            "load_scenario", "render", "simulate", "solve", "value", "winner"]
 
 
@@ -80,6 +82,45 @@ value.__doc__ = ("The game's value at each state: Vc = B in the capture set, Va 
                  "the attack set." + _VECTORISED_DOC)
 winner.__doc__ = ("Who wins at each state: +1.0 the pursuer (B > 0), -1.0 the evader (B <= 0)."
                   + _VECTORISED_DOC)
+
+
+def _scenario(scenario):
+    """A loaded scenario, from a ``Scenario`` or a path to a scenario file."""
+    return scenario if isinstance(scenario, Scenario) else load_scenario(str(scenario))
+
+
+def _lattice(over, box, shape):
+    """``box`` and ``shape`` as the C++ side takes them; the checks of ``tptdg-figure grid``
+    (box min < max, 2 or 4 axes for ``over``, no overflow) are made there."""
+    if box is None or shape is None:
+        raise Error("grid needs box=(xmin, ymin, xmax, ymax) and shape=(n1, n2) or (n1, n2, n3, n4)")
+    box = tuple(float(v) for v in box)
+    if len(box) != 4:
+        raise Error(f"box has {len(box)} numbers; pass (xmin, ymin, xmax, ymax)")
+    try:
+        shape = tuple(_operator.index(n) for n in shape)
+    except TypeError:
+        shape = (0,)
+    if any(n < 2 or n >= 2**62 for n in shape):
+        raise Error(f"shape {shape}: every axis is a whole number of nodes, at least 2")
+    return str(over), box, shape
+
+
+def grid(scenario, over="evader", box=None, shape=None, quantity="barrier", threads=None):
+    """``quantity`` on a lattice of states, as ``tptdg-figure grid`` writes it: a float64 array.
+
+    ``scenario`` is a ``Scenario`` or a scenario file's path. Nodes are ``numpy.linspace(min, max,
+    n)`` on each axis of ``box = (xmin, ymin, xmax, ymax)``. ``over="evader"``: the pursuer at the
+    scenario's start, ``shape=(nx, ny)``, the result indexed ``[x, y]`` (``indexing="ij"``);
+    ``over="state"``: ``shape=(nxp, nyp, nxe, nye)``, indexed ``[xP, yP, xE, yE]``, both players over
+    the box. ``quantity``: ``"barrier"`` (B), ``"value"`` (signed: +Vc in the capture set, -Va in the
+    attack set, NaN with the evader in the target or where the attack-point solve failed) or
+    ``"winner"`` (+1.0 the pursuer, -1.0 the evader). Computed on ``threads`` threads (None: all
+    cores) with the GIL released; the same doubles as the CLI's file and ``tptdg.dask.grid``.
+    """
+    over, box, shape = _lattice(over, box, shape)
+    values = _tptdg.grid_values(_scenario(scenario), over, box, list(shape), str(quantity), 0, None, threads)
+    return values.reshape(shape)
 
 
 def barrier_curve(target, pursuer, vp, ve, points=400):

@@ -55,6 +55,9 @@ def simulate(target: Union[Target, Scenario], pursuer: Optional[Point] = ..., ev
              vp: Optional[float] = ..., ve: Optional[float] = ..., *, pursuer_strategy: str = ...,
              evader_strategy: str = ..., dt: float = ..., t_max: float = ..., capture_radius: Optional[float] = ...,
              attack_solver: str = ...) -> dict[str, Any]: ...
+def grid(scenario: Union[Scenario, str, PathLike[str]], over: str = ..., box: Optional[Sequence[float]] = ...,
+         shape: Optional[Sequence[int]] = ..., quantity: str = ...,
+         threads: Optional[int] = ...) -> npt.NDArray[np.float64]: ...
 def render(scenario: Scenario, path: Union[str, PathLike[str]], style: Optional[str] = ...) -> None: ...
 
 class Figure:
