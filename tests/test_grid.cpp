@@ -227,6 +227,32 @@ TEST_SUITE("grid") {
     CHECK(error_of([&] { read_grid(dir / "good.npy"); }).find("does not match") != std::string::npos);
   }
 
+  TEST_CASE("readers: a file with any one byte changed is read or refused with tptdg::Error, never a crash") {
+    TempDir dir("grid-flips");
+    const GridMetadata m = metadata_of(evader_lattice());
+    for (const char* ext : {".npy", ".h5", ".mat"}) {
+      CAPTURE(ext);
+      const std::string good = dir / (std::string("good") + ext);
+      write_grid(good, m, ramp(35), 35);
+      const std::string bytes = read_file(good);
+      const std::string bad = dir / (std::string("flip") + ext);
+      int refused = 0;
+      for (std::size_t at = 0; at < bytes.size(); at += 23) {
+        std::string b = bytes;
+        b[at] = static_cast<char>(b[at] ^ 0x5a);
+        write_bytes(bad, b);
+        try {
+          const GridArray g = read_grid(bad);
+          CHECK(g.values.size() <= bytes.size());
+        } catch (const Error& e) {
+          ++refused;
+          CHECK(std::string(e.what()).find('\n') == std::string::npos);
+        }
+      }
+      CHECK(refused > 0);
+    }
+  }
+
   TEST_CASE("compute_values: the barrier and winner of a circle are the closed form; the value is signed") {
     const auto target = make_circle_target({0.5, -0.25}, 1.0);
     const Lattice l = state_lattice();
@@ -269,5 +295,63 @@ TEST_SUITE("grid") {
                  [&](std::uint64_t n) { done.push_back(n); });
     CHECK(streamed == whole);
     CHECK(done == std::vector<std::uint64_t>{k_grid_piece, l.node_count()});
+  }
+}
+
+TEST_SUITE("grid") {
+  const std::string k_circle = std::string(TPTDG_SOURCE_DIR) + "/examples/circle.yaml";
+
+  TEST_CASE("grid command: the file holds compute_values' values and the lattice; help lists the flags") {
+    TempDir dir("grid-cli");
+    const CliResult r = run_cli({"grid", k_circle, "--box", "-3,-2,3,2", "--shape", "9,7", "--quantity", "winner", "-o", dir / "w.h5"});
+    REQUIRE(r.status == 0);
+    CHECK(r.out == "wrote: " + (dir / "w.h5") + "\n");
+    const GridArray g = read_grid(dir / "w.h5");
+    REQUIRE(g.metadata);
+    CHECK(g.metadata->lattice == Lattice{Over::evader, {-3, -2, 3, 2}, {9, 7}});
+    CHECK(g.metadata->quantity == Quantity::winner);
+    CHECK(g.metadata->scenario.find("\"circle\"") != std::string::npos);
+    const auto target = make_circle_target({0, 0}, 1.0);
+    std::vector<double> expected(63);
+    compute_values({*target, g.metadata->lattice, Quantity::winner, {0, -2}, 0.6}, 0, expected);
+    CHECK(g.values == expected);
+    const CliResult help = run_cli({"grid", "--help"});
+    CHECK(help.status == 0);
+    for (const char* flag : {"--over", "--box", "--shape", "--quantity", "--shard", "--merge", "--quiet"}) {
+      CHECK(help.out.find(flag) != std::string::npos);
+    }
+  }
+
+  TEST_CASE("grid command: a grid of 2^23 nodes streams to the file in flat memory") {
+    TempDir dir("grid-stream");
+    const CliResult small = run_cli({"grid", k_circle, "--over", "state", "--box", "-3,-3,3,3", "--shape", "4,4,4,4", "-o", dir / "s.npy"});
+    const CliResult big = run_cli({"grid", k_circle, "--over", "state", "--box", "-3,-3,3,3", "--shape", "64,64,64,32", "-o", dir / "b.npy"});
+    REQUIRE(small.status == 0);
+    REQUIRE(big.status == 0);
+    CHECK(fs::file_size(dir / "b.npy") == 128 + (std::uint64_t{1} << 23) * 8);  // 64 MiB of values
+    // Within 16 MiB of a 256-node run: pieces of 2^16 values, never the array.
+    CHECK(big.peak_rss_kb < small.peak_rss_kb + 16 * 1024);
+  }
+
+  TEST_CASE("grid command: bad input is one line, exit 2, and nothing written") {
+    TempDir dir("grid-bad");
+    const std::string out = dir / "g.npy";
+    const auto bad = [&](std::vector<std::string> args, const std::string& message) {
+      args.insert(args.begin(), {"grid", k_circle});
+      args.insert(args.end(), {"-o", out});
+      check_bad_input(args, message);
+      CHECK(dir.entries().empty());
+    };
+    bad({"--box", "-1,-1,1,1", "--shape", "5,5,5,5"}, "--over evader needs 2");
+    bad({"--over", "state", "--box", "-1,-1,1,1", "--shape", "4000000,4000000,4000000,4000000"}, "overflows");
+    bad({"--box", "1,-1,-1,1", "--shape", "5,5"}, "XMIN < XMAX");
+    bad({"--box", "-1,-1,1", "--shape", "5,5"}, "four numbers");
+    bad({"--box", "-1,-1,1,1", "--shape", "5,1"}, "at least 2");
+    bad({"--box", "-1,-1,1,1", "--shape", "5,5", "--over", "both"}, "unknown --over");
+    bad({"--box", "-1,-1,1,1", "--shape", "5,5", "--shard", "0/2"}, "--shard");
+    bad({"--shape", "5,5"}, "no --box");
+    check_bad_input({"grid", k_circle, "--box", "-1,-1,1,1", "--shape", "5,5", "-o", dir / "g.png"}, "unknown grid format");
+    check_bad_input({"grid", "--merge", "-o", out}, "needs the shard files");
+    CHECK(dir.entries().empty());
   }
 }

@@ -2,6 +2,7 @@
 // flat C order: its coordinates and its value, each the shortest text that reads back exactly
 // (NaN as "nan"). For spreadsheets and pandas; the metadata is the other formats' business.
 
+#include <array>
 #include <fstream>
 
 #include "grid_files.hpp"
@@ -18,22 +19,29 @@ class CsvWriter final : public GridWriter {
     if (!out_) throw std::runtime_error("cannot create " + path);
     for (const auto& name : lattice_.axis_names()) out_ << name << ",";
     out_ << to_string(m.quantity) << "\n";
-    for (std::size_t a = 0; a < lattice_.shape.size(); ++a) nodes_.push_back(lattice_.axis_nodes(a));
+    // Each node's text once: a row is then its axes' texts and the value's.
+    for (std::size_t a = 0; a < lattice_.shape.size(); ++a) {
+      std::vector<std::string> texts;
+      for (const double x : lattice_.axis_nodes(a)) texts.push_back(format_shortest(x) + ",");
+      nodes_.push_back(std::move(texts));
+    }
   }
 
   void write(std::span<const double> values) override {
-    std::string line;
+    const std::size_t rank = lattice_.shape.size();
+    std::array<std::uint64_t, 4> index{};
+    std::string rows;
     for (const double v : values) {
-      line.clear();
       std::uint64_t rest = next_++;
-      std::string coordinates;
-      for (std::size_t a = lattice_.shape.size(); a-- > 0;) {
-        coordinates.insert(0, format_shortest(nodes_[a][rest % lattice_.shape[a]]) + ",");
+      for (std::size_t a = rank; a-- > 0;) {
+        index[a] = rest % lattice_.shape[a];
         rest /= lattice_.shape[a];
       }
-      line = coordinates + format_shortest(v) + "\n";
-      out_ << line;
+      for (std::size_t a = 0; a < rank; ++a) rows += nodes_[a][index[a]];
+      rows += format_shortest(v);
+      rows += '\n';
     }
+    out_ << rows;
   }
 
   void finish() override {
@@ -46,7 +54,7 @@ class CsvWriter final : public GridWriter {
   std::string path_;
   std::ofstream out_;
   Lattice lattice_;
-  std::vector<std::vector<double>> nodes_;
+  std::vector<std::vector<std::string>> nodes_;
   std::uint64_t next_;
 };
 

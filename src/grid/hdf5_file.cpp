@@ -185,7 +185,10 @@ class Hdf5Reader final : public GridReader {
     quiet_hdf5();
     file_size(path);
     if (H5Fis_hdf5(path.c_str()) <= 0) unreadable(path, "not an HDF5 file (or truncated); write it with h5py or HDF5");
-    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    // Strong close: closing the file closes whatever a failed read left open in it.
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG);
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get());
     if (f < 0) unreadable(path, "cannot open the HDF5 file; it is corrupt or truncated");
     return f;
   }

@@ -5,6 +5,7 @@
 // reordered: values(i, j, ...) in MATLAB is the node [i - 1, j - 1, ...]. The header text is
 // fixed (matio's default has the date), so the bytes are reproducible. Read: v5 and v7.3.
 
+#include <hdf5.h>
 #include <matio.h>
 
 #include <cstring>
@@ -122,14 +123,21 @@ class MatWriter final : public GridWriter {
 void check_v5_elements(const std::string& path, std::uint64_t size) {
   std::ifstream in(path, std::ios::binary);
   unsigned char header[128];
-  if (!in.read(reinterpret_cast<char*>(header), sizeof header)) return;  // Mat_Open refuses it
+  if (!in.read(reinterpret_cast<char*>(header), sizeof header)) unreadable(path, "not a MATLAB .mat file (too short)");
   const bool little = header[126] == 'I' && header[127] == 'M';
   const auto u32 = [little](const unsigned char* b) {
     return little ? std::uint32_t{b[0]} | std::uint32_t{b[1]} << 8 | std::uint32_t{b[2]} << 16 | std::uint32_t{b[3]} << 24
                   : std::uint32_t{b[3]} | std::uint32_t{b[2]} << 8 | std::uint32_t{b[1]} << 16 | std::uint32_t{b[0]} << 24;
   };
   const std::uint32_t version = little ? header[124] | header[125] << 8 : header[125] | header[124] << 8;
-  if (version != 0x0100) return;
+  if (version == 0x0200) {
+    // v7.3: an HDF5 file. matio leaves HDF5 state behind when it fails to open a broken one, so
+    // HDF5 itself checks it first.
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    if (H5Fis_hdf5(path.c_str()) <= 0) unreadable(path, "the .mat (v7.3) file is not valid HDF5: it is corrupt or truncated");
+    return;
+  }
+  if (version != 0x0100) unreadable(path, "not a MATLAB .mat file (unknown version); save it with save(..., '-v7') or scipy.io.savemat");
   constexpr std::uint32_t k_compressed = 15;
   for (std::uint64_t at = 128; at < size;) {
     unsigned char tag[8];
