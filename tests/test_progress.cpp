@@ -36,6 +36,13 @@ TEST_SUITE("progress") {
     CHECK(ProgressBar::format_line(12, 3000, 1.0, 40).find('[') == std::string::npos);
   }
 
+  TEST_CASE("format_line: the items' unit and rate are named as given (a value grid's blocks)") {
+    const std::string line = ProgressBar::format_line(5, 20, 2.0, 100, "blocks", "blocks/s");
+    CHECK(line.rfind("blocks  5/20 ", 0) == 0);
+    CHECK(line.find("2.5 blocks/s") != std::string::npos);
+    CHECK(line.find("fps") == std::string::npos);
+  }
+
   TEST_CASE("ProgressBar: redraws in place, throttled, and ends the line") {
     std::ostringstream out;
     ProgressBar bar(out, true, 1000, 80);
