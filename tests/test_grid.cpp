@@ -284,6 +284,25 @@ TEST_SUITE("grid") {
               .find("outside the lattice") != std::string::npos);
   }
 
+  TEST_CASE("compute_values: at equal speeds the value is NaN in the capture set, -Va in the attack set") {
+    const auto target = make_circle_target({0, 0}, 1.0);
+    const Lattice l{Over::evader, {-4, -4, 4, 4}, {9, 9}};
+    std::vector<double> v(81), b(81);
+    compute_values({*target, l, Quantity::value, {0, -2}, 1.0}, 0, v);
+    compute_values({*target, l, Quantity::barrier, {0, -2}, 1.0}, 0, b);
+    int attack = 0;
+    for (std::size_t i = 0; i < 81; ++i) {
+      const GameState s = l.state_at(i, {0, -2});
+      if (b[i] > 0.0 || target->h(s.evader) <= 0.0) {
+        CHECK(std::isnan(v[i]));
+      } else if (b[i] < -1e-9) {
+        ++attack;
+        CHECK(v[i] == doctest::Approx(-solve_game(*target, s, {1.0, 1.0}).value).epsilon(1e-6));
+      }
+    }
+    CHECK(attack > 5);
+  }
+
   TEST_CASE("compute_grid: the pieces arrive in order and are compute_values' values") {
     const auto target = make_circle_target({0, 0}, 1.0);
     const Lattice l{Over::state, {-2, -2, 2, 2}, {17, 17, 17, 17}};  // 83521 nodes: two pieces

@@ -1,5 +1,7 @@
 #include "tptdg/grid/quantity.hpp"
 
+#include <limits>
+
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
 
@@ -24,7 +26,10 @@ Quantity parse_quantity(const std::string& text) {
 double quantity_at(Quantity quantity, const Target& target, const GameState& state, double gamma) {
   switch (quantity) {
     case Quantity::barrier: return barrier(target, state, gamma);
-    case Quantity::value: return signed_value(target, state.pursuer, state.evader, gamma);
+    case Quantity::value:
+      // At equal speeds the capture game has no value (docs/math.md, "Equal speeds").
+      if (gamma == 1.0 && barrier(target, state, gamma) > 0.0) return std::numeric_limits<double>::quiet_NaN();
+      return signed_value(target, state.pursuer, state.evader, gamma);
     case Quantity::winner: return winner_from_barrier(barrier(target, state, gamma)) == Winner::pursuer ? 1.0 : -1.0;
   }
   return 0.0;

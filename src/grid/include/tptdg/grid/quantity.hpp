@@ -5,7 +5,8 @@
 ///   value:   signed_value() (tptdg/game.hpp), +Vc = B in the capture set, -Va <= 0 in the attack set (0 on the
 ///            barrier, -|xE - xP| on the target's boundary): the pursuer-positive convention of
 ///            HJ solvers, whose zero level is the barrier. NaN where the evader is in the target
-///            (h(xE) <= 0) and where the attack-point solver did not converge.
+///            (h(xE) <= 0), where the attack-point solver did not converge, and in the capture
+///            set at equal speeds (gamma = 1), where the capture game has no value.
 ///   winner:  +1 the pursuer wins (B > 0), -1 the evader does (B <= 0).
 
 #include <string>
