@@ -19,6 +19,7 @@
 #include "tptdg/grid/grid_reader.hpp"
 #include "tptdg/grid/grid_writer.hpp"
 #include "tptdg/grid/lattice.hpp"
+#include "tptdg/grid/shard_merge.hpp"
 
 using namespace tptdg;
 using namespace tptdg::grid;
@@ -191,6 +192,40 @@ TEST_SUITE("grid") {
     CHECK(csv.rfind("x,y,barrier\n-3,-2.5,-3\n-3,-1.125,-2.75\n", 0) == 0);
     CHECK(std::count(csv.begin(), csv.end(), '\n') == 36);
     CHECK(csv.find("\n4,3,5.5\n") != std::string::npos);  // the last node
+  }
+
+  TEST_CASE("open_shards and copy_shards: the shards of one run, in any order, give the whole grid") {
+    TempDir dir("grid-merge");
+    const GridMetadata whole = metadata_of(state_lattice(), Quantity::winner);
+    const std::vector<double> values = ramp(whole.lattice.node_count());
+    std::vector<std::string> paths;
+    const char* formats[] = {".h5", ".npy", ".mat", ".h5"};
+    for (int k = 0; k < 4; ++k) {
+      GridMetadata m = whole;
+      const auto [first, end] = shard_range(whole.lattice.node_count(), k, 4);
+      m.shard = Shard{k, 4, first, end};
+      paths.push_back(dir / ("s" + std::to_string(k) + formats[k]));
+      write_grid(paths.back(), m, std::vector<double>(values.begin() + static_cast<std::ptrdiff_t>(first),
+                                                      values.begin() + static_cast<std::ptrdiff_t>(end)), 50);
+    }
+    ShardSet set = open_shards({paths[2], paths[0], paths[3], paths[1]});
+    CHECK(set.whole == whole);
+    write_grid(dir / "whole.npy", whole, values, 1000);
+    {
+      const auto w = open_grid_writer(dir / "merged.npy", GridFormat::npy, set.whole);
+      copy_shards(set, *w);
+      w->finish();
+    }
+    CHECK(read_file(dir / "merged.npy") == read_file(dir / "whole.npy"));
+    CHECK(error_of([&] { open_shards({paths[0], paths[1], paths[3]}); }) == "shards missing: 3/4; pass every shard of the run");
+    CHECK(error_of([&] { open_shards({paths[0], paths[0]}); }).find("given twice") != std::string::npos);
+    CHECK(error_of([&] { open_shards({paths[0], dir / "whole.npy"}); }).find("is not a shard") != std::string::npos);
+    GridMetadata other = whole;
+    other.quantity = Quantity::barrier;
+    other.shard = Shard{1, 4, 0, 0};
+    std::tie(other.shard->first, other.shard->end) = shard_range(whole.lattice.node_count(), 1, 4);
+    write_grid(dir / "other.h5", other, std::vector<double>(other.shard->end - other.shard->first), 50);
+    CHECK(error_of([&] { open_shards({paths[0], dir / "other.h5"}); }).find("another grid") != std::string::npos);
   }
 
   TEST_CASE("readers: corrupt, truncated or foreign files are one-line errors naming the file") {

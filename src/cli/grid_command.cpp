@@ -5,7 +5,6 @@
 #include <iostream>
 #include <limits>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -18,6 +17,7 @@
 #include "tptdg/grid/compute_grid.hpp"
 #include "tptdg/grid/grid_reader.hpp"
 #include "tptdg/grid/grid_writer.hpp"
+#include "tptdg/grid/shard_merge.hpp"
 #include "tptdg/parse.hpp"
 #include "tptdg/render/atomic_output.hpp"
 #include "tptdg/render/progress.hpp"
@@ -85,52 +85,10 @@ int merge(int argc, char** argv, std::ostream& out) {
   if (!args.count("output")) throw Error("no output file: pass -o FILE.npy, FILE.h5, FILE.mat or FILE.csv");
   const std::string path = args["output"].as<std::string>();
   grid::grid_format_of(path, "-o");  // an unknown extension fails before reading anything
-  std::vector<std::unique_ptr<grid::GridReader>> readers;
-  std::vector<std::string> names = args["shards"].as<std::vector<std::string>>();
-  std::optional<grid::GridMetadata> whole;
-  std::vector<int> slot;  // shard index -> position in readers
-  for (const std::string& name : names) {
-    auto r = grid::open_grid_reader(name);
-    if (!r->metadata() || !r->metadata()->shard) {
-      throw Error(quote_input(name) + " is not a shard (no tptdg shard metadata); merge the files of grid --shard K/N");
-    }
-    grid::GridMetadata m = *r->metadata();
-    const grid::Shard s = *m.shard;
-    m.shard.reset();
-    if (!whole) {
-      whole = m;
-      slot.assign(static_cast<std::size_t>(s.count), -1);
-    } else if (m != *whole || static_cast<int>(slot.size()) != s.count) {
-      throw Error(quote_input(name) + " is a shard of another grid than " + quote_input(names.front()) +
-                  " (lattice, quantity, scenario or N differ); merge the shards of one run");
-    }
-    if (slot[static_cast<std::size_t>(s.index)] >= 0) {
-      throw Error(quote_input(name) + ": shard " + std::to_string(s.index + 1) + "/" + std::to_string(s.count) + " is given twice");
-    }
-    slot[static_cast<std::size_t>(s.index)] = static_cast<int>(readers.size());
-    readers.push_back(std::move(r));
-  }
-  std::string missing;
-  for (std::size_t k = 0; k < slot.size(); ++k) {
-    if (slot[k] < 0) missing += (missing.empty() ? "" : ", ") + std::to_string(k + 1) + "/" + std::to_string(slot.size());
-  }
-  if (!missing.empty()) throw Error("shards missing: " + missing + "; pass every shard of the run");
-  GridOutput output(path, *whole);
-  GridProgress progress(args.count("quiet") > 0, whole->lattice.node_count());
-  std::vector<double> piece(static_cast<std::size_t>(std::min(grid::k_grid_piece, whole->lattice.node_count())));
-  std::uint64_t done = 0;
-  for (const int at : slot) {
-    grid::GridReader& r = *readers[static_cast<std::size_t>(at)];
-    for (std::uint64_t first = 0; first < r.size();) {
-      const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(r.size() - first, piece.size()));
-      const std::span<double> values(piece.data(), n);
-      r.read(first, values);
-      output.writer().write(values);
-      first += n;
-      done += n;
-      progress.update(done);
-    }
-  }
+  grid::ShardSet shards = grid::open_shards(args["shards"].as<std::vector<std::string>>());
+  GridOutput output(path, shards.whole);
+  GridProgress progress(args.count("quiet") > 0, shards.whole.lattice.node_count());
+  grid::copy_shards(shards, output.writer(), [&](std::uint64_t done) { progress.update(done); });
   progress.bar.clear();
   output.commit(out);
   return k_exit_ok;

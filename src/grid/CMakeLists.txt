@@ -15,6 +15,7 @@ add_library(tptdg_grid STATIC
   hdf5_file.cpp
   mat_file.cpp
   csv_file.cpp
+  shard_merge.cpp
 )
 add_library(tptdg::grid ALIAS tptdg_grid)
 set_target_properties(tptdg_grid PROPERTIES POSITION_INDEPENDENT_CODE ON)
