@@ -2,7 +2,7 @@
 // calls it. The input is the argument list, one argument per line; the working directory holds
 // the examples, so inputs can name them. Any arguments must give exit status 0, 1 or 2 (never a
 // crash or another exception). The commands that write files, start Chromium or run for seconds
-// (render, paper, build, animate, report) are skipped: this target is for solve, barrier and
+// (render, paper, build, animate, report, grid) are skipped: this target is for solve, barrier and
 // simulate and the dispatcher in front of all of them.
 #include <unistd.h>
 
@@ -44,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (!arg.empty()) args.push_back(arg);
   if (args.size() > 1) {
-    for (const char* heavy : {"render", "paper", "build", "animate", "report"}) {
+    for (const char* heavy : {"render", "paper", "build", "animate", "report", "grid"}) {
       if (args[1] == heavy) return -1;  // not added to the corpus
     }
   }
