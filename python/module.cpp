@@ -18,6 +18,7 @@
 #include "game_panel.hpp"
 #include "json_output.hpp"
 #include "tptdg/grid/compute_grid.hpp"
+#include "tptdg/grid/grid_reader.hpp"
 #include "tptdg/grid/parallel_states.hpp"
 #include "tptdg/barrier_curve.hpp"
 #include "tptdg/error.hpp"
@@ -171,6 +172,20 @@ py::array_t<double> grid_values(const Scenario& sc, const std::string& over, con
     grid::compute_values(problem, first, values, threads.value_or(0));
   }
   return out;
+}
+
+// A grid file read back (.npy, .h5, .mat of any tool): (values as float64 of the file's shape, the
+// tptdg metadata's JSON text or None).
+py::tuple read_grid_file(const std::string& path) {
+  grid::GridArray a;
+  {
+    py::gil_scoped_release release;
+    a = grid::read_grid(path);
+  }
+  std::vector<py::ssize_t> shape(a.shape.begin(), a.shape.end());
+  py::array_t<double> values(shape);
+  std::copy(a.values.begin(), a.values.end(), values.mutable_data());
+  return py::make_tuple(values, a.metadata ? py::object(py::str(grid::to_json(*a.metadata))) : py::object(py::none()));
 }
 
 py::dict simulate_scenario(Scenario sc) {
@@ -332,6 +347,7 @@ A non-convex or non-smooth target has warnings (errors with strict=True).)")
         }, py::arg("target"), py::arg("pursuer"), py::arg("vp"), py::arg("ve"), py::arg("points"));
   m.def("grid_values", &grid_values, py::arg("scenario"), py::arg("over"), py::arg("box"), py::arg("shape"),
         py::arg("quantity"), py::arg("first"), py::arg("count"), py::arg("threads"));
+  m.def("read_grid", &read_grid_file, py::arg("path"));
   m.def("simulate_scenario", &simulate_scenario, py::arg("scenario"));
   m.def("simulate", [](const PyTarget& t, std::pair<double, double> p, std::pair<double, double> e, double vp,
                        double ve, const std::string& pursuer_strategy, const std::string& evader_strategy, double dt,

@@ -16,7 +16,7 @@ from ._tptdg import Error, Scenario, Target, __version__, load_scenario
 from . import _tptdg
 
 __all__ = ["Error", "Figure", "Scenario", "Target", "__version__", "barrier", "barrier_curve", "figure", "grid",
-           "load_scenario", "render", "simulate", "solve", "value", "winner"]
+           "load_scenario", "read_grid", "render", "simulate", "solve", "value", "winner"]
 
 
 def solve(target, pursuer=None, evader=None, vp=None, ve=None, attack_solver="ipopt"):
@@ -121,6 +121,19 @@ def grid(scenario, over="evader", box=None, shape=None, quantity="barrier", thre
     over, box, shape = _lattice(over, box, shape)
     values = _tptdg.grid_values(_scenario(scenario), over, box, list(shape), str(quantity), 0, None, threads)
     return values.reshape(shape)
+
+
+def read_grid(path):
+    """A grid file read back: ``(values, metadata)``. ``values`` is a float64 array of the file's
+    shape in C order, from ``.npy`` (any of ``<f8 >f8 <f4 >f4 |i1 |u1 <i2 <i4 <i8``, either
+    order), ``.h5`` (dataset ``values`` or the only one) or ``.mat`` (v5 or v7.3, variable ``values``
+    or the only numeric one, MATLAB's ``a(i, j)`` at ``[i - 1, j - 1]``); ``metadata`` is the dict
+    ``tptdg-figure grid`` stores (lattice, quantity, scenario, shard) or None for another tool's
+    file. A corrupt or truncated file raises ``tptdg.Error``."""
+    import json
+
+    values, metadata = _tptdg.read_grid(str(path))
+    return values, (json.loads(metadata) if metadata is not None else None)
 
 
 def barrier_curve(target, pursuer, vp, ve, points=400):

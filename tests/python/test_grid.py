@@ -186,3 +186,21 @@ def test_python_grid_errors_are_tptdg_errors():
         tptdg.grid(CIRCLE, box=BOX, shape=(3.5, 3))
     with pytest.raises(tptdg.Error, match="unknown --over"):
         tptdg.dask.grid(CIRCLE, over="both", box=BOX, shape=(3, 3))
+
+
+def test_read_grid_reads_ours_and_other_tools_files(tmp_path):
+    path = write_grid(tmp_path, "g.mat", CIRCLE, "--box", "-3,-3,3,3", "--shape", "6,4", "--quantity", "value")
+    values, meta = tptdg.read_grid(path)
+    assert meta["shape"] == [6, 4] and meta["quantity"] == "value"
+    assert np.array_equal(values, tptdg.grid(CIRCLE, box=(-3, -3, 3, 3), shape=(6, 4), quantity="value"), equal_nan=True)
+    a = np.arange(24, dtype=np.float32).reshape(2, 3, 4)
+    np.save(tmp_path / "f.npy", np.asfortranarray(a))
+    scipy.io.savemat(tmp_path / "m.mat", {"V": a.astype(np.int16)})
+    with h5py.File(tmp_path / "o.h5", "w") as f:
+        f["data"] = a.astype(">f8")
+    for name in ("f.npy", "m.mat", "o.h5"):
+        values, meta = tptdg.read_grid(tmp_path / name)
+        assert meta is None and values.dtype == np.float64 and np.array_equal(values, a), name
+    (tmp_path / "bad.h5").write_bytes(b"\x89HDF\r\n\x1a\n" + bytes(100))
+    with pytest.raises(tptdg.Error, match="bad.h5"):
+        tptdg.read_grid(tmp_path / "bad.h5")
