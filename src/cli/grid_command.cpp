@@ -60,6 +60,9 @@ struct GridProgress {
   GridProgress(bool quiet, std::uint64_t nodes)
       : bar(std::cerr, !quiet && render::stderr_is_terminal() && blocks(nodes) < k_max_blocks,
             static_cast<int>(std::min(blocks(nodes), k_max_blocks)), 0, "blocks", "blocks/s") {}
+  ~GridProgress() { bar.clear(); }  // so an error message starts on a clean line
+  GridProgress(const GridProgress&) = delete;
+  GridProgress& operator=(const GridProgress&) = delete;
   static constexpr std::uint64_t k_max_blocks = std::uint64_t{1} << 30;  // what an int counts
   static std::uint64_t blocks(std::uint64_t nodes) { return (nodes + grid::k_grid_piece - 1) / grid::k_grid_piece; }
   void update(std::uint64_t done) { bar.update(static_cast<int>(blocks(done))); }
@@ -89,7 +92,6 @@ int merge(int argc, char** argv, std::ostream& out) {
   GridOutput output(path, shards.whole);
   GridProgress progress(args.count("quiet") > 0, shards.whole.lattice.node_count());
   grid::copy_shards(shards, output.writer(), [&](std::uint64_t done) { progress.update(done); });
-  progress.bar.clear();
   output.commit(out);
   return k_exit_ok;
 }
@@ -152,7 +154,6 @@ int grid_command(int argc, char** argv, std::ostream& out) {
   GridProgress progress(args.count("quiet") > 0, end - first);
   grid::compute_grid(problem, first, end, threads, [&](std::span<const double> v) { output.writer().write(v); },
                      [&](std::uint64_t done) { progress.update(done); });
-  progress.bar.clear();
   output.commit(out);
   return k_exit_ok;
 }
