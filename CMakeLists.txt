@@ -44,6 +44,7 @@ include(TptdgDependencies)
 
 add_subdirectory(src/base)
 add_subdirectory(src)
+add_subdirectory(src/team)
 add_subdirectory(renderer)
 add_subdirectory(src/figures)
 add_subdirectory(src/cli)

@@ -1,13 +1,15 @@
 # The installed package: every library whose headers are installed (tptdg::base, tptdg::solver,
+# tptdg::team,
 # tptdg::render, tptdg::report, tptdg::figures), the tool, its data, a CMake package config for
 # `find_package(tptdg)` and tptdg.pc for pkg-config (Make, Meson). Test helpers stay in the tree.
 include(CMakePackageConfigHelpers)
-install(TARGETS tptdg_base tptdg_solver tptdg_render tptdg_report tptdg_figures EXPORT tptdgTargets
+install(TARGETS tptdg_base tptdg_solver tptdg_team tptdg_render tptdg_report tptdg_figures EXPORT tptdgTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/base/include/ ${PROJECT_SOURCE_DIR}/src/include/
+                  ${PROJECT_SOURCE_DIR}/src/team/include/
                   ${PROJECT_SOURCE_DIR}/renderer/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The figure builders' headers, but not content_hash.hpp (used inside the library only).

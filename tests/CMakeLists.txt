@@ -31,6 +31,7 @@ tptdg_add_test(barrier_curve tptdg::solver)
 tptdg_add_test(simulate tptdg::solver)
 tptdg_add_test(thinned_trajectory tptdg::solver)
 tptdg_add_test(scenario tptdg::solver)
+tptdg_add_test(team tptdg::team)
 
 # The renderer. test_report draws its SVG/PNG fixtures with Cairo; test_image compares with its PNG writer.
 pkg_check_modules(TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)

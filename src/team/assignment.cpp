@@ -1,0 +1,101 @@
+#include "tptdg/team/assignment.hpp"
+
+#include <Cbc_C_Interface.h>
+
+#include <algorithm>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/max_cardinality_matching.hpp>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+
+namespace tptdg::team {
+namespace {
+
+// The candidates with a barrier of at least tau that a solver picks: a maximum set of disjoint
+// groups, fewest pursuers among those.
+using Solver = std::function<std::vector<int>(double tau)>;
+
+std::vector<int> matching(int pursuers, int evaders, const std::vector<Group>& candidates, double tau) {
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
+  Graph g(pursuers + evaders);
+  for (const Group& c : candidates) {
+    if (c.barrier >= tau) boost::add_edge(c.pursuers[0], pursuers + c.evader, g);
+  }
+  std::vector<boost::graph_traits<Graph>::vertex_descriptor> mate(pursuers + evaders);
+  boost::edmonds_maximum_cardinality_matching(g, mate.data());
+  std::vector<int> chosen;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const Group& c = candidates[k];
+    if (c.barrier >= tau && mate[c.pursuers[0]] == static_cast<std::size_t>(pursuers + c.evader)) {
+      chosen.push_back(static_cast<int>(k));
+      mate[c.pursuers[0]] = boost::graph_traits<Graph>::null_vertex();  // one candidate per pair
+    }
+  }
+  return chosen;
+}
+
+// max sum over chosen groups of (W - |S|), W = pursuers + 1 (so the count comes first), subject to
+// each pursuer and each evader in at most one chosen group.
+std::vector<int> set_packing(int pursuers, int evaders, const std::vector<Group>& candidates, double tau) {
+  std::vector<int> columns;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (candidates[k].barrier >= tau) columns.push_back(static_cast<int>(k));
+  }
+  if (columns.empty()) return {};
+  const std::unique_ptr<Cbc_Model, void (*)(Cbc_Model*)> model(Cbc_newModel(), Cbc_deleteModel);
+  Cbc_setLogLevel(model.get(), 0);
+  const int rows = pursuers + evaders;
+  std::vector<int> starts = {0}, index;
+  std::vector<double> value, lower(columns.size(), 0.0), upper(columns.size(), 1.0), objective;
+  for (const int k : columns) {
+    const Group& c = candidates[k];
+    for (const int i : c.pursuers) index.push_back(i);
+    index.push_back(pursuers + c.evader);
+    starts.push_back(static_cast<int>(index.size()));
+    objective.push_back(static_cast<double>(pursuers + 1) - static_cast<double>(c.pursuers.size()));
+  }
+  value.assign(index.size(), 1.0);
+  const std::vector<double> row_lower(rows, 0.0), row_upper(rows, 1.0);
+  Cbc_loadProblem(model.get(), static_cast<int>(columns.size()), rows, starts.data(), index.data(), value.data(),
+                  lower.data(), upper.data(), objective.data(), row_lower.data(), row_upper.data());
+  Cbc_setObjSense(model.get(), -1.0);
+  for (int k = 0; k < static_cast<int>(columns.size()); ++k) Cbc_setInteger(model.get(), k);
+  Cbc_setParameter(model.get(), "threads", "1");
+  Cbc_solve(model.get());
+  if (!Cbc_isProvenOptimal(model.get())) throw std::runtime_error("CBC did not prove the assignment optimal");
+  const double* x = Cbc_getColSolution(model.get());
+  std::vector<int> chosen;
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    if (x[k] > 0.5) chosen.push_back(columns[k]);
+  }
+  return chosen;
+}
+
+}  // namespace
+
+std::vector<Group> assign(int pursuers, int evaders, const std::vector<Group>& candidates) {
+  const bool singles = std::all_of(candidates.begin(), candidates.end(), [](const Group& c) { return c.pursuers.size() == 1; });
+  const Solver solve = [&](double tau) {
+    return singles ? matching(pursuers, evaders, candidates, tau) : set_packing(pursuers, evaders, candidates, tau);
+  };
+  // The count first (every candidate), then the largest threshold keeping that count: the
+  // bottleneck is one of the candidates' barriers, found by bisection over them, sorted.
+  const std::size_t count = solve(-INFINITY).size();
+  std::vector<double> levels;
+  for (const Group& c : candidates) levels.push_back(c.barrier);
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  std::size_t lo = 0, hi = levels.size();  // levels[lo] keeps the count; levels[hi] (if any) does not
+  while (count > 0 && hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    (solve(levels[mid]).size() == count ? lo : hi) = mid;
+  }
+  std::vector<Group> out;
+  if (count == 0) return out;
+  for (const int k : solve(levels[lo])) out.push_back(candidates[k]);
+  std::sort(out.begin(), out.end(), [](const Group& a, const Group& b) { return a.evader < b.evader; });
+  return out;
+}
+
+}  // namespace tptdg::team
