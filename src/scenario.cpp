@@ -62,7 +62,43 @@ PlayerSpec read_player(YamlMap m) {
   return p;
 }
 
+// `single:` (one player) or `plural:` (a non-empty list of them, each with an optional name;
+// unnamed ones are <prefix>1, <prefix>2, ... by place in the list).
+std::vector<PlayerSpec> read_players(YamlMap& root, const std::string& source, const std::string& single,
+                                     const std::string& plural, const char* prefix) {
+  if (root.has(single) && root.has(plural)) {
+    root.fail(plural, "give either '" + single + "' or '" + plural + "', not both");
+  }
+  if (!root.has(plural)) return {read_player(root.map(single))};
+  const YAML::Node list = root.node(plural);
+  if (!list.IsSequence()) root.fail(plural, "expected a list of players such as [{position: [1, 0], speed: 1}]");
+  if (list.size() == 0) root.fail(plural, "the list is empty: give at least one player");
+  std::vector<PlayerSpec> out;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    YamlMap item(list[k], source, plural + "[" + std::to_string(k) + "]");
+    const auto name = item.optional_string("name");
+    PlayerSpec p = read_player(item);
+    p.name = name ? limits::check_text(*name, item.where() + ": name") : prefix + std::to_string(k + 1);
+    out.push_back(p);
+  }
+  return out;
+}
+
 }  // namespace
+
+void set_players(Scenario& s, std::vector<PlayerSpec> pursuers, std::vector<PlayerSpec> evaders) {
+  if (pursuers.size() == 1 && evaders.size() == 1) {
+    s.pursuer = pursuers[0];
+    s.evader = evaders[0];
+    s.pursuer.name = s.evader.name = "";
+    s.pursuers.clear();
+    s.evaders.clear();
+  } else {
+    s.pursuer = s.evader = PlayerSpec{};
+    s.pursuers = std::move(pursuers);
+    s.evaders = std::move(evaders);
+  }
+}
 
 std::shared_ptr<const Target> TargetSpec::build() const {
   switch (kind) {
@@ -85,8 +121,9 @@ Scenario load_scenario(const std::string& path) {
   s.source = path;
   s.title = limits::check_text(root.optional_string("title").value_or(""), root.where() + ": title");
   s.target = read_target(root.map("target"));
-  s.pursuer = read_player(root.map("pursuer"));
-  s.evader = read_player(root.map("evader"));
+  std::vector<PlayerSpec> pursuers = read_players(root, path, "pursuer", "pursuers", "P");
+  std::vector<PlayerSpec> evaders = read_players(root, path, "evader", "evaders", "E");
+  set_players(s, std::move(pursuers), std::move(evaders));
   s.simulation.capture_radius = root.optional_number("capture_radius");
   if (auto a = root.optional_string("attack_solver")) {
     try {
@@ -108,11 +145,28 @@ Scenario load_scenario(const std::string& path) {
 
 void Scenario::require_complete(EvaderPosition evader_position) const {
   const std::string in = source == "command line" ? "" : " (scenario " + source + ")";
+  if (is_team()) {
+    throw Error("a team scenario (" + std::to_string(pursuers.size()) + " pursuers, " + std::to_string(evaders.size()) + " evaders)" +
+                in + ": only `solve` plays team games so far; give one pursuer and one evader");
+  }
   if (!target) throw Error("no target" + in + ": pass --target EXPR or a scenario file with a 'target' section");
   if (!pursuer.position) throw Error("no pursuer position" + in + ": pass --pursuer X,Y");
   if (!evader.position && evader_position == EvaderPosition::required) throw Error("no evader position" + in + ": pass --evader X,Y");
   if (!pursuer.speed) throw Error("no pursuer speed" + in + ": pass --vp V");
   if (!evader.speed) throw Error("no evader speed" + in + ": pass --ve V");
+}
+
+void Scenario::require_complete_team() const {
+  const std::string in = source == "command line" ? "" : " (scenario " + source + ")";
+  if (!target) throw Error("no target" + in + ": pass --target EXPR or a scenario file with a 'target' section");
+  for (const auto* side : {&pursuers, &evaders}) {
+    const bool p = side == &pursuers;
+    for (const PlayerSpec& player : *side) {
+      const std::string who = std::string(p ? "pursuer " : "evader ") + player.name;
+      if (!player.position) throw Error("no position for " + who + in + (p ? ": pass --pursuer X,Y for each pursuer" : ": pass --evader X,Y for each evader"));
+      if (!player.speed) throw Error("no speed for " + who + in + (p ? ": pass --vp V (one value, or one per pursuer)" : ": pass --ve V (one value, or one per evader)"));
+    }
+  }
 }
 
 GameState Scenario::state() const { return {*pursuer.position, *evader.position}; }

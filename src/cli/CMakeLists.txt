@@ -3,7 +3,7 @@
 add_library(tptdg_json_output STATIC json_output.cpp)
 set_target_properties(tptdg_json_output PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tptdg_json_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tptdg_json_output PUBLIC tptdg::solver nlohmann_json::nlohmann_json
+target_link_libraries(tptdg_json_output PUBLIC tptdg::solver tptdg::team nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:tptdg_warnings>)
 
 # tptdg-figure: a thin main() over run(argc, argv), one file per subcommand. The subcommands are a

@@ -37,6 +37,22 @@ Json player_inputs(const PlayerSpec& p) {
           {"speed", p.speed ? Json(*p.speed) : Json(nullptr)}};
 }
 
+Json team_inputs(const std::vector<PlayerSpec>& side) {
+  Json list = Json::array();
+  for (const PlayerSpec& p : side) {
+    Json j = {{"name", p.name}};
+    j.update(player_inputs(p));
+    list.push_back(j);
+  }
+  return list;
+}
+
+Json team_players(const std::vector<team::Player>& side) {
+  Json list = Json::array();
+  for (const team::Player& p : side) list.push_back({{"name", p.name}, {"position", json_point(p.position)}, {"speed", p.speed}});
+  return list;
+}
+
 bool is_container(const Json& v) { return v.is_object() || v.is_array(); }
 
 void write_value(std::ostream& out, const Json& v, int indent);
@@ -94,8 +110,13 @@ Json json_document(const char* command, const Scenario& scenario) {
   Json& inputs = j["inputs"];
   inputs["source"] = scenario.source;
   inputs["target"] = scenario.target ? target_inputs(*scenario.target) : Json(nullptr);
-  inputs["pursuer"] = player_inputs(scenario.pursuer);
-  inputs["evader"] = player_inputs(scenario.evader);
+  if (scenario.is_team()) {
+    inputs["pursuers"] = team_inputs(scenario.pursuers);
+    inputs["evaders"] = team_inputs(scenario.evaders);
+  } else {
+    inputs["pursuer"] = player_inputs(scenario.pursuer);
+    inputs["evader"] = player_inputs(scenario.evader);
+  }
   return j;
 }
 
@@ -133,6 +154,24 @@ Json solve_json(const Scenario& sc, const Target& target, const GameSolution& s,
                           {"status", s.attack.status}, {"iterations", s.attack.iterations},
                           {"local_minima", s.attack.local_minima}};
   }
+  j["warnings"] = warnings;
+  if (!target.accepted_warnings().empty()) j["accepted_warnings"] = target.accepted_warnings();
+  return j;
+}
+
+Json team_solve_json(const Scenario& sc, const Target& target, const team::TeamGame& game, int max_group,
+                     const team::TeamSolution& s, const std::vector<std::string>& warnings) {
+  Json j = json_document("solve", sc);
+  j["max_group"] = max_group;
+  j["pursuers"] = team_players(game.pursuers);
+  j["evaders"] = team_players(game.evaders);
+  j["pairwise_barrier"] = Json::array();
+  for (const auto& row : s.pairwise_barrier) j["pairwise_barrier"].push_back(row);
+  j["team_barrier"] = s.team_barrier;
+  j["assignment"] = Json::array();
+  for (const team::Group& g : s.assignment) j["assignment"].push_back({{"evader", g.evader}, {"pursuers", g.pursuers}, {"barrier", g.barrier}});
+  j["guaranteed_captures"] = s.guaranteed_captures();
+  j["free_evaders"] = s.free_evaders;
   j["warnings"] = warnings;
   if (!target.accepted_warnings().empty()) j["accepted_warnings"] = target.accepted_warnings();
   return j;

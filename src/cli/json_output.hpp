@@ -15,6 +15,7 @@
 
 #include "tptdg/game.hpp"
 #include "tptdg/scenario.hpp"
+#include "tptdg/team/team_game.hpp"
 
 namespace tptdg::cli {
 
@@ -24,7 +25,8 @@ using Json = nlohmann::ordered_json;  // keys in the order they are set
 Json json_point(const Vec2& p);
 
 /// {"tptdg": version, "command": command, "inputs": {...}}; the evader's position is null when
-/// the command does not need it and none was given.
+/// the command does not need it and none was given. A team scenario's inputs have `pursuers` and
+/// `evaders` lists (name, position, speed) instead of `pursuer` and `evader`.
 Json json_document(const char* command, const Scenario& scenario);
 
 /// The document of `solve --format json` (also the dict of the Python package's tptdg.solve):
@@ -32,6 +34,13 @@ Json json_document(const char* command, const Scenario& scenario);
 /// and the target's warnings the scenario accepted, if any.
 Json solve_json(const Scenario& scenario, const Target& target, const GameSolution& solution,
                 const std::vector<std::string>& warnings);
+
+/// The document of `solve --format json` on a team scenario: `max_group`, the players (`pursuers`,
+/// `evaders`: name, position, speed), `pairwise_barrier` [i][j], `team_barrier` [j], `assignment`
+/// ({evader, pursuers, barrier}, 0-based indices in file order), `guaranteed_captures`,
+/// `free_evaders`, then `warnings`.
+Json team_solve_json(const Scenario& scenario, const Target& target, const team::TeamGame& game, int max_group,
+                     const team::TeamSolution& solution, const std::vector<std::string>& warnings);
 
 /// Writes `document` in the layout above, then a newline.
 void write_json(std::ostream& out, const Json& document);

@@ -15,10 +15,10 @@ void add_scenario_options(cxxopts::Options& options) {
       ("target", "target h(x,y) <= 0, e.g. \"x^2 + y^2 - 1\"", cxxopts::value<std::string>())
       ("interior-point", "a point X,Y with h < 0 (else one is searched for)", cxxopts::value<std::string>())
       ("strict", "treat a non-convex or non-smooth target as an error")
-      ("pursuer", "pursuer start X,Y", cxxopts::value<std::string>())
-      ("evader", "evader start X,Y", cxxopts::value<std::string>())
-      ("vp", "pursuer speed (> ve)", cxxopts::value<std::string>())
-      ("ve", "evader speed (< vp)", cxxopts::value<std::string>())
+      ("pursuer", "pursuer start X,Y (repeat for a team)", cxxopts::value<std::string>())
+      ("evader", "evader start X,Y (repeat for a team)", cxxopts::value<std::string>())
+      ("vp", "pursuer speed (> ve); a team: one value, or V1,V2,... one per pursuer", cxxopts::value<std::string>())
+      ("ve", "evader speed (< vp); a team: one value, or V1,V2,... one per evader", cxxopts::value<std::string>())
       ("attack-solver", "attack-point solver: ipopt or newton", cxxopts::value<std::string>())
       ("h,help", "show this help");
   options.parse_positional({"scenario"});
@@ -34,6 +34,59 @@ void add_simulation_options(cxxopts::Options& options) {
        cxxopts::value<std::string>());
 }
 
+namespace {
+
+// Every value of a flag given several times, in order.
+std::vector<std::string> all_values(const cxxopts::ParseResult& args, const std::string& name) {
+  std::vector<std::string> out;
+  for (const auto& kv : args.arguments()) {
+    if (kv.key() == name) out.push_back(kv.value());
+  }
+  return out;
+}
+
+// Repeated --pursuer (or --evader) replaces the side's positions; another number of players than
+// the scenario's makes new ones, named by place, with the side's speed if all had the same.
+void apply_positions(std::vector<PlayerSpec>& side, const std::vector<std::string>& values, const char* flag,
+                     const char* prefix) {
+  if (values.empty()) return;
+  if (values.size() != side.size()) {
+    std::optional<double> speed = side.front().speed;
+    for (const PlayerSpec& p : side) {
+      if (p.speed != speed) speed.reset();
+    }
+    side.assign(values.size(), PlayerSpec{});
+    for (std::size_t k = 0; k < side.size(); ++k) {
+      side[k].name = prefix + std::to_string(k + 1);
+      side[k].speed = speed;
+    }
+  }
+  for (std::size_t k = 0; k < side.size(); ++k) side[k].position = parse_point_argument(values[k], flag);
+}
+
+// --vp (or --ve): one speed for every player of the side, or one per player (comma-separated or
+// repeated).
+void apply_speeds(std::vector<PlayerSpec>& side, const std::vector<std::string>& values, const std::string& flag,
+                  const char* players) {
+  std::vector<double> speeds;
+  for (const std::string& v : values) {
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = v.find(',', start);
+      speeds.push_back(parse_number_argument(v.substr(start, comma - start), flag));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  if (speeds.empty()) return;
+  if (speeds.size() != 1 && speeds.size() != side.size()) {
+    throw Error(flag + " has " + std::to_string(speeds.size()) + " values for " + std::to_string(side.size()) + " " + players +
+                ": give one value, or one per player");
+  }
+  for (std::size_t k = 0; k < side.size(); ++k) side[k].speed = speeds[speeds.size() == 1 ? 0 : k];
+}
+
+}  // namespace
+
 bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::ParseResult& out,
                    std::ostream& help) {
   out = options.parse(argc, argv);
@@ -47,7 +100,7 @@ bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::Pa
   return false;
 }
 
-Scenario scenario_from(const cxxopts::ParseResult& args, Scenario::EvaderPosition evader_position) {
+Scenario scenario_from(const cxxopts::ParseResult& args, Scenario::EvaderPosition evader_position, Teams teams) {
   Scenario s;
   s.source = "command line";
   if (args.count("scenario")) s = load_scenario(args["scenario"].as<std::string>());
@@ -67,10 +120,13 @@ Scenario scenario_from(const cxxopts::ParseResult& args, Scenario::EvaderPositio
     if (!s.target) throw Error("--strict needs a target: pass --target EXPR or a scenario file");
     s.target->strict = true;
   }
-  if (auto p = flag("pursuer")) s.pursuer.position = parse_point_argument(*p, "--pursuer");
-  if (auto p = flag("evader")) s.evader.position = parse_point_argument(*p, "--evader");
-  if (auto v = flag("vp")) s.pursuer.speed = parse_number_argument(*v, "--vp");
-  if (auto v = flag("ve")) s.evader.speed = parse_number_argument(*v, "--ve");
+  std::vector<PlayerSpec> pursuers = s.is_team() ? s.pursuers : std::vector<PlayerSpec>{s.pursuer};
+  std::vector<PlayerSpec> evaders = s.is_team() ? s.evaders : std::vector<PlayerSpec>{s.evader};
+  apply_positions(pursuers, all_values(args, "pursuer"), "--pursuer", "P");
+  apply_positions(evaders, all_values(args, "evader"), "--evader", "E");
+  apply_speeds(pursuers, all_values(args, "vp"), "--vp", "pursuers");
+  apply_speeds(evaders, all_values(args, "ve"), "--ve", "evaders");
+  set_players(s, std::move(pursuers), std::move(evaders));
   if (auto a = flag("attack-solver")) s.attack_solver = parse_attack_solver(*a);
   // Simulation flags exist only on commands that added them; count() is 0 elsewhere.
   if (auto v = flag("pursuer-strategy")) s.pursuer.strategy = *v;
@@ -78,7 +134,8 @@ Scenario scenario_from(const cxxopts::ParseResult& args, Scenario::EvaderPositio
   if (auto v = flag("dt")) s.simulation.dt = parse_number_argument(*v, "--dt");
   if (auto v = flag("t-max")) s.simulation.t_max = parse_number_argument(*v, "--t-max");
   if (auto v = flag("capture-radius")) s.simulation.capture_radius = parse_number_argument(*v, "--capture-radius");
-  s.require_complete(evader_position);
+  if (teams == Teams::allowed && s.is_team()) s.require_complete_team();
+  else s.require_complete(evader_position);
   return s;
 }
 

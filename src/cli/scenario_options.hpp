@@ -13,10 +13,14 @@ void add_scenario_options(cxxopts::Options& options);
 /// Also --pursuer-strategy, --evader-strategy, --dt, --t-max, --capture-radius.
 void add_simulation_options(cxxopts::Options& options);
 
-/// Loads the scenario file (if given), applies the flags on top and checks that nothing the
-/// command needs is missing.
+/// Whether a command plays team games (more than one player on a side); the others refuse them.
+enum class Teams { refused, allowed };
+
+/// Loads the scenario file (if given), applies the flags on top (repeated --pursuer, --evader
+/// make a team) and checks that nothing the command needs is missing.
 Scenario scenario_from(const cxxopts::ParseResult& args,
-                       Scenario::EvaderPosition evader_position = Scenario::EvaderPosition::required);
+                       Scenario::EvaderPosition evader_position = Scenario::EvaderPosition::required,
+                       Teams teams = Teams::refused);
 
 /// Parses argv, turning --help into a printed help text (returns true then).
 bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::ParseResult& out,

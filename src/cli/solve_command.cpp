@@ -4,6 +4,8 @@
 #include "text_table.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/game.hpp"
+#include "tptdg/parse.hpp"
+#include "tptdg/team/team_game.hpp"
 
 namespace tptdg::cli {
 namespace {
@@ -49,17 +51,83 @@ void print_text(std::ostream& out, const Scenario& sc, const Target& target, con
   t.print(out);
 }
 
+team::TeamGame team_game(const Scenario& sc) {
+  team::TeamGame g;
+  for (const PlayerSpec& p : sc.pursuers) g.pursuers.push_back({p.name, *p.position, *p.speed});
+  for (const PlayerSpec& e : sc.evaders) g.evaders.push_back({e.name, *e.position, *e.speed});
+  return g;
+}
+
+std::string player_names(const std::vector<team::Player>& side, const std::vector<int>& indices) {
+  std::string out;
+  for (const int i : indices) out += (out.empty() ? "" : ", ") + side[i].name;
+  return out.empty() ? "none" : out;
+}
+
+void print_team_text(std::ostream& out, const Target& target, const team::TeamGame& g, int max_group,
+                     const team::TeamSolution& s) {
+  TextTable summary;
+  summary.row("target", target.description());
+  summary.row("players", std::to_string(g.pursuers.size()) + " pursuers, " + std::to_string(g.evaders.size()) + " evaders");
+  summary.row("max group", std::to_string(max_group) + " pursuers");
+  summary.row("guaranteed captures", std::to_string(s.guaranteed_captures()));
+  std::vector<int> free = s.free_evaders;
+  summary.row("free evaders", player_names(g.evaders, free));
+  summary.print(out);
+  out << "\n";
+  GridTable players;
+  players.row({"player", "position", "speed"});
+  for (const auto* side : {&g.pursuers, &g.evaders}) {
+    for (const team::Player& p : *side) players.row({p.name, format_shortest_point(p.position), format_shortest(p.speed)});
+  }
+  players.print(out);
+  out << "\nbarriers B (> 0: stopped), pursuer alone and the whole team against each evader:\n";
+  GridTable matrix;
+  std::vector<std::string> header = {""};
+  for (const team::Player& e : g.evaders) header.push_back(e.name);
+  matrix.row(header);
+  for (std::size_t i = 0; i < g.pursuers.size(); ++i) {
+    std::vector<std::string> row = {g.pursuers[i].name};
+    for (const double b : s.pairwise_barrier[i]) row.push_back(format_number(b));
+    matrix.row(row);
+  }
+  std::vector<std::string> team_row = {"team"};
+  for (const double b : s.team_barrier) team_row.push_back(format_number(b));
+  matrix.row(team_row);
+  matrix.print(out);
+  out << "\nassignment:\n";
+  GridTable assignment;
+  assignment.row({"evader", "pursuers", "barrier"});
+  for (const team::Group& group : s.assignment) {
+    assignment.row({g.evaders[group.evader].name, player_names(g.pursuers, group.pursuers), format_number(group.barrier)});
+  }
+  for (const int j : s.free_evaders) assignment.row({g.evaders[j].name, "none (free)", ""});
+  assignment.print(out);
+}
+
 }  // namespace
 
 int solve_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure solve", "Solves the target-defense game at one state.");
   add_scenario_options(options);
-  options.add_options()("format", "json or text", cxxopts::value<std::string>()->default_value("text"));
+  options.add_options()("format", "json or text", cxxopts::value<std::string>()->default_value("text"))
+      ("max-group", "team scenarios: pursuers per group at most (>= 1)", cxxopts::value<std::string>()->default_value("2"));
   cxxopts::ParseResult args;
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
   const std::string format = format_from(args, {"json", "text"});
-  const Scenario sc = scenario_from(args);
+  const int max_group = parse_whole_argument(args["max-group"].as<std::string>(), "--max-group", 1, 64);
+  const Scenario sc = scenario_from(args, Scenario::EvaderPosition::required, Teams::allowed);
   const auto target = sc.target->build();
+  if (sc.is_team()) {
+    const team::TeamGame game = team_game(sc);
+    const team::TeamSolution s = team::solve_team(*target, game, {max_group});
+    std::vector<std::string> warnings = target->warnings();
+    warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
+    print_warnings("solve", warnings);
+    if (format == "json") write_json(out, team_solve_json(sc, *target, game, max_group, s, warnings));
+    else print_team_text(out, *target, game, max_group, s);
+    return k_exit_ok;
+  }
   const GameSolution s = solve_game(*target, sc.state(), sc.speeds(), {sc.attack_solver.value_or(AttackSolver::ipopt)});
   std::vector<std::string> warnings = target->warnings();
   warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());

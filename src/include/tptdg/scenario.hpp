@@ -35,11 +35,12 @@ struct TargetSpec {
   std::shared_ptr<const Target> build() const;
 };
 
-/// One player's start, top speed and strategy name (see make_strategy()).
+/// One player's start, top speed and strategy name (see make_strategy()); a name in team games.
 struct PlayerSpec {
   std::optional<Vec2> position;
   std::optional<double> speed;
   std::string strategy = "optimal";
+  std::string name = "";  ///< team scenarios: from the file, else P1, P2, ... and E1, E2, ...
 };
 
 /// A scenario, from a file or assembled from command-line flags.
@@ -48,6 +49,10 @@ struct Scenario {
   std::string title;   ///< optional, for captions and reports
   std::optional<TargetSpec> target;
   PlayerSpec pursuer, evader;
+  /// A team scenario (`pursuers:` / `evaders:` lists, repeated --pursuer / --evader), with more
+  /// than one player on some side: the players in file order, and `pursuer`, `evader` unused.
+  /// Empty otherwise: a list of one on each side is the two-player game in `pursuer`, `evader`.
+  std::vector<PlayerSpec> pursuers, evaders;
   SimulationOptions simulation;
   /// The attack-point solver asked for; each command has its own default when unset.
   std::optional<AttackSolver> attack_solver;
@@ -58,12 +63,19 @@ struct Scenario {
   /// Whether a command needs the evader's start (the barrier curve does not: it is the set of
   /// all evader starts where B = 0).
   enum class EvaderPosition { required, not_needed };
+  bool is_team() const { return !pursuers.empty(); }
   /// Throws tptdg::Error naming the first missing piece (target, positions, speeds) and where
-  /// to give it (a file key or a flag).
+  /// to give it (a file key or a flag). A team scenario is an error here (a command that plays
+  /// two-player games only); require_complete_team() checks one.
   void require_complete(EvaderPosition evader_position = EvaderPosition::required) const;
+  void require_complete_team() const;
   GameState state() const;    ///< after require_complete()
   Speeds speeds() const;      ///< after require_complete()
 };
+
+/// Makes a scenario with these players a two-player one when each list holds one player (their
+/// names dropped), a team one otherwise.
+void set_players(Scenario& scenario, std::vector<PlayerSpec> pursuers, std::vector<PlayerSpec> evaders);
 
 /// Reads and validates a scenario file: a missing key, a wrong type or an unknown key throws
 /// tptdg::Error with FILE:LINE:COLUMN. Values are not checked against each other here (a
