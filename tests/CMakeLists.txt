@@ -64,6 +64,7 @@ tptdg_add_test(figures tptdg_figures)
 pkg_check_modules(CLI_TEST_FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)  # test_cli checks its font fixture
 tptdg_add_cli_test(cli nlohmann_json::nlohmann_json PkgConfig::CLI_TEST_FONTCONFIG)
 tptdg_add_cli_test(determinism)
+tptdg_add_cli_test(team_cli nlohmann_json::nlohmann_json)
 tptdg_add_cli_test(limits tptdg::base)
 tptdg_add_cli_test(animate tptdg_figures)
 tptdg_add_cli_test(views3d tptdg_figures)

@@ -1,0 +1,159 @@
+// `tptdg-figure solve` on team scenarios (issue 8): the JSON keys and values, the text tables, the
+// flags, a list of one each being today's two-player game byte for byte, and the bad inputs.
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+namespace {
+
+const std::string k_examples = std::string(TPTDG_SOURCE_DIR) + "/examples/";
+const std::string k_team = k_examples + "team-3v2.yaml";
+
+void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+ordered_json solve_json(const std::vector<std::string>& args) {
+  std::vector<std::string> a = {"solve"};
+  a.insert(a.end(), args.begin(), args.end());
+  a.insert(a.end(), {"--format", "json"});
+  const CliResult r = run_cli(a);
+  REQUIRE_MESSAGE(r.status == 0, r.err);
+  return ordered_json::parse(r.out);
+}
+
+}  // namespace
+
+TEST_SUITE("team_cli") {
+  TEST_CASE("solve --format json on a team: the keys, the pairwise barriers of the two-player game, the assignment") {
+    const ordered_json j = solve_json({k_team});
+    std::vector<std::string> keys;
+    for (const auto& [k, v] : j.items()) keys.push_back(k);
+    CHECK(keys == std::vector<std::string>{"tptdg", "command", "inputs", "max_group", "pursuers", "evaders",
+                                           "pairwise_barrier", "team_barrier", "assignment", "guaranteed_captures",
+                                           "free_evaders", "warnings"});
+    REQUIRE(j["pursuers"].size() == 3);
+    REQUIRE(j["evaders"].size() == 2);
+    CHECK(j["pursuers"][1]["name"] == "P2");
+    CHECK(j["pursuers"][1]["speed"] == 1.2);
+    CHECK(j["evaders"][0]["position"] == ordered_json::array({3, 0}));
+    // pairwise_barrier[i][j] is the two-player solve's B, to the last digit.
+    for (int i = 0; i < 3; ++i) {
+      for (int e = 0; e < 2; ++e) {
+        const auto& p = j["pursuers"][i];
+        const auto& v = j["evaders"][e];
+        const auto pos = [](const ordered_json& x) { return x[0].dump() + "," + x[1].dump(); };
+        const ordered_json two = solve_json({"--target", "x^2 + y^2 - 1", "--pursuer", pos(p["position"]), "--vp",
+                                             p["speed"].dump(), "--evader", pos(v["position"]), "--ve", v["speed"].dump()});
+        CHECK(j["pairwise_barrier"][i][e] == two["barrier"]);
+      }
+    }
+    // No pursuer alone stops E1; P1 and P3 together do; P2 alone stops E2.
+    for (int i = 0; i < 3; ++i) CHECK(j["pairwise_barrier"][i][0].get<double>() < 0.0);
+    CHECK(j["team_barrier"][0].get<double>() > 0.0);
+    REQUIRE(j["assignment"].size() == 2);
+    CHECK(j["assignment"][0]["evader"] == 0);
+    CHECK(j["assignment"][0]["pursuers"] == ordered_json::array({0, 2}));
+    CHECK(j["assignment"][0]["barrier"].get<double>() > 0.0);
+    CHECK(j["assignment"][1]["pursuers"] == ordered_json::array({1}));
+    CHECK(j["assignment"][1]["barrier"] == j["pairwise_barrier"][1][1]);
+    CHECK(j["guaranteed_captures"] == 2);
+    CHECK(j["free_evaders"] == ordered_json::array());
+    // With groups of one, E1 goes free.
+    const ordered_json single = solve_json({k_team, "--max-group", "1"});
+    CHECK(single["guaranteed_captures"] == 1);
+    CHECK(single["free_evaders"] == ordered_json::array({0}));
+  }
+
+  TEST_CASE("solve: repeated --pursuer/--evader and --vp/--ve lists make the same team as the file") {
+    const ordered_json file = solve_json({k_team});
+    const ordered_json flags = solve_json({"--target", "x^2 + y^2 - 1", "--pursuer", "1.5,-2", "--pursuer", "-2.5,-1",
+                                           "--pursuer", "2,2.5", "--vp", "1,1.2,1", "--evader", "3,0", "--evader",
+                                           "-1.5,2.5", "--ve", "0.85", "--ve", "0.6"});
+    for (const char* key : {"pursuers", "evaders", "pairwise_barrier", "team_barrier", "assignment", "free_evaders"}) {
+      CAPTURE(key);
+      CHECK(file[key] == flags[key]);
+    }
+    // One --vp for all; flags replace the file's positions, keeping names and speeds.
+    const ordered_json moved = solve_json({k_team, "--evader", "3,0.1", "--evader", "-1.5,2.5"});
+    CHECK(moved["evaders"][0]["name"] == "E1");
+    CHECK(moved["evaders"][0]["speed"] == 0.85);
+    CHECK(moved["evaders"][0]["position"] == ordered_json::array({3, 0.1}));
+  }
+
+  TEST_CASE("solve, simulate, barrier: lists of one pursuer and one evader are the two-player game, byte for byte") {
+    const fs::path two = scratch_dir("team_cli", "two"), lists = scratch_dir("team_cli", "lists");
+    fs::copy_file(k_examples + "circle.yaml", two / "s.yaml");
+    write_text(lists / "s.yaml",
+               "title: \"Circular target\"\ntarget:\n  circle: {center: [0, 0], radius: 1}\n"
+               "pursuers:\n  - {name: Hunter, position: [0, -2], speed: 1}\n"
+               "evaders:\n  - {position: [3, 2], speed: 0.6}\nsimulation:\n  dt: 0.001\n  t_max: 30\n");
+    for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+             {"solve", "s.yaml"}, {"solve", "s.yaml", "--format", "json"}, {"simulate", "s.yaml", "--format", "json"},
+             {"barrier", "s.yaml", "--format", "json"}}) {
+      CAPTURE(args[0]);
+      const CliResult a = run_cli(args, two.string()), b = run_cli(args, lists.string());
+      CHECK(a.status == 0);
+      CHECK(b.status == 0);
+      CHECK(a.out == b.out);
+      CHECK(a.err == b.err);
+    }
+  }
+
+  TEST_CASE("solve --format text on a team: the players, the barrier matrix and the assignment as tables") {
+    const CliResult r = run_cli({"solve", k_team});
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("guaranteed captures  2") != std::string::npos);
+    CHECK(r.out.find("\n               E1           E2\n") != std::string::npos);
+    CHECK(r.out.find("\nteam    ") != std::string::npos);
+    CHECK(r.out.find("\nE1        P1, P3  ") != std::string::npos);
+    CHECK(r.out.find("\nP2       (-2.5, -1)    1.2\n") != std::string::npos);
+    // Same input, same bytes.
+    CHECK(run_cli({"solve", k_team}).out == r.out);
+  }
+
+  TEST_CASE("bad team input: one line naming the problem, exit code 2, nothing on stdout") {
+    const fs::path dir = scratch_dir("team_cli", "bad");
+    const std::string head = "target:\n  circle: {center: [0, 0], radius: 1}\n";
+    const std::string two_pursuers = "pursuers:\n  - {position: [0, -2], speed: 1}\n  - {position: [2, 0], speed: 1}\n";
+    const std::string evaders = "evaders:\n  - {position: [3, 2], speed: 0.5}\n";
+    const std::vector<std::pair<std::string, std::string>> files = {
+        {head + "pursuers: []\n" + evaders, "the list is empty"},
+        {head + "pursuers:\n  - {speed: 1}\n  - {position: [2, 0], speed: 1}\n" + evaders, "missing key 'position'"},
+        {head + "pursuers:\n  - {position: [0, -2], speed: 1}\n  - {position: [0, -2], speed: 1}\n" + evaders,
+         "players P1 and P2 start at the same point"},
+        {head + "pursuers:\n  - {position: [0, -2], speed: 1}\n  - {name: Slow, position: [2, 0], speed: 0.5}\n" + evaders,
+         "evader E1 (speed 0.5) is not slower than pursuer Slow (speed 0.5)"},
+        {head + two_pursuers + "pursuer: {position: [1, 1], speed: 1}\n" + evaders, "give either 'pursuer' or 'pursuers'"},
+    };
+    std::vector<std::pair<std::vector<std::string>, std::string>> runs;
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      const fs::path f = dir / ("bad" + std::to_string(k) + ".yaml");
+      write_text(f, files[k].first);
+      runs.push_back({{"solve", f.string()}, files[k].second});
+    }
+    const fs::path good = dir / "good.yaml";
+    write_text(good, head + two_pursuers + evaders);
+    runs.push_back({{"solve", good.string(), "--max-group", "0"}, "--max-group 0"});
+    runs.push_back({{"solve", good.string(), "--vp", "1,1,1"}, "--vp has 3 values for 2 pursuers"});
+    runs.push_back({{"simulate", good.string()}, "only `solve` plays team games"});
+    runs.push_back({{"solve", k_team, "--format", "json", "--max-group", "x"}, "--max-group"});
+    for (const auto& [args, expected] : runs) {
+      const CliResult r = run_cli(args);
+      CAPTURE(args.back());
+      CAPTURE(r.err);
+      CHECK(r.status == 2);
+      CHECK(r.out.empty());
+      CHECK(r.error_lines() == 1);
+      CHECK(r.err.find(expected) != std::string::npos);
+    }
+  }
+}
