@@ -23,7 +23,11 @@ std::vector<int> matching(int pursuers, int evaders, const std::vector<Group>& c
     if (c.barrier >= tau) boost::add_edge(c.pursuers[0], pursuers + c.evader, g);
   }
   std::vector<boost::graph_traits<Graph>::vertex_descriptor> mate(pursuers + evaders);
-  boost::edmonds_maximum_cardinality_matching(g, mate.data());
+  // Edmonds' augmenting paths from a plain greedy start: the default's degree-sorted start cost
+  // more than the augmentations on these graphs (and it is run a dozen times for the bottleneck).
+  boost::matching<Graph, decltype(mate.data()), boost::property_map<Graph, boost::vertex_index_t>::type,
+                  boost::edmonds_augmenting_path_finder, boost::greedy_matching, boost::no_matching_verifier>(
+      g, mate.data(), boost::get(boost::vertex_index, g));
   std::vector<int> chosen;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     const Group& c = candidates[k];
