@@ -1,12 +1,14 @@
 # The base library tptdg::base, below both the solver (tptdg::solver) and the renderer
 # (tptdg::render), which share it and nothing else: the error type, number formatting, the input
-# limits, reading input files, strict YAML, planar vectors and the version.
+# limits, reading input files, strict YAML, planar vectors, the version and libraries opened on
+# first use (dlopen).
 add_library(tptdg_base SHARED
   version.cpp
   format.cpp
   limits.cpp
   input_file.cpp
   yaml_reader.cpp
+  shared_library.cpp
 )
 add_library(tptdg::base ALIAS tptdg_base)
 # In the lowest library, so every process of ours has LeakSanitizer's suppressions.
@@ -22,4 +24,4 @@ target_compile_definitions(tptdg_base PRIVATE TPTDG_VERSION="${PROJECT_VERSION}"
 target_compile_features(tptdg_base PUBLIC cxx_std_20)  # the headers need C++20: so do their users
 target_link_libraries(tptdg_base
   PUBLIC Eigen3::Eigen yaml-cpp
-  PRIVATE $<BUILD_INTERFACE:tptdg_warnings>)
+  PRIVATE ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:tptdg_warnings>)

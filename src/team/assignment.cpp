@@ -9,8 +9,43 @@
 #include <memory>
 #include <stdexcept>
 
+#include "tptdg/shared_library.hpp"
+
 namespace tptdg::team {
 namespace {
+
+// CBC's C interface, opened on first use.
+struct Cbc {
+  decltype(&Cbc_newModel) new_model;
+  decltype(&Cbc_deleteModel) delete_model;
+  decltype(&Cbc_setLogLevel) set_log_level;
+  decltype(&Cbc_loadProblem) load_problem;
+  decltype(&Cbc_setObjSense) set_objective_sense;
+  decltype(&Cbc_setInteger) set_integer;
+  decltype(&Cbc_setParameter) set_parameter;
+  decltype(&Cbc_solve) solve;
+  decltype(&Cbc_isProvenOptimal) is_proven_optimal;
+  decltype(&Cbc_getColSolution) column_solution;
+};
+
+const Cbc& cbc() {
+  static const Cbc api = [] {
+    static const SharedLibrary library("the team assignment with --max-group 2 or more", TPTDG_SONAME_CBC, "coinor-libcbc3");
+    Cbc c{};
+    library.bind(c.new_model, "Cbc_newModel");
+    library.bind(c.delete_model, "Cbc_deleteModel");
+    library.bind(c.set_log_level, "Cbc_setLogLevel");
+    library.bind(c.load_problem, "Cbc_loadProblem");
+    library.bind(c.set_objective_sense, "Cbc_setObjSense");
+    library.bind(c.set_integer, "Cbc_setInteger");
+    library.bind(c.set_parameter, "Cbc_setParameter");
+    library.bind(c.solve, "Cbc_solve");
+    library.bind(c.is_proven_optimal, "Cbc_isProvenOptimal");
+    library.bind(c.column_solution, "Cbc_getColSolution");
+    return c;
+  }();
+  return api;
+}
 
 // The candidates with a barrier of at least tau that a solver picks: a maximum set of disjoint
 // groups, fewest pursuers among those.
@@ -47,8 +82,9 @@ std::vector<int> set_packing(int pursuers, int evaders, const std::vector<Group>
     if (candidates[k].barrier >= tau) columns.push_back(static_cast<int>(k));
   }
   if (columns.empty()) return {};
-  const std::unique_ptr<Cbc_Model, void (*)(Cbc_Model*)> model(Cbc_newModel(), Cbc_deleteModel);
-  Cbc_setLogLevel(model.get(), 0);
+  const Cbc& api = cbc();
+  const std::unique_ptr<Cbc_Model, void (*)(Cbc_Model*)> model(api.new_model(), api.delete_model);
+  api.set_log_level(model.get(), 0);
   const int rows = pursuers + evaders;
   std::vector<int> starts = {0}, index;
   std::vector<double> value, lower(columns.size(), 0.0), upper(columns.size(), 1.0), objective;
@@ -61,14 +97,14 @@ std::vector<int> set_packing(int pursuers, int evaders, const std::vector<Group>
   }
   value.assign(index.size(), 1.0);
   const std::vector<double> row_lower(rows, 0.0), row_upper(rows, 1.0);
-  Cbc_loadProblem(model.get(), static_cast<int>(columns.size()), rows, starts.data(), index.data(), value.data(),
+  api.load_problem(model.get(), static_cast<int>(columns.size()), rows, starts.data(), index.data(), value.data(),
                   lower.data(), upper.data(), objective.data(), row_lower.data(), row_upper.data());
-  Cbc_setObjSense(model.get(), -1.0);
-  for (int k = 0; k < static_cast<int>(columns.size()); ++k) Cbc_setInteger(model.get(), k);
-  Cbc_setParameter(model.get(), "threads", "1");
-  Cbc_solve(model.get());
-  if (!Cbc_isProvenOptimal(model.get())) throw std::runtime_error("CBC did not prove the assignment optimal");
-  const double* x = Cbc_getColSolution(model.get());
+  api.set_objective_sense(model.get(), -1.0);
+  for (int k = 0; k < static_cast<int>(columns.size()); ++k) api.set_integer(model.get(), k);
+  api.set_parameter(model.get(), "threads", "1");
+  api.solve(model.get());
+  if (!api.is_proven_optimal(model.get())) throw std::runtime_error("CBC did not prove the assignment optimal");
+  const double* x = api.column_solution(model.get());
   std::vector<int> chosen;
   for (std::size_t k = 0; k < columns.size(); ++k) {
     if (x[k] > 0.5) chosen.push_back(columns[k]);
