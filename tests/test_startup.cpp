@@ -1,4 +1,5 @@
-// What a command loads: FFmpeg, giflib and OSMesa only when it writes MP4, GIF or a 3-D view.
+// What a command loads: FFmpeg, giflib and OSMesa only when it writes MP4, GIF or a 3-D view; CBC
+// only for a team assignment with groups of two or more.
 // The loader's own trace (LD_DEBUG) says which libraries a process loaded; a preloaded dlopen
 // (hide_libraries.cpp) makes chosen libraries look uninstalled.
 #include <doctest/doctest.h>
@@ -15,7 +16,7 @@ namespace {
 
 const std::string k_examples = std::string(TPTDG_SOURCE_DIR) + "/examples/";
 const std::vector<std::string> k_optional_libraries = {"libavformat", "libavcodec", "libavutil",
-                                                       "libswscale", "libgif", "libOSMesa"};
+                                                       "libswscale", "libgif", "libOSMesa", "libCbc"};
 
 // The loader's trace of one run (all its processes), with the run's result.
 struct TracedRun {
@@ -80,6 +81,20 @@ TEST_SUITE("startup") {
     CHECK(run.result.status == 0);
     CHECK(run.trace.find("libavformat") != std::string::npos);
     CHECK(run.trace.find("libgif") == std::string::npos);
+  }
+
+  TEST_CASE("startup: a team solve loads CBC for groups of two, not for groups of one") {
+    const fs::path dir = scratch_dir("startup", "team");
+    const std::string team = k_examples + "team-3v2.yaml";
+    const TracedRun pairs = traced_run({"solve", team}, dir), singles = traced_run({"solve", team, "--max-group", "1"}, dir);
+    CHECK(pairs.result.status == 0);
+    CHECK(singles.result.status == 0);
+    CHECK(pairs.trace.find("libCbcSolver") != std::string::npos);
+    CHECK(singles.trace.find("libCbc") == std::string::npos);
+    const CliResult hidden = run_cli({"solve", team}, dir.string(), hiding("libCbcSolver"));
+    CHECK(hidden.status == 2);
+    CHECK(hidden.out.empty());
+    CHECK(hidden.err.find("cannot load libCbcSolver.so") != std::string::npos);
   }
 
   TEST_CASE("startup: with FFmpeg or giflib missing, MP4 or GIF output is a one-line error and writes nothing") {
