@@ -9,6 +9,7 @@
 #include "tptdg/error.hpp"
 #include "tptdg/game.hpp"
 #include "tptdg/team/team_game.hpp"
+#include "tptdg/team/team_simulate.hpp"
 
 using namespace tptdg;
 using namespace tptdg::team;
@@ -298,4 +299,73 @@ TEST_SUITE("team") {
     CHECK(message({{p1, {"P1", {1, 1}, 1.0}}, {e1}}).find("two players are named") != std::string::npos);
     CHECK(message({{p1, p2}, {e1}}) == "no error");
   }
+
+  TEST_CASE("simulate_team: stopped evaders never reach the target, evaders with team barrier < 0 playing optimal do (20+ random games)") {
+    const auto target = make_circle_target({0, 0}, 1);
+    std::mt19937 rng(314);
+    int stopped = 0, attackers = 0;
+    for (int trial = 0; trial < 22 / k_sweep_stride; ++trial) {
+      TeamGame game;
+      for (int i = 0; i < 4; ++i) game.pursuers.push_back(random_player(rng, "P", i, 1.0, 1.3, 3.5));
+      for (int j = 0; j < 3; ++j) game.evaders.push_back(random_player(rng, "E", j, 0.45, 0.7, 3.5));
+      if (std::any_of(game.evaders.begin(), game.evaders.end(), [&](const Player& e) { return target->h(e.position) <= 0; })) continue;
+      const TeamSolution start = solve_team(*target, game, {2});
+      for (const std::string& strategy : {std::string("optimal"), std::string("straight:0,0")}) {
+        TeamSimulationOptions o;
+        o.simulation.dt = 1e-2;
+        o.simulation.t_max = 60.0;  // > every range / (vP - vE) of these games (10 / 0.3)
+        o.evader_strategies.assign(3, strategy);
+        const TeamPlay play = simulate_team(*target, game, o);
+        CAPTURE(trial);
+        CAPTURE(strategy);
+        REQUIRE(play.initial_assignment.size() == start.assignment.size());
+        for (const Group& g : play.initial_assignment) {
+          CHECK(play.evaders[g.evader].outcome == TeamOutcome::captured);
+          ++stopped;
+        }
+        for (int j = 0; j < 3; ++j) {
+          if (strategy == "optimal" && start.team_barrier[j] < -0.02) {
+            CHECK(play.evaders[j].outcome == TeamOutcome::attack);
+            ++attackers;
+          }
+          if (play.evaders[j].outcome == TeamOutcome::attack) CHECK(target->h(play.evaders[j].final) <= 1e-9);
+        }
+      }
+    }
+    CHECK(stopped > 20);
+    CHECK(attackers > 5);
+  }
+
+  TEST_CASE("simulate_team: under parallel navigation a group's team barrier never decreases") {
+    const auto target = make_ellipse_target({0, 0}, {2, 0.8}, 30);
+    std::mt19937 rng(27);
+    int checked = 0;
+    for (int trial = 0; trial < 8; ++trial) {
+      TeamGame game;
+      for (int i = 0; i < 4; ++i) game.pursuers.push_back(random_player(rng, "P", i, 1.0, 1.3, 5.0));
+      for (int j = 0; j < 3; ++j) game.evaders.push_back(random_player(rng, "E", j, 0.45, 0.7, 5.0));
+      TeamSimulationOptions o;
+      o.simulation.dt = 1e-2;
+      o.simulation.t_max = 40.0;
+      o.reassign = Reassign::never;
+      std::map<int, double> last;  // evader -> its group's barrier at the last sampled step
+      long step = 0;
+      simulate_team(*target, game, o, [&](const TeamStep& s) {
+        if (step++ % 10 != 0) return;
+        for (const Group& g : s.assignment) {
+          if (!s.active[g.evader]) continue;
+          std::vector<Player> members;
+          for (const int i : g.pursuers) members.push_back({"", s.pursuers[i], game.pursuers[i].speed});
+          const double b = team_barrier(*target, members, {"", s.evaders[g.evader], game.evaders[g.evader].speed}).value;
+          if (last.count(g.evader)) {
+            CHECK(b >= last[g.evader] - 1e-9);
+            ++checked;
+          }
+          last[g.evader] = b;
+        }
+      });
+    }
+    CHECK(checked > 100);
+  }
 }
+

@@ -144,7 +144,10 @@ TEST_SUITE("team_cli") {
     write_text(good, head + two_pursuers + evaders);
     runs.push_back({{"solve", good.string(), "--max-group", "0"}, "--max-group 0"});
     runs.push_back({{"solve", good.string(), "--vp", "1,1,1"}, "--vp has 3 values for 2 pursuers"});
-    runs.push_back({{"simulate", good.string()}, "only `solve` plays team games"});
+    runs.push_back({{"barrier", good.string()}, "only `solve` and `simulate` play team games"});
+    runs.push_back({{"simulate", good.string(), "--reassign", "often"}, "--reassign 'often': use events or never"});
+    runs.push_back({{"simulate", good.string(), "--format", "csv"}, "a team game is written as json or text"});
+    runs.push_back({{"simulate", good.string(), "--evader-strategy", "pure-evasion"}, "a team evader plays optimal or straight:X,Y"});
     runs.push_back({{"solve", k_team, "--format", "json", "--max-group", "x"}, "--max-group"});
     for (const auto& [args, expected] : runs) {
       const CliResult r = run_cli(args);
@@ -155,5 +158,30 @@ TEST_SUITE("team_cli") {
       CHECK(r.error_lines() == 1);
       CHECK(r.err.find(expected) != std::string::npos);
     }
+  }
+
+  TEST_CASE("simulate --format json on a team: per-evader outcomes, final positions, rows of every player") {
+    const CliResult r = run_cli({"simulate", k_team, "--dt", "0.01", "--t-max", "40"});
+    REQUIRE_MESSAGE(r.status == 0, r.err);
+    const ordered_json j = ordered_json::parse(r.out);
+    for (const char* key : {"trajectory", "evaders", "pursuers", "t_final", "capture_radius", "warnings"}) {
+      CAPTURE(key);
+      CHECK(j.contains(key));
+    }
+    REQUIRE(j["evaders"].size() == 2);
+    REQUIRE(j["pursuers"].size() == 3);
+    // The assignment stops both (solve's guaranteed_captures is 2): both are captured, by a member of their group.
+    CHECK(j["evaders"][0]["outcome"] == "captured");
+    CHECK(j["evaders"][1]["outcome"] == "captured");
+    const auto by0 = j["evaders"][0]["by"][0].get<int>();
+    CHECK((by0 == 0 || by0 == 2));
+    CHECK(j["evaders"][1]["by"] == ordered_json::array({1}));
+    const auto& rows = j["trajectory"];
+    REQUIRE(rows.size() > 10);
+    CHECK(rows[0].size() == 1 + 2 * 3 + 2 * 2);
+    CHECK(rows[0][1] == 1.5);
+    CHECK(rows.back()[0] == j["t_final"]);
+    CHECK(j["pursuers"][2]["final"] == ordered_json::array({rows.back()[5], rows.back()[6]}));
+    CHECK(run_cli({"simulate", k_team, "--dt", "0.01", "--t-max", "40"}).out == r.out);
   }
 }

@@ -65,9 +65,10 @@ void apply_positions(std::vector<PlayerSpec>& side, const std::vector<std::strin
 }
 
 // --vp (or --ve): one speed for every player of the side, or one per player (comma-separated or
-// repeated).
-void apply_speeds(std::vector<PlayerSpec>& side, const std::vector<std::string>& values, const std::string& flag,
+// repeated). A side of one player takes the last flag, as the two-player game always did.
+void apply_speeds(std::vector<PlayerSpec>& side, std::vector<std::string> values, const std::string& flag,
                   const char* players) {
+  if (side.size() == 1 && values.size() > 1) values.erase(values.begin(), values.end() - 1);
   std::vector<double> speeds;
   for (const std::string& v : values) {
     for (std::size_t start = 0;;) {

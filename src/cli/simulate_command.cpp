@@ -1,13 +1,94 @@
 #include <array>
+#include <functional>
 
 #include "json_output.hpp"
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "text_table.hpp"
+#include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
+#include "tptdg/parse.hpp"
 #include "tptdg/simulate.hpp"
+#include "tptdg/team/team_simulate.hpp"
 
 namespace tptdg::cli {
+namespace {
+
+Json team_players_final(const std::vector<team::Player>& side, const std::vector<Vec2>& final) {
+  Json list = Json::array();
+  for (std::size_t i = 0; i < side.size(); ++i) list.push_back({{"name", side[i].name}, {"final", json_point(final[i])}});
+  return list;
+}
+
+// A team scenario: pursuers play parallel navigation in their group (pure pursuit when free),
+// evaders their scenario strategies (or --evader-strategy for all).
+int simulate_team_command(const cxxopts::ParseResult& args, const Scenario& sc, const std::string& format, std::ostream& out) {
+  if (format == "csv") throw Error("--format csv: a team game is written as json or text");
+  team::TeamSimulationOptions o;
+  o.simulation = sc.simulation;
+  o.team.max_group = parse_whole_argument(args["max-group"].as<std::string>(), "--max-group", 1, 64);
+  o.reassign = team::parse_reassign(args["reassign"].as<std::string>());
+  team::TeamGame game;
+  for (const PlayerSpec& p : sc.pursuers) {
+    if (p.strategy != "optimal") {
+      throw Error("pursuer " + p.name + ": strategy " + quote_input(p.strategy) + ": team pursuers play parallel navigation in their group; leave it optimal");
+    }
+    game.pursuers.push_back({p.name, *p.position, *p.speed});
+  }
+  for (const PlayerSpec& e : sc.evaders) {
+    game.evaders.push_back({e.name, *e.position, *e.speed});
+    o.evader_strategies.push_back(args.count("evader-strategy") ? args["evader-strategy"].as<std::string>() : e.strategy);
+  }
+  const auto target = sc.target->build();
+  print_warnings("simulate", target->warnings());
+  team::validate_team_simulation(game, o);  // before the first row goes out
+  const auto run = [&](const std::function<void(const team::TeamStep&)>& on_step) {
+    return team::simulate_team(*target, game, o, on_step);
+  };
+  const auto summary = [&](const team::TeamPlay& r) {
+    Json evaders = Json::array();
+    for (std::size_t j = 0; j < game.evaders.size(); ++j) {
+      const team::TeamEvaderResult& e = r.evaders[j];
+      evaders.push_back({{"name", game.evaders[j].name}, {"outcome", to_string(e.outcome)}, {"t", e.t},
+                         {"by", e.by.empty() ? Json(nullptr) : Json(e.by)}, {"final", json_point(e.final)}});
+    }
+    return evaders;
+  };
+  if (format == "json") {
+    Json head = json_document("simulate", sc);
+    head["dt"] = sc.simulation.dt;
+    head["max_group"] = o.team.max_group;
+    head["reassign"] = args["reassign"].as<std::string>();
+    JsonRowStream document(out, head, "trajectory");
+    std::vector<double> row;
+    const team::TeamPlay r = run([&](const team::TeamStep& s) {
+      row.assign(1, s.t);
+      for (const Vec2& p : s.pursuers) row.insert(row.end(), {p.x(), p.y()});
+      for (const Vec2& e : s.evaders) row.insert(row.end(), {e.x(), e.y()});
+      document.row(row);
+    });
+    Json tail;
+    tail["evaders"] = summary(r);
+    tail["pursuers"] = team_players_final(game.pursuers, r.pursuers_final);
+    tail["t_final"] = r.t_final;
+    tail["capture_radius"] = r.capture_radius;
+    tail["warnings"] = target->warnings();
+    document.finish(tail);
+  } else {
+    const team::TeamPlay r = run({});
+    GridTable t;
+    t.row({"evader", "outcome", "t", "by", "final"});
+    for (std::size_t j = 0; j < game.evaders.size(); ++j) {
+      const team::TeamEvaderResult& e = r.evaders[j];
+      t.row({game.evaders[j].name, to_string(e.outcome), format_number(e.t),
+             e.by.empty() ? "" : game.pursuers[e.by[0]].name, format_point(e.final)});
+    }
+    t.print(out);
+  }
+  return k_exit_ok;
+}
+
+}  // namespace
 
 int simulate_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure simulate",
@@ -16,11 +97,15 @@ int simulate_command(int argc, char** argv, std::ostream& out) {
   add_scenario_options(options);
   add_simulation_options(options);
   options.add_options()("format", "json, csv (t,xP,yP,xE,yE,B rows after # summary lines) or text",
-                        cxxopts::value<std::string>()->default_value("json"));
+                        cxxopts::value<std::string>()->default_value("json"))
+      ("max-group", "team scenarios: pursuers per group at most (>= 1)", cxxopts::value<std::string>()->default_value("2"))
+      ("reassign", "team scenarios: reassign pursuers after a capture (events) or never",
+       cxxopts::value<std::string>()->default_value("events"));
   cxxopts::ParseResult args;
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
   const std::string format = format_from(args, {"json", "csv", "text"});
-  Scenario sc = scenario_from(args);
+  Scenario sc = scenario_from(args, Scenario::EvaderPosition::required, Teams::allowed);
+  if (sc.is_team()) return simulate_team_command(args, sc, format, out);
   sc.simulation.attack_solver = sc.attack_solver.value_or(AttackSolver::newton);
   validate(sc.simulation);
   const auto pursuer = make_strategy(Role::pursuer, sc.pursuer.strategy);

@@ -24,6 +24,7 @@ add_library(tptdg_team SHARED
   team_barrier.cpp
   assignment.cpp
   team_game.cpp
+  team_simulate.cpp
 )
 add_library(tptdg::team ALIAS tptdg_team)
 set_target_properties(tptdg_team PROPERTIES EXPORT_NAME team OUTPUT_NAME tptdg_team

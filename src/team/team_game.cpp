@@ -67,15 +67,20 @@ void validate_team_game(const TeamGame& game) {
   }
 }
 
-TeamSolution solve_team(const Target& target, const TeamGame& game, const TeamOptions& options) {
+void validate_team_options(const TeamGame& game, const TeamOptions& options) {
   validate_team_game(game);
   const int np = static_cast<int>(game.pursuers.size()), ne = static_cast<int>(game.evaders.size());
   if (options.max_group < 1) throw Error("--max-group " + std::to_string(options.max_group) + ": use a whole number of at least 1");
-  const int k = std::min(options.max_group, np);
-  if (group_count(np, k) * ne > k_max_candidate_groups) {
+  if (group_count(np, std::min(options.max_group, np)) * ne > k_max_candidate_groups) {
     throw Error("--max-group " + std::to_string(options.max_group) + " with " + std::to_string(np) + " pursuers and " +
                 std::to_string(ne) + " evaders has too many groups to examine: use a smaller --max-group");
   }
+}
+
+TeamSolution solve_team(const Target& target, const TeamGame& game, const TeamOptions& options) {
+  validate_team_options(game, options);
+  const int np = static_cast<int>(game.pursuers.size()), ne = static_cast<int>(game.evaders.size());
+  const int k = std::min(options.max_group, np);
   TeamSolution s;
   s.pairwise_barrier.assign(np, std::vector<double>(ne));
   for (int i = 0; i < np; ++i) {

@@ -10,7 +10,9 @@ import pytest
 
 SOURCE_DIR = pathlib.Path(os.environ["TPTDG_SOURCE_DIR"])
 CLI = os.environ["TPTDG_CLI"]
-EXAMPLES = sorted(str(p) for p in (SOURCE_DIR / "examples").glob("*.yaml") if "manifest" not in p.name)
+# The two-player examples (the package does not play team scenarios, examples/team-*.yaml).
+EXAMPLES = sorted(str(p) for p in (SOURCE_DIR / "examples").glob("*.yaml")
+                  if "manifest" not in p.name and not p.name.startswith("team-"))
 
 
 def run_cli(*args):

@@ -39,7 +39,11 @@ struct TeamSolution {
   int guaranteed_captures() const { return static_cast<int>(assignment.size()); }
 };
 
-/// Validates the game, then solves it. The candidate groups are every set of at most max_group
+/// validate_team_game, and a max_group that is at least 1 and leaves at most
+/// k_max_candidate_groups sets to examine (tptdg::Error otherwise).
+void validate_team_options(const TeamGame& game, const TeamOptions& options);
+
+/// Validates the game and the options, then solves it. The candidate groups are every set of at most max_group
 /// pursuers (in lexicographic order of their indices) with B_S,j > 0; more than
 /// k_max_candidate_groups sets to examine is a tptdg::Error (use a smaller max_group).
 TeamSolution solve_team(const Target& target, const TeamGame& game, const TeamOptions& options = {});
