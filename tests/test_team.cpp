@@ -297,6 +297,9 @@ TEST_SUITE("team") {
     CHECK(message({{p1, {"P2", {1, 1}, 0.5}}, {e1}}).find("evader E1 (speed 0.5) is not slower than pursuer P2") != std::string::npos);
     CHECK(message({{p1, p2}, {e1}}, 0).find("--max-group 0") != std::string::npos);
     CHECK(message({{p1, {"P1", {1, 1}, 1.0}}, {e1}}).find("two players are named") != std::string::npos);
+    TeamGame crowd{{}, {e1}};
+    for (int i = 0; i < 1001; ++i) crowd.pursuers.push_back({"P" + std::to_string(i), {10.0 + i, -5.0}, 1.0});
+    CHECK(message(crowd).find("over the limit team_players") != std::string::npos);
     CHECK(message({{p1, p2}, {e1}}) == "no error");
   }
 

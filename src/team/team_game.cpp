@@ -6,6 +6,7 @@
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/game.hpp"
+#include "tptdg/limits.hpp"
 
 namespace tptdg::team {
 namespace {
@@ -44,6 +45,8 @@ long group_count(int n, int k) {
 void validate_team_game(const TeamGame& game) {
   if (game.pursuers.empty()) throw Error("no pursuers: give at least one (a 'pursuers' list or --pursuer X,Y)");
   if (game.evaders.empty()) throw Error("no evaders: give at least one (an 'evaders' list or --evader X,Y)");
+  limits::check(limits::team_players, static_cast<double>(game.pursuers.size()), "pursuers", "use fewer players");
+  limits::check(limits::team_players, static_cast<double>(game.evaders.size()), "evaders", "use fewer players");
   std::vector<const Player*> all;
   for (const Player& p : game.pursuers) validate_player(p, "pursuer"), all.push_back(&p);
   for (const Player& e : game.evaders) validate_player(e, "evader"), all.push_back(&e);

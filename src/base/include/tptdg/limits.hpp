@@ -40,6 +40,7 @@ inline constexpr Limit fps_min{"fps_min", 0.1, "frames/s", "--fps", true};
 inline constexpr Limit fps_max{"fps_max", 1000, "frames/s", "--fps (GIF: 50)"};
 inline constexpr Limit grid_side{"grid_side", 2000, "nodes", "landscape value grid per side (--grid); at least 8"};
 inline constexpr Limit barrier_points{"barrier_points", 1'000'000, "points", "barrier --points"};
+inline constexpr Limit team_players{"team_players", 1000, "players", "pursuers, or evaders, of a team game"};
 inline constexpr Limit text_length{"text_length", 500, "characters", "a title, caption or label"};
 inline constexpr Limit font_size{"font_size", 1000, "pt", "a font size in a style"};
 inline constexpr Limit style_length{"style_length", 20'000, "pt", "any other length in a style (widths, sizes, gaps)"};
@@ -50,7 +51,7 @@ inline constexpr std::array k_all{&expression_length, &expression_depth, &consta
                                   &yaml_depth,        &yaml_list_length, &yaml_nodes, &coordinate,         &simulation_steps,
                                   &image_side,        &image_pixels,     &frame_pixels,       &animation_seconds,
                                   &animation_frames,  &fps_min,          &fps_max,            &grid_side,
-                                  &barrier_points,    &text_length,      &font_size,          &style_length};
+                                  &barrier_points,    &team_players,     &text_length,      &font_size,          &style_length};
 
 /// The limit's value as printed: "10000", "1e+09", "4194304".
 std::string format_value(const Limit& limit);
