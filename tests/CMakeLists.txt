@@ -35,6 +35,7 @@ tptdg_add_test(thinned_trajectory tptdg::solver)
 tptdg_add_test(scenario tptdg::solver)
 # Value grids: the library, and the grid command (TPTDG_CLI).
 tptdg_add_cli_test(grid tptdg::grid)
+tptdg_add_test(team tptdg::team)
 
 # The renderer. test_report draws its SVG/PNG fixtures with Cairo; test_image compares with its PNG writer.
 pkg_check_modules(TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
@@ -70,6 +71,7 @@ tptdg_add_test(figures tptdg_figures)
 pkg_check_modules(CLI_TEST_FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)  # test_cli checks its font fixture
 tptdg_add_cli_test(cli nlohmann_json::nlohmann_json PkgConfig::CLI_TEST_FONTCONFIG)
 tptdg_add_cli_test(determinism)
+tptdg_add_cli_test(team_cli nlohmann_json::nlohmann_json)
 tptdg_add_cli_test(limits tptdg::base)
 tptdg_add_cli_test(animate tptdg_figures)
 tptdg_add_cli_test(views3d tptdg_figures)
