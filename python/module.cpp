@@ -16,7 +16,9 @@
 
 #include "figure_settings.hpp"
 #include "game_panel.hpp"
+#include "compare_json.hpp"
 #include "json_output.hpp"
+#include "tptdg/grid/compare.hpp"
 #include "tptdg/grid/compute_grid.hpp"
 #include "tptdg/grid/parallel_states.hpp"
 #include "tptdg/barrier_curve.hpp"
@@ -171,6 +173,32 @@ py::array_t<double> grid_values(const Scenario& sc, const std::string& over, con
     grid::compute_values(problem, first, values, threads.value_or(0));
   }
   return out;
+}
+
+// compare's JSON results for a flat C-order float64 array of the lattice's values (its shape
+// checked in tptdg/__init__.py and again by compare_values).
+py::object compare_values(const Scenario& sc, const py::array_t<double, py::array::c_style>& values,
+                          const std::string& over, const grid::Box& box, const std::vector<std::uint64_t>& shape,
+                          const std::string& sign, std::optional<int> threads) {
+  const grid::Lattice lattice{grid::parse_over(over), box, shape};
+  grid::validate(lattice);
+  const grid::Sign s = grid::parse_sign(sign);
+  if (threads && *threads < 1) throw Error("threads must be at least 1, or None for all cores");
+  sc.require_complete(Scenario::EvaderPosition::not_needed);
+  validate_speeds(sc.speeds());
+  const auto target = sc.target->build();
+  if (static_cast<std::uint64_t>(values.size()) != lattice.node_count()) {
+    throw Error("values: " + std::to_string(values.size()) + " numbers for a lattice of " +
+                std::to_string(lattice.node_count()) + " nodes; pass an array of the lattice's shape");
+  }
+  const auto array = grid::array_reader(shape, std::span(values.data(), static_cast<std::size_t>(values.size())));
+  const grid::CompareProblem problem{*target, lattice, *sc.pursuer.position, sc.speeds().gamma(), s, "values"};
+  grid::Comparison c;
+  {
+    py::gil_scoped_release release;
+    c = grid::compare_values(problem, *array, threads.value_or(0));
+  }
+  return to_python(cli::compare_json(c, lattice, s));
 }
 
 py::dict simulate_scenario(Scenario sc) {
@@ -332,6 +360,8 @@ A non-convex or non-smooth target has warnings (errors with strict=True).)")
         }, py::arg("target"), py::arg("pursuer"), py::arg("vp"), py::arg("ve"), py::arg("points"));
   m.def("grid_values", &grid_values, py::arg("scenario"), py::arg("over"), py::arg("box"), py::arg("shape"),
         py::arg("quantity"), py::arg("first"), py::arg("count"), py::arg("threads"));
+  m.def("compare_values", &compare_values, py::arg("scenario"), py::arg("values"), py::arg("over"), py::arg("box"),
+        py::arg("shape"), py::arg("sign"), py::arg("threads"));
   m.def("simulate_scenario", &simulate_scenario, py::arg("scenario"));
   m.def("simulate", [](const PyTarget& t, std::pair<double, double> p, std::pair<double, double> e, double vp,
                        double ve, const std::string& pursuer_strategy, const std::string& evader_strategy, double dt,

@@ -33,6 +33,7 @@ tptdg_add_test(thinned_trajectory tptdg::solver)
 tptdg_add_test(scenario tptdg::solver)
 # Value grids: the library, and the grid command (TPTDG_CLI).
 tptdg_add_cli_test(grid tptdg::grid)
+tptdg_add_cli_test(compare tptdg::grid)
 
 # The renderer. test_report draws its SVG/PNG fixtures with Cairo; test_image compares with its PNG writer.
 pkg_check_modules(TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)

@@ -16,7 +16,7 @@ from ._tptdg import Error, Scenario, Target, __version__, load_scenario
 from . import _tptdg
 
 __all__ = ["Error", "Figure", "Scenario", "Target", "__version__", "barrier", "barrier_curve", "figure", "grid",
-           "load_scenario", "render", "simulate", "solve", "value", "winner"]
+           "compare", "load_scenario", "render", "simulate", "solve", "value", "winner"]
 
 
 def solve(target, pursuer=None, evader=None, vp=None, ve=None, attack_solver="ipopt"):
@@ -121,6 +121,28 @@ def grid(scenario, over="evader", box=None, shape=None, quantity="barrier", thre
     over, box, shape = _lattice(over, box, shape)
     values = _tptdg.grid_values(_scenario(scenario), over, box, list(shape), str(quantity), 0, None, threads)
     return values.reshape(shape)
+
+
+def compare(scenario, values, over="evader", box=None, shape=None, sign="pursuer-positive", threads=None):
+    """Scores another tool's value array on a lattice against the exact winner, as
+    ``tptdg-figure compare --format json`` does: a dict with its keys (``lattice``, ``sign``,
+    ``wrong_share``, ``wrong_nodes``, ``first_wrong_nodes``, ``max_cells_from_barrier``,
+    ``cells_from_barrier_histogram``, ``zero_level_error``, ``zero_level_note``).
+
+    ``values`` is a NumPy array (or anything ``numpy.asarray`` turns into real numbers) of exactly
+    ``shape``, on ``grid``'s lattice (nodes ``numpy.linspace(min, max, n)`` per axis, indexed
+    ``[x, y]`` or ``[xP, yP, xE, yE]``); it is read as float64. ``sign="pursuer-positive"``: a value
+    > 0 means the pursuer wins; ``"evader-positive"``: a value < 0 does. NaN names no winner and
+    counts as wrong. Raises ``tptdg.Error`` for an array of another shape or of non-numeric dtype.
+    """
+    over, box, shape = _lattice(over, box, shape)
+    a = _np.asarray(values)
+    if a.dtype.kind not in "biuf":
+        raise Error(f"values of dtype {a.dtype}: pass real numbers (float64, or a type convertible to it)")
+    if a.shape != shape:
+        raise Error(f"values of shape {a.shape} do not match the lattice's shape {shape}")
+    flat = _np.ascontiguousarray(a, dtype=_np.float64).reshape(-1)
+    return _tptdg.compare_values(_scenario(scenario), flat, over, box, list(shape), str(sign), threads)
 
 
 def barrier_curve(target, pursuer, vp, ve, points=400):

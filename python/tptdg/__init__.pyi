@@ -58,6 +58,9 @@ def simulate(target: Union[Target, Scenario], pursuer: Optional[Point] = ..., ev
 def grid(scenario: Union[Scenario, str, PathLike[str]], over: str = ..., box: Optional[Sequence[float]] = ...,
          shape: Optional[Sequence[int]] = ..., quantity: str = ...,
          threads: Optional[int] = ...) -> npt.NDArray[np.float64]: ...
+def compare(scenario: Union[Scenario, str, PathLike[str]], values: npt.ArrayLike, over: str = ...,
+            box: Optional[Sequence[float]] = ..., shape: Optional[Sequence[int]] = ..., sign: str = ...,
+            threads: Optional[int] = ...) -> dict[str, Any]: ...
 def render(scenario: Scenario, path: Union[str, PathLike[str]], style: Optional[str] = ...) -> None: ...
 
 class Figure:

@@ -1,9 +1,9 @@
 # The --format json documents, shared by the CLI and the Python package (python/), hence
 # position-independent code.
-add_library(tptdg_json_output STATIC json_output.cpp)
+add_library(tptdg_json_output STATIC json_output.cpp compare_json.cpp)
 set_target_properties(tptdg_json_output PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tptdg_json_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tptdg_json_output PUBLIC tptdg::solver nlohmann_json::nlohmann_json
+target_link_libraries(tptdg_json_output PUBLIC tptdg::solver tptdg_grid nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:tptdg_warnings>)
 
 # tptdg-figure: a thin main() over run(argc, argv), one file per subcommand. The subcommands are a
@@ -21,6 +21,7 @@ add_library(tptdg_cli STATIC
   animate_command.cpp
   report_command.cpp
   grid_command.cpp
+  compare_command.cpp
 )
 target_include_directories(tptdg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tptdg_cli PUBLIC tptdg_figures tptdg_grid tptdg_json_output cxxopts::cxxopts nlohmann_json::nlohmann_json

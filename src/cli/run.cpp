@@ -39,6 +39,7 @@ constexpr Subcommand k_subcommands[] = {
     {"animate", "animate a simulated game: MP4, GIF or PNG frames", animate_command},
     {"report", "compile an HTML and PDF report of one or more scenarios", report_command},
     {"grid", "barrier, value or winner on a lattice of states: .npy, .h5, .mat, .csv; shards", grid_command},
+    {"compare", "score another tool's value array on a lattice against the exact winner and barrier", compare_command},
 };
 
 // cxxopts quotes names with typographic quotes; every other message uses plain ones.

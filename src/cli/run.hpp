@@ -25,5 +25,6 @@ int build_command(int argc, char** argv, std::ostream& out);
 int animate_command(int argc, char** argv, std::ostream& out);
 int report_command(int argc, char** argv, std::ostream& out);
 int grid_command(int argc, char** argv, std::ostream& out);
+int compare_command(int argc, char** argv, std::ostream& out);
 
 }  // namespace tptdg::cli

@@ -10,6 +10,7 @@ add_library(tptdg_grid STATIC
   compute_grid.cpp
   grid_format.cpp
   grid_reader.cpp
+  compare.cpp
   grid_writer.cpp
   npy_file.cpp
   hdf5_file.cpp
