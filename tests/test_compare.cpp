@@ -38,10 +38,14 @@ std::vector<double> exact_barrier(const Lattice& l, const Vec2& pursuer = k_purs
   return b;
 }
 
+CompareProblem problem(const Lattice& l, const Vec2& pursuer = k_pursuer, Sign sign = Sign::pursuer_positive) {
+  return {*k_disc, l, pursuer, k_gamma, sign, "the values"};
+}
+
 Comparison compare(const Lattice& l, const std::vector<double>& values, Sign sign = Sign::pursuer_positive,
                    std::vector<std::uint64_t>* wrong = nullptr) {
   const auto reader = array_reader(l.shape, values);
-  return compare_values({*k_disc, l, k_pursuer, k_gamma, sign}, *reader, 2,
+  return compare_values(problem(l, k_pursuer, sign), *reader, 2,
                         [&](std::uint64_t flat, double) { if (wrong) wrong->push_back(flat); });
 }
 
@@ -127,12 +131,19 @@ TEST_SUITE("compare") {
   TEST_CASE("cells_from_barrier: near the barrier, the brute-force distance to the curve in cells") {
     const auto b = exact_barrier(k_plane);
     const auto curve = barrier_curve(*k_disc, k_pursuer, k_gamma, 20000).points();
-    const CompareProblem p{*k_disc, k_plane, k_pursuer, k_gamma, Sign::pursuer_positive};
+    const CompareProblem p = problem(k_plane);
     int checked = 0;
     for (std::uint64_t f = 0; f < k_plane.node_count(); ++f) {
       const double truth = cells_to_curve(k_plane, k_plane.state_at(f, k_pursuer).evader, curve);
-      if (truth > 3.0) continue;
-      CAPTURE(f);
+      const Vec2 e = k_plane.state_at(f, k_pursuer).evader;
+      // B = max(|C| - 1, 0) - R is smooth but at xE = xP (R's cone) and where the Apollonius centre
+      // C enters the disc (B = -R inside): no first-order estimate holds across those, so nodes whose
+      // difference stencil (C moves 0.2 / (1 - gamma^2) per cell) reaches the disc are left out.
+      const double g2 = k_gamma * k_gamma;
+      const Vec2 centre = (e - g2 * k_pursuer) / (1 - g2);
+      if (truth > 3.0 || (e - k_pursuer).norm() < 0.8 || centre.norm() <= 1.0 + 0.2 / (1 - g2)) continue;
+      CAPTURE(e.x());
+      CAPTURE(e.y());
       // First order in the cell: exact to within the curve's bending over three cells.
       CHECK(cells_from_barrier(p, f, b[f]) == doctest::Approx(truth).epsilon(0.15).scale(0.05));
       ++checked;
@@ -171,7 +182,8 @@ TEST_SUITE("compare") {
     REQUIRE(pursuer_slice(state, k_pursuer) == std::optional<std::uint64_t>((3 * 7 + 1) * 625));
     CHECK_FALSE(pursuer_slice(state, {0.5, -2}));
     const auto set = flipped_set(state.node_count());
-    const Comparison c = compare(state, flipped(b, set));
+    const auto values = flipped(b, set);
+    const Comparison c = compare(state, values);
     CHECK(c.wrong == set.size());
     REQUIRE(c.zero_level);
     CHECK(c.zero_level_note.find("slice at the pursuer") != std::string::npos);
@@ -179,9 +191,10 @@ TEST_SUITE("compare") {
     const Lattice plane{Over::evader, state.box, {25, 25}};
     const auto slice_b = exact_barrier(plane);
     CHECK(std::equal(slice_b.begin(), slice_b.end(), b.begin() + (3 * 7 + 1) * 625));
-    CHECK(c.zero_level->max_distance == compare(plane, slice_b).zero_level->max_distance);
+    const std::vector<double> slice(values.begin() + (3 * 7 + 1) * 625, values.begin() + (3 * 7 + 2) * 625);
+    CHECK(c.zero_level->max_distance == compare(plane, slice).zero_level->max_distance);
     const auto reader = array_reader(state.shape, b);
-    const Comparison off = compare_values({*k_disc, state, {0.5, -2}, k_gamma, Sign::pursuer_positive}, *reader, 1);
+    const Comparison off = compare_values(problem(state, {0.5, -2}), *reader, 1);
     CHECK_FALSE(off.zero_level);
     CHECK(off.zero_level_note.find("no lattice node") != std::string::npos);
   }
@@ -189,7 +202,7 @@ TEST_SUITE("compare") {
   TEST_CASE("compare_values: an array of another shape is refused, naming both shapes") {
     const std::vector<double> v(36 * 30, 1.0);
     const auto reader = array_reader({36, 30}, v);
-    CHECK_THROWS_WITH_AS(compare_values({*k_disc, k_plane, k_pursuer, k_gamma}, *reader, 1),
+    CHECK_THROWS_WITH_AS(compare_values(problem(k_plane), *reader, 1),
                          doctest::Contains("shape (36, 30) does not match the lattice's (36, 31)"), Error);
   }
 
@@ -199,19 +212,22 @@ TEST_SUITE("compare") {
     TempDir dir("compare-cli");
     const auto set = flipped_set(k_plane.node_count());
     const auto values = flipped(exact_barrier(k_plane), set);
-    const auto w = open_grid_writer(dir / "v.h5", GridFormat::h5, {k_plane, Quantity::barrier, "{}", std::nullopt});
-    w->write(values);
-    w->finish();
+    {
+      const auto w = open_grid_writer(dir / "v.h5", GridFormat::h5, {k_plane, Quantity::barrier, "{}", std::nullopt});
+      w->write(values);
+      w->finish();
+    }
     const CliResult r = run_cli({"compare", k_circle, "--values", dir / "v.h5", "--box", "-3,-2.5,4,3.5", "--shape",
                                  "36,31", "--format", "json", "-o", dir / "c.png"});
+    CAPTURE(r.err);
     REQUIRE(r.status == 0);
     const auto j = nlohmann::json::parse(r.out);
     CHECK(j["command"] == "compare");
     CHECK(j["wrong_nodes"] == set.size());
     CHECK(j["wrong_share"].get<double>() == doctest::Approx(static_cast<double>(set.size()) / 1116.0));
     CHECK(j["first_wrong_nodes"].size() == std::min(set.size(), k_listed_wrong_nodes));
-    CHECK(j["first_wrong_nodes"][1]["index"] == std::vector<int>{0, 7});
-    CHECK(j["lattice"]["shape"] == std::vector<int>{36, 31});
+    CHECK(j["first_wrong_nodes"][1]["index"].get<std::vector<int>>() == std::vector<int>{0, 7});
+    CHECK(j["lattice"]["shape"].get<std::vector<int>>() == std::vector<int>{36, 31});
     CHECK(j["zero_level_error"]["max_cells"].get<double>() > 0.0);
     CHECK(fs::file_size(dir / "c.png") > 1000);
     const CliResult text = run_cli({"compare", k_circle, "--values", dir / "v.h5", "--box", "-3,-2.5,4,3.5", "--shape", "36,31"});
@@ -222,9 +238,11 @@ TEST_SUITE("compare") {
 
   TEST_CASE("compare command: bad input is one line, exit 2, and nothing written") {
     TempDir dir("compare-bad");
-    const auto w = open_grid_writer(dir / "v.npy", GridFormat::npy, {k_plane, Quantity::barrier, "{}", std::nullopt});
-    w->write(exact_barrier(k_plane));
-    w->finish();
+    {
+      const auto w = open_grid_writer(dir / "v.npy", GridFormat::npy, {k_plane, Quantity::barrier, "{}", std::nullopt});
+      w->write(exact_barrier(k_plane));
+      w->finish();
+    }
     { std::ofstream(dir / "t.npy") << read_file(dir / "v.npy").substr(0, 500); }
     const auto bad = [&](std::vector<std::string> args, const std::string& message) {
       args.insert(args.begin(), {"compare", k_circle});
@@ -242,7 +260,7 @@ TEST_SUITE("compare") {
     bad({"--box", "-3,-2.5,4,3.5", "--shape", "36,31"}, "no --values");
     bad({"--values", dir / "v.npy", "--over", "state", "--box", "-3,-3,3,3", "--shape", "6,6,6,6"}, "no lattice node");
     check_bad_input({"compare", k_circle, "--values", dir / "v.npy", "--box", "-3,-2.5,4,3.5", "--shape", "36,31", "-o",
-                     dir / "c.mp4"}, "c.mp4");
+                     dir / "c.mp4"}, "mp4");
     CHECK_FALSE(fs::exists(dir / "c.mp4"));
   }
 }

@@ -2,6 +2,7 @@
 // helperOC exports), scored node by node against the exact winner, with the distance of its wrong
 // nodes and of its zero level to the exact barrier; -o draws the wrong nodes over the barrier.
 
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -144,14 +145,17 @@ int compare_command(int argc, char** argv, std::ostream& out) {
 
   const auto reader = grid::open_grid_reader(args["values"].as<std::string>());
   std::vector<Vec2> wrongly_pursuer, wrongly_evader;
-  const auto on_wrong = [&](std::uint64_t flat, double b) {
-    if (flat < plane_first || flat >= plane_end) return;
-    (b > 0.0 ? wrongly_evader : wrongly_pursuer).push_back(lattice.state_at(flat, pursuer).evader);
-  };
+  std::function<void(std::uint64_t, double)> on_wrong;
+  if (!figure_path.empty()) {
+    on_wrong = [&](std::uint64_t flat, double b) {
+      if (flat < plane_first || flat >= plane_end) return;
+      (b > 0.0 ? wrongly_evader : wrongly_pursuer).push_back(lattice.state_at(flat, pursuer).evader);
+    };
+  }
   const grid::CompareProblem problem{*target, lattice, pursuer, sc.speeds().gamma(), sign,
                                      quote_input(args["values"].as<std::string>())};
   const grid::Comparison c =
-      grid::compare_values(problem, *reader, threads, figure_path.empty() ? nullptr : std::function(on_wrong));
+      grid::compare_values(problem, *reader, threads, on_wrong);
 
   if (!figure_path.empty()) {
     const render::Rect box{{lattice.box[0], lattice.box[1]}, {lattice.box[2], lattice.box[3]}};

@@ -56,6 +56,16 @@ class ZeroLevel {
  public:
   ZeroLevel(const Lattice& l, std::vector<double> w) : l_(l), w_(std::move(w)), x_(l.axis_nodes(0)), y_(l.axis_nodes(1)) {}
 
+  // Whether any cell has a segment (else every distance() would search the whole plane).
+  bool empty() const {
+    for (std::uint64_t i = 0; i + 1 < l_.shape[0]; ++i) {
+      for (std::uint64_t j = 0; j + 1 < l_.shape[1]; ++j) {
+        if (!segments(i, j).empty()) return false;
+      }
+    }
+    return true;
+  }
+
   // Distance from p to the nearest segment, searching rings of cells round p's cell; infinity if
   // there is no zero level.
   double distance(const Vec2& p) const {
@@ -90,14 +100,12 @@ class ZeroLevel {
       if (std::isnan(c)) return {};
     }
     std::vector<Vec2> cross;  // on edges 0-1, 1-2, 2-3, 3-0 in turn
-    std::array<int, 4> edge_cross{};
     for (int e = 0; e < 4; ++e) {
       const double a = v[static_cast<std::size_t>(e)], b = v[static_cast<std::size_t>((e + 1) % 4)];
       if ((a > 0.0) == (b > 0.0)) continue;
       const double t = a / (a - b);
       cross.push_back(corner[static_cast<std::size_t>(e)] +
                       t * (corner[static_cast<std::size_t>((e + 1) % 4)] - corner[static_cast<std::size_t>(e)]));
-      edge_cross[static_cast<std::size_t>(e)] = 1;
     }
     if (cross.size() == 2) return {{cross[0], cross[1]}};
     if (cross.size() != 4) return {};
@@ -122,16 +130,16 @@ class ZeroLevel {
 std::optional<ZeroLevelError> zero_level_error(const Target& target, const Lattice& plane, const Vec2& pursuer,
                                                double gamma, std::vector<double> w, std::string& note) {
   const ZeroLevel zero(plane, std::move(w));
+  if (zero.empty()) {
+    note += "the values have no zero level on the evader plane (one winner everywhere)";
+    return std::nullopt;
+  }
   ZeroLevelError e;
   const double cell = std::min(step(plane, 0), step(plane, 1));
   double sum = 0.0;
   for (const Vec2& p : barrier_curve(target, pursuer, gamma, k_curve_samples).points()) {
     if (p.x() < plane.box[0] || p.x() > plane.box[2] || p.y() < plane.box[1] || p.y() > plane.box[3]) continue;
     const double d = zero.distance(p);
-    if (!std::isfinite(d)) {
-      note += "the values have no zero level on the evader plane (one winner everywhere)";
-      return std::nullopt;
-    }
     ++e.samples;
     sum += d;
     e.max_distance = std::max(e.max_distance, d);
@@ -196,10 +204,11 @@ std::optional<std::uint64_t> pursuer_slice(const Lattice& l, const Vec2& at) {
   std::array<std::uint64_t, 2> node{};
   for (std::size_t a = 0; a < 2; ++a) {
     const double h = step(l, a);
-    const double u = std::round((at[static_cast<Eigen::Index>(a)] - l.box[a]) / h);
+    const double x = a == 0 ? at.x() : at.y();
+    const double u = std::round((x - l.box[a]) / h);
     if (!(u >= 0.0 && u < static_cast<double>(l.shape[a]))) return std::nullopt;
     node[a] = static_cast<std::uint64_t>(u);
-    if (!(std::abs(l.coordinate(a, node[a]) - at[static_cast<Eigen::Index>(a)]) <= 1e-9 * h)) return std::nullopt;
+    if (!(std::abs(l.coordinate(a, node[a]) - x) <= 1e-9 * h)) return std::nullopt;
   }
   return (node[0] * l.shape[1] + node[1]) * l.shape[2] * l.shape[3];
 }
