@@ -35,7 +35,7 @@ std::string index_text(const std::vector<std::uint64_t>& index) {
 
 std::string state_text(const std::vector<double>& state) {
   std::string out = "(";
-  for (std::size_t a = 0; a < state.size(); ++a) out += (a ? ", " : "") + format_shortest(state[a]);
+  for (std::size_t a = 0; a < state.size(); ++a) out += (a ? ", " : "") + format_number(state[a], 6);
   return out + ")";
 }
 
@@ -63,13 +63,13 @@ void print_text(std::ostream& out, const grid::Comparison& c, const grid::Lattic
   for (std::size_t i = 0; i < std::min(k_text_wrong_nodes, c.first_wrong.size()); ++i) {
     const auto& w = c.first_wrong[i];
     t.row(i == 0 ? "first wrong nodes" : "", index_text(w.index) + " at " + state_text(w.coordinates) + ": value " +
-                                                 format_shortest(w.value) + ", B " + format_number(w.barrier, 4) + ", " +
+                                                 format_number(w.value, 4) + ", B " + format_number(w.barrier, 4) + ", " +
                                                  format_number(w.cells_from_barrier, 3) + " cells");
   }
   t.print(out);
 }
 
-std::string figure_caption(const grid::Comparison& c) {
+std::string figure_caption(const grid::Comparison& c, const grid::Lattice& l, const Vec2& pursuer) {
   std::string out = std::to_string(c.wrong) + " of " + std::to_string(c.nodes) + " nodes (" +
                     format_number(100.0 * c.wrong_share, 3) + "%) name the wrong winner, at most " +
                     format_number(c.max_cells_from_barrier, 3) + " cells from the exact barrier";
@@ -77,6 +77,7 @@ std::string figure_caption(const grid::Comparison& c) {
     out += "; the values' zero level lies at most " + format_number(c.zero_level->max_cells, 3) + " cells (mean " +
            format_number(c.zero_level->mean_cells, 3) + ") from it";
   }
+  if (l.over == grid::Over::state) out += ". Counted over all states; shown: the slice at the pursuer " + format_shortest_point(pursuer);
   return figures::with_minus_signs(out + ".");
 }
 
@@ -160,7 +161,7 @@ int compare_command(int argc, char** argv, std::ostream& out) {
   if (!figure_path.empty()) {
     const render::Rect box{{lattice.box[0], lattice.box[1]}, {lattice.box[2], lattice.box[3]}};
     const figures::CompareFigureData data{*target, pursuer, barrier_curve(*target, pursuer, sc.speeds().gamma(), 400),
-                                          box, std::move(wrongly_pursuer), std::move(wrongly_evader), figure_caption(c)};
+                                          box, std::move(wrongly_pursuer), std::move(wrongly_evader), figure_caption(c, lattice, pursuer)};
     render::render_file(figures::compare_figure(data, style), style, figure_path);
   }
   if (format == "json") {

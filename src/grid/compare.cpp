@@ -181,6 +181,7 @@ Sign parse_sign(const std::string& text) {
 }
 
 double cells_from_barrier(const CompareProblem& p, std::uint64_t flat, double b) {
+  if (b == 0.0) return 0.0;  // on the barrier, whatever the gradient
   const Lattice& l = p.lattice;
   const auto index = index_of(l, flat);
   double g2 = 0.0;

@@ -85,7 +85,7 @@ Comparison compare_values(const CompareProblem& problem, GridReader& values, int
 
 /// The distance of node `flat` to the exact barrier in cells: |B| / |g|, with g the gradient of
 /// B in cell units (h_a dB/dx_a on axis a) by central differences (one-sided at the box's edge);
-/// the largest extent of the lattice in cells where g vanishes.
+/// 0 where B = 0; capped at the largest extent of the lattice in cells (its value where g vanishes).
 double cells_from_barrier(const CompareProblem& problem, std::uint64_t flat, double barrier_at_node);
 
 /// The flat index of the first node of the Over::state lattice's slice at pursuer `at` (the
