@@ -149,6 +149,7 @@ TEST_SUITE("compare") {
       ++checked;
     }
     CHECK(checked > 50);
+    CHECK(cells_from_barrier(p, 0, 0.0) == 0.0);  // a node on the barrier
   }
 
   TEST_CASE("compare_values: the zero level of the exact barrier is within a small part of a cell; a shift moves it") {
