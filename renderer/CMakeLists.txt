@@ -6,7 +6,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo pangoft2)  # pangoft2: the fontconfig font map
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng zlib)  # PNG files (png_encoder.cpp)
-# Loaded at run time (shared_library.hpp), not linked: OSMesa for the 3-D views, FFmpeg for MP4,
+# Loaded at run time (tptdg/shared_library.hpp), not linked: OSMesa for the 3-D views, FFmpeg for MP4,
 # giflib for GIF. Their headers are compiled against; dlopen asks for the soname of the library
 # pkg-config found, read from the library itself so that it follows the installed version.
 pkg_check_modules(OSMESA REQUIRED osmesa)
@@ -36,7 +36,7 @@ add_library(tptdg_render SHARED
   # 3-D: OSMesa canvas
   gl_axes.cpp gl_camera.cpp gl_canvas.cpp gl_context.cpp gl_functions.cpp gl_mesh.cpp gl_scene.cpp gl_shaders.cpp
   # libraries loaded on first use
-  shared_library.cpp osmesa_library.cpp ffmpeg_library.cpp giflib_library.cpp
+  osmesa_library.cpp ffmpeg_library.cpp giflib_library.cpp
   # animation: frame pipeline and sinks
   animation.cpp animation_spec.cpp frame_sink.cpp gif_sink.cpp mp4_sink.cpp yuv420.cpp palette.cpp png_frames_sink.cpp
   progress.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// FFmpeg (libavformat, libavcodec, libavutil), loaded on first use (shared_library.hpp):
+// FFmpeg (libavformat, libavcodec, libavutil), loaded on first use (tptdg/shared_library.hpp):
 // only MP4 output needs it. The MP4 sink calls FFmpeg through this table alone.
 
 extern "C" {

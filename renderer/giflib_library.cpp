@@ -1,6 +1,6 @@
 #include "giflib_library.hpp"
 
-#include "shared_library.hpp"
+#include "tptdg/shared_library.hpp"
 
 namespace tptdg::render::detail {
 namespace {

@@ -1,5 +1,5 @@
 #pragma once
-// giflib, loaded on first use (shared_library.hpp): only GIF output needs it. The GIF sink calls
+// giflib, loaded on first use (tptdg/shared_library.hpp): only GIF output needs it. The GIF sink calls
 // giflib through this table alone.
 
 #include <gif_lib.h>

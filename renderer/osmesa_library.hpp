@@ -1,5 +1,5 @@
 #pragma once
-// OSMesa, loaded on first use (shared_library.hpp): libOSMesa and the LLVM it pulls in cost
+// OSMesa, loaded on first use (tptdg/shared_library.hpp): libOSMesa and the LLVM it pulls in cost
 // ~50 MB of memory in every process that links them, and only the 3-D views need them.
 
 #include <GL/osmesa.h>

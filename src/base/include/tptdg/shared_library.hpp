@@ -3,7 +3,7 @@
 /// A shared library opened on first use (dlopen) rather than linked: a process pays for loading a
 /// library, and everything the library pulls in, only when a command needs it. FFmpeg alone brings
 /// 130 libraries (x265, aom, gnutls, zmq...) that would otherwise load with every `solve`; CBC
-/// (team assignment) a dozen. (The renderer has its own copy, renderer/shared_library.hpp.)
+/// (team assignment) a dozen; OSMesa pulls in LLVM.
 
 #include <string>
 
