@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Scoring another tool's value array against the exact barrier (docs/math-grid.md, "Compare"):
+/// Scoring another tool's value array against the exact barrier (docs/math.md, "Compare"):
 /// which nodes name the wrong winner, how far (in cells) each lies from the exact barrier, and how
 /// far the array's zero level lies from the exact barrier curve.
 

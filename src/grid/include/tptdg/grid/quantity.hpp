@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// What a value grid holds at each state (docs/math-grid.md): all float64.
+/// What a value grid holds at each state (docs/math.md, "Value grids"): all float64.
 ///   barrier: B = dist(C, target) - R, > 0 where the pursuer wins; defined at every state.
 ///   value:   signed_value() (tptdg/game.hpp), +Vc = B in the capture set, -Va <= 0 in the attack set (0 on the
 ///            barrier, -|xE - xP| on the target's boundary): the pursuer-positive convention of
