@@ -44,11 +44,7 @@ class CsvWriter final : public GridWriter {
     out_ << rows;
   }
 
-  void finish() override {
-    out_.flush();
-    out_.close();
-    if (out_.fail()) throw std::runtime_error("writing " + path_ + " failed (is the disk full?)");
-  }
+  void finish() override { close_written(out_, path_); }
 
  private:
   std::string path_;

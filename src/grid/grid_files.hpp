@@ -2,6 +2,7 @@
 // The readers and writers of each format, behind open_grid_reader and open_grid_writer.
 
 #include <cstdint>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +20,9 @@ std::unique_ptr<GridWriter> open_npy_writer(const std::string& path, const GridM
 std::unique_ptr<GridWriter> open_hdf5_writer(const std::string& path, const GridMetadata& metadata);
 std::unique_ptr<GridWriter> open_mat_writer(const std::string& path, const GridMetadata& metadata);
 std::unique_ptr<GridWriter> open_csv_writer(const std::string& path, const GridMetadata& metadata);
+
+/// Flushes and closes a writer's stream; throws std::runtime_error if anything written was lost.
+void close_written(std::ofstream& out, const std::string& path);
 
 /// "FILE: WHY; FIX" for a file that cannot be read as a grid.
 [[noreturn]] void unreadable(const std::string& path, const std::string& why);

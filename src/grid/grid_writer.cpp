@@ -1,8 +1,16 @@
 #include "tptdg/grid/grid_writer.hpp"
 
+#include <stdexcept>
+
 #include "grid_files.hpp"
 
 namespace tptdg::grid {
+
+void detail::close_written(std::ofstream& out, const std::string& path) {
+  out.flush();
+  out.close();
+  if (out.fail()) throw std::runtime_error("writing " + path + " failed (is the disk full?)");
+}
 
 std::unique_ptr<GridWriter> open_grid_writer(const std::string& path, GridFormat format, const GridMetadata& metadata) {
   switch (format) {

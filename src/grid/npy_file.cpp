@@ -49,11 +49,7 @@ class NpyWriter final : public GridWriter {
   void write(std::span<const double> values) override {
     out_.write(reinterpret_cast<const char*>(values.data()), static_cast<std::streamsize>(values.size_bytes()));
   }
-  void finish() override {
-    out_.flush();
-    out_.close();
-    if (out_.fail()) throw std::runtime_error("writing " + path_ + " failed (is the disk full?)");
-  }
+  void finish() override { close_written(out_, path_); }
 
  private:
   std::string path_;
