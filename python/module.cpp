@@ -28,6 +28,7 @@
 #include "tptdg/render/style.hpp"
 #include "tptdg/scenario.hpp"
 #include "tptdg/simulate.hpp"
+#include "tptdg/team/team_game.hpp"
 #include "tptdg/version.hpp"
 
 namespace py = pybind11;
@@ -76,10 +77,23 @@ Scenario scenario_of(const PyTarget& target, const Vec2& pursuer, const std::opt
   return sc;
 }
 
-py::dict solve_scenario(const Scenario& sc) {
+// solve's JSON for a scenario: the two-player game (with the scenario's capture radius) or, for a
+// team scenario, the team game with groups of at most max_group pursuers.
+py::dict solve_scenario(const Scenario& sc, int max_group) {
+  if (sc.is_team()) {
+    sc.require_complete_team();
+    const auto target = sc.target->build();
+    const team::TeamGame game = team::team_game_of(sc);
+    const team::TeamSolution s = team::solve_team(*target, game, {max_group});
+    std::vector<std::string> warnings = target->warnings();
+    warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
+    return to_python(cli::team_solve_json(sc, *target, game, max_group, s, warnings));
+  }
   sc.require_complete();
   const auto target = sc.target->build();
-  const GameSolution s = solve_game(*target, sc.state(), sc.speeds(), {sc.attack_solver.value_or(AttackSolver::ipopt)});
+  const GameSolution s = solve_game(*target, sc.state(), sc.speeds(),
+                                    {sc.attack_solver.value_or(AttackSolver::ipopt), true,
+                                     sc.simulation.capture_radius.value_or(0.0)});
   std::vector<std::string> warnings = target->warnings();
   warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
   return to_python(cli::solve_json(sc, *target, s, warnings));
@@ -353,12 +367,12 @@ A non-convex or non-smooth target has warnings (errors with strict=True).)")
 
   m.def("load_scenario", &load_scenario, py::arg("path"),
         "Reads and checks a scenario file (YAML); errors name FILE:LINE:COLUMN as the CLI's do.");
-  m.def("solve_scenario", &solve_scenario, py::arg("scenario"));
+  m.def("solve_scenario", &solve_scenario, py::arg("scenario"), py::arg("max_group"));
   m.def("solve", [](const PyTarget& t, std::pair<double, double> p, std::pair<double, double> e, double vp, double ve,
                     const std::string& attack_solver) {
           Scenario sc = scenario_of(t, to_vec(p), to_vec(e), vp, ve);
           sc.attack_solver = parse_attack_solver(attack_solver);
-          return solve_scenario(sc);
+          return solve_scenario(sc, 2);  // two players: no groups
         }, py::arg("target"), py::arg("pursuer"), py::arg("evader"), py::arg("vp"), py::arg("ve"),
         py::arg("attack_solver"));
   for (const auto& [name, quantity] : {std::pair{"barrier", Quantity::barrier}, std::pair{"value", Quantity::value},

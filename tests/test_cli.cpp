@@ -279,7 +279,7 @@ TEST_SUITE("cli") {
     const auto j = nlohmann::json::parse(r.out);
     REQUIRE(j["warnings"].size() == 1);
     CHECK(j["warnings"][0].get<std::string>().find("target is not convex") == 0);
-    CHECK(j["accepted_warnings"].empty());
+    CHECK(!j.contains("accepted_warnings"));  // the key is written only when something was accepted
     CHECK(j["barrier"].get<double>() == doctest::Approx(0.140051).epsilon(1e-5));
   }
 

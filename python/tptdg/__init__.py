@@ -1,4 +1,4 @@
-"""tptdg: the two-player target-defense game (Lee & Bakolas), solved exactly.
+"""tptdg: the target-defense game (Lee & Bakolas), solved exactly: two players or teams.
 
 A thin front end over the C++ libraries of the tptdg-figure tool: the same solver, the same
 figures and the same error messages (``tptdg.Error``, a ``ValueError``).
@@ -9,27 +9,37 @@ broadcasts against the other argument, and return float64 arrays.
 """
 
 import operator as _operator
+import os as _os
 
 import numpy as _np
 
-from ._tptdg import Error, Scenario, Target, __version__, load_scenario
+from ._tptdg import Error, Scenario, Target, __version__
 from . import _tptdg
 
 __all__ = ["Error", "Figure", "Scenario", "Target", "__version__", "barrier", "barrier_curve", "figure", "grid",
            "compare", "load_scenario", "read_grid", "render", "simulate", "solve", "value", "winner"]
 
 
-def solve(target, pursuer=None, evader=None, vp=None, ve=None, attack_solver="ipopt"):
+def load_scenario(path):
+    """Reads and checks a scenario file (YAML, a ``str`` or ``os.PathLike`` path); errors name
+    FILE:LINE:COLUMN as the CLI's do."""
+    return _tptdg.load_scenario(_os.fspath(path))
+
+
+def solve(target, pursuer=None, evader=None, vp=None, ve=None, attack_solver="ipopt", max_group=2):
     """Solves the game at one state: a dict with the keys of ``tptdg-figure solve --format json``.
 
-    ``solve(scenario)`` solves a loaded scenario (its ``attack_solver`` if set);
-    ``solve(target, pursuer, evader, vp, ve)`` a state given here. Non-finite numbers stay floats
-    (the CLI writes them as null).
+    ``solve(scenario)`` solves a loaded scenario (its ``attack_solver`` and capture radius if set;
+    a team scenario, with ``pursuers:`` and ``evaders:`` lists, as ``solve --max-group
+    max_group``: pairwise and team barriers, the assignment); ``solve(target, pursuer, evader, vp,
+    ve)`` a two-player state given here. Non-finite numbers stay floats (the CLI writes them as null).
     """
     if isinstance(target, Scenario):
         if pursuer is not None or evader is not None or vp is not None or ve is not None:
             raise Error("solve(scenario) takes no positions or speeds; they come from the scenario")
-        return _tptdg.solve_scenario(target)
+        return _tptdg.solve_scenario(target, int(max_group))
+    if max_group != 2:
+        raise Error("max_group applies to a team scenario: pass solve(load_scenario(path), max_group=G)")
     return _tptdg.solve(target, pursuer, evader, vp, ve, attack_solver)
 
 

@@ -29,17 +29,15 @@ int simulate_team_command(const cxxopts::ParseResult& args, const Scenario& sc, 
   o.simulation = sc.simulation;
   o.team.max_group = parse_whole_argument(args["max-group"].as<std::string>(), "--max-group", 1, 64);
   o.reassign = team::parse_reassign(args["reassign"].as<std::string>());
-  team::TeamGame game;
   for (const PlayerSpec& p : sc.pursuers) {
     if (p.strategy != "optimal") {
       throw Error("pursuer " + p.name + ": strategy " + quote_input(p.strategy) + ": team pursuers play parallel navigation in their group; leave it optimal");
     }
-    game.pursuers.push_back({p.name, *p.position, *p.speed});
   }
   for (const PlayerSpec& e : sc.evaders) {
-    game.evaders.push_back({e.name, *e.position, *e.speed});
     o.evader_strategies.push_back(args.count("evader-strategy") ? args["evader-strategy"].as<std::string>() : e.strategy);
   }
+  const team::TeamGame game = team::team_game_of(sc);
   const auto target = sc.target->build();
   print_warnings("simulate", target->warnings());
   team::validate_team_simulation(game, o);  // before the first row goes out

@@ -57,13 +57,6 @@ void print_text(std::ostream& out, const Scenario& sc, const Target& target, con
   t.print(out);
 }
 
-team::TeamGame team_game(const Scenario& sc) {
-  team::TeamGame g;
-  for (const PlayerSpec& p : sc.pursuers) g.pursuers.push_back({p.name, *p.position, *p.speed});
-  for (const PlayerSpec& e : sc.evaders) g.evaders.push_back({e.name, *e.position, *e.speed});
-  return g;
-}
-
 std::string player_names(const std::vector<team::Player>& side, const std::vector<int>& indices) {
   std::string out;
   for (const int i : indices) out += (out.empty() ? "" : ", ") + side[i].name;
@@ -126,7 +119,7 @@ int solve_command(int argc, char** argv, std::ostream& out) {
   const Scenario sc = scenario_from(args, Scenario::EvaderPosition::required, Teams::allowed);
   const auto target = sc.target->build();
   if (sc.is_team()) {
-    const team::TeamGame game = team_game(sc);
+    const team::TeamGame game = team::team_game_of(sc);
     const team::TeamSolution s = team::solve_team(*target, game, {max_group});
     std::vector<std::string> warnings = target->warnings();
     warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());

@@ -80,6 +80,13 @@ void validate_team_options(const TeamGame& game, const TeamOptions& options) {
   }
 }
 
+TeamGame team_game_of(const Scenario& scenario) {
+  TeamGame g;
+  for (const PlayerSpec& p : scenario.pursuers) g.pursuers.push_back({p.name, *p.position, *p.speed});
+  for (const PlayerSpec& e : scenario.evaders) g.evaders.push_back({e.name, *e.position, *e.speed});
+  return g;
+}
+
 TeamSolution solve_team(const Target& target, const TeamGame& game, const TeamOptions& options) {
   validate_team_options(game, options);
   const int np = static_cast<int>(game.pursuers.size()), ne = static_cast<int>(game.evaders.size());

@@ -10,9 +10,10 @@ import pytest
 
 SOURCE_DIR = pathlib.Path(os.environ["TPTDG_SOURCE_DIR"])
 CLI = os.environ["TPTDG_CLI"]
-# The two-player examples (the package does not play team scenarios, examples/team-*.yaml).
+# The two-player examples, and the team ones (examples/team-*.yaml: solve only).
 EXAMPLES = sorted(str(p) for p in (SOURCE_DIR / "examples").glob("*.yaml")
                   if "manifest" not in p.name and not p.name.startswith("team-"))
+TEAM_EXAMPLES = sorted(str(p) for p in (SOURCE_DIR / "examples").glob("team-*.yaml"))
 
 
 def run_cli(*args):

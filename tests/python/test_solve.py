@@ -2,7 +2,7 @@
 import pytest
 
 import tptdg
-from conftest import EXAMPLES, as_cli_json, cli_json, run_cli
+from conftest import EXAMPLES, SOURCE_DIR, TEAM_EXAMPLES, as_cli_json, cli_json, run_cli
 
 
 def test_examples_exist():
@@ -14,6 +14,30 @@ def test_solve_scenario_equals_the_cli_json(example):
     got = tptdg.solve(tptdg.load_scenario(example))
     assert list(got) == list(expected)  # the same keys, in the same order
     assert as_cli_json(got) == expected
+
+
+@pytest.mark.parametrize("max_group", [1, 2])
+def test_a_team_scenario_equals_the_cli_json(max_group):
+    assert TEAM_EXAMPLES
+    for path in TEAM_EXAMPLES:
+        expected = cli_json("solve", path, "--max-group", max_group)
+        got = tptdg.solve(tptdg.load_scenario(path), max_group=max_group)
+        assert list(got) == list(expected)
+        assert as_cli_json(got) == expected
+        assert got["max_group"] == max_group
+    with pytest.raises(tptdg.Error, match="max_group applies to a team scenario"):
+        tptdg.solve(tptdg.Target.circle((0, 0), 1), (2, 0), (3, 1), 1, 0.5, max_group=1)
+
+
+def test_a_scenario_capture_radius_is_solved_as_the_cli_does(tmp_path):
+    text = (SOURCE_DIR / "examples" / "circle.yaml").read_text()
+    path = tmp_path / "radius.yaml"
+    path.write_text(text + "\ncapture_radius: 0.2\n")
+    expected = cli_json("solve", path)
+    got = tptdg.solve(tptdg.load_scenario(path))  # a pathlib.Path, as any os.PathLike
+    assert got["capture_radius"] == 0.2
+    assert as_cli_json(got) == expected
+    assert got["barrier"] != tptdg.solve(tptdg.load_scenario(SOURCE_DIR / "examples" / "circle.yaml"))["barrier"]
 
 
 def test_solve_from_arguments_equals_the_scenario(example):

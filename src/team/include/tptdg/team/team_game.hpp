@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tptdg/scenario.hpp"
 #include "tptdg/target.hpp"
 #include "tptdg/team/assignment.hpp"
 #include "tptdg/team/team_barrier.hpp"
@@ -15,6 +16,10 @@ namespace tptdg::team {
 struct TeamGame {
   std::vector<Player> pursuers, evaders;
 };
+
+/// The players of a team scenario (Scenario::pursuers and evaders, each with its position and
+/// speed: Scenario::require_complete_team() first).
+TeamGame team_game_of(const Scenario& scenario);
 
 /// Throws tptdg::Error naming the problem: an empty side, a non-finite or non-positive speed, a
 /// non-finite position, two players at the same point, an evader not strictly slower than some
