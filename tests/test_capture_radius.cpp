@@ -130,8 +130,9 @@ TEST_SUITE("capture_radius") {
   }
 
   TEST_CASE("capture_contact: B_l against brute force of the oval on a circle, an ellipse and a hexagon") {
-    for (const auto& [name, t] : convex_targets()) {
-      CAPTURE(name);
+    for (const auto& named : convex_targets()) {
+      const auto& t = named.second;  // (clang 14 cannot CAPTURE a structured binding)
+      CAPTURE(named.first);
       const std::vector<Vec2> points = dense_boundary(*t, 3000);
       const double size = t->size();
       int captures = 0, attacks = 0;
@@ -174,8 +175,9 @@ TEST_SUITE("capture_radius") {
   }
 
   TEST_CASE("capture_contact: l = 0 is B exactly, B_l -> B linearly as l -> 0, and grows with l") {
-    for (const auto& [name, t] : convex_targets()) {
-      CAPTURE(name);
+    for (const auto& named : convex_targets()) {
+      const auto& t = named.second;  // (clang 14 cannot CAPTURE a structured binding)
+      CAPTURE(named.first);
       for (const Sampled& x : sample_states(*t, 20, 11)) {
         CAPTURE(x.state.pursuer);
         CAPTURE(x.state.evader);
@@ -199,8 +201,9 @@ TEST_SUITE("capture_radius") {
   }
 
   TEST_CASE("capture_barrier_point: the oval of each curve point touches the target, and l = 0 is barrier_point") {
-    for (const auto& [name, t] : convex_targets()) {
-      CAPTURE(name);
+    for (const auto& named : convex_targets()) {
+      const auto& t = named.second;  // (clang 14 cannot CAPTURE a structured binding)
+      CAPTURE(named.first);
       const Vec2 pursuer{2.5, -2.0};
       for (const double gamma : {0.3, 0.7, 0.95}) {
         for (const double l : {0.05, 0.4, 1.0}) {

@@ -288,7 +288,8 @@ TEST_SUITE("frame_sink") {
     // The reference: the formula in doubles, rounded once.
     const double kr = 0.2126, kb = 0.0722, kg = 1.0 - kr - kb;
     const auto luma = [&](double r, double g, double b) { return kr * r + kg * g + kb * b; };
-    for (const auto& [w, h] : {std::pair{64, 48}, std::pair{37, 21}, std::pair{1, 1}, std::pair{2, 3}}) {
+    for (const auto& size : {std::pair{64, 48}, std::pair{37, 21}, std::pair{1, 1}, std::pair{2, 3}}) {
+      const int w = size.first, h = size.second;  // (clang 14 cannot capture a structured binding)
       CAPTURE(w);
       CAPTURE(h);
       Image image(w, h);
