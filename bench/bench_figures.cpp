@@ -39,7 +39,7 @@ void png_1280x720(benchmark::State& state) {
   const GamePlay g = play(paper_capture_scenario());
   const render::Style style = render::find_style("slides", game_roles());
   render::Figure fig;
-  fig.panels.push_back(game_panel(g, style, all_layers()));
+  fig.panels.push_back(game_panel(g, style, default_layers()));
   fig.caption = scenario_caption(g);
   for (auto _ : state) {
     benchmark::DoNotOptimize(render::render_bytes(fig, style, render::OutputFormat::png, {1280, 720, std::nullopt}));
@@ -53,7 +53,7 @@ void play_and_png_1280x720(benchmark::State& state) {
   for (auto _ : state) {
     const GamePlay g = play(paper_capture_scenario());
     render::Figure fig;
-    fig.panels.push_back(game_panel(g, style, all_layers()));
+    fig.panels.push_back(game_panel(g, style, default_layers()));
     benchmark::DoNotOptimize(render::render_bytes(fig, style, render::OutputFormat::png, {1280, 720, std::nullopt}));
   }
 }

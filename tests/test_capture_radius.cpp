@@ -168,7 +168,7 @@ TEST_SUITE("capture_radius") {
           CHECK(t->project(c.capture_point).distance == doctest::Approx(c.barrier).epsilon(1e-9).scale(size));
         }
       }
-      MESSAGE(name << ": " << captures << " capture-set and " << attacks << " attack-set states against brute force");
+      MESSAGE(named.first << ": " << captures << " capture-set and " << attacks << " attack-set states against brute force");
       CHECK(captures >= 10);
       CHECK(attacks >= 5);
     }

@@ -149,7 +149,9 @@ TEST_SUITE("team_cli") {
     runs.push_back({{"simulate", good.string(), "--format", "csv"}, "a team game is written as json or text"});
     runs.push_back({{"simulate", good.string(), "--evader-strategy", "pure-evasion"}, "a team evader plays optimal or straight:X,Y"});
     runs.push_back({{"solve", k_team, "--format", "json", "--max-group", "x"}, "--max-group"});
-    for (const auto& [args, expected] : runs) {
+    for (const auto& run : runs) {
+      const auto& args = run.first;  // (clang 14 cannot CAPTURE a structured binding)
+      const auto& expected = run.second;
       const CliResult r = run_cli(args);
       CAPTURE(args.back());
       CAPTURE(r.err);
