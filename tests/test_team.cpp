@@ -179,7 +179,8 @@ TEST_SUITE("team") {
       const double step = target->size() / 300.0;
       const std::vector<Vec2> samples = samples_of(*target, step);
       std::mt19937 rng(11);
-      for (int trial = 0; trial < 60 / k_sweep_stride; ++trial) {
+      // Every trial in every build (no k_sweep_stride): the counts checked below need them all.
+      for (int trial = 0; trial < 60; ++trial) {
         const TeamGame g = random_game(rng, 2 + trial % 3, 1, 2.0 * target->size());
         const TeamBarrier b = team_barrier(*target, g.pursuers, g.evaders[0]);
         const std::vector<Disk> disks = disks_of(g.pursuers, g.evaders[0]);
@@ -227,7 +228,7 @@ TEST_SUITE("team") {
     const auto target = make_circle_target({0, 0}, 1);
     std::mt19937 rng(2026);
     int pairs_used = 0, partial = 0;
-    for (int trial = 0; trial < 60 / k_sweep_stride; ++trial) {
+    for (int trial = 0; trial < 60; ++trial) {
       const TeamGame game = random_game(rng, 4, 3, 3.5);
       for (const int g : {1, 2}) {
         const TeamSolution s = solve_team(*target, game, {g});
@@ -307,7 +308,7 @@ TEST_SUITE("team") {
     const auto target = make_circle_target({0, 0}, 1);
     std::mt19937 rng(314);
     int stopped = 0, attackers = 0;
-    for (int trial = 0; trial < 22 / k_sweep_stride; ++trial) {
+    for (int trial = 0; trial < 22; ++trial) {
       TeamGame game;
       for (int i = 0; i < 4; ++i) game.pursuers.push_back(random_player(rng, "P", i, 1.0, 1.3, 3.5));
       for (int j = 0; j < 3; ++j) game.evaders.push_back(random_player(rng, "E", j, 0.45, 0.7, 3.5));
