@@ -29,6 +29,7 @@
 #include "tptdg/scenario.hpp"
 #include "tptdg/simulate.hpp"
 #include "tptdg/team/team_game.hpp"
+#include "tptdg/team/team_simulate.hpp"
 #include "tptdg/version.hpp"
 
 namespace py = pybind11;
@@ -230,7 +231,39 @@ py::object compare_values(const Scenario& sc, const py::array_t<double, py::arra
   return to_python(cli::compare_json(c, lattice, s));
 }
 
-py::dict simulate_scenario(Scenario sc) {
+// simulate's JSON for a team scenario, its trajectory an array of rows
+// [t, xP_0, yP_0, ..., xE_0, yE_0, ...].
+py::dict simulate_team_scenario(const Scenario& sc, int max_group, const std::string& reassign) {
+  sc.require_complete_team();
+  const team::TeamSimulationOptions o = team::team_simulation_options_of(sc, max_group, team::parse_reassign(reassign));
+  const team::TeamGame game = team::team_game_of(sc);
+  const auto target = sc.target->build();
+  const std::size_t width = 1 + 2 * (game.pursuers.size() + game.evaders.size());
+  std::vector<double> rows;
+  team::TeamPlay play;
+  {
+    py::gil_scoped_release release;
+    play = team::simulate_team(*target, game, o, [&](const team::TeamStep& s) {
+      rows.push_back(s.t);
+      for (const auto side : {s.pursuers, s.evaders}) {
+        for (const Vec2& x : side) rows.insert(rows.end(), {x.x(), x.y()});
+      }
+    });
+  }
+  const auto n = static_cast<py::ssize_t>(rows.size() / width);
+  py::array_t<double> trajectory({n, static_cast<py::ssize_t>(width)});
+  std::copy(rows.begin(), rows.end(), trajectory.mutable_data());
+  py::dict d;
+  d["dt"] = sc.simulation.dt;
+  d["max_group"] = max_group;
+  d["reassign"] = reassign;
+  d["trajectory"] = trajectory;
+  for (const auto item : py::dict(to_python(cli::team_simulation_json(game, play, target->warnings())))) d[item.first] = item.second;
+  return d;
+}
+
+py::dict simulate_scenario(Scenario sc, int max_group, const std::string& reassign) {
+  if (sc.is_team()) return simulate_team_scenario(sc, max_group, reassign);
   sc.require_complete();
   sc.simulation.attack_solver = sc.attack_solver.value_or(AttackSolver::newton);
   validate(sc.simulation);
@@ -363,6 +396,7 @@ A non-convex or non-smooth target has warnings (errors with strict=True).)")
       .def_property_readonly("evader", [=](const Scenario& s) { return optional_point(s.evader.position); })
       .def_property_readonly("vp", [](const Scenario& s) { return s.pursuer.speed; })
       .def_property_readonly("ve", [](const Scenario& s) { return s.evader.speed; })
+      .def_property_readonly("is_team", &Scenario::is_team, "True for pursuers: and evaders: lists (a team game)")
       .def("__repr__", [](const Scenario& s) { return "<tptdg.Scenario from " + s.source + ">"; });
 
   m.def("load_scenario", &load_scenario, py::arg("path"),
@@ -392,7 +426,7 @@ A non-convex or non-smooth target has warnings (errors with strict=True).)")
   m.def("read_grid", &read_grid_file, py::arg("path"));
   m.def("compare_values", &compare_values, py::arg("scenario"), py::arg("values"), py::arg("over"), py::arg("box"),
         py::arg("shape"), py::arg("sign"), py::arg("threads"));
-  m.def("simulate_scenario", &simulate_scenario, py::arg("scenario"));
+  m.def("simulate_scenario", &simulate_scenario, py::arg("scenario"), py::arg("max_group"), py::arg("reassign"));
   m.def("simulate", [](const PyTarget& t, std::pair<double, double> p, std::pair<double, double> e, double vp,
                        double ve, const std::string& pursuer_strategy, const std::string& evader_strategy, double dt,
                        double t_max, std::optional<double> capture_radius, const std::string& attack_solver) {
@@ -403,7 +437,7 @@ A non-convex or non-smooth target has warnings (errors with strict=True).)")
           sc.simulation.t_max = t_max;
           sc.simulation.capture_radius = capture_radius;
           sc.attack_solver = parse_attack_solver(attack_solver);
-          return simulate_scenario(sc);
+          return simulate_scenario(sc, 2, "events");
         }, py::arg("target"), py::arg("pursuer"), py::arg("evader"), py::arg("vp"), py::arg("ve"),
         py::arg("pursuer_strategy"), py::arg("evader_strategy"), py::arg("dt"), py::arg("t_max"),
         py::arg("capture_radius"), py::arg("attack_solver"));

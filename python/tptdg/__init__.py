@@ -175,7 +175,8 @@ def barrier_curve(target, pursuer, vp, ve, points=400):
 
 
 def simulate(target, pursuer=None, evader=None, vp=None, ve=None, *, pursuer_strategy="optimal",
-             evader_strategy="optimal", dt=1e-3, t_max=100.0, capture_radius=None, attack_solver="newton"):
+             evader_strategy="optimal", dt=1e-3, t_max=100.0, capture_radius=None, attack_solver="newton",
+             max_group=2, reassign="events"):
     """Plays the game as ``tptdg-figure simulate`` does: ``simulate(scenario)`` or
     ``simulate(target, pursuer, evader, vp, ve, ...)``.
 
@@ -184,11 +185,21 @@ def simulate(target, pursuer=None, evader=None, vp=None, ve=None, *, pursuer_str
     ``trajectory`` (an ``(n, 6)`` array of rows ``[t, xP, yP, xE, yE, B]``), and ``u_pursuer``,
     ``u_evader`` (``(n, 2)``: the controls, fractions of top speed, held from each row to the next;
     zero on the last row).
+
+    A team scenario plays as ``simulate --max-group max_group --reassign reassign`` (``events`` or
+    ``never``) does, with the keys of its JSON: ``dt``, ``max_group``, ``reassign``, ``evaders``
+    (name, outcome ``captured``/``attack``/``timeout``, ``t``, ``by``, ``final``), ``pursuers``
+    (name, ``final``), ``t_final``, ``capture_radius``, ``warnings``, and ``trajectory``, an
+    ``(n, 1 + 2 P + 2 E)`` array of rows ``[t, xP_0, yP_0, ..., xE_0, yE_0, ...]``.
     """
     if isinstance(target, Scenario):
         if pursuer is not None or evader is not None or vp is not None or ve is not None:
             raise Error("simulate(scenario) takes no positions or speeds; they come from the scenario")
-        return _tptdg.simulate_scenario(target)
+        if not target.is_team and (max_group != 2 or reassign != "events"):
+            raise Error("max_group and reassign apply to a team scenario; this one has one pursuer and one evader")
+        return _tptdg.simulate_scenario(target, int(max_group), reassign)
+    if max_group != 2 or reassign != "events":
+        raise Error("max_group and reassign apply to a team scenario: pass simulate(load_scenario(path), max_group=G)")
     return _tptdg.simulate(target, pursuer, evader, vp, ve, pursuer_strategy, evader_strategy, dt, t_max,
                            capture_radius, attack_solver)
 

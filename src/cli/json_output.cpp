@@ -181,6 +181,26 @@ Json team_solve_json(const Scenario& sc, const Target& target, const team::TeamG
   return j;
 }
 
+Json team_simulation_json(const team::TeamGame& game, const team::TeamPlay& play, const std::vector<std::string>& warnings) {
+  Json evaders = Json::array();
+  for (std::size_t j = 0; j < game.evaders.size(); ++j) {
+    const team::TeamEvaderResult& e = play.evaders[j];
+    evaders.push_back({{"name", game.evaders[j].name}, {"outcome", to_string(e.outcome)}, {"t", e.t},
+                       {"by", e.by.empty() ? Json(nullptr) : Json(e.by)}, {"final", json_point(e.final)}});
+  }
+  Json pursuers = Json::array();
+  for (std::size_t i = 0; i < game.pursuers.size(); ++i) {
+    pursuers.push_back({{"name", game.pursuers[i].name}, {"final", json_point(play.pursuers_final[i])}});
+  }
+  Json j;
+  j["evaders"] = std::move(evaders);
+  j["pursuers"] = std::move(pursuers);
+  j["t_final"] = play.t_final;
+  j["capture_radius"] = play.capture_radius;
+  j["warnings"] = warnings;
+  return j;
+}
+
 void write_json(std::ostream& out, const Json& document) {
   write_value(out, document, 0);
   out << "\n";

@@ -16,6 +16,7 @@
 #include "tptdg/game.hpp"
 #include "tptdg/scenario.hpp"
 #include "tptdg/team/team_game.hpp"
+#include "tptdg/team/team_simulate.hpp"
 
 namespace tptdg::cli {
 
@@ -41,6 +42,11 @@ Json solve_json(const Scenario& scenario, const Target& target, const GameSoluti
 /// `free_evaders`, then `warnings`.
 Json team_solve_json(const Scenario& scenario, const Target& target, const team::TeamGame& game, int max_group,
                      const team::TeamSolution& solution, const std::vector<std::string>& warnings);
+
+/// The results of a team scenario's play (after `simulate --format json`'s trajectory, and in the
+/// Python package's tptdg.simulate): `evaders` (name, outcome, t, by, final), `pursuers` (name,
+/// final), `t_final`, `capture_radius`, `warnings`.
+Json team_simulation_json(const team::TeamGame& game, const team::TeamPlay& play, const std::vector<std::string>& warnings);
 
 /// Writes `document` in the layout above, then a newline.
 void write_json(std::ostream& out, const Json& document);

@@ -1,5 +1,6 @@
 #include <array>
 #include <functional>
+#include <optional>
 
 #include "json_output.hpp"
 #include "run.hpp"
@@ -15,43 +16,21 @@
 namespace tptdg::cli {
 namespace {
 
-Json team_players_final(const std::vector<team::Player>& side, const std::vector<Vec2>& final) {
-  Json list = Json::array();
-  for (std::size_t i = 0; i < side.size(); ++i) list.push_back({{"name", side[i].name}, {"final", json_point(final[i])}});
-  return list;
-}
-
 // A team scenario: pursuers play parallel navigation in their group (pure pursuit when free),
 // evaders their scenario strategies (or --evader-strategy for all).
 int simulate_team_command(const cxxopts::ParseResult& args, const Scenario& sc, const std::string& format, std::ostream& out) {
   if (format == "csv") throw Error("--format csv: a team game is written as json or text");
-  team::TeamSimulationOptions o;
-  o.simulation = sc.simulation;
-  o.team.max_group = parse_whole_argument(args["max-group"].as<std::string>(), "--max-group", 1, 64);
-  o.reassign = team::parse_reassign(args["reassign"].as<std::string>());
-  for (const PlayerSpec& p : sc.pursuers) {
-    if (p.strategy != "optimal") {
-      throw Error("pursuer " + p.name + ": strategy " + quote_input(p.strategy) + ": team pursuers play parallel navigation in their group; leave it optimal");
-    }
-  }
-  for (const PlayerSpec& e : sc.evaders) {
-    o.evader_strategies.push_back(args.count("evader-strategy") ? args["evader-strategy"].as<std::string>() : e.strategy);
-  }
+  const std::optional<std::string> evader_strategy =
+      args.count("evader-strategy") ? std::optional(args["evader-strategy"].as<std::string>()) : std::nullopt;
+  const team::TeamSimulationOptions o = team::team_simulation_options_of(
+      sc, parse_whole_argument(args["max-group"].as<std::string>(), "--max-group", 1, 64),
+      team::parse_reassign(args["reassign"].as<std::string>()), evader_strategy);
   const team::TeamGame game = team::team_game_of(sc);
   const auto target = sc.target->build();
   print_warnings("simulate", target->warnings());
   team::validate_team_simulation(game, o);  // before the first row goes out
   const auto run = [&](const std::function<void(const team::TeamStep&)>& on_step) {
     return team::simulate_team(*target, game, o, on_step);
-  };
-  const auto summary = [&](const team::TeamPlay& r) {
-    Json evaders = Json::array();
-    for (std::size_t j = 0; j < game.evaders.size(); ++j) {
-      const team::TeamEvaderResult& e = r.evaders[j];
-      evaders.push_back({{"name", game.evaders[j].name}, {"outcome", to_string(e.outcome)}, {"t", e.t},
-                         {"by", e.by.empty() ? Json(nullptr) : Json(e.by)}, {"final", json_point(e.final)}});
-    }
-    return evaders;
   };
   if (format == "json") {
     Json head = json_document("simulate", sc);
@@ -66,12 +45,7 @@ int simulate_team_command(const cxxopts::ParseResult& args, const Scenario& sc, 
       for (const Vec2& e : s.evaders) row.insert(row.end(), {e.x(), e.y()});
       document.row(row);
     });
-    Json tail;
-    tail["evaders"] = summary(r);
-    tail["pursuers"] = team_players_final(game.pursuers, r.pursuers_final);
-    tail["t_final"] = r.t_final;
-    tail["capture_radius"] = r.capture_radius;
-    tail["warnings"] = target->warnings();
+    const Json tail = team_simulation_json(game, r, target->warnings());
     document.finish(tail);
   } else {
     const team::TeamPlay r = run({});

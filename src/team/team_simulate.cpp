@@ -92,6 +92,22 @@ const char* to_string(TeamOutcome o) {
   return "timeout";
 }
 
+TeamSimulationOptions team_simulation_options_of(const Scenario& scenario, int max_group, Reassign reassign,
+                                                 const std::optional<std::string>& evader_strategy) {
+  TeamSimulationOptions o;
+  o.simulation = scenario.simulation;
+  o.team.max_group = max_group;
+  o.reassign = reassign;
+  for (const PlayerSpec& p : scenario.pursuers) {
+    if (p.strategy != "optimal") {
+      throw Error("pursuer " + p.name + ": strategy " + quote_input(p.strategy) +
+                  ": team pursuers play parallel navigation in their group; leave it optimal");
+    }
+  }
+  for (const PlayerSpec& e : scenario.evaders) o.evader_strategies.push_back(evader_strategy.value_or(e.strategy));
+  return o;
+}
+
 void validate_team_simulation(const TeamGame& game, const TeamSimulationOptions& options) {
   validate_team_options(game, options.team);
   validate(options.simulation);

@@ -10,7 +10,7 @@ import pytest
 
 SOURCE_DIR = pathlib.Path(os.environ["TPTDG_SOURCE_DIR"])
 CLI = os.environ["TPTDG_CLI"]
-# The two-player examples, and the team ones (examples/team-*.yaml: solve only).
+# The two-player examples, and the team ones (examples/team-*.yaml).
 EXAMPLES = sorted(str(p) for p in (SOURCE_DIR / "examples").glob("*.yaml")
                   if "manifest" not in p.name and not p.name.startswith("team-"))
 TEAM_EXAMPLES = sorted(str(p) for p in (SOURCE_DIR / "examples").glob("team-*.yaml"))

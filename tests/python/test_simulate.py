@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import tptdg
-from conftest import SOURCE_DIR, cli_json
+from conftest import SOURCE_DIR, TEAM_EXAMPLES, as_cli_json, cli_json
 
 CIRCLE = str(SOURCE_DIR / "examples" / "circle.yaml")
 
@@ -43,3 +43,27 @@ def test_simulate_from_arguments_with_strategies():
         tptdg.simulate(target, (0, -3), (3, 2), 1, 0.5, evader_strategy="teleport")
     with pytest.raises(tptdg.Error, match="dt"):
         tptdg.simulate(target, (0, -3), (3, 2), 1, 0.5, dt=-1)
+
+
+@pytest.mark.parametrize("max_group,reassign", [(1, "never"), (2, "events")])
+def test_a_team_scenario_plays_as_the_cli_does(max_group, reassign):
+    assert TEAM_EXAMPLES
+    for path in TEAM_EXAMPLES:
+        sc = tptdg.load_scenario(path)
+        assert sc.is_team
+        expected = cli_json("simulate", path, "--max-group", max_group, "--reassign", reassign)
+        got = tptdg.simulate(sc, max_group=max_group, reassign=reassign)
+        players = len(expected["pursuers"]) + len(expected["evaders"])
+        assert got["trajectory"].shape == (len(expected["trajectory"]), 1 + 2 * players)
+        assert np.array_equal(got["trajectory"], np.array(expected["trajectory"]))
+        for key in ("dt", "max_group", "reassign", "evaders", "pursuers", "t_final", "capture_radius", "warnings"):
+            assert as_cli_json(got[key]) == expected[key], key
+
+
+def test_team_options_are_refused_for_a_two_player_game():
+    sc = tptdg.load_scenario(CIRCLE)
+    assert not sc.is_team
+    with pytest.raises(tptdg.Error, match="max_group and reassign apply to a team scenario"):
+        tptdg.simulate(sc, max_group=1)
+    with pytest.raises(tptdg.Error, match="reassign"):
+        tptdg.simulate(tptdg.load_scenario(TEAM_EXAMPLES[0]), reassign="sometimes")

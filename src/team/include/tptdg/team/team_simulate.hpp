@@ -5,6 +5,7 @@
 /// evaders play `optimal` or `straight:X,Y`; a captured evader leaves the game.
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -57,6 +58,12 @@ struct TeamStep {
   const std::vector<bool>& active;
   const std::vector<Group>& assignment;
 };
+
+/// The options of a team scenario's play: its simulation settings, `max_group`, `reassign`, and
+/// each evader's scenario strategy, or `evader_strategy` for all when given. Throws tptdg::Error
+/// for a pursuer with a strategy other than optimal (team pursuers play parallel navigation).
+TeamSimulationOptions team_simulation_options_of(const Scenario& scenario, int max_group, Reassign reassign,
+                                                 const std::optional<std::string>& evader_strategy = std::nullopt);
 
 /// Throws tptdg::Error for a bad game or options (validate_team_options, the simulation options,
 /// the evader strategies): everything simulate_team checks before its first step.
