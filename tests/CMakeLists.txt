@@ -3,7 +3,7 @@ find_package(doctest REQUIRED)
 include(doctest)
 
 add_library(tptdg_test_main STATIC test_main.cpp)
-target_link_libraries(tptdg_test_main PUBLIC doctest::doctest)
+target_link_libraries(tptdg_test_main PUBLIC doctest::doctest tptdg::base)  # test_support.hpp: tptdg::Error
 target_compile_definitions(tptdg_test_main PUBLIC
   TPTDG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TPTDG_BINARY_DIR="${PROJECT_BINARY_DIR}"
   $<$<BOOL:${TPTDG_SANITIZE}>:TPTDG_SANITIZED_BUILD>)

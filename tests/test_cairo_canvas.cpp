@@ -14,6 +14,7 @@
 #include "render_samples.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
+#include "test_support.hpp"
 
 using namespace tptdg;
 using namespace tptdg::render;
@@ -32,15 +33,6 @@ std::string read_bytes(const fs::path& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // The bounding box of the pixels darker than mid-grey.

@@ -53,15 +53,6 @@ void write_grid(const std::string& path, const GridMetadata& m, const std::vecto
   }
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 void write_bytes(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
 // The closed form of the circle's barrier (Garcia et al.): B = |C - c| - rho - R, with the

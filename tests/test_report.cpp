@@ -22,6 +22,7 @@
 #include <string>
 
 #include "report_fixtures.hpp"
+#include "test_support.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/report.hpp"
 #include "tptdg/render/report_check.hpp"
@@ -35,15 +36,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string k_templates = std::string(TPTDG_SOURCE_DIR) + "/templates/report";
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const tptdg::Error& e) {
-    return e.what();
-  }
-  return "(no tptdg::Error)";
-}
 
 // The values of every `name="..."` attribute in `html` (by hand: std::regex recurses per
 // character and overflows the stack on megabytes of base64).
@@ -127,7 +119,7 @@ std::string output_as_nobody(const std::function<std::string()>& f) {
 }
 
 std::string error_as_nobody(const std::function<void()>& f) {
-  return output_as_nobody([&] { return error_of(f); });
+  return output_as_nobody([&] { return error_of(f, "(no tptdg::Error)"); });
 }
 
 bool have_tool(const std::string& name) {
@@ -377,7 +369,7 @@ TEST_SUITE("report") {
     auto error_for = [](const std::string& page) {
       ReportTemplates t = builtin_report_templates();
       t.files["report.html.mustache"] = page;
-      return error_of([&] { check_report_templates(t); });
+      return error_of([&] { check_report_templates(t); }, "(no tptdg::Error)");
     };
     CHECK(error_for("{{{title}}}").find("inserts {{{title}}} unescaped, but it is text") !=
           std::string::npos);

@@ -6,6 +6,7 @@
 
 #include "tptdg/error.hpp"
 #include "tptdg/render/scene.hpp"
+#include "test_support.hpp"
 
 using namespace tptdg;
 using namespace tptdg::render;
@@ -13,15 +14,6 @@ using namespace tptdg::render;
 namespace {
 
 Look solid() { return Look{}; }
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 }  // namespace
 
@@ -41,7 +33,7 @@ TEST_SUITE("scene") {
   TEST_CASE("parse_color: bad colours throw naming the forms") {
     for (const char* bad : {"", "blak", "#12345", "#1234567", "#12345g", "rgb(1,2,3)", "none"}) {
       CAPTURE(bad);
-      const std::string m = message_of([&] { parse_color(bad); });
+      const std::string m = error_of([&] { parse_color(bad); });
       CHECK(m.find("bad colour") != std::string::npos);
       CHECK(m.find("#rrggbb") != std::string::npos);
     }
@@ -54,30 +46,30 @@ TEST_SUITE("scene") {
     CHECK(parse_marker("diamond") == Marker::diamond);
     CHECK(parse_marker("cross") == Marker::cross);
     CHECK(parse_marker("plus") == Marker::plus);
-    CHECK(message_of([] { parse_marker("star"); }).find("bad marker 'star'") != std::string::npos);
+    CHECK(error_of([] { parse_marker("star"); }).find("bad marker 'star'") != std::string::npos);
   }
 
   TEST_CASE("add: bad input throws tptdg::Error naming the problem") {
     Scene s;
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    CHECK(message_of([&] { s.add_path({Vec2(0, 0)}, false, solid()); }).find("at least 2") !=
+    CHECK(error_of([&] { s.add_path({Vec2(0, 0)}, false, solid()); }).find("at least 2") !=
           std::string::npos);
-    CHECK(message_of([&] { s.add_path({Vec2(0, 0), Vec2(nan, 1)}, false, solid()); })
+    CHECK(error_of([&] { s.add_path({Vec2(0, 0), Vec2(nan, 1)}, false, solid()); })
               .find("point 1") != std::string::npos);
-    CHECK(message_of([&] { s.add_circle(Vec2(0, 0), 0.0, solid()); }).find("radius") !=
+    CHECK(error_of([&] { s.add_circle(Vec2(0, 0), 0.0, solid()); }).find("radius") !=
           std::string::npos);
-    CHECK(message_of([&] { s.add_arrow(Vec2(0, 0), Vec2(0, 0), solid()); }).find("zero") !=
+    CHECK(error_of([&] { s.add_arrow(Vec2(0, 0), Vec2(0, 0), solid()); }).find("zero") !=
           std::string::npos);
-    CHECK(message_of([&] { s.add_text({Vec2(0, 0), ""}); }).find("empty text") !=
+    CHECK(error_of([&] { s.add_text({Vec2(0, 0), ""}); }).find("empty text") !=
           std::string::npos);
-    CHECK(message_of([&] { s.add_image(std::make_shared<Image>(), Rect{Vec2(0, 0), Vec2(1, 1)}); })
+    CHECK(error_of([&] { s.add_image(std::make_shared<Image>(), Rect{Vec2(0, 0), Vec2(1, 1)}); })
               .find("image is empty") != std::string::npos);
     Look bad;
     bad.width_pt = -1.0;
-    CHECK(message_of([&] { s.add_marker(Vec2(0, 0), bad); }).find("width_pt") != std::string::npos);
+    CHECK(error_of([&] { s.add_marker(Vec2(0, 0), bad); }).find("width_pt") != std::string::npos);
     Look zero_dash;
     zero_dash.dash_pt = {0.0, 0.0};
-    CHECK(message_of([&] { s.add_path({Vec2(0, 0), Vec2(1, 1)}, false, zero_dash); })
+    CHECK(error_of([&] { s.add_path({Vec2(0, 0), Vec2(1, 1)}, false, zero_dash); })
               .find("dash") != std::string::npos);
     CHECK(s.empty());
   }

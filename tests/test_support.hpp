@@ -1,13 +1,16 @@
 #pragma once
 // Small helpers the test suites share: scratch directories under the build tree, whole files,
-// the digits of printed numbers.
+// the digits of printed numbers, the message of a tptdg::Error.
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "tptdg/error.hpp"
 
 #if defined(TPTDG_SANITIZED_BUILD)
 inline constexpr bool k_sanitized_build = true;
@@ -19,6 +22,16 @@ inline constexpr bool k_sanitized_build = false;
 /// sanitizers, tens of times slower, they take every k_sweep_stride-th sample: the same code paths
 /// for the sanitizers to watch, in a quarter of the time.
 inline constexpr int k_sweep_stride = k_sanitized_build ? 4 : 1;
+
+/// The message of the tptdg::Error that `f` throws; `if_none` when it throws none.
+inline std::string error_of(const std::function<void()>& f, const std::string& if_none = "") {
+  try {
+    f();
+  } catch (const tptdg::Error& e) {
+    return e.what();
+  }
+  return if_none;
+}
 
 /// An empty directory build/tests/<suite>/<name>, made afresh.
 inline std::filesystem::path scratch_dir(const std::string& suite, const std::string& name) {

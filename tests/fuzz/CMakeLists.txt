@@ -12,7 +12,7 @@ function(tptdg_add_fuzzer name)
 endfunction()
 
 tptdg_add_fuzzer(expression tptdg::solver)
-tptdg_add_fuzzer(scenario tptdg::solver)
+tptdg_add_fuzzer(scenario tptdg::team)
 tptdg_add_fuzzer(style tptdg_figures)
 tptdg_add_fuzzer(manifest tptdg_figures)
 tptdg_add_fuzzer(cli tptdg_cli)
