@@ -56,6 +56,25 @@ void BoundaryCurve::build(std::vector<Corner> corners) {
     sample_xs_.push_back(sample.point.x());
     sample_ys_.push_back(sample.point.y());
   }
+  for (const auto& sample : samples_) {
+    const auto at = std::lower_bound(reference_.begin(), reference_.end(), sample.s,
+                                     [](const BoundarySample& r, double s) { return r.s < s; });
+    sample_reference_.push_back(static_cast<int>(at - reference_.begin()) % static_cast<int>(reference_.size()));
+  }
+  static_assert(k_seed_samples % k_seed_block == 0);
+  for (int b = 0; b < k_seed_samples / k_seed_block; ++b) {
+    const auto first = samples_.begin() + b * k_seed_block;
+    Vec2 low = first->point, high = low;
+    for (auto p = first; p != first + k_seed_block; ++p) {
+      low = low.cwiseMin(p->point);
+      high = high.cwiseMax(p->point);
+    }
+    const Vec2 middle = 0.5 * (low + high);
+    double r = 0.0;
+    for (auto p = first; p != first + k_seed_block; ++p) r = std::max(r, (p->point - middle).norm());
+    // Widened past the rounding of r and of the distances a scan compares it with.
+    blocks_.push_back({middle, r * (1.0 + 1e-12) + 1e-14 * disk_.second});
+  }
 }
 
 double BoundaryCurve::distance_lower_bound(const Vec2& c) const {

@@ -19,6 +19,46 @@ Tape::Tape(const std::vector<GiNaC::ex>& roots, const detail::Coordinates& coord
   memo_.clear();  // only needed while compiling
   keys_.clear();
   place_constants_first();
+  schedule_in_runs();
+}
+
+// Depth 0 holds x, y and the constants; an instruction lies one deeper than its deepest operand.
+// Scheduled depth by depth, instructions read only slots written before them, and those of one
+// depth are independent. Within a depth they are grouped by operation, the previous depth's last
+// operation first, so that neighbours with the same operation share a run. Slots are then
+// renumbered in that order: a run writes consecutive slots, and a result needs no index.
+void Tape::schedule_in_runs() {
+  std::vector<std::uint32_t> depth(slot_count_, 0);
+  std::uint32_t deepest = 0;
+  for (const Instruction& i : code_) {
+    depth[i.out] = 1 + std::max(depth[i.a], depth[i.b]);  // unary: b = 0, a depth-0 slot
+    deepest = std::max(deepest, depth[i.out]);
+  }
+  std::vector<std::vector<Instruction>> levels(deepest + 1);
+  for (const Instruction& i : code_) levels[depth[i.out]].push_back(i);
+  std::vector<Instruction> order;
+  for (auto& level : levels) {
+    const bool continues = !order.empty();
+    const Op last = continues ? order.back().op : Op::add;
+    const auto rank = [&](Op op) { return continues && op == last ? -1 : static_cast<int>(op); };
+    std::stable_sort(level.begin(), level.end(),
+                     [&](const Instruction& p, const Instruction& q) { return rank(p.op) < rank(q.op); });
+    order.insert(order.end(), level.begin(), level.end());
+  }
+  const auto constant_count = static_cast<std::uint32_t>(constants_.size());
+  std::vector<std::uint32_t> slot(slot_count_);
+  for (std::uint32_t k = 0; k < constant_count; ++k) slot[k] = k;
+  for (std::size_t k = 0; k < order.size(); ++k) slot[order[k].out] = constant_count + static_cast<std::uint32_t>(k);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const Instruction& i = order[k];
+    const auto at = static_cast<std::uint32_t>(k);
+    if (runs_.empty() || runs_.back().op != i.op) runs_.push_back({i.op, at, at});
+    ++runs_.back().end;
+    operands_.push_back(static_cast<std::uint64_t>(slot[i.b]) << 32 | slot[i.a]);
+  }
+  for (auto& r : roots_) r = slot[r];
+  code_.clear();
+  code_.shrink_to_fit();
 }
 
 void Tape::place_constants_first() {
@@ -200,27 +240,35 @@ void Tape::evaluate(double x, double y, double* out) const {
   std::copy(constants_.begin(), constants_.end(), s);
   s[0] = x;
   s[1] = y;
-  for (const Instruction& i : code_) {
-    const double a = s[i.a];
-    switch (i.op) {
-      case Op::add: s[i.out] = a + s[i.b]; break;
-      case Op::sub: s[i.out] = a - s[i.b]; break;
-      case Op::mul: s[i.out] = a * s[i.b]; break;
-      case Op::div: s[i.out] = a / s[i.b]; break;
-      case Op::inv: s[i.out] = 1.0 / a; break;
-      case Op::sqrt: s[i.out] = std::sqrt(a); break;
-      case Op::pow: s[i.out] = std::pow(a, s[i.b]); break;
-      case Op::exp: s[i.out] = std::exp(a); break;
-      case Op::log: s[i.out] = std::log(a); break;
-      case Op::sin: s[i.out] = std::sin(a); break;
-      case Op::cos: s[i.out] = std::cos(a); break;
-      case Op::tan: s[i.out] = std::tan(a); break;
-      case Op::atan: s[i.out] = std::atan(a); break;
-      case Op::atan2: s[i.out] = std::atan2(a, s[i.b]); break;
-      case Op::abs: s[i.out] = std::fabs(a); break;
+  double* const result = s + constants_.size();  // the k-th instruction's slot is result + k
+  const std::uint64_t* const operands = operands_.data();
+  for (const Run& r : runs_) {
+    // One loop per run: f(s[a], s[b]) in turn (unary operations ignore their b, slot 0).
+    const auto run = [&](auto f) {
+      for (std::uint32_t k = r.begin; k < r.end; ++k) {
+        const std::uint64_t ab = operands[k];
+        result[k] = f(s[ab & 0xffffffffu], s[ab >> 32]);
+      }
+    };
+    switch (r.op) {
+      case Op::add: run([](double u, double v) { return u + v; }); break;
+      case Op::sub: run([](double u, double v) { return u - v; }); break;
+      case Op::mul: run([](double u, double v) { return u * v; }); break;
+      case Op::div: run([](double u, double v) { return u / v; }); break;
+      case Op::inv: run([](double u, double) { return 1.0 / u; }); break;
+      case Op::sqrt: run([](double u, double) { return std::sqrt(u); }); break;
+      case Op::pow: run([](double u, double v) { return std::pow(u, v); }); break;
+      case Op::exp: run([](double u, double) { return std::exp(u); }); break;
+      case Op::log: run([](double u, double) { return std::log(u); }); break;
+      case Op::sin: run([](double u, double) { return std::sin(u); }); break;
+      case Op::cos: run([](double u, double) { return std::cos(u); }); break;
+      case Op::tan: run([](double u, double) { return std::tan(u); }); break;
+      case Op::atan: run([](double u, double) { return std::atan(u); }); break;
+      case Op::atan2: run([](double u, double v) { return std::atan2(u, v); }); break;
+      case Op::abs: run([](double u, double) { return std::fabs(u); }); break;
       // NaN (h undefined: outside) propagates through both, as through the other operations.
-      case Op::max: s[i.out] = a > s[i.b] ? a : (a <= s[i.b] ? s[i.b] : a + s[i.b]); break;
-      case Op::step: s[i.out] = a > 0.0 ? 1.0 : (a < 0.0 ? 0.0 : 0.5 + a); break;
+      case Op::max: run([](double u, double v) { return u > v ? u : (u <= v ? v : u + v); }); break;
+      case Op::step: run([](double u, double) { return u > 0.0 ? 1.0 : (u < 0.0 ? 0.0 : 0.5 + u); }); break;
     }
   }
   for (std::size_t r = 0; r < roots_.size(); ++r) out[r] = s[roots_[r]];

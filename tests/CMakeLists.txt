@@ -25,6 +25,7 @@ endfunction()
 tptdg_add_test(format tptdg::base)
 tptdg_add_test(expression tptdg::solver)
 tptdg_add_test(target tptdg::solver)
+target_include_directories(test_target PRIVATE ${PROJECT_SOURCE_DIR}/src)  # curve_projection.hpp
 tptdg_add_test(game tptdg::solver)
 tptdg_add_test(capture_radius tptdg::solver)
 tptdg_add_test(attack_point tptdg::solver)

@@ -56,6 +56,29 @@ TEST_SUITE("expression") {
     }
   }
 
+  TEST_CASE("parse: the value, first-order and jet tapes agree to the bit wherever they are evaluated") {
+    // The three tapes hold different instructions, so each is scheduled in runs of its own; every
+    // instruction keeps its operands and rounding, so h and grad h come out the same from all.
+    const char* texts[] = {"x^4 + x^2*y^2 - 2*x*y^2 - 2*y^3 + y^4",
+                           "sqrt(x^2 + 2*y^2 + 1) - exp(x/3) + log(2 + y^2) + sin(x)*cos(y)",
+                           "max(x^2, y, x*y - 1) + min(x, y^2) + atan2(y - 2, x) + hypot(x, y + 1)",
+                           "(x - 1)^2 / (1 + y^2) + x^-2 + 2^x + abs(x - y)^1.5"};
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.1, 2.0);
+    for (const char* text : texts) {
+      CAPTURE(text);
+      const Expression e = Expression::parse(text);
+      for (int i = 0; i < 500; ++i) {
+        const Vec2 z(u(rng), u(rng) - 1.0);
+        const auto j = e.jet(z);
+        const auto first = e.first_order_jet(z);
+        CHECK(e.value(z) == j.value);
+        CHECK(first.value == j.value);
+        CHECK(first.gradient == j.gradient);
+      }
+    }
+  }
+
   TEST_CASE("parse: min and max of any number of arguments match std::min and std::max") {
     // Seven and five linear functions, and their mixtures, at random points (kinks included:
     // the value is exact there too).

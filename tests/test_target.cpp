@@ -9,6 +9,9 @@
 #include <thread>
 
 #include "brute_force_curve.hpp"
+#include "curve_projection.hpp"
+#include "test_support.hpp"
+#include "tptdg/dispersal_curve.hpp"
 #include "tptdg/attack_point.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/game.hpp"
@@ -537,6 +540,80 @@ TEST_SUITE("target") {
         CHECK(std::abs(c.target->h(s.point)) < 1e-9);
       }
     }
+  }
+
+  TEST_CASE("project_onto_boundary: the block seed scan gives the every-sample scan's answer, bit for bit") {
+    // Near-dispersal centres (two nearest points, equally near to rounding), near-boundary ones
+    // (where the cut is tightest), far ones, on thin, sharp, cornered and many-part targets.
+    const std::vector<std::string> texts = {
+        k_paper,
+        "min((x - 1.5)^2 + y^2 - 1, (x + 1.5)^2 + y^2 - 1)",
+        "((x - 1)^2 + y^2)*((x + 1)^2 + y^2) - 1.1",
+        "min(x^2 + y^2 - 1, (x - 3)^2 + y^2 - 0.25)",
+        brute_force::ellipse_expression(2.0, 2.0 / 1000.0, 20.0),
+        brute_force::ellipse_expression(2.0, 2.0 / 100.0, 135.0),
+        brute_force::superellipse_expression(1.1, 10.0),
+        brute_force::superellipse_expression(10.0, 30.0),
+        brute_force::polygon_expression(polygons()[2]),
+        "max(abs(x), abs(y)) - 1",
+    };
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int compared = 0, dispersal = 0;
+    for (const std::string& text : texts) {
+      const auto t = make_expression_target(text);
+      CAPTURE(t->description());
+      const double size = t->size();
+      const Vec2 middle = t->interior_point();
+      std::vector<Vec2> centres;
+      for (int i = 0; i < 300; i += k_sweep_stride) {
+        const double reach = i < 100 ? 2.0 : (i < 200 ? 0.3 : 1e3);
+        centres.push_back(middle + reach * size * Vec2(u(rng), u(rng)));
+      }
+      for (const auto& curve : t->boundary()) {
+        const auto& samples = curve->samples();
+        for (std::size_t i = 0; i < samples.size(); i += 3 * k_sweep_stride) {
+          for (const double offset : {1e-12, 1e-7, 1e-3, 0.1}) centres.push_back(samples[i].point + offset * size * samples[i].normal);
+        }
+      }
+      if (!t->is_convex()) {
+        // Centres of the dispersal curve (gamma = 0.5, pursuer far below), nudged off it.
+        const Vec2 pursuer = middle - Vec2(0, 4 * size);
+        const double g2 = 0.25;
+        const DispersalCurve d = dispersal_curve(*t, pursuer, 0.5, middle - Vec2::Constant(4 * size),
+                                                 middle + Vec2::Constant(4 * size), 256);
+        for (const auto& branch : d.branches) {
+          for (std::size_t i = 0; i < branch.size(); i += k_sweep_stride) {
+            const Vec2 c = (branch[i] - g2 * pursuer) / (1.0 - g2);
+            for (const double nudge : {0.0, 1e-14, 1e-10, 1e-6}) {
+              centres.push_back(c + nudge * size * Vec2(u(rng), u(rng)));
+              ++dispersal;
+            }
+          }
+        }
+      }
+      for (const Vec2& c : centres) {
+        CAPTURE(c);
+        const Projection fast = project_onto_boundary(*t, c);
+        const Projection every = project_onto_boundary(*t, c, SeedScan::every_sample);
+        CHECK(fast.inside == every.inside);
+        CHECK(fast.point == every.point);
+        CHECK(fast.distance == every.distance);
+        CHECK((fast.point - every.point).norm() <= 1e-12 * size);
+        CHECK(nearest_points_of_boundary(*t, c, 1e-6 * size) ==
+              nearest_points_of_boundary(*t, c, 1e-6 * size, SeedScan::every_sample));
+        ++compared;
+      }
+      for (int i = 0; i < 360; i += k_sweep_stride) {
+        const Vec2 n = brute_force::rotated({1, 0}, i + 0.25);
+        const Support fast = support_of_boundary(*t, n);
+        const Support every = support_of_boundary(*t, n, SeedScan::every_sample);
+        CHECK(fast.point == every.point);
+        CHECK(fast.value == every.value);
+      }
+    }
+    CHECK(compared > 3000 / k_sweep_stride);
+    CHECK(dispersal > 200 / k_sweep_stride);
   }
 
   TEST_CASE("make_circle_target / make_ellipse_target: invalid sizes are errors") {

@@ -50,6 +50,15 @@ class BoundaryCurve {
   /// The coordinates of samples() as two arrays, for fast nearest-sample scans.
   const std::vector<double>& sample_xs() const { return sample_xs_; }
   const std::vector<double>& sample_ys() const { return sample_ys_; }
+  /// A disk holding the seed samples k_seed_block * b to k_seed_block * (b + 1) - 1, for each
+  /// block b: a scan skips the blocks whose disk lies too far to hold a sample that matters.
+  struct SampleBlock {
+    Vec2 centre;
+    double radius = 0.0;
+  };
+  const std::vector<SampleBlock>& sample_blocks() const { return blocks_; }
+  /// For each seed sample, the index of the first reference point at or after it.
+  const std::vector<int>& sample_reference() const { return sample_reference_; }
   /// Points where the normal jumps (or turns faster than sampling can follow), ascending in s.
   const std::vector<Corner>& corners() const { return corners_; }
   /// Length of the curve (from the samples), in length units.
@@ -78,6 +87,7 @@ class BoundaryCurve {
   double parameter_at_length(double length) const;
 
   static constexpr int k_seed_samples = 128;
+  static constexpr int k_seed_block = 8;
   static constexpr int k_reference_samples = 1024;
   static constexpr double k_max_turn = 0.05;  // radians, about 3 degrees
   static constexpr int k_max_depth = 24;      // halvings of one 1 / k_reference_samples step
@@ -98,6 +108,8 @@ class BoundaryCurve {
   std::vector<double> arc_;  // reference_.size() + 1 entries, the last is length()
   std::vector<BoundarySample> samples_;
   std::vector<double> sample_xs_, sample_ys_;
+  std::vector<SampleBlock> blocks_;
+  std::vector<int> sample_reference_;
   std::vector<Corner> corners_;
   std::pair<Vec2, double> disk_;
   double length_ = 0.0;
