@@ -95,8 +95,9 @@ Vec2 reference_seed(const BoundaryCurve& curve, const Objective& objective, int 
       jb = j;
     }
   }
+  jb = wrap(jb);
   const BoundarySample& a = ref[wrap(jb - 1)];
-  const BoundarySample& b = ref[wrap(jb)];
+  const BoundarySample& b = ref[jb];
   const BoundarySample& c = ref[wrap(jb + 1)];
   const auto slope = [&objective](const BoundarySample& r) {
     return objective.jet(r.point).gradient.dot(Vec2(-r.normal.y(), r.normal.x()));
