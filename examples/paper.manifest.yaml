@@ -1,7 +1,8 @@
 # The paper's figures (Lee & Bakolas, Figures 1 and 2), for CI:
 #   tptdg-figure build examples/paper.manifest.yaml -j 2          # render what changed
 #   tptdg-figure build examples/paper.manifest.yaml --check       # fail if a committed one is stale
-# The same figures as `tptdg-figure paper -o DIR` (a test checks they agree).
+# The same figures as `tptdg-figure paper -o DIR` (a test checks they agree), then the team figure of
+# examples/team-3v2.yaml (issue 8).
 output_dir: ../figures
 style: paper
 figures:
@@ -36,3 +37,4 @@ figures:
       the evader reaches <i>x</i><sup>†</sup>. (b) The evader runs straight to (0.75, 0.44) on the boundary:
       the state retreats into the capture set and the evader is captured.
     outputs: [fig2.png, fig2.svg, fig2.pdf]
+  - {name: team-3v2, scenario: team-3v2.yaml, size: column, outputs: [team-3v2.png, team-3v2.svg, team-3v2.pdf]}

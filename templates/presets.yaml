@@ -73,9 +73,12 @@ presets:
 # each curve differs from the others in its dashes or in its grey (tests/test_preset.cpp checks
 # it for every shipped style): the target and the barrier stay solid (black and red differ in
 # grey), the Apollonius circle dashed, the pursuer dash-dotted, the evader dotted, the dispersal
-# curve in long dashes.
+# curve in long dashes; in team figures the team barrier in the longest dashes, the assignment links
+# dash-dotted with short dashes.
 dashes:
   apollonius: [4, 2.5]
   dispersal: [7, 2]
   pursuer_path: [8, 2.5, 2, 2.5]
   evader_path: [1.5, 1.5]
+  team_barrier: [12, 3]
+  assignment: [1, 2, 4, 2]

@@ -69,6 +69,7 @@ add_test(NAME "layering: the renderer's libraries need no symbol of the solver"
 
 # Figures, animations, 3-D views and reports of games; the command line.
 tptdg_add_test(figures tptdg_figures)
+tptdg_add_test(team_figures tptdg_figures)
 pkg_check_modules(CLI_TEST_FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)  # test_cli checks its font fixture
 tptdg_add_cli_test(cli nlohmann_json::nlohmann_json PkgConfig::CLI_TEST_FONTCONFIG)
 tptdg_add_cli_test(determinism)

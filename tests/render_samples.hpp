@@ -16,7 +16,8 @@ namespace tptdg::render::samples {
 inline const std::vector<std::string> k_roles{
     "target",        "barrier",       "dispersal",     "apollonius",    "dominance",     "pursuer_path",
     "evader_path",   "pursuer_start", "evader_start",  "pursuer_final", "evader_final",
-    "capture_point", "projection",    "attack_point",  "crossing"};
+    "capture_point", "projection",    "attack_point",  "crossing",      "team_pursuer",  "team_evader",
+    "lens",          "free_lens",     "assignment",    "team_barrier",  "capture_event", "attack_event"};
 
 inline Style style(const std::string& name) { return find_style(name, k_roles); }
 

@@ -26,7 +26,8 @@ std::vector<Preset> shipped_presets() {
 }
 
 // The curves the figures draw with lines.
-const std::vector<std::string> k_line_roles{"target", "barrier", "dispersal", "apollonius", "pursuer_path", "evader_path"};
+const std::vector<std::string> k_line_roles{"target",      "barrier",     "dispersal",    "apollonius",
+                                             "pursuer_path", "evader_path", "team_barrier", "assignment"};
 
 // How a curve looks once printed in grey, measured along its middle row.
 struct GreyLook {

@@ -2,6 +2,7 @@
 #include "game_animation.hpp"
 #include "game_panel.hpp"
 #include "orbit_animation.hpp"
+#include "team_animation.hpp"
 #include "run.hpp"
 #include "scenario_options.hpp"
 #include "tptdg/error.hpp"
@@ -50,6 +51,7 @@ int animate_command(int argc, char** argv, std::ostream& out) {
       ("quiet", "no progress bar")
       ("verbose", "details: codec, size, rate, timings");
   add_bounds_option(options, "animation");
+  add_team_figure_options(options, "animation", false);
   cxxopts::ParseResult args;
   if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
   if (!args.count("output")) throw Error("no output: pass -o OUT.mp4, OUT.gif or a directory ending in /");
@@ -86,8 +88,22 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   const std::optional<render::Rect> bounds = bounds_from(args);
   if (view3d && bounds) throw Error("--bounds applies to --view plane; an orbit frames the whole view");
 
-  const Scenario scenario = scenario_from(args);
+  const Scenario scenario = scenario_from(args, Scenario::EvaderPosition::required, Teams::allowed);
+  figures::TeamFigureOptions team;
+  apply_team_figure_flags(args, scenario, team);
   const render::Style style = render::find_style(args["style"].as<std::string>(), figures::game_roles());
+  const figures::Layers layers = figures::parse_layers(args["what"].as<std::string>());
+  if (scenario.is_team()) {
+    if (view3d) throw Error("--view " + view + " animates a two-player game; a team scenario is animated in the plane");
+    auto play = std::make_shared<const figures::TeamGamePlay>(figures::play_team(scenario, scenario.target->build(), team));
+    print_warnings("animate", play->target->warnings());
+    const figures::FrameClock clock = figures::make_frame_clock(
+        play->result.t_final, timing, "nothing to animate: the team play ends at t = 0 (every evader starts inside the target)");
+    spec.frame_count = clock.frames;
+    const figures::TeamAnimation animation(play, style, clock, layers, spec.width, spec.height, bounds);
+    encode([&](int i, render::Image& frame) { animation.draw(i, frame); });
+    return k_exit_ok;
+  }
   auto play = std::make_shared<const figures::GamePlay>(figures::play(scenario));
   print_warnings("animate", play->target->warnings());
   if (view3d) {
@@ -103,8 +119,7 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   }
   const figures::FrameClock clock = figures::make_frame_clock(play->simulation, timing);
   spec.frame_count = clock.frames;
-  const figures::GameAnimation animation(play, style, clock, figures::parse_layers(args["what"].as<std::string>()),
-                                         spec.width, spec.height, bounds);
+  const figures::GameAnimation animation(play, style, clock, layers, spec.width, spec.height, bounds);
   encode([&](int i, render::Image& frame) { animation.draw(i, frame); });
   return k_exit_ok;
 }

@@ -80,4 +80,27 @@ void apply_figure_flags(const cxxopts::ParseResult& args, figures::FigureSetting
   if (given("bounds")) s.bounds = bounds_from(args);
 }
 
+void add_team_figure_options(cxxopts::Options& options, const std::string& group, bool region_speed) {
+  options.add_options(group)("max-group", "team scenarios: pursuers per group of the assignment drawn, at most (>= 1; default 2)",
+                             cxxopts::value<std::string>());
+  if (!region_speed) return;
+  options.add_options(group)
+      ("region-speed", "team scenarios: the evader speed whose winning region B_all = 0 is drawn (default: the "
+                       "fastest evader's; below every pursuer's)",
+       cxxopts::value<std::string>());
+}
+
+void apply_team_figure_flags(const cxxopts::ParseResult& args, const Scenario& scenario, figures::TeamFigureOptions& team) {
+  for (const char* flag : {"max-group", "region-speed"}) {
+    if (args.count(flag) && !scenario.is_team()) {
+      throw Error(std::string("--") + flag + " applies to team scenarios (pursuers: and evaders: lists, or --pursuer and "
+                  "--evader repeated); drop it for a two-player game");
+    }
+  }
+  if (args.count("max-group")) team.max_group = parse_whole_argument(args["max-group"].as<std::string>(), "--max-group", 1, 64);
+  if (args.count("region-speed")) {
+    team.region_speed = parse_number_argument(args["region-speed"].as<std::string>(), "--region-speed");
+  }
+}
+
 }  // namespace tptdg::cli

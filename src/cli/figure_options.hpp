@@ -27,4 +27,11 @@ int pixels(const cxxopts::ParseResult& args, const char* name);
 /// Applies the flags (those given) over `settings`; throws tptdg::Error for bad values.
 void apply_figure_flags(const cxxopts::ParseResult& args, figures::FigureSettings& settings);
 
+/// Adds --max-group and, with `region_speed`, --region-speed (team figures) to `group`.
+void add_team_figure_options(cxxopts::Options& options, const std::string& group, bool region_speed);
+
+/// Applies --max-group and --region-speed over `team`; throws tptdg::Error when one is given for a
+/// two-player scenario, or has a bad value.
+void apply_team_figure_flags(const cxxopts::ParseResult& args, const Scenario& scenario, figures::TeamFigureOptions& team);
+
 }  // namespace tptdg::cli

@@ -26,10 +26,12 @@ int render_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure render",
                            "Draws a scenario as PNG, SVG, PDF, EPS, or PGF/TikZ for LaTeX (by the extension of -o): the evader's plane "
                            "(target, barrier curve, Apollonius circle, trajectories, the game's points), the "
-                           "value landscape, or the barrier tube.");
+                           "value landscape, or the barrier tube. A team scenario: the players with their names, each "
+                           "evader's lens, the assignment, the team barrier B_all = 0 and the team play.");
   add_scenario_options(options);
   add_simulation_options(options);
   add_figure_options(options);
+  add_team_figure_options(options, "figure", true);
   options.add_options()
       ("o,output", "output file: .png, .svg, .pdf, .eps, .pgf or .tikz", cxxopts::value<std::string>())
       ("svg-text", "SVG output with <text> elements in the style's fonts (editable in Inkscape) instead of glyph outlines")
@@ -94,11 +96,23 @@ int render_command(int argc, char** argv, std::ostream& out) {
                                                              figures::k_landscape_min_grid, figures::k_landscape_max_grid)
                                       : figures::k_landscape_default_grid;
 
-  const Scenario scenario = scenario_from(args);
+  const Scenario scenario = scenario_from(args, Scenario::EvaderPosition::required, Teams::allowed);
   figures::FigureSettings settings = figures::read_figure_settings(scenario);
   apply_figure_flags(args, settings);
+  apply_team_figure_flags(args, scenario, settings.team);
   settings.output.svg_text = svg_text;
   const render::Style style = figures::settings_style(settings);
+  if (scenario.is_team()) {
+    if (three_d) throw Error("--view " + view + " draws a two-player game; a team scenario is drawn in the plane (--view plane)");
+    if (has(settings.layers, figures::Layer::dispersal)) {
+      throw Error("--what dispersal: a team figure has no dispersal curve (it belongs to one pursuer's Apollonius centre); drop it");
+    }
+    const figures::TeamGamePlay play = figures::play_team(scenario, scenario.target->build(), settings.team);
+    print_warnings("render", play.target->warnings());
+    print_warnings("render", play.solution.warnings);
+    render::render_file(figures::team_scenario_figure(play, style, settings), style, path, settings.output);
+    return k_exit_ok;
+  }
   if (!three_d) {
     const figures::GamePlay play = figures::play(scenario);
     print_warnings("render", play.target->warnings());

@@ -19,11 +19,14 @@ add_library(tptdg_figures STATIC
   landscape.cpp
   tube.cpp
   compare_figure.cpp
+  team_play.cpp
+  team_panel.cpp
+  team_animation.cpp
 )
 add_library(tptdg::figures ALIAS tptdg_figures)
 # Position-independent: the Python extension (python/) links it.
 set_target_properties(tptdg_figures PROPERTIES EXPORT_NAME figures POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tptdg_figures PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_compile_features(tptdg_figures PUBLIC cxx_std_20)
-target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::render tptdg::report
+target_link_libraries(tptdg_figures PUBLIC tptdg::solver tptdg::team tptdg::render tptdg::report
                       PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads $<BUILD_INTERFACE:tptdg_warnings>)

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "game_panel.hpp"
+#include "team_panel.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/atomic_output.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
@@ -17,15 +18,35 @@ std::string scenario_key(const Scenario& s) {
     << t.semi_axes.transpose() << '|' << t.rotation_deg << '|' << t.strict << '|'
     << (t.interior_point ? *t.interior_point : Vec2(NAN, NAN)).transpose();
   const std::string target = k.str();
-  k << '#' << s.pursuer.position->transpose() << '|' << *s.pursuer.speed << '|' << s.pursuer.strategy << '|'
-    << s.evader.position->transpose() << '|' << *s.evader.speed << '|' << s.evader.strategy << '|'
-    << s.simulation.dt << '|' << s.simulation.t_max << '|' << s.simulation.capture_radius.value_or(-1) << '|'
+  const auto player = [&](const PlayerSpec& p) {
+    k << p.name << '|' << p.position->transpose() << '|' << *p.speed << '|' << p.strategy << '|';
+  };
+  k << '#';
+  if (s.is_team()) {
+    for (const auto* side : {&s.pursuers, &s.evaders}) {
+      k << side->size() << ':';
+      for (const PlayerSpec& p : *side) player(p);
+    }
+  } else {
+    player(s.pursuer);
+    player(s.evader);
+  }
+  k << s.simulation.dt << '|' << s.simulation.t_max << '|' << s.simulation.capture_radius.value_or(-1) << '|'
     << (s.attack_solver ? to_string(*s.attack_solver) : "default");
   return k.str();
 }
 
+namespace {
+
+void require_complete_game(const Scenario& scenario) {
+  if (scenario.is_team()) scenario.require_complete_team();
+  else scenario.require_complete();
+}
+
+}  // namespace
+
 std::shared_ptr<const Target> PlayCache::target(const Scenario& scenario) {
-  scenario.require_complete();
+  require_complete_game(scenario);
   const std::string key = scenario_key(scenario);
   const std::string target_key = key.substr(0, key.find('#'));
   {
@@ -50,6 +71,18 @@ std::shared_ptr<const GamePlay> PlayCache::get(const Scenario& scenario) {
   return plays_.emplace(key, std::move(played)).first->second;
 }
 
+std::shared_ptr<const TeamGamePlay> PlayCache::get_team(const Scenario& scenario) {
+  scenario.require_complete_team();
+  const std::string key = scenario_key(scenario);
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = team_plays_.find(key); it != team_plays_.end()) return it->second;
+  }
+  auto played = std::make_shared<const TeamGamePlay>(play_team(scenario, target(scenario), read_figure_settings(scenario).team));
+  std::lock_guard lock(mutex_);
+  return team_plays_.emplace(key, std::move(played)).first->second;
+}
+
 void check_job(const FigureJob& job, PlayCache& cache) {
   if (job.outputs.empty()) throw Error("figure '" + job.name + "' lists no outputs");
   for (const auto& o : job.outputs) render::format_from_path(o);
@@ -60,13 +93,18 @@ void check_job(const FigureJob& job, PlayCache& cache) {
 
 std::string job_caption(const FigureJob& job, PlayCache& cache) {
   if (job.caption) return *job.caption;
-  return job.panels.size() == 1 ? scenario_caption(*cache.get(job.panels.front().scenario)) : "";
+  if (job.panels.size() != 1) return "";
+  const Scenario& only = job.panels.front().scenario;
+  return only.is_team() ? team_caption(*cache.get_team(only)) : scenario_caption(*cache.get(only));
 }
 
 render::Figure make_figure(const FigureJob& job, const render::Style& style, PlayCache& cache) {
   if (job.panels.empty()) throw Error("figure '" + job.name + "' has no panels");
   render::Figure fig;
-  for (const PanelJob& p : job.panels) fig.panels.push_back(game_panel(*cache.get(p.scenario), style, job.layers, p.title));
+  for (const PanelJob& p : job.panels) {
+    fig.panels.push_back(p.scenario.is_team() ? team_panel(*cache.get_team(p.scenario), style, job.layers, p.title)
+                                              : game_panel(*cache.get(p.scenario), style, job.layers, p.title));
+  }
   fig.size = job.size;
   if (job.panels.size() > 1) fig.shared_legend = true;
   fig.caption = job_caption(job, cache);

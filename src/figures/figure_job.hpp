@@ -10,6 +10,7 @@
 
 #include "figure_settings.hpp"
 #include "game_play.hpp"
+#include "team_play.hpp"
 
 namespace tptdg::figures {
 
@@ -30,7 +31,8 @@ struct FigureJob {
   std::vector<std::string> outputs;  ///< files to write, the format by extension
 };
 
-/// Everything about a complete scenario that changes how it plays, as text ("target#players"):
+/// Everything about a complete scenario (two players or teams) that changes how it plays, as
+/// text ("target#players"):
 /// a cache key and part of a figure's fingerprint.
 std::string scenario_key(const Scenario& scenario);
 
@@ -39,12 +41,15 @@ std::string scenario_key(const Scenario& scenario);
 class PlayCache {
  public:
   std::shared_ptr<const GamePlay> get(const Scenario& scenario);
+  /// A team scenario played (play_team, with the options of its `figure:` section).
+  std::shared_ptr<const TeamGamePlay> get_team(const Scenario& scenario);
   /// The scenario's target, built once (its expression parsed, its boundary traced).
   std::shared_ptr<const Target> target(const Scenario& scenario);
 
  private:
   std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const GamePlay>> plays_;
+  std::map<std::string, std::shared_ptr<const TeamGamePlay>> team_plays_;
   std::map<std::string, std::shared_ptr<const Target>> targets_;
 };
 

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "game_panel.hpp"
+#include "team_panel.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/limits.hpp"
 #include "tptdg/render/preset.hpp"
@@ -97,6 +98,20 @@ FigureSettings read_figure_settings(const Scenario& scenario) {
   if (m.has("width")) f.output.width_px = read_pixel_size(m, "width");
   if (m.has("height")) f.output.height_px = read_pixel_size(m, "height");
   if (m.has("dpi")) f.output.dpi = read_dpi(m);
+  if (m.has("max_group")) {
+    const double g = m.number("max_group");
+    if (g != std::floor(g) || g < 1 || g > 64) m.fail("max_group", "expected a whole number of pursuers from 1 to 64");
+    f.team.max_group = static_cast<int>(g);
+  }
+  if (m.has("region_speed")) {
+    const double v = m.number("region_speed");
+    if (!(std::isfinite(v) && v > 0.0)) m.fail("region_speed", "expected a positive speed below every pursuer's");
+    f.team.region_speed = v;
+  }
+  const bool team_keys = m.has("max_group") || m.has("region_speed");
+  if (team_keys && !scenario.is_team()) {
+    m.fail(m.has("max_group") ? "max_group" : "region_speed", "applies to team scenarios (pursuers: and evaders: lists) only");
+  }
   m.finish();
   return f;
 }
@@ -112,15 +127,27 @@ render::Style find_figure_style(const std::string& style, const std::string& siz
 
 render::Style settings_style(const FigureSettings& s) { return find_figure_style(s.style, s.size, s.preset); }
 
-render::Figure scenario_figure(const GamePlay& play, const render::Style& style, const FigureSettings& settings) {
+namespace {
+
+render::Figure one_panel_figure(render::Panel panel, const FigureSettings& settings, const std::string& scenario_line) {
   render::Figure fig;
-  render::Panel panel = game_panel(play, style, settings.layers, settings.title);
   if (settings.legend != LegendPosition::automatic && has(settings.layers, Layer::legend)) panel.legend = settings.legend;
   panel.bounds = settings.bounds;
   fig.panels.push_back(std::move(panel));
-  fig.caption = settings.caption.value_or(scenario_caption(play));
+  fig.caption = settings.caption.value_or(scenario_line);
   fig.size = settings.size;
   return fig;
+}
+
+}  // namespace
+
+render::Figure scenario_figure(const GamePlay& play, const render::Style& style, const FigureSettings& settings) {
+  return one_panel_figure(game_panel(play, style, settings.layers, settings.title), settings, scenario_caption(play));
+}
+
+render::Figure team_scenario_figure(const TeamGamePlay& play, const render::Style& style, const FigureSettings& settings) {
+  return one_panel_figure(team_panel(play, style, settings.layers, settings.title, settings.bounds), settings,
+                          team_caption(play));
 }
 
 }  // namespace tptdg::figures

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "game_play.hpp"
+#include "team_play.hpp"
 #include "layers.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
 #include "tptdg/render/figure.hpp"
@@ -22,9 +23,11 @@ struct FigureSettings {
   render::LegendPosition legend = render::LegendPosition::automatic;
   std::optional<render::Rect> bounds;       ///< world rectangle; unset: fit everything
   render::RenderOptions output;             ///< pixel size or dpi
+  TeamFigureOptions team;                   ///< team scenarios: max_group, region_speed
 };
 
-/// Reads `figure:` (keys style, size, preset, layers, title, caption, legend, bounds, width, height, dpi)
+/// Reads `figure:` (keys style, size, preset, layers, title, caption, legend, bounds, width, height, dpi;
+/// for team scenarios max_group and region_speed)
 /// with line and column in errors; defaults where the section or a key is missing.
 FigureSettings read_figure_settings(const Scenario& scenario);
 
@@ -49,5 +52,7 @@ render::LegendPosition parse_legend_position(const std::string& name);
 
 /// A one-panel figure of a played scenario.
 render::Figure scenario_figure(const GamePlay& play, const render::Style& style, const FigureSettings& settings);
+/// The same for a played team scenario (team_panel, team_caption).
+render::Figure team_scenario_figure(const TeamGamePlay& play, const render::Style& style, const FigureSettings& settings);
 
 }  // namespace tptdg::figures

@@ -15,8 +15,7 @@ namespace {
 using render::Anchor;
 using render::Look;
 
-// Game time over which a trail fades from full strength to a faint tail.
-constexpr double k_trail_seconds_of_video = 1.5;
+// Pieces of a trail's recent stretch, each more solid than the last.
 constexpr int k_trail_pieces = 12;
 // Room above the plotted action for the status line and below it for the outcome, in font
 // heights of the page font plus their offsets from the plot's edge.
@@ -53,30 +52,47 @@ Look faded(Look look, double alpha) {
   return look;
 }
 
-// The trail up to time t as pieces of rising opacity: the motion before the last `recent` of
-// game time faint, that last stretch in k_trail_pieces of equal time, ever more solid.
-void add_trail(render::Scene& scene, const SimulationResult& sim, double t, double recent, bool pursuer,
-               const Look& look) {
+}  // namespace
+
+void add_trail(render::Scene& scene, const std::function<std::vector<Vec2>(double, double)>& path_between, double t,
+               double recent, const Look& look) {
   if (!(t > 0.0)) return;
   const double start_recent = std::max(0.0, t - recent);
-  if (start_recent > 0.0) {
-    scene.add_path(path_between(sim, 0.0, start_recent, pursuer), false, faded(look, 0.2), {"", 3});
-  }
+  if (start_recent > 0.0) scene.add_path(path_between(0.0, start_recent), false, faded(look, 0.2), {"", 3});
   for (int k = 0; k < k_trail_pieces; ++k) {
     const double a = start_recent + (t - start_recent) * k / k_trail_pieces;
     const double b = start_recent + (t - start_recent) * (k + 1) / k_trail_pieces;
     const double alpha = 0.2 + 0.8 * (k + 1.0) / k_trail_pieces;
-    scene.add_path(path_between(sim, a, b, pursuer), false, faded(look, alpha), {"", 3});
+    scene.add_path(path_between(a, b), false, faded(look, alpha), {"", 3});
   }
 }
 
-}  // namespace
+render::Rect framed_bounds(const render::Rect& action, const render::Style& style,
+                           const std::function<double(const render::Rect&)>& scale_at) {
+  // The plot's scale (pt per world unit) is known only after a layout, and the room changes it
+  // a little: a few passes settle it.
+  const double margin = 0.03 * std::max(action.width(), action.height());
+  const double room_pt = k_text_room_fonts * style.page.font_size_pt + k_text_room_pt;
+  render::Rect bounds = action.expanded(margin);
+  for (int pass = 0; pass < 4; ++pass) {
+    const double room = room_pt / scale_at(bounds);
+    bounds = render::Rect::from_corners(action.min - Vec2(margin, margin + room), action.max + Vec2(margin, margin + room));
+  }
+  return bounds;
+}
 
 double FrameClock::time_of(int frame) const {
   return frame + 1 >= frames ? t_final : std::min(t_final, frame * game_time_per_frame);
 }
 
 FrameClock make_frame_clock(const SimulationResult& simulation, const AnimationTiming& timing) {
+  return make_frame_clock(simulation.t_final, timing,
+                          std::string("nothing to animate: the simulation ends at t = 0 (") + to_string(simulation.outcome) +
+                              (simulation.outcome == Outcome::attack ? ": the evader starts inside the target" : "") +
+                              "); start the evader outside the target and away from the pursuer");
+}
+
+FrameClock make_frame_clock(double t_final, const AnimationTiming& timing, const std::string& nothing_to_animate) {
   if (!(std::isfinite(timing.fps) && timing.fps > 0.0)) {
     throw Error("--fps " + format_number(timing.fps) + ": the frame rate must be a finite number > 0, e.g. 30");
   }
@@ -87,22 +103,18 @@ FrameClock make_frame_clock(const SimulationResult& simulation, const AnimationT
   if (timing.speed && !(std::isfinite(*timing.speed) && *timing.speed > 0.0)) {
     throw Error("--speed " + format_number(*timing.speed) + ": use a positive game time per second of video");
   }
-  if (!(simulation.t_final > 0.0)) {
-    throw Error(std::string("nothing to animate: the simulation ends at t = 0 (") + to_string(simulation.outcome) +
-                (simulation.outcome == Outcome::attack ? ": the evader starts inside the target" : "") +
-                "); start the evader outside the target and away from the pursuer");
-  }
+  if (!(t_final > 0.0)) throw Error(nothing_to_animate);
   FrameClock c;
-  c.t_final = simulation.t_final;
+  c.t_final = t_final;
   c.fps = timing.fps;
-  const double seconds = timing.duration ? *timing.duration : simulation.t_final / timing.speed.value_or(1.0);
+  const double seconds = timing.duration ? *timing.duration : t_final / timing.speed.value_or(1.0);
   // Checked as doubles before the frame count is cast: --duration 1e9 overflows an int.
   limits::check(limits::animation_seconds, seconds, timing.duration ? "--duration" : "video length (t_final / --speed)",
                 "a shorter video: lower --duration or raise --speed");
   const double frames = std::max(2.0, std::ceil(seconds * timing.fps - 1e-9) + 1.0);
   limits::check(limits::animation_frames, frames, "animation frames", "lower --fps or --duration");
   c.frames = static_cast<int>(frames);
-  c.game_time_per_frame = simulation.t_final / (c.frames - 1);
+  c.game_time_per_frame = t_final / (c.frames - 1);
   return c;
 }
 
@@ -116,17 +128,11 @@ GameAnimation::GameAnimation(std::shared_ptr<const GamePlay> play, render::Style
     bounds_ = *bounds;
   } else {
     // Steady bounds framed on the action, with room for the status line above it and the outcome
-    // below it. The plot's scale (pt per world unit) is known only after a layout, and the room
-    // changes it a little: a few passes settle it.
-    const render::Rect action = action_box();
-    const double margin = 0.03 * std::max(action.width(), action.height());
-    const double room_pt = k_text_room_fonts * style_.page.font_size_pt + k_text_room_pt;
-    bounds_ = action.expanded(margin);
-    for (int pass = 0; pass < 4; ++pass) {
-      const double room = room_pt / layout(frame_figure(0)).panels.front().scale;
-      bounds_ = render::Rect::from_corners(action.min - Vec2(margin, margin + room),
-                                           action.max + Vec2(margin, margin + room));
-    }
+    // below it.
+    bounds_ = framed_bounds(action_box(), style_, [&](const render::Rect& b) {
+      bounds_ = b;
+      return layout(frame_figure(0)).panels.front().scale;
+    });
   }
   // The layout pads the bounds to the plot's aspect; pin what it shows, so labels anchored at the
   // corners of bounds_ sit at the corners of the plot.
@@ -245,8 +251,10 @@ render::Figure GameAnimation::frame_figure(int index) const {
   if (has(layers_, Layer::trajectories)) {
     // The game time shown in the last k_trail_seconds_of_video of video.
     const double recent = k_trail_seconds_of_video * clock_.game_time_per_frame * clock_.fps;
-    add_trail(s, g.simulation, t, recent, true, style_.role("pursuer_path"));
-    add_trail(s, g.simulation, t, recent, false, style_.role("evader_path"));
+    for (const bool pursuer : {true, false}) {
+      add_trail(s, [&](double a, double b) { return path_between(g.simulation, a, b, pursuer); }, t, recent,
+                style_.role(pursuer ? "pursuer_path" : "evader_path"));
+    }
     s.add_marker(g.start.pursuer, style_.role("pursuer_start"), {"", 5});
     s.add_marker(g.start.evader, style_.role("evader_start"), {"", 5});
     s.add_marker(now.pursuer, style_.role("pursuer_final"), {"", 6});

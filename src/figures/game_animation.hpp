@@ -3,7 +3,9 @@
 // simulation, and the Apollonius circle, the barrier curve and the capture or attack point are
 // recomputed for the current positions.
 
+#include <functional>
 #include <memory>
+#include <string>
 #include <optional>
 
 #include "game_play.hpp"
@@ -30,6 +32,22 @@ struct FrameClock {
   double time_of(int frame) const;
 };
 FrameClock make_frame_clock(const SimulationResult& simulation, const AnimationTiming& timing);
+/// The same for any play lasting t_final; `nothing_to_animate` is the error when it is not > 0.
+FrameClock make_frame_clock(double t_final, const AnimationTiming& timing, const std::string& nothing_to_animate);
+
+/// A player's trail up to time t as pieces of rising opacity: the motion before the last `recent`
+/// of game time faint, that last stretch in pieces of equal time, ever more solid.
+/// `path_between(a, b)` gives the player's path over the times [a, b].
+void add_trail(render::Scene& scene, const std::function<std::vector<Vec2>(double, double)>& path_between, double t,
+               double recent, const render::Look& look);
+
+/// Steady bounds for an animation: `action` with a margin and room above and below for the status
+/// line and the outcome, in points at the plot's scale, which `scale_at(bounds)` gives (a layout).
+render::Rect framed_bounds(const render::Rect& action, const render::Style& style,
+                           const std::function<double(const render::Rect&)>& scale_at);
+
+/// Game time shown in a trail: its last seconds of video.
+inline constexpr double k_trail_seconds_of_video = 1.5;
 
 /// Points on each frame's barrier curve.
 inline constexpr int k_frame_barrier_points = 400;

@@ -12,7 +12,7 @@ namespace {
 
 constexpr std::array<const char*, static_cast<std::size_t>(Layer::count)> k_names = {
     "target", "barrier", "dispersal", "apollonius", "dominance", "trajectories", "capture-point", "projection",
-    "attack-point", "final-positions", "crossing", "labels", "legend"};
+    "attack-point", "final-positions", "crossing", "labels", "legend", "assignment"};
 
 }  // namespace
 

@@ -8,7 +8,9 @@ namespace tptdg::figures {
 
 enum class Layer {
   target, barrier, dispersal, apollonius, dominance, trajectories, capture_point, projection, attack_point,
-  final_positions, crossing, labels, legend, count
+  final_positions, crossing, labels, legend,
+  assignment,  ///< team figures: the links from each group's pursuers to its evader
+  count
 };
 using Layers = std::bitset<static_cast<std::size_t>(Layer::count)>;
 

@@ -25,6 +25,7 @@ add_library(tptdg_team SHARED
   assignment.cpp
   team_game.cpp
   team_simulate.cpp
+  winning_region.cpp
 )
 add_library(tptdg::team ALIAS tptdg_team)
 set_target_properties(tptdg_team PROPERTIES EXPORT_NAME team OUTPUT_NAME tptdg_team

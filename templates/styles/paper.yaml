@@ -78,6 +78,16 @@ roles:
   projection:    {marker: square, size: 3.5, stroke: "#c05800", width: 0.5, fill: "#ff8c00"}
   attack_point:  {marker: square, size: 3.5, stroke: "#a00000", width: 0.5, fill: "#e00000"}
   crossing:      {marker: diamond, size: 4, stroke: black, width: 0.6, fill: "#ffd700"}
+  # Team figures (issue 8): pursuers squares, evaders circles (their shapes differ in grey print),
+  # each evader's lens, the assignment links, the team barrier B_all = 0, and the play's events.
+  team_pursuer:  {marker: square, size: 3.5, stroke: "#1f4fbf", width: 0.6, fill: "#1f4fbf"}
+  team_evader:   {marker: circle, size: 3.8, stroke: "#138a36", width: 0.8, fill: white}
+  lens:          {stroke: "#1f4fbf", width: 0.4, fill: "#1f4fbf", fill_alpha: 0.14}
+  free_lens:     {stroke: "#d00000", width: 0.4, dash: [1.5, 1], fill: "#d00000", fill_alpha: 0.14}
+  assignment:    {stroke: "#444444", width: 0.6, dash: [0.8, 1.2]}
+  team_barrier:  {stroke: "#7b3294", width: 1.0}
+  capture_event: {marker: cross, size: 4.5, stroke: black, width: 0.9}
+  attack_event:  {marker: diamond, size: 4.5, stroke: "#a00000", width: 0.5, fill: "#e00000"}
 
 # PGF/TikZ output: each text is LaTeX typeset in the document's fonts, converted from its markup
 # ("<i>x</i><sub>P</sub>(0)" gives $x_{\mathrm{P}}(0)$); a label listed here is written as given.

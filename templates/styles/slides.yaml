@@ -83,3 +83,13 @@ roles:
   projection:    {marker: square, size: 11, stroke: "#c05800", width: 1.5, fill: "#ff8c00"}
   attack_point:  {marker: square, size: 11, stroke: "#a00000", width: 1.5, fill: "#e00000"}
   crossing:      {marker: diamond, size: 12, stroke: black, width: 1.5, fill: "#ffd700"}
+  # Team figures (issue 8): pursuers squares, evaders circles (their shapes differ in grey print),
+  # each evader's lens, the assignment links, the team barrier B_all = 0, and the play's events.
+  team_pursuer:  {marker: square, size: 11, stroke: "#1f4fbf", width: 1.5, fill: "#1f4fbf"}
+  team_evader:   {marker: circle, size: 12, stroke: "#138a36", width: 2.5, fill: white}
+  lens:          {stroke: "#1f4fbf", width: 1.2, fill: "#1f4fbf", fill_alpha: 0.14}
+  free_lens:     {stroke: "#d00000", width: 1.2, dash: [5, 3], fill: "#d00000", fill_alpha: 0.14}
+  assignment:    {stroke: "#444444", width: 2, dash: [2, 4]}
+  team_barrier:  {stroke: "#7b3294", width: 3}
+  capture_event: {marker: cross, size: 14, stroke: black, width: 3}
+  attack_event:  {marker: diamond, size: 14, stroke: "#a00000", width: 1.5, fill: "#e00000"}

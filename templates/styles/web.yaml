@@ -80,3 +80,13 @@ roles:
   projection:    {marker: square, size: 9px, stroke: "#b35900", width: 1px, fill: "#ff8c00"}
   attack_point:  {marker: square, size: 9px, stroke: "#8b0000", width: 1px, fill: "#e00000"}
   crossing:      {marker: diamond, size: 10px, stroke: "#111111", width: 1px, fill: "#ffd700"}
+  # Team figures (issue 8): pursuers squares, evaders circles (their shapes differ in grey print),
+  # each evader's lens, the assignment links, the team barrier B_all = 0, and the play's events.
+  team_pursuer:  {marker: square, size: 9px, stroke: "#1f77b4", width: 1px, fill: "#1f77b4"}
+  team_evader:   {marker: circle, size: 10px, stroke: "#2ca02c", width: 2px, fill: white}
+  lens:          {stroke: "#1f77b4", width: 1px, fill: "#1f77b4", fill_alpha: 0.14}
+  free_lens:     {stroke: "#d62728", width: 1px, dash: [4px, 2px], fill: "#d62728", fill_alpha: 0.14}
+  assignment:    {stroke: "#444444", width: 1.5px, dash: [1.5px, 3px]}
+  team_barrier:  {stroke: "#9467bd", width: 2px}
+  capture_event: {marker: cross, size: 12px, stroke: "#111111", width: 2px}
+  attack_event:  {marker: diamond, size: 12px, stroke: "#8b0000", width: 1px, fill: "#e00000"}
