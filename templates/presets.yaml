@@ -80,5 +80,5 @@ dashes:
   dispersal: [7, 2]
   pursuer_path: [8, 2.5, 2, 2.5]
   evader_path: [1.5, 1.5]
-  team_barrier: [12, 3]
+  team_barrier: [9, 3]
   assignment: [1, 2, 4, 2]

@@ -57,13 +57,16 @@ Look faded(Look look, double alpha) {
 void add_trail(render::Scene& scene, const std::function<std::vector<Vec2>(double, double)>& path_between, double t,
                double recent, const Look& look) {
   if (!(t > 0.0)) return;
+  // A player standing still over a piece (an evader that left the game) has a path of one point.
+  const auto add = [&](std::vector<Vec2> path, double alpha) {
+    if (path.size() >= 2) scene.add_path(std::move(path), false, faded(look, alpha), {"", 3});
+  };
   const double start_recent = std::max(0.0, t - recent);
-  if (start_recent > 0.0) scene.add_path(path_between(0.0, start_recent), false, faded(look, 0.2), {"", 3});
+  if (start_recent > 0.0) add(path_between(0.0, start_recent), 0.2);
   for (int k = 0; k < k_trail_pieces; ++k) {
     const double a = start_recent + (t - start_recent) * k / k_trail_pieces;
     const double b = start_recent + (t - start_recent) * (k + 1) / k_trail_pieces;
-    const double alpha = 0.2 + 0.8 * (k + 1.0) / k_trail_pieces;
-    scene.add_path(path_between(a, b), false, faded(look, alpha), {"", 3});
+    add(path_between(a, b), 0.2 + 0.8 * (k + 1.0) / k_trail_pieces);
   }
 }
 
