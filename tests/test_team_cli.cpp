@@ -186,4 +186,68 @@ TEST_SUITE("team_cli") {
     CHECK(j["pursuers"][2]["final"] == ordered_json::array({rows.back()[5], rows.back()[6]}));
     CHECK(run_cli({"simulate", k_team, "--dt", "0.01", "--t-max", "40"}).out == r.out);
   }
+
+  TEST_CASE("render and animate on a team: exit 0, the files written, the same bytes twice") {
+    const fs::path dir = scratch_dir("team_cli", "render");
+    for (const char* ext : {"png", "svg", "pdf"}) {
+      CAPTURE(ext);
+      const fs::path a = dir / (std::string("a.") + ext), b = dir / (std::string("b.") + ext);
+      for (const fs::path& out : {a, b}) {
+        const CliResult r = run_cli({"render", k_team, "-o", out.string()});
+        REQUIRE_MESSAGE(r.status == 0, r.err);
+        CHECK(r.out.empty());
+      }
+      REQUIRE(fs::file_size(a) > 1000);
+      CHECK(read_file(a) == read_file(b));
+    }
+    const fs::path g1 = dir / "g1.png";
+    CHECK(run_cli({"render", k_team, "--max-group", "1", "--region-speed", "0.6", "--preset", "ieee-column", "-o", g1.string()}).status == 0);
+    CHECK(fs::file_size(g1) > 1000);
+    CHECK(read_file(g1) != read_file(dir / "a.png"));
+    std::vector<std::string> frames[2];
+    for (int k = 0; k < 2; ++k) {
+      const fs::path out = dir / ("frames" + std::to_string(k));
+      const CliResult r = run_cli({"animate", k_team, "-o", out.string() + "/", "--fps", "3", "--duration", "1", "--width", "320",
+                                   "--height", "180", "--quiet"});
+      REQUIRE_MESSAGE(r.status == 0, r.err);
+      for (int f = 1; f <= 4; ++f) {
+        const fs::path frame = out / ("frame_00000" + std::to_string(f) + ".png");
+        REQUIRE(fs::exists(frame));
+        frames[k].push_back(read_file(frame));
+      }
+    }
+    CHECK(frames[0] == frames[1]);
+    CHECK(frames[0][0] != frames[0][3]);  // the players move
+  }
+
+  TEST_CASE("team figure options that make no sense: one line, exit code 2, nothing written") {
+    const fs::path dir = scratch_dir("team_cli", "render_bad");
+    const std::string circle = k_examples + "circle.yaml";
+    const fs::path two_player_region = dir / "two.yaml";
+    write_text(two_player_region, read_file(circle) + "\nfigure:\n  region_speed: 0.5\n");
+    const fs::path out = dir / "out.png";
+    const std::vector<std::pair<std::vector<std::string>, std::string>> runs = {
+        {{"render", k_team, "--region-speed", "1.1", "-o", out.string()}, "region speed 1.1"},
+        {{"render", k_team, "--region-speed", "-1", "-o", out.string()}, "region speed -1"},
+        {{"render", circle, "--region-speed", "0.5", "-o", out.string()}, "--region-speed applies to team scenarios"},
+        {{"render", circle, "--max-group", "2", "-o", out.string()}, "--max-group applies to team scenarios"},
+        {{"render", two_player_region.string(), "-o", out.string()}, "region_speed: applies to team scenarios"},
+        {{"render", k_team, "--max-group", "0", "-o", out.string()}, "--max-group"},
+        {{"render", k_team, "--view", "landscape", "-o", out.string()}, "a team scenario is drawn in the plane"},
+        {{"render", k_team, "--what", "all,dispersal", "-o", out.string()}, "a team figure has no dispersal curve"},
+        {{"animate", k_team, "--view", "tube", "--orbit", "-o", (dir / "v.mp4").string()}, "a team scenario is animated in the plane"},
+        {{"animate", k_team, "--region-speed", "0.5", "-o", (dir / "f").string() + "/"}, "region-speed"},
+    };
+    for (const auto& run : runs) {
+      const auto& args = run.first;
+      const auto& expected = run.second;
+      CAPTURE(args[2]);
+      const CliResult r = run_cli(args);
+      CAPTURE(r.err);
+      CHECK(r.status == 2);
+      CHECK(r.error_lines() == 1);
+      CHECK(r.err.find(expected) != std::string::npos);
+      CHECK(!fs::exists(out));
+    }
+  }
 }
