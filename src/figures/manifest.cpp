@@ -19,8 +19,14 @@ PanelJob read_panel(YamlMap& m, const fs::path& base) {
   const std::string path = (base / file).string();
   if (!fs::exists(path)) m.fail("scenario", "scenario file '" + path + "' does not exist; fix the path");
   p.scenario = load_scenario(path);
-  if (auto s = m.optional_string("pursuer_strategy")) p.scenario.pursuer.strategy = *s;
-  if (auto s = m.optional_string("evader_strategy")) p.scenario.evader.strategy = *s;
+  if (auto s = m.optional_string("pursuer_strategy")) {
+    if (p.scenario.is_team()) m.fail("pursuer_strategy", "team pursuers play parallel navigation in their group; drop it");
+    p.scenario.pursuer.strategy = *s;
+  }
+  if (auto s = m.optional_string("evader_strategy")) {
+    p.scenario.evader.strategy = *s;
+    for (PlayerSpec& e : p.scenario.evaders) e.strategy = *s;  // a team: every evader
+  }
   p.title = limits::check_text(m.optional_string("title").value_or(""), m.where() + ": " + m.path() + ".title");
   return p;
 }

@@ -160,7 +160,39 @@ render::Panel team_panel(const TeamGamePlay& g, const render::Style& style, cons
   return panel;
 }
 
+namespace {
+
+// The caption's counts when the players are too many to list: speeds as ranges, the groups and the
+// outcomes counted.
+std::string team_summary(const TeamGamePlay& g) {
+  const auto side = [](const std::vector<team::Player>& players, const char* what) {
+    double lo = INFINITY, hi = 0.0;
+    for (const team::Player& p : players) lo = std::min(lo, p.speed), hi = std::max(hi, p.speed);
+    return std::to_string(players.size()) + " " + what + " (speeds " + format_number(lo, 3) +
+           (hi > lo ? "–" + format_number(hi, 3) : std::string()) + ")";
+  };
+  int captured = 0, attacked = 0;
+  for (const team::TeamEvaderResult& e : g.result.evaders) {
+    captured += e.outcome == team::TeamOutcome::captured;
+    attacked += e.outcome == team::TeamOutcome::attack;
+  }
+  double smallest = INFINITY;
+  for (const team::Group& group : g.solution.assignment) smallest = std::min(smallest, group.barrier);
+  std::string out = side(g.game.pursuers, "pursuers") + " against " + side(g.game.evaders, "evaders") +
+                    "; groups of at most " + std::to_string(g.max_group) + " stop " +
+                    std::to_string(g.solution.assignment.size()) + " of " + std::to_string(g.game.evaders.size()) + " evaders";
+  if (!g.solution.assignment.empty()) out += " (smallest <i>B</i> = " + with_minus_signs(format_number(smallest, 3)) + ")";
+  const int free = static_cast<int>(g.game.evaders.size()) - captured - attacked;
+  return out + "; play: " + std::to_string(captured) + " captured, " + std::to_string(attacked) + " reached the target" +
+         (free > 0 ? ", " + std::to_string(free) + " still free" : std::string()) + " by <i>t</i> = " +
+         format_number(g.result.t_final, 3) + ".";
+}
+
+}  // namespace
+
 std::string team_caption(const TeamGamePlay& g) {
+  // Every player, group and outcome by name for a small game; counts for a large one.
+  if (g.game.pursuers.size() + g.game.evaders.size() > k_caption_players) return team_summary(g);
   const auto names = [&](const std::vector<int>& group) {
     std::string out;
     for (const int i : group) out += (out.empty() ? "" : ", ") + markup_text(g.game.pursuers[i].name);

@@ -39,9 +39,11 @@ TeamMoment team_start(const TeamGamePlay& play);
 render::Panel team_panel(const TeamGamePlay& play, const render::Style& style, const Layers& layers,
                          const std::string& title = "", const std::optional<render::Rect>& bounds = std::nullopt);
 
-/// One line stating the team scenario: players and speeds, the assignment, the play's outcome
-/// per evader, the region's speed (markup).
+/// One line stating the team scenario: players and speeds, the assignment, the play's outcome per
+/// evader (markup); with more than k_caption_players players, their numbers, speed ranges and
+/// counts instead.
 std::string team_caption(const TeamGamePlay& play);
+inline constexpr std::size_t k_caption_players = 8;
 
 /// Legend labels shared by the figure and the animation.
 std::string team_region_label(const TeamGamePlay& play);
