@@ -282,10 +282,16 @@ struct SceneFigure {
 };
 
 SceneFigure scene_figure(const Scenario& sc, const std::optional<std::string>& style_name) {
-  sc.require_complete();
+  if (sc.is_team()) sc.require_complete_team();
+  else sc.require_complete();
   figures::FigureSettings settings = figures::read_figure_settings(sc);
   if (style_name) settings.style = *style_name;
   render::Style style = render::find_style(settings.style, figures::game_roles());
+  if (sc.is_team()) {  // as `render` draws it (team_panel.hpp)
+    const figures::TeamGamePlay play = figures::play_team(sc, sc.target->build(), settings.team);
+    render::Figure figure = figures::team_scenario_figure(play, style, settings);
+    return {std::move(figure), std::move(style), settings.output};
+  }
   const figures::GamePlay play = figures::play(sc);
   render::Figure figure = figures::scenario_figure(play, style, settings);
   return {std::move(figure), std::move(style), settings.output};

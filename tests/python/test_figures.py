@@ -5,13 +5,15 @@ import tptdg
 from conftest import SOURCE_DIR, run_cli
 
 CIRCLE = str(SOURCE_DIR / "examples" / "circle.yaml")
+TEAM = str(SOURCE_DIR / "examples" / "team-3v2.yaml")
 
 
 @pytest.mark.parametrize("extension", ["png", "svg"])
-def test_render_writes_the_cli_figure(tmp_path, extension):
+@pytest.mark.parametrize("scenario", [CIRCLE, TEAM])
+def test_render_writes_the_cli_figure(tmp_path, extension, scenario):
     ours, theirs = tmp_path / f"ours.{extension}", tmp_path / f"cli.{extension}"
-    tptdg.render(tptdg.load_scenario(CIRCLE), ours, style="web")
-    code, _, err = run_cli("render", CIRCLE, "--style", "web", "-o", theirs)
+    tptdg.render(tptdg.load_scenario(scenario), ours, style="web")
+    code, _, err = run_cli("render", scenario, "--style", "web", "-o", theirs)
     assert code == 0, err
     assert ours.read_bytes() == theirs.read_bytes()
 
