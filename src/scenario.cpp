@@ -147,7 +147,7 @@ void Scenario::require_complete(EvaderPosition evader_position) const {
   const std::string in = source == "command line" ? "" : " (scenario " + source + ")";
   if (is_team()) {
     throw Error("a team scenario (" + std::to_string(pursuers.size()) + " pursuers, " + std::to_string(evaders.size()) + " evaders)" +
-                in + ": only `solve`, `simulate`, `render`, `animate` and `build` play team games so far; give one pursuer and one evader");
+                in + ": only `solve`, `simulate`, `render`, `animate`, `build` and `report` play team games so far; give one pursuer and one evader");
   }
   if (!target) throw Error("no target" + in + ": pass --target EXPR or a scenario file with a 'target' section");
   if (!pursuer.position) throw Error("no pursuer position" + in + ": pass --pursuer X,Y");

@@ -16,6 +16,7 @@
 #include "game_panel.hpp"
 #include "temp_dir.hpp"
 #include "game_report.hpp"
+#include "team_play.hpp"
 #include "paper_figures.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
 #include "tptdg/render/figure.hpp"
@@ -163,6 +164,37 @@ TEST_SUITE("report_command") {
     CHECK(png_width / land.pixel_ratio * 72.0 / 96.0 == doctest::Approx(style.size("").width_pt).epsilon(0.01));
     CHECK(land.pixel_ratio >= 2.0);  // sharp in print
     CHECK(style.page.font_size_pt <= 10.5);
+  }
+
+  TEST_CASE("team_report_section and report: a team's players, groups and outcomes, its figure and video") {
+    const Scenario sc = load_scenario(k_examples + "team-3v2.yaml");
+    const figures::TeamGamePlay g = figures::play_team(sc, sc.target->build(), {});
+    figures::ReportSettings settings;
+    const render::ReportSection sec = figures::team_report_section(g, settings);
+    REQUIRE(sec.figures.size() == 1);  // no landscape: it is one pursuer's
+    CHECK(sec.figures[0].svg.find("<svg") != std::string::npos);
+    CHECK(sec.figures[0].caption.find("{P1, P3} stop E1") != std::string::npos);
+    REQUIRE(sec.video);
+    CHECK(sec.video->mp4.size() > 1000);
+    std::string rows;
+    for (const auto& row : sec.solution.rows) rows += row.label + ": " + row.value + "\n";
+    CAPTURE(rows);
+    for (std::size_t j = 0; j < 2; ++j) {
+      const std::string name = g.game.evaders[j].name;
+      CHECK(rows.find("Team barrier B_all of " + name + ": " + figures::report_number(g.solution.team_barrier[j])) !=
+            std::string::npos);
+      CHECK(rows.find("Simulated outcome of " + name + ": " + to_string(g.result.evaders[j].outcome)) != std::string::npos);
+    }
+    CHECK(rows.find("Guaranteed captures: 2 of 2") != std::string::npos);
+    // Through the command, beside a two-player scenario.
+    const fs::path out = scratch("team");
+    fs::remove_all(out);
+    const CliResult r = run_cli({"report", k_examples + "team-3v2.yaml", k_examples + "circle.yaml", "-o", out.string(),
+                                 "--no-pdf", "--no-video", "--grid", "16"});
+    REQUIRE_MESSAGE(r.status == 0, r.err);
+    const std::string html = read_file(out / "report.html");
+    CHECK(html.find("Group stopping E1") != std::string::npos);
+    CHECK(html.find("Barrier B") != std::string::npos);  // the two-player section too
   }
 
   TEST_CASE("report: bad input, one line, exit 2, no output") {

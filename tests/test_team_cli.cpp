@@ -144,7 +144,7 @@ TEST_SUITE("team_cli") {
     write_text(good, head + two_pursuers + evaders);
     runs.push_back({{"solve", good.string(), "--max-group", "0"}, "--max-group 0"});
     runs.push_back({{"solve", good.string(), "--vp", "1,1,1"}, "--vp has 3 values for 2 pursuers"});
-    runs.push_back({{"barrier", good.string()}, "only `solve`, `simulate`, `render`, `animate` and `build` play team games"});
+    runs.push_back({{"barrier", good.string()}, "only `solve`, `simulate`, `render`, `animate`, `build` and `report` play team games"});
     runs.push_back({{"simulate", good.string(), "--reassign", "often"}, "--reassign 'often': use events or never"});
     runs.push_back({{"simulate", good.string(), "--format", "csv"}, "a team game is written as json or text"});
     runs.push_back({{"simulate", good.string(), "--evader-strategy", "pure-evasion"}, "a team evader plays optimal or straight:X,Y"});

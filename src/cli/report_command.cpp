@@ -2,6 +2,7 @@
 #include "game_report.hpp"
 #include "landscape.hpp"
 #include "run.hpp"
+#include "figure_settings.hpp"
 #include "scenario_options.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/limits.hpp"
@@ -58,6 +59,14 @@ int report_command(int argc, char** argv, std::ostream& out) {
   model.generator = "tptdg " + std::string(version());
   for (const auto& path : args["scenarios"].as<std::vector<std::string>>()) {
     Scenario scenario = load_scenario(path);
+    if (scenario.is_team()) {
+      scenario.require_complete_team();
+      const figures::TeamGamePlay play =
+          figures::play_team(scenario, scenario.target->build(), figures::read_figure_settings(scenario).team);
+      print_warnings("report", play.target->warnings());
+      model.sections.push_back(figures::team_report_section(play, settings));
+      continue;
+    }
     scenario.require_complete();
     const figures::GamePlay play = figures::play(scenario);
     print_warnings("report", play.target->warnings());

@@ -14,6 +14,7 @@
 #include "game_animation.hpp"
 #include "game_panel.hpp"
 #include "landscape.hpp"
+#include "team_animation.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/render/animation.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
@@ -76,21 +77,19 @@ std::string plain_text(const std::string& markup) {
   return out;
 }
 
-// The animation of the scenario, small enough to embed: MP4 bytes and its first frame as poster.
-render::ReportVideo video_of(const GamePlay& play, const render::Style& style) {
-  constexpr int k_width = 640, k_height = 360;
-  const auto shared = std::make_shared<const GamePlay>(play);
-  const FrameClock clock = make_frame_clock(play.simulation, {});
-  // No caption in the frames: the report's own caption is the video's only one.
-  const GameAnimation animation(shared, style, clock, default_layers(), k_width, k_height, std::nullopt, false);
+// An animation small enough to embed: MP4 bytes and its first frame as poster.
+constexpr int k_video_width = 640, k_video_height = 360;
+
+template <class Animation>
+render::ReportVideo video_of(const Animation& animation, std::string caption, std::string alt) {
   static std::atomic<int> counter{0};
   const fs::path mp4 = fs::temp_directory_path() /
                        ("tptdg-report-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".mp4");
   render::AnimationSpec spec;
   spec.output = mp4.string();
-  spec.width = k_width;
-  spec.height = k_height;
-  spec.frame_count = clock.frames;
+  spec.width = k_video_width;
+  spec.height = k_video_height;
+  spec.frame_count = animation.frame_count();
   spec.hold_seconds = 1.0;
   render::AnimationOptions quiet;
   quiet.quiet = true;
@@ -102,9 +101,25 @@ render::ReportVideo video_of(const GamePlay& play, const render::Style& style) {
   render::Image poster;
   animation.draw(0, poster);
   v.poster_png = bytes_of(png_bytes(poster));
-  v.caption = "The game played out: the Apollonius circle and the barrier curve follow the players.";
-  v.alt = "Animation of the simulated game";
+  v.caption = std::move(caption);
+  v.alt = std::move(alt);
   return v;
+}
+
+// The animation of the scenario.
+render::ReportVideo video_of(const GamePlay& play, const render::Style& style) {
+  const auto shared = std::make_shared<const GamePlay>(play);
+  const FrameClock clock = make_frame_clock(play.simulation, {});
+  // No caption in the frames: the report's own caption is the video's only one.
+  const GameAnimation animation(shared, style, clock, default_layers(), k_video_width, k_video_height, std::nullopt, false);
+  return video_of(animation, "The game played out: the Apollonius circle and the barrier curve follow the players.",
+                  "Animation of the simulated game");
+}
+
+std::string group_names(const TeamGamePlay& g, const std::vector<int>& group) {
+  std::string out;
+  for (const int i : group) out += (out.empty() ? "" : ", ") + g.game.pursuers[i].name;
+  return out;
 }
 
 }  // namespace
@@ -176,6 +191,61 @@ render::ReportSection report_section(const GamePlay& g, const ReportSettings& se
                                              "Value landscape", width / css_px));
   }
   if (settings.video) sec.video = video_of(g, render::find_style("slides", game_roles()));
+  return sec;
+}
+
+render::ReportSection team_report_section(const TeamGamePlay& g, const ReportSettings& settings) {
+  const render::Style style = render::find_style(settings.style, game_roles());
+  render::ReportSection sec;
+  sec.heading = g.title.empty() ? g.target->description() : g.title;
+  auto& p = sec.parameters.rows;
+  p.push_back({"Target", g.target->description(), ""});
+  for (const auto& w : g.target->warnings()) p.push_back({"Target check", w, ""});
+  for (const team::Player& x : g.game.pursuers) {
+    p.push_back({"Pursuer " + x.name, "start " + report_point(x.position) + ", speed " + report_number(x.speed), ""});
+  }
+  for (std::size_t j = 0; j < g.game.evaders.size(); ++j) {
+    const team::Player& x = g.game.evaders[j];
+    p.push_back({"Evader " + x.name, "start " + report_point(x.position) + ", speed " + report_number(x.speed) + ", " +
+                                         describe_strategy(g.evader_strategies[j]), ""});
+  }
+  p.push_back({"Pursuer strategy", "parallel navigation in a group, pure pursuit when free", ""});
+  p.push_back({"Largest group", std::to_string(g.max_group) + " pursuers", ""});
+  p.push_back({"Time step", report_number(g.dt), "time"});
+  p.push_back({"Capture radius", report_number(g.result.capture_radius), "length"});
+
+  auto& r = sec.solution.rows;
+  for (std::size_t j = 0; j < g.game.evaders.size(); ++j) {
+    const std::string& name = g.game.evaders[j].name;
+    r.push_back({"Team barrier B_all of " + name, report_number(g.solution.team_barrier[j]), "length"});
+    const team::Group* group = nullptr;
+    for (const team::Group& x : g.solution.assignment) group = x.evader == static_cast<int>(j) ? &x : group;
+    r.push_back({"Group stopping " + name,
+                 group ? "{" + group_names(g, group->pursuers) + "}, B = " + report_number(group->barrier) : "none (free)", ""});
+    const team::TeamEvaderResult& e = g.result.evaders[j];
+    r.push_back({"Simulated outcome of " + name,
+                 std::string(to_string(e.outcome)) + (e.by.empty() ? "" : " by " + group_names(g, e.by)) + " at t = " +
+                     report_number(e.t) + ", at " + report_point(e.final),
+                 ""});
+  }
+  r.push_back({"Guaranteed captures", std::to_string(g.solution.guaranteed_captures()) + " of " +
+                                          std::to_string(g.game.evaders.size()), ""});
+  r.push_back({"End time", report_number(g.result.t_final), "time"});
+
+  render::Figure fig;
+  fig.panels.push_back(team_panel(g, style, default_layers()));
+  sec.figures.push_back(render::svg_figure(render::render_bytes(fig, style, render::OutputFormat::svg),
+                                           "The players at the start, each evader's lens, the assignment, the team "
+                                           "barrier B_all = 0 and the team play. " + plain_text(team_caption(g)),
+                                           "Team players, lenses, assignment, winning region and paths"));
+  if (settings.video) {
+    const auto shared = std::make_shared<const TeamGamePlay>(g);
+    const FrameClock clock = make_frame_clock(g.result.t_final, {}, "nothing to animate: the team play ends at t = 0");
+    const TeamAnimation animation(shared, render::find_style("slides", game_roles()), clock, default_layers(), k_video_width,
+                                  k_video_height, std::nullopt, false);
+    sec.video = video_of(animation, "The team game played out: each frame's lenses and assignment solved for the players then.",
+                         "Animation of the team game");
+  }
   return sec;
 }
 

@@ -4,6 +4,7 @@
 // 2-D figure, the 3-D landscape and the animation.
 
 #include "game_play.hpp"
+#include "team_play.hpp"
 #include "tptdg/render/report.hpp"
 #include "tptdg/render/style.hpp"
 
@@ -23,5 +24,9 @@ std::string report_point(const Vec2& p);
 
 /// The section for one scenario. Throws tptdg::Error for bad settings.
 render::ReportSection report_section(const GamePlay& play, const ReportSettings& settings);
+
+/// The section for a team scenario: the players, per evader its team barrier, its group and its
+/// play's outcome; the team figure and the team animation (no landscape: that is one pursuer's).
+render::ReportSection team_report_section(const TeamGamePlay& play, const ReportSettings& settings);
 
 }  // namespace tptdg::figures

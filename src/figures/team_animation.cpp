@@ -153,10 +153,11 @@ render::Figure TeamAnimation::figure_of(int index, const TeamMoment& m) const {
   }
   if (has(layers_, Layer::labels)) {
     const int in_game = static_cast<int>(ne) - captured - attacked;
+    // Two short lines: at 640x360 the legible text size leaves little room beside the legend.
     const std::string status = "<i>t</i> = " + format_number(t, 3) + "   " + std::to_string(in_game) + " of " +
-                               std::to_string(ne) + " evaders in the game, " + std::to_string(m.assignment.size()) +
-                               " stopped by the assignment now\n" + std::to_string(captured) + " captured, " +
-                               std::to_string(attacked) + " reached the target";
+                               std::to_string(ne) + " evaders in the game\n" + std::to_string(m.assignment.size()) +
+                               " stopped now, " + std::to_string(captured) + " captured, " + std::to_string(attacked) +
+                               " at the target";
     s.add_text({{bounds_.min.x(), bounds_.max.y()}, status, {6.0, -6.0}, Anchor::north_west}, 20);
     if (last) {
       const std::string outcome = "<b>" + std::to_string(captured) + " captured, " + std::to_string(attacked) +

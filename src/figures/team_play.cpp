@@ -29,6 +29,8 @@ TeamGamePlay play_team(const Scenario& scenario, std::shared_ptr<const Target> t
   }
   for (const PlayerSpec& e : scenario.evaders) sim.evader_strategies.push_back(e.strategy);
   team::validate_team_simulation(g.game, sim);
+  g.evader_strategies = sim.evader_strategies;
+  g.dt = sim.simulation.dt;
   g.region_speed = 0.0;
   for (const team::Player& e : g.game.evaders) g.region_speed = std::max(g.region_speed, e.speed);
   if (options.region_speed) g.region_speed = *options.region_speed;

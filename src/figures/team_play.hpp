@@ -25,6 +25,8 @@ struct TeamGamePlay {
   std::shared_ptr<const Target> target;
   team::TeamGame game;
   int max_group = 2;
+  std::vector<std::string> evader_strategies;  ///< one per evader
+  double dt = 0.0;                             ///< the play's time step
   team::TeamSolution solution;  ///< at t = 0
   team::TeamPlay result;        ///< the play's outcome per evader
   double region_speed = 0.0;    ///< the evader speed of the winning region drawn
