@@ -215,7 +215,10 @@ TEST_SUITE("team_figures") {
     CHECK(a == render::render_bytes(team_scenario_figure(g, paper(), settings), paper(), render::OutputFormat::png, o));
     CHECK(render::render_bytes(fig, paper(), render::OutputFormat::svg) ==
           render::render_bytes(team_scenario_figure(g, paper(), settings), paper(), render::OutputFormat::svg));
-    const auto [layout, size] = render::resolve_render(fig, paper(), o);
+    // Plain locals, not a structured binding: clang 14 cannot capture one in a lambda.
+    const auto resolved = render::resolve_render(fig, paper(), o);
+    const render::FigureLayout& layout = resolved.first;
+    const render::RenderSize& size = resolved.second;
     const render::Image image = render::render_image(fig, paper(), o);
     const auto pixel = [&](const Vec2& world) {
       const Vec2 pt = layout.panels.front().to_page(world) * size.px_per_pt;
