@@ -160,6 +160,21 @@ TEST_SUITE("team_figures") {
     }
   }
 
+  TEST_CASE("team roles: pursuers and evaders differ in marker shape in every style and preset (grey print)") {
+    for (const char* name : {"paper", "slides", "web"}) {
+      for (const char* preset : {"", "ieee-column", "beamer-16x9"}) {
+        CAPTURE(name);
+        CAPTURE(preset);
+        const render::Style style = find_figure_style(name, "", preset);
+        CHECK(style.role("team_pursuer").marker != style.role("team_evader").marker);
+        CHECK(style.role("capture_event").marker != style.role("attack_event").marker);
+        CHECK(style.role("lens").fill);
+        CHECK(style.role("free_lens").fill);
+        CHECK(style.role("lens").fill->a < 0.5);  // translucent: what lies under a lens shows
+      }
+    }
+  }
+
   TEST_CASE("team_panel: every player marked and named, a lens per evader, the links of every group, the events") {
     const TeamGamePlay& g = team_3v2();
     const render::Panel p = team_panel(g, paper(), default_layers());

@@ -25,18 +25,10 @@ Json team_players_final(const std::vector<team::Player>& side, const std::vector
 // evaders their scenario strategies (or --evader-strategy for all).
 int simulate_team_command(const cxxopts::ParseResult& args, const Scenario& sc, const std::string& format, std::ostream& out) {
   if (format == "csv") throw Error("--format csv: a team game is written as json or text");
-  team::TeamSimulationOptions o;
-  o.simulation = sc.simulation;
+  team::TeamSimulationOptions o = team::team_simulation_options_of(sc);
   o.team.max_group = parse_whole_argument(args["max-group"].as<std::string>(), "--max-group", 1, 64);
   o.reassign = team::parse_reassign(args["reassign"].as<std::string>());
-  for (const PlayerSpec& p : sc.pursuers) {
-    if (p.strategy != "optimal") {
-      throw Error("pursuer " + p.name + ": strategy " + quote_input(p.strategy) + ": team pursuers play parallel navigation in their group; leave it optimal");
-    }
-  }
-  for (const PlayerSpec& e : sc.evaders) {
-    o.evader_strategies.push_back(args.count("evader-strategy") ? args["evader-strategy"].as<std::string>() : e.strategy);
-  }
+  if (args.count("evader-strategy")) o.evader_strategies.assign(sc.evaders.size(), args["evader-strategy"].as<std::string>());
   const team::TeamGame game = team::team_game_of(sc);
   const auto target = sc.target->build();
   print_warnings("simulate", target->warnings());

@@ -235,11 +235,7 @@ render::Figure GameAnimation::frame_figure(int index) const {
     else s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("dominance"), {"", -20});
   }
   if (has(layers_, Layer::target)) {
-    for (const auto& curve : g.target->boundary()) {
-      std::vector<Vec2> ring;
-      for (const auto& r : curve->reference()) ring.push_back(r.point);
-      s.add_path(std::move(ring), true, style_.role("target"), {"", 0});
-    }
+    for (const auto& curve : g.target->boundary()) s.add_path(boundary_points(*curve), true, style_.role("target"), {"", 0});
   }
   if (has(layers_, Layer::barrier)) {
     const double l = g.solution.capture_radius;

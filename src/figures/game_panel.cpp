@@ -15,13 +15,13 @@ const char* k_capture_point = "<i>x</i>*(<i>t</i><sub>0</sub>)";
 const char* k_attack_point = "<i>x</i><sup>†</sup>(<i>t</i><sub>0</sub>)";
 const char* k_projection = "Proj(<i>C</i>(<b><i>x</i></b><sub>0</sub>))";
 
+}  // namespace
+
 std::vector<Vec2> boundary_points(const BoundaryCurve& curve) {
   std::vector<Vec2> out;
   for (const auto& s : curve.reference()) out.push_back(s.point);
   return out;
 }
-
-}  // namespace
 
 std::string with_minus_signs(const std::string& s) {
   std::string out;

@@ -13,6 +13,9 @@
 
 namespace tptdg::figures {
 
+/// The points of one part of the target's boundary as figures draw it (its reference samples).
+std::vector<Vec2> boundary_points(const BoundaryCurve& curve);
+
 /// The style roles a game figure draws; every style must define them.
 const std::vector<std::string>& game_roles();
 

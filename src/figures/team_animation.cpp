@@ -117,11 +117,7 @@ render::Figure TeamAnimation::figure_of(int index, const TeamMoment& m) const {
   panel.y_label = "<i>y</i>";
   render::Scene& s = panel.scene;
   if (has(layers_, Layer::target)) {
-    for (const auto& curve : g.target->boundary()) {
-      std::vector<Vec2> ring;
-      for (const auto& r : curve->reference()) ring.push_back(r.point);
-      s.add_path(std::move(ring), true, style_.role("target"), {"", 0});
-    }
+    for (const auto& curve : g.target->boundary()) s.add_path(boundary_points(*curve), true, style_.role("target"), {"", 0});
   }
   if (has(layers_, Layer::trajectories)) {
     const double recent = k_trail_seconds_of_video * clock_.game_time_per_frame * clock_.fps;

@@ -10,12 +10,6 @@ namespace {
 
 using render::Anchor;
 
-std::vector<Vec2> boundary_points(const BoundaryCurve& curve) {
-  std::vector<Vec2> out;
-  for (const auto& s : curve.reference()) out.push_back(s.point);
-  return out;
-}
-
 std::string label_if(bool legend, const std::string& label) { return legend ? label : ""; }
 
 // The box the winning region is traced over: the bounds asked for, grown so the plot's padding

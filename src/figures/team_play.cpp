@@ -18,16 +18,8 @@ TeamGamePlay play_team(const Scenario& scenario, std::shared_ptr<const Target> t
   g.game = team::team_game_of(scenario);
   g.max_group = options.max_group;
   g.title = scenario.title;
-  team::TeamSimulationOptions sim;
-  sim.simulation = scenario.simulation;
+  team::TeamSimulationOptions sim = team::team_simulation_options_of(scenario);
   sim.team.max_group = options.max_group;
-  for (const PlayerSpec& p : scenario.pursuers) {
-    if (p.strategy != "optimal") {
-      throw Error("pursuer " + p.name + ": strategy '" + p.strategy +
-                  "': team pursuers play parallel navigation in their group; leave it optimal");
-    }
-  }
-  for (const PlayerSpec& e : scenario.evaders) sim.evader_strategies.push_back(e.strategy);
   team::validate_team_simulation(g.game, sim);
   g.evader_strategies = sim.evader_strategies;
   g.dt = sim.simulation.dt;
@@ -49,7 +41,6 @@ TeamGamePlay play_team(const Scenario& scenario, std::shared_ptr<const Target> t
   }
   size = std::max({size, spread.max.x() - spread.min.x(), spread.max.y() - spread.min.y()});
   const double spacing = k_team_path_spacing * size;
-  std::vector<Vec2> last;
   double last_t = 0.0;
   bool pending = false;  // the latest step was not kept
   std::vector<Vec2> latest;

@@ -92,6 +92,19 @@ const char* to_string(TeamOutcome o) {
   return "timeout";
 }
 
+TeamSimulationOptions team_simulation_options_of(const Scenario& scenario) {
+  TeamSimulationOptions o;
+  o.simulation = scenario.simulation;
+  for (const PlayerSpec& p : scenario.pursuers) {
+    if (p.strategy != "optimal") {
+      throw Error("pursuer " + p.name + ": strategy " + quote_input(p.strategy) +
+                  ": team pursuers play parallel navigation in their group; leave it optimal");
+    }
+  }
+  for (const PlayerSpec& e : scenario.evaders) o.evader_strategies.push_back(e.strategy);
+  return o;
+}
+
 void validate_team_simulation(const TeamGame& game, const TeamSimulationOptions& options) {
   validate_team_options(game, options.team);
   validate(options.simulation);

@@ -58,6 +58,11 @@ struct TeamStep {
   const std::vector<Group>& assignment;
 };
 
+/// The options a team scenario plays with: its simulation settings and evader strategies (max group
+/// 2, reassignment after events). Throws tptdg::Error for a pursuer whose strategy is not
+/// `optimal` (team pursuers play parallel navigation in their group).
+TeamSimulationOptions team_simulation_options_of(const Scenario& scenario);
+
 /// Throws tptdg::Error for a bad game or options (validate_team_options, the simulation options,
 /// the evader strategies): everything simulate_team checks before its first step.
 void validate_team_simulation(const TeamGame& game, const TeamSimulationOptions& options);
