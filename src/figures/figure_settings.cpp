@@ -132,7 +132,7 @@ namespace {
 render::Figure one_panel_figure(render::Panel panel, const FigureSettings& settings, const std::string& scenario_line) {
   render::Figure fig;
   if (settings.legend != LegendPosition::automatic && has(settings.layers, Layer::legend)) panel.legend = settings.legend;
-  panel.bounds = settings.bounds;
+  if (settings.bounds) panel.bounds = settings.bounds;  // else the panel's own (a team panel frames its action)
   fig.panels.push_back(std::move(panel));
   fig.caption = settings.caption.value_or(scenario_line);
   fig.size = settings.size;

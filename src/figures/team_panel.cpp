@@ -12,12 +12,22 @@ using render::Anchor;
 
 std::string label_if(bool legend, const std::string& label) { return legend ? label : ""; }
 
-// The box the winning region is traced over: the bounds asked for, grown so the plot's padding
-// to its aspect stays covered; else the scene's extent with a margin beyond the layout's own.
-render::Rect region_box(const render::Scene& scene, const std::optional<render::Rect>& bounds) {
-  const render::Rect r = bounds ? *bounds : scene.bounds();
-  return r.expanded((bounds ? 0.25 : 0.08) * std::max(r.width(), r.height()));
+// The action a team figure frames: the players' paths, the target and the events. Not the
+// lenses: a fast evader's lens against one pursuer far off is many times larger and would squeeze
+// the game into a corner, so the plot clips it.
+render::Rect action_box(const TeamGamePlay& g) {
+  render::Rect box;
+  for (const auto& row : g.rows) {
+    for (const Vec2& p : row) box.add(p);
+  }
+  for (const auto& curve : g.target->boundary()) {
+    for (const Vec2& p : boundary_points(*curve)) box.add(p);
+  }
+  for (const team::TeamEvaderResult& e : g.result.evaders) box.add(e.final);
+  return box;
 }
+
+double grown(const render::Rect& r, double fraction) { return fraction * std::max(r.width(), r.height()); }
 
 }  // namespace
 
@@ -140,8 +150,13 @@ render::Panel team_panel(const TeamGamePlay& g, const render::Style& style, cons
       s.add_marker(e.final, style.role("attack_event"), {k_attack_event, 10});
     }
   }
+  // Unless bounds are given, the plot shows the action and the winning region's closed loops
+  // (traced over a box twice the action's size), with a margin.
+  const render::Rect action = action_box(g);
+  render::Rect view = action;
   if (has(layers, Layer::barrier)) {
-    const render::Rect box = region_box(s, bounds);
+    // Over the bounds asked for, grown so the plot's padding to its aspect stays covered.
+    const render::Rect box = bounds ? bounds->expanded(grown(*bounds, 0.25)) : action.expanded(grown(action, 0.5));
     const team::WinningRegion region =
         team::team_winning_region(*g.target, g.game.pursuers, g.region_speed, box.min, box.max, k_region_nodes);
     bool first = true;
@@ -149,8 +164,11 @@ render::Panel team_panel(const TeamGamePlay& g, const render::Style& style, cons
       if (c.points.size() < 2) continue;
       s.add_path(c.points, c.closed, style.role("team_barrier"), {first ? team_region_label(g) : "", 1});
       first = false;
+      if (!c.closed) continue;
+      for (const Vec2& p : c.points) view.add(p);
     }
   }
+  if (!bounds) panel.bounds = view.expanded(grown(view, 0.06));
   return panel;
 }
 

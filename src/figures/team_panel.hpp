@@ -33,9 +33,10 @@ void add_team_moment(render::Scene& scene, const TeamGamePlay& play, const TeamM
 TeamMoment team_start(const TeamGamePlay& play);
 
 /// The team's plane at t = 0 with the play drawn over it: target, the moment at t = 0, the
-/// winning region's boundary (Layer::barrier) over `bounds` or the scene's extent, the paths with
-/// direction arrows (Layer::trajectories), the pursuers' final positions, and the capture and
-/// attack events (Layer::capture_point, Layer::attack_point).
+/// winning region's boundary (Layer::barrier), the paths with direction arrows
+/// (Layer::trajectories), the free pursuers' final positions, and the capture and attack events
+/// (Layer::capture_point, Layer::attack_point). It shows `bounds`, else the action (paths, target,
+/// events) and the region's closed loops with a margin; lenses reaching beyond are clipped.
 render::Panel team_panel(const TeamGamePlay& play, const render::Style& style, const Layers& layers,
                          const std::string& title = "", const std::optional<render::Rect>& bounds = std::nullopt);
 
