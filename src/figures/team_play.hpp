@@ -43,7 +43,7 @@ struct TeamGamePlay {
 inline constexpr double k_team_path_spacing = 1e-3;
 
 /// Nodes of the winning region's grid along its longer side (docs/math.md, "The winning region").
-inline constexpr int k_region_nodes = 81;
+inline constexpr int k_region_nodes = 129;
 
 /// Validates (tptdg::Error: the team game, the options, a region speed not below every pursuer's),
 /// solves at the start and plays the game (team pursuers play parallel navigation, evaders their
