@@ -235,7 +235,9 @@ py::object compare_values(const Scenario& sc, const py::array_t<double, py::arra
 // [t, xP_0, yP_0, ..., xE_0, yE_0, ...].
 py::dict simulate_team_scenario(const Scenario& sc, int max_group, const std::string& reassign) {
   sc.require_complete_team();
-  const team::TeamSimulationOptions o = team::team_simulation_options_of(sc, max_group, team::parse_reassign(reassign));
+  team::TeamSimulationOptions o = team::team_simulation_options_of(sc);
+  o.team.max_group = max_group;
+  o.reassign = team::parse_reassign(reassign);
   const team::TeamGame game = team::team_game_of(sc);
   const auto target = sc.target->build();
   const std::size_t width = 1 + 2 * (game.pursuers.size() + game.evaders.size());
@@ -315,10 +317,16 @@ struct SceneFigure {
 };
 
 SceneFigure scene_figure(const Scenario& sc, const std::optional<std::string>& style_name) {
-  sc.require_complete();
+  if (sc.is_team()) sc.require_complete_team();
+  else sc.require_complete();
   figures::FigureSettings settings = figures::read_figure_settings(sc);
   if (style_name) settings.style = *style_name;
   render::Style style = render::find_style(settings.style, figures::game_roles());
+  if (sc.is_team()) {  // as `render` draws it (team_panel.hpp)
+    const figures::TeamGamePlay play = figures::play_team(sc, sc.target->build(), settings.team);
+    render::Figure figure = figures::team_scenario_figure(play, style, settings);
+    return {std::move(figure), std::move(style), settings.output};
+  }
   const figures::GamePlay play = figures::play(sc);
   render::Figure figure = figures::scenario_figure(play, style, settings);
   return {std::move(figure), std::move(style), settings.output};

@@ -1,6 +1,5 @@
 #include <array>
 #include <functional>
-#include <optional>
 
 #include "json_output.hpp"
 #include "run.hpp"
@@ -20,11 +19,10 @@ namespace {
 // evaders their scenario strategies (or --evader-strategy for all).
 int simulate_team_command(const cxxopts::ParseResult& args, const Scenario& sc, const std::string& format, std::ostream& out) {
   if (format == "csv") throw Error("--format csv: a team game is written as json or text");
-  const std::optional<std::string> evader_strategy =
-      args.count("evader-strategy") ? std::optional(args["evader-strategy"].as<std::string>()) : std::nullopt;
-  const team::TeamSimulationOptions o = team::team_simulation_options_of(
-      sc, parse_whole_argument(args["max-group"].as<std::string>(), "--max-group", 1, 64),
-      team::parse_reassign(args["reassign"].as<std::string>()), evader_strategy);
+  team::TeamSimulationOptions o = team::team_simulation_options_of(sc);
+  o.team.max_group = parse_whole_argument(args["max-group"].as<std::string>(), "--max-group", 1, 64);
+  o.reassign = team::parse_reassign(args["reassign"].as<std::string>());
+  if (args.count("evader-strategy")) o.evader_strategies.assign(sc.evaders.size(), args["evader-strategy"].as<std::string>());
   const team::TeamGame game = team::team_game_of(sc);
   const auto target = sc.target->build();
   print_warnings("simulate", target->warnings());

@@ -15,13 +15,13 @@ const char* k_capture_point = "<i>x</i>*(<i>t</i><sub>0</sub>)";
 const char* k_attack_point = "<i>x</i><sup>†</sup>(<i>t</i><sub>0</sub>)";
 const char* k_projection = "Proj(<i>C</i>(<b><i>x</i></b><sub>0</sub>))";
 
+}  // namespace
+
 std::vector<Vec2> boundary_points(const BoundaryCurve& curve) {
   std::vector<Vec2> out;
   for (const auto& s : curve.reference()) out.push_back(s.point);
   return out;
 }
-
-}  // namespace
 
 std::string with_minus_signs(const std::string& s) {
   std::string out;
@@ -35,7 +35,9 @@ std::string with_minus_signs(const std::string& s) {
 const std::vector<std::string>& game_roles() {
   static const std::vector<std::string> roles{
       "target", "barrier", "dispersal", "apollonius", "dominance", "pursuer_path", "evader_path", "pursuer_start",
-      "evader_start", "pursuer_final", "evader_final", "capture_point", "projection", "attack_point", "crossing"};
+      "evader_start", "pursuer_final", "evader_final", "capture_point", "projection", "attack_point", "crossing",
+      // Team figures (team_panel.hpp).
+      "team_pursuer", "team_evader", "lens", "free_lens", "assignment", "team_barrier", "capture_event", "attack_event"};
   return roles;
 }
 
