@@ -217,28 +217,8 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
   }
 
   if (solver == AttackSolver::ipopt) {
-    const IpoptOutcome ipopt = solve_attack_with_ipopt(target, f, best.point);
-    const double v = f.value(ipopt.point);
-    // Ipopt is local and starts from the global scan's best: an answer that is not converged,
-    // not on the boundary or worse than that start (a kink of a non-smooth boundary can send it
-    // off) is not returned; the certified start is.
-    const bool feasible = std::abs(target.h(ipopt.point)) <= 1e-9 * scale && v <= tolerance;
-    if (ipopt.converged && feasible && v <= best.objective + tolerance) {
-      out.point = ipopt.point;
-      out.objective = v;
-      out.converged = true;
-      out.iterations = ipopt.iterations;
-      out.status = ipopt.status;
-    } else {
-      out.point = best.point;
-      out.objective = best.objective;
-      out.converged = false;
-      out.iterations = ipopt.iterations;
-      const std::string why = !ipopt.converged ? ipopt.status
-                              : !feasible      ? "Ipopt converged off the boundary"
-                                               : "Ipopt converged to a worse point than its start";
-      out.status = why + "; the best point of the boundary scan and Newton is returned";
-    }
+    finish_with_ipopt<2>(target, f, best.point, best.objective, scale, tolerance, "the boundary scan and Newton",
+                         out);
   } else {
     out.point = best.point;
     out.objective = best.objective;

@@ -28,9 +28,13 @@ using Ipopt::Number;
 // constraint that is a monotone function of the objective leaves the barrier problem's
 // minimiser where the objective's is, so Ipopt's barrier term does not pull the answer inwards
 // even when the disk barely meets the target (B just below 0).
+template <int D>
 class AttackProblem final : public Ipopt::TNLP {
  public:
-  void set(const Target& target, const AttackObjective& f, const Vec2& start) {
+  // The Hessian's lower triangle, row by row: D (D + 1) / 2 entries.
+  static constexpr int k_hessian_entries = D * (D + 1) / 2;
+
+  void set(const TargetSet<D>& target, const AttackObjectiveOf<D>& f, const Vec<D>& start) {
     target_ = &target;
     f_ = f;
     start_ = start;
@@ -41,23 +45,25 @@ class AttackProblem final : public Ipopt::TNLP {
   /// False when the start gives no usable scaling (grad h = 0 there, or on the evader).
   bool well_posed() const { return length_ > 0.0 && std::isfinite(constraint_scale_); }
 
-  Vec2 solution = Vec2::Zero();
+  Vec<D> solution = Vec<D>::Zero();
   bool have_solution = false;
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
-    n = 2;
+    n = D;
     m = 2;
-    nnz_jac_g = 4;
-    nnz_h_lag = 3;
+    nnz_jac_g = 2 * D;
+    nnz_h_lag = k_hessian_entries;
     index_style = C_STYLE;
     return true;
   }
   bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
     // No bounds on u: a box around the start changed no answer on the test families and made
     // each solve ~35% slower (Ipopt's bound multipliers).
-    x_l[0] = x_l[1] = -1e20;
-    x_u[0] = x_u[1] = 1e20;
+    for (int k = 0; k < D; ++k) {
+      x_l[k] = -1e20;
+      x_u[k] = 1e20;
+    }
     g_l[0] = g_u[0] = 0.0;  // h(z) = 0
     g_l[1] = -1e20;         // gamma f(z) / L <= 0
     g_u[1] = 0.0;
@@ -66,7 +72,7 @@ class AttackProblem final : public Ipopt::TNLP {
   bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
                           Number*) override {
     if (!init_x || init_z || init_lambda) return false;
-    x[0] = x[1] = 0.0;
+    for (int k = 0; k < D; ++k) x[k] = 0.0;
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& obj_value) override {
@@ -74,13 +80,12 @@ class AttackProblem final : public Ipopt::TNLP {
     return std::isfinite(obj_value);
   }
   bool eval_grad_f(Index, const Number* x, bool, Number* grad_f) override {
-    const Vec2 g = f_.gamma * f_.jet(point(x)).gradient;
-    grad_f[0] = g.x();
-    grad_f[1] = g.y();
-    return is_finite(g);
+    const Vec<D> g = f_.gamma * f_.jet(point(x)).gradient;
+    for (int k = 0; k < D; ++k) grad_f[k] = g[k];
+    return is_finite<D>(g);
   }
   bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
-    const Vec2 z = point(x);
+    const Vec<D> z = point(x);
     g[0] = constraint_scale_ * target_->h(z);
     g[1] = objective_scale() * f_.value(z);
     return std::isfinite(g[0]) && std::isfinite(g[1]);
@@ -88,37 +93,41 @@ class AttackProblem final : public Ipopt::TNLP {
   bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* i_row, Index* j_col,
                   Number* values) override {
     if (values == nullptr) {
-      const Index rows[4] = {0, 0, 1, 1}, cols[4] = {0, 1, 0, 1};
-      for (int k = 0; k < 4; ++k) {
-        i_row[k] = rows[k];
-        j_col[k] = cols[k];
+      for (int k = 0; k < 2 * D; ++k) {  // row 0: h, row 1: f
+        i_row[k] = k / D;
+        j_col[k] = k % D;
       }
       return true;
     }
-    const Vec2 z = point(x);
-    const Vec2 gh = constraint_scale_ * length_ * target_->jet(z).gradient;
-    const Vec2 gf = f_.gamma * f_.jet(z).gradient;
-    values[0] = gh.x();
-    values[1] = gh.y();
-    values[2] = gf.x();
-    values[3] = gf.y();
-    return is_finite(gh) && is_finite(gf);
+    const Vec<D> z = point(x);
+    const Vec<D> gh = constraint_scale_ * length_ * target_->jet(z).gradient;
+    const Vec<D> gf = f_.gamma * f_.jet(z).gradient;
+    for (int k = 0; k < D; ++k) {
+      values[k] = gh[k];
+      values[D + k] = gf[k];
+    }
+    return is_finite<D>(gh) && is_finite<D>(gf);
   }
   bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
               Index, Index* i_row, Index* j_col, Number* values) override {
-    if (values == nullptr) {  // lower triangle: (0,0), (1,0), (1,1)
-      i_row[0] = 0; j_col[0] = 0;
-      i_row[1] = 1; j_col[1] = 0;
-      i_row[2] = 1; j_col[2] = 1;
+    if (values == nullptr) {  // lower triangle, row by row: (0,0), (1,0), (1,1), (2,0), ...
+      int k = 0;
+      for (int r = 0; r < D; ++r) {
+        for (int c = 0; c <= r; ++c, ++k) {
+          i_row[k] = r;
+          j_col[k] = c;
+        }
+      }
       return true;
     }
     // d^2/du^2 of (gamma f / L) is gamma L H_f; of (h / (L |grad h0|)) it is L H_h / |grad h0|.
-    const Vec2 z = point(x);
-    const Mat2 H = (obj_factor + lambda[1]) * f_.gamma * length_ * f_.jet(z).hessian +
+    const Vec<D> z = point(x);
+    const Mat<D> H = (obj_factor + lambda[1]) * f_.gamma * length_ * f_.jet(z).hessian +
                    lambda[0] * constraint_scale_ * length_ * length_ * target_->jet(z).hessian;
-    values[0] = H(0, 0);
-    values[1] = H(1, 0);
-    values[2] = H(1, 1);
+    int k = 0;
+    for (int r = 0; r < D; ++r) {
+      for (int c = 0; c <= r; ++c) values[k++] = H(r, c);
+    }
     return std::isfinite(H.sum());
   }
   void finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*, Index,
@@ -129,24 +138,20 @@ class AttackProblem final : public Ipopt::TNLP {
   }
 
  private:
-  Vec2 point(const Number* x) const { return start_ + length_ * Vec2(x[0], x[1]); }
+  Vec<D> point(const Number* x) const { return start_ + length_ * Eigen::Map<const Vec<D>>(x); }
   double objective_scale() const { return f_.gamma / length_; }
 
-  const Target* target_ = nullptr;
-  AttackObjective f_{};
-  Vec2 start_ = Vec2::Zero();
+  const TargetSet<D>* target_ = nullptr;
+  AttackObjectiveOf<D> f_{};
+  Vec<D> start_ = Vec<D>::Zero();
   double length_ = 1.0, constraint_scale_ = 1.0;
 };
 
 std::mutex g_ipopt_mutex;
 
-struct Solver {
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
-  Ipopt::SmartPtr<AttackProblem> problem = new AttackProblem;
-};
-
-Solver& solver() {
-  static Solver s{[] {
+// One application for every dimension (its options do not depend on D), one problem per D.
+Ipopt::IpoptApplication& application() {
+  static Ipopt::SmartPtr<Ipopt::IpoptApplication> app = [] {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> a = IpoptApplicationFactory();
     a->Options()->SetIntegerValue("print_level", 0);
     a->Options()->SetStringValue("sb", "yes");
@@ -162,8 +167,14 @@ Solver& solver() {
     std::istringstream no_options_file;  // ignore any ./ipopt.opt in the working directory
     a->Initialize(no_options_file);
     return a;
-  }()};
-  return s;
+  }();
+  return *app;
+}
+
+template <int D>
+AttackProblem<D>& problem() {
+  static Ipopt::SmartPtr<AttackProblem<D>> p = new AttackProblem<D>;
+  return *p;
 }
 
 const char* describe(Ipopt::ApplicationReturnStatus s) {
@@ -181,23 +192,60 @@ const char* describe(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
-IpoptOutcome solve_attack_with_ipopt(const Target& target, const AttackObjective& f, const Vec2& start) {
+template <int D>
+IpoptOutcomeOf<D> solve_attack_with_ipopt(const TargetSet<D>& target, const AttackObjectiveOf<D>& f,
+                                          const Vec<D>& start) {
   std::lock_guard lock(g_ipopt_mutex);
-  Solver& s = solver();
-  s.problem->set(target, f, start);
-  IpoptOutcome out;
+  Ipopt::IpoptApplication& app = application();
+  AttackProblem<D>& problem_d = problem<D>();
+  problem_d.set(target, f, start);
+  IpoptOutcomeOf<D> out;
   out.point = start;
-  if (!s.problem->well_posed()) {
+  if (!problem_d.well_posed()) {
     out.status = "Ipopt not run: grad h vanishes at the start (a corner)";
     return out;
   }
-  const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = Ipopt::GetRawPtr(s.problem);
-  const Ipopt::ApplicationReturnStatus status = s.app->OptimizeTNLP(tnlp);
-  if (s.problem->have_solution) out.point = s.problem->solution;
+  const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = &problem_d;
+  const Ipopt::ApplicationReturnStatus status = app.OptimizeTNLP(tnlp);
+  if (problem_d.have_solution) out.point = problem_d.solution;
   out.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   out.status = describe(status);
-  if (Ipopt::IsValid(s.app->Statistics())) out.iterations = s.app->Statistics()->IterationCount();
+  if (Ipopt::IsValid(app.Statistics())) out.iterations = app.Statistics()->IterationCount();
   return out;
 }
+
+template <int D>
+void finish_with_ipopt(const TargetSet<D>& target, const AttackObjectiveOf<D>& f, const Vec<D>& seed,
+                       double seed_value, double scale, double tolerance, const char* scan,
+                       AttackPointOf<D>& out) {
+  const IpoptOutcomeOf<D> ipopt = solve_attack_with_ipopt<D>(target, f, seed);
+  const double v = f.value(ipopt.point);
+  // Ipopt is local and starts from the global scan's best: an answer that is not converged,
+  // not on the boundary or worse than that start (a kink of a non-smooth boundary can send it
+  // off) is not returned; the certified start is.
+  const bool feasible = std::abs(target.h(ipopt.point)) <= 1e-9 * scale && v <= tolerance;
+  out.iterations = ipopt.iterations;
+  if (ipopt.converged && feasible && v <= seed_value + tolerance) {
+    out.point = ipopt.point;
+    out.objective = v;
+    out.converged = true;
+    out.status = ipopt.status;
+  } else {
+    out.point = seed;
+    out.objective = seed_value;
+    out.converged = false;
+    const std::string why = !ipopt.converged ? ipopt.status
+                            : !feasible      ? "Ipopt converged off the boundary"
+                                             : "Ipopt converged to a worse point than its start";
+    out.status = why + "; the best point of " + scan + " is returned";
+  }
+}
+
+template void finish_with_ipopt(const TargetSet<2>&, const AttackObjectiveOf<2>&, const Vec<2>&, double, double,
+                                double, const char*, AttackPointOf<2>&);
+template void finish_with_ipopt(const TargetSet<3>&, const AttackObjectiveOf<3>&, const Vec<3>&, double, double,
+                                double, const char*, AttackPointOf<3>&);
+template IpoptOutcomeOf<2> solve_attack_with_ipopt(const TargetSet<2>&, const AttackObjectiveOf<2>&, const Vec<2>&);
+template IpoptOutcomeOf<3> solve_attack_with_ipopt(const TargetSet<3>&, const AttackObjectiveOf<3>&, const Vec<3>&);
 
 }  // namespace tptdg

@@ -324,17 +324,6 @@ std::vector<Vec2> resample(const Builder& b, const std::vector<Candidate>& loop,
 
 }  // namespace
 
-Vec2 barrier_point(const Vec2& p, const Vec2& n, const Vec2& pursuer, double gamma) {
-  const double g2 = gamma * gamma, e = (1.0 - gamma) * (1.0 + gamma);
-  const Vec2 r = p - pursuer;
-  const double a = n.dot(r), b2 = r.squaredNorm();
-  const double q = std::sqrt(g2 * g2 * a * a + g2 * e * b2);
-  // e d by the form of the root without cancellation: finite as e -> 0, where it tends to 2a
-  // (a > 0) or 0 (a <= 0).
-  const double ed = a >= 0.0 ? g2 * a + q : g2 * e * b2 / (q - g2 * a);
-  return pursuer + e * r + ed * n;
-}
-
 std::vector<Vec2> BarrierCurve::points() const {
   std::vector<Vec2> all;
   for (const auto& l : loops) all.insert(all.end(), l.begin(), l.end());

@@ -4,12 +4,10 @@
 
 namespace tptdg {
 
-Target::~Target() = default;
+template class TargetSet<2>;
+template class TargetSet<3>;
 
-FirstOrderJet Target::first_order_jet(const Vec2& z) const {
-  const Jet j = jet(z);
-  return {j.value, j.gradient};
-}
+Target::~Target() = default;
 
 Projection Target::project(const Vec2& c) const { return project_onto_boundary(*this, c); }
 

@@ -21,6 +21,12 @@ std::string format_point(const Vec2& p, int digits, double zero_below) {
   return "(" + format_number(snap(p.x()), digits) + ", " + format_number(snap(p.y()), digits) + ")";
 }
 
+std::string format_point(const Vec3& p, int digits, double zero_below) {
+  auto snap = [&](double v) { return std::abs(v) < zero_below ? 0.0 : v; };
+  return "(" + format_number(snap(p.x()), digits) + ", " + format_number(snap(p.y()), digits) + ", " +
+         format_number(snap(p.z()), digits) + ")";
+}
+
 std::string format_shortest(double v) {
   if (v == 0.0) return "0";
   char buffer[32];  // ample: the longest shortest form, "-2.2250738585072014e-308", has 24 characters
@@ -29,6 +35,10 @@ std::string format_shortest(double v) {
 
 std::string format_shortest_point(const Vec2& p) {
   return "(" + format_shortest(p.x()) + ", " + format_shortest(p.y()) + ")";
+}
+
+std::string format_shortest_point(const Vec3& p) {
+  return "(" + format_shortest(p.x()) + ", " + format_shortest(p.y()) + ", " + format_shortest(p.z()) + ")";
 }
 
 namespace {

@@ -39,4 +39,9 @@ void check_point(const Vec2& p, std::string_view subject) {
         "move it nearer the origin (or scale the whole scenario)");
 }
 
+void check_point(const Vec3& p, std::string_view subject) {
+  check(coordinate, std::max({std::abs(p.x()), std::abs(p.y()), std::abs(p.z())}), std::string(subject) + " " + format_point(p),
+        "move it nearer the origin (or scale the whole scenario)");
+}
+
 }  // namespace tptdg::limits

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tptdg/target.hpp"
+#include "tptdg/target_set.hpp"
 
 namespace tptdg {
 
@@ -21,8 +22,9 @@ AttackSolver parse_attack_solver(const std::string& name);
 const char* to_string(AttackSolver solver);
 
 /// The attack point and how it was found.
-struct AttackPoint {
-  Vec2 point;                 ///< x+
+template <int D>
+struct AttackPointOf {
+  Vec<D> point;               ///< x+
   double objective = 0.0;     ///< f(x+), <= 0
   AttackSolver solver = AttackSolver::ipopt;
   bool converged = false;     ///< the local solver met its tolerance at a feasible point
@@ -30,6 +32,7 @@ struct AttackPoint {
   int iterations = 0;         ///< iterations of the local solver on the winning seed
   std::string status;         ///< "optimal", or what went wrong
 };
+using AttackPoint = AttackPointOf<2>;
 
 /// Solves for x+ globally: scans every boundary curve (plus corners, the evader's nearest boundary
 /// point and, near the barrier, the target's point nearest the Apollonius centre), refines every
@@ -42,6 +45,13 @@ struct AttackPoint {
 /// safe to call from several threads.
 AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const Vec2& evader,
                                double gamma, AttackSolver solver);
+
+/// In 3-D: scans the surface (the support points of a fine sphere of normals, the target being
+/// convex and smooth), solves with Ipopt from every local minimum of f on that scan's mesh and
+/// returns the best that lies on the boundary and beats its start (or the scan's best, with
+/// converged false and why). Ipopt refines whichever solver is asked for (recorded in `solver`).
+AttackPointOf<3> solve_attack_point(const TargetSet<3>& target, const Vec3& pursuer, const Vec3& evader,
+                                    double gamma, AttackSolver solver);
 
 /// Points per boundary curve in the scan that seeds the local solvers.
 inline constexpr int k_attack_scan_points = 512;

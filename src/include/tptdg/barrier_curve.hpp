@@ -3,6 +3,7 @@
 /// The barrier curve for a fixed pursuer: the evader positions with B = 0, from the closed form of
 /// docs/math.md ("Barrier curve for a fixed pursuer: closed form").
 
+#include <cmath>
 #include <vector>
 
 #include "tptdg/target.hpp"
@@ -14,7 +15,18 @@ namespace tptdg {
 /// a = n . (p - xP),  xE = (1 - g^2)(p + d n) + g^2 xP,  with g = gamma, evaluated as
 /// xP + (1 - g^2)(p - xP) + (1 - g^2) d n without cancellation. At gamma = 1 it is
 /// xP + 2 max(a, 0) n: the mirror image of xP in the tangent line at p (docs/math.md, "Equal speeds").
-Vec2 barrier_point(const Vec2& p, const Vec2& n, const Vec2& pursuer, double gamma);
+/// The same in any dimension D: the barrier curve in 2-D, the barrier surface in 3-D.
+template <int D>
+inline Vec<D> barrier_point(const Vec<D>& p, const Vec<D>& n, const Vec<D>& pursuer, double gamma) {
+  const double g2 = gamma * gamma, e = (1.0 - gamma) * (1.0 + gamma);
+  const Vec<D> r = p - pursuer;
+  const double a = n.dot(r), b2 = r.squaredNorm();
+  const double q = std::sqrt(g2 * g2 * a * a + g2 * e * b2);
+  // e d by the form of the root without cancellation: finite as e -> 0, where it tends to 2a
+  // (a > 0) or 0 (a <= 0).
+  const double ed = a >= 0.0 ? g2 * a + q : g2 * e * b2 / (q - g2 * a);
+  return pursuer + e * r + ed * n;
+}
 
 /// The barrier curve as closed polylines (the last point joins the first). One loop for a convex
 /// target; a non-convex target can give more.

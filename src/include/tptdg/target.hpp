@@ -9,23 +9,9 @@
 #include <vector>
 
 #include "tptdg/boundary.hpp"
-#include "tptdg/jet.hpp"
+#include "tptdg/target_set.hpp"
 
 namespace tptdg {
-
-/// The nearest point of the target to a query point.
-struct Projection {
-  Vec2 point;             ///< nearest point of Omega (the query itself when inside)
-  double distance = 0.0;  ///< |point - query|; 0 inside
-  bool inside = false;    ///< the query point lies in Omega (h <= 0)
-};
-
-/// A support point of Omega in a unit direction n: a point p of Omega with
-/// n . p = sigma(n) = max over Omega of n . z (the support function).
-struct Support {
-  Vec2 point;
-  double value = 0.0;  ///< sigma(n)
-};
 
 /// How an expression target is loaded.
 struct TargetOptions {
@@ -41,18 +27,13 @@ struct TargetOptions {
 
 /// A compact target set. Built once (with its checks), then immutable and safe to share between
 /// threads. Lengths are in scenario units.
-class Target {
+class Target : public TargetSet<2> {
  public:
-  virtual ~Target();
+  ~Target() override;
 
-  /// h(z): negative inside, zero on the boundary, positive outside.
-  virtual double h(const Vec2& z) const = 0;
-  /// h with its exact gradient and Hessian.
-  virtual Jet jet(const Vec2& z) const = 0;
-  /// h with its gradient; a target whose Hessian costs extra overrides this.
-  virtual FirstOrderJet first_order_jet(const Vec2& z) const;
-  /// The global nearest point of Omega to `c`, exact to about 1e-12 relative to the target size.
-  virtual Projection project(const Vec2& c) const;
+  /// The global nearest point, by a search of the boundary curves unless a subclass has a
+  /// closed form.
+  Projection project(const Vec2& c) const override;
   /// Every nearest point of Omega to c: those within `tolerance` of dist(c, Omega), found by the
   /// global boundary search (several where c lies where the projection is not unique: a
   /// dispersal point; one for a convex target, which has a unique projection).
@@ -60,37 +41,20 @@ class Target {
   /// The support point in the unit direction n (docs/math.md, "Equal speeds"): closed forms for
   /// the circle, the ellipse and the polygon, a search along the boundary otherwise (global over
   /// every part).
-  virtual Support support(const Vec2& n) const;
-  /// One line saying what the target is ("circle centre (0, 0) radius 1", "h(x, y) = ...").
-  virtual std::string description() const = 0;
+  Support support(const Vec2& n) const override;
 
   /// The boundary: one closed curve per connected part of Omega, the main part first.
   const std::vector<std::unique_ptr<BoundaryCurve>>& boundary() const { return boundary_; }
-  /// A point strictly inside the main part.
-  const Vec2& interior_point() const { return interior_; }
-  /// Diameter of the target (largest extent of its boundary samples).
-  double size() const { return size_; }
   /// Smallest axis-aligned box holding the boundary samples: {min, max}.
   const std::pair<Vec2, Vec2>& bounding_box() const { return box_; }
-  /// False when the checks found Omega non-convex or its boundary non-smooth (accepted or not).
-  bool is_convex() const { return warnings_.empty() && accepted_warnings_.empty(); }
-  /// What the load-time checks found (non-convexity, singular boundary points), one line each,
-  /// less what the options accepted.
-  const std::vector<std::string>& warnings() const { return warnings_; }
-  /// The warnings that TargetOptions accepted.
-  const std::vector<std::string>& accepted_warnings() const { return accepted_warnings_; }
 
  protected:
   /// Subclasses fill the boundary and the interior point, then call finish_construction().
   void finish_construction();
 
   std::vector<std::unique_ptr<BoundaryCurve>> boundary_;
-  Vec2 interior_ = Vec2::Zero();
-  std::vector<std::string> warnings_;
-  std::vector<std::string> accepted_warnings_;
 
  private:
-  double size_ = 0.0;
   std::pair<Vec2, Vec2> box_;
 };
 

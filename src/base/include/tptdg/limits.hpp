@@ -72,5 +72,6 @@ const std::string& check_text(const std::string& text, std::string_view subject)
 /// Checks |x| and |y| of `p` against limits::coordinate (its squares and products must not
 /// overflow); `subject` names the point.
 void check_point(const Vec2& p, std::string_view subject);
+void check_point(const Vec3& p, std::string_view subject);
 
 }  // namespace tptdg::limits

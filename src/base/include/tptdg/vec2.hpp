@@ -1,27 +1,20 @@
 #pragma once
 /// \file
-/// Planar vectors and small matrices (Eigen), and the few helpers every module uses.
+/// Planar vectors and small matrices (Eigen); the dimension-free helpers are in tptdg/vec.hpp.
 
-#include <Eigen/Core>
-#include <cmath>
+#include "tptdg/vec.hpp"
 
 namespace tptdg {
 
 /// A point or a direction in the plane, in scenario length units.
-using Vec2 = Eigen::Vector2d;
+using Vec2 = Vec<2>;
 /// A symmetric 2x2 matrix (Hessians).
-using Mat2 = Eigen::Matrix2d;
+using Mat2 = Mat<2>;
+/// A point or a direction in space (3-D scenarios).
+using Vec3 = Vec<3>;
+using Mat3 = Mat<3>;
 
 /// z-component of the planar cross product a x b.
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-/// Unit vector along v; the zero vector stays zero (callers decide what a zero direction means).
-inline Vec2 unit_or_zero(const Vec2& v) {
-  const double n = v.norm();
-  return n > 0.0 ? Vec2(v / n) : Vec2::Zero();
-}
-
-/// True when both coordinates are finite.
-inline bool is_finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 }  // namespace tptdg
