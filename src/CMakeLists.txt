@@ -9,10 +9,13 @@ add_library(tptdg_solver SHARED
   curve_projection.cpp
   target.cpp
   ellipse_target.cpp
+  ellipsoid_target.cpp
+  surface_mesh.cpp
   expression_target.cpp
   polygon_target.cpp
   attack_point.cpp
   attack_point_ipopt.cpp
+  attack_point_surface.cpp
   game.cpp
   capture_radius.cpp
   barrier_curve.cpp

@@ -37,4 +37,22 @@ Vec2 parse_point_argument(const std::string& text, const std::string& what) {
   }
 }
 
+std::vector<double> parse_coordinates_argument(const std::string& text, const std::string& what) {
+  const std::string expected =
+      what + " " + quote_input(text) + ": expected X,Y with two finite numbers (X,Y,Z with three in 3-D), e.g. 1,-0.5";
+  std::vector<double> out;
+  try {
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = text.find(',', start);
+      out.push_back(parse_number_argument(text.substr(start, comma == std::string::npos ? comma : comma - start), what));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  } catch (const Error&) {
+    throw Error(expected);
+  }
+  if (out.size() != 2 && out.size() != 3) throw Error(expected);
+  return out;
+}
+
 }  // namespace tptdg

@@ -8,11 +8,20 @@
 namespace tptdg {
 namespace {
 
+// [x, y, z]
+Vec3 space_point(YamlMap& m, const std::string& key) {
+  const std::vector<double> v = m.numbers(key);
+  if (v.size() != 3) m.fail(key, "expected a point [x, y, z], found a list of " + std::to_string(v.size()) + " numbers");
+  return {v[0], v[1], v[2]};
+}
+
 TargetSpec read_target(YamlMap m) {
   TargetSpec t;
-  const int given = m.has("expression") + m.has("circle") + m.has("ellipse") + m.has("polygon");
+  const int given = m.has("expression") + m.has("circle") + m.has("ellipse") + m.has("polygon") + m.has("sphere") +
+                    m.has("ellipsoid");
   if (given != 1) {
-    throw Error(m.where() + ": target: give exactly one of 'expression', 'circle', 'ellipse' or 'polygon'" +
+    throw Error(m.where() + ": target: give exactly one of 'expression', 'circle', 'ellipse', 'polygon', 'sphere' or "
+                "'ellipsoid'" +
                 (given == 0 ? "" : " (found " + std::to_string(given) + ")"));
   }
   if (auto e = m.optional_string("expression")) {
@@ -30,6 +39,19 @@ TargetSpec read_target(YamlMap m) {
     t.center = e->point("center");
     t.semi_axes = e->point("semi_axes");
     t.rotation_deg = e->optional_number("rotation_deg").value_or(0.0);
+    e->finish();
+  }
+  if (auto c = m.optional_map("sphere")) {
+    t.kind = TargetSpec::Kind::sphere;
+    t.center3 = space_point(*c, "center");
+    t.radius = c->number("radius");
+    c->finish();
+  }
+  if (auto e = m.optional_map("ellipsoid")) {
+    t.kind = TargetSpec::Kind::ellipsoid;
+    t.center3 = space_point(*e, "center");
+    t.semi_axes3 = space_point(*e, "semi_axes");
+    if (e->has("rotation_deg")) t.rotation3_deg = space_point(*e, "rotation_deg");
     e->finish();
   }
   if (auto p = m.optional_map("polygon")) {
@@ -55,7 +77,13 @@ TargetSpec read_target(YamlMap m) {
 
 PlayerSpec read_player(YamlMap m) {
   PlayerSpec p;
-  p.position = m.point("position");
+  const std::vector<double> v = m.numbers("position");  // [x, y], or [x, y, z] in space
+  if (v.size() != 2 && v.size() != 3) {
+    m.fail("position", "expected a point [x, y] (or [x, y, z] in a 3-D scenario), found a list of " +
+                           std::to_string(v.size()) + " numbers");
+  }
+  p.position = Vec2(v[0], v[1]);
+  if (v.size() == 3) p.z = v[2];
   p.speed = m.number("speed");
   p.strategy = m.optional_string("strategy").value_or("optimal");
   m.finish();
@@ -105,6 +133,10 @@ std::shared_ptr<const Target> TargetSpec::build() const {
     case Kind::circle: return make_circle_target(center, radius);
     case Kind::ellipse: return make_ellipse_target(center, semi_axes, rotation_deg);
     case Kind::polygon: return make_polygon_target(vertices);
+    case Kind::sphere:
+    case Kind::ellipsoid:
+      throw Error(std::string("the target is 3-D (") + (kind == Kind::sphere ? "a sphere" : "an ellipsoid") +
+                  "): this command takes 2-D scenarios only; 3-D scenarios work with solve and barrier");
     case Kind::expression: break;
   }
   TargetOptions options;
@@ -113,6 +145,12 @@ std::shared_ptr<const Target> TargetSpec::build() const {
   options.accept_non_convex = accept_non_convex;
   options.accept_non_smooth = accept_non_smooth;
   return make_expression_target(expression, options);
+}
+
+std::shared_ptr<const TargetSet<3>> TargetSpec::build3() const {
+  if (kind == Kind::sphere) return make_sphere_target(center3, radius);
+  if (kind == Kind::ellipsoid) return make_ellipsoid_target(center3, semi_axes3, rotation3_deg);
+  throw Error("the target is 2-D: give a sphere or an ellipsoid for a 3-D scenario");
 }
 
 Scenario load_scenario(const std::string& path) {
@@ -154,22 +192,37 @@ void Scenario::require_complete(EvaderPosition evader_position) const {
   if (!evader.position && evader_position == EvaderPosition::required) throw Error("no evader position" + in + ": pass --evader X,Y");
   if (!pursuer.speed) throw Error("no pursuer speed" + in + ": pass --vp V");
   if (!evader.speed) throw Error("no evader speed" + in + ": pass --ve V");
+  const int d = dimension();
+  for (const auto* p : {&pursuer, &evader}) {
+    if (!p->position || p->z.has_value() == (d == 3)) continue;
+    const char* who = p == &pursuer ? "pursuer" : "evader";
+    throw Error(std::string(who) + " position has " + (d == 3 ? "2" : "3") + " coordinates but the target is " +
+                std::to_string(d) + "-D" + in + ": give " + (d == 3 ? "X,Y,Z ([x, y, z])" : "X,Y ([x, y])") +
+                " for every position, or a " + (d == 3 ? "3-D target (sphere, ellipsoid)" : "2-D target"));
+  }
 }
 
 void Scenario::require_complete_team() const {
   const std::string in = source == "command line" ? "" : " (scenario " + source + ")";
   if (!target) throw Error("no target" + in + ": pass --target EXPR or a scenario file with a 'target' section");
+  if (dimension() == 3) throw Error("a team scenario with a 3-D target" + in + ": team games are played in the plane only");
   for (const auto* side : {&pursuers, &evaders}) {
     const bool p = side == &pursuers;
     for (const PlayerSpec& player : *side) {
       const std::string who = std::string(p ? "pursuer " : "evader ") + player.name;
       if (!player.position) throw Error("no position for " + who + in + (p ? ": pass --pursuer X,Y for each pursuer" : ": pass --evader X,Y for each evader"));
       if (!player.speed) throw Error("no speed for " + who + in + (p ? ": pass --vp V (one value, or one per pursuer)" : ": pass --ve V (one value, or one per evader)"));
+      if (player.z) throw Error(who + " position has 3 coordinates but the target is 2-D" + in + ": give X,Y ([x, y])");
     }
   }
 }
 
 GameState Scenario::state() const { return {*pursuer.position, *evader.position}; }
+
+GameState3 Scenario::state3() const {
+  return {Vec3(pursuer.position->x(), pursuer.position->y(), pursuer.z.value_or(0.0)),
+          Vec3(evader.position->x(), evader.position->y(), evader.z.value_or(0.0))};
+}
 
 Speeds Scenario::speeds() const { return {*pursuer.speed, *evader.speed}; }
 

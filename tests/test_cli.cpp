@@ -1,12 +1,14 @@
 #include <doctest/doctest.h>
 
 #include <fontconfig/fontconfig.h>
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 #include <utility>
@@ -847,5 +849,93 @@ TEST_SUITE("cli") {
     CHECK(run_cli({"--help"}).status == 0);
     CHECK(run_cli({"solve", "--help"}).out.find("--attack-solver") != std::string::npos);
     CHECK(run_cli({"--version"}).out.rfind("tptdg-figure ", 0) == 0);
+  }
+
+  TEST_CASE("solve in 3-D: a sphere or ellipsoid scenario, the JSON keys with 3-vectors, flags X,Y,Z override") {
+    const std::string sphere = k_examples + "sphere-3d.yaml";
+    const CliResult r = run_cli({"solve", sphere, "--format", "json"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    for (const char* key : {"projection", "capture_point", "u_pursuer", "u_evader"}) CHECK(j[key].size() == 3);
+    CHECK(j["apollonius"]["center"].size() == 3);
+    CHECK(j["inputs"]["pursuer"]["position"] == nlohmann::json::array({0, -2, 0.5}));
+    CHECK(j["inputs"]["target"]["sphere"]["radius"] == 1);
+    // B = |C - c| - rho - R for the unit sphere at the origin.
+    const double g = 0.6, g2 = g * g;
+    const Eigen::Vector3d xp(0, -2, 0.5), xe(3, 2, 1);
+    const Eigen::Vector3d c = (xe - g2 * xp) / (1 - g2);
+    CHECK(j["barrier"].get<double>() == doctest::Approx(c.norm() - 1.0 - g * (xe - xp).norm() / (1 - g2)).epsilon(1e-12));
+    // The flags move the players in space; the attack game has a 3-D attack point.
+    const CliResult a = run_cli({"solve", k_examples + "ellipsoid-3d.yaml", "--pursuer", "-4,-3,2", "--evader",
+                                 "2.2,1,0.4", "--format", "json"});
+    INFO(a.err);
+    REQUIRE(a.status == 0);
+    const auto ja = nlohmann::json::parse(a.out);
+    CHECK(ja["game"] == "attack");
+    CHECK(ja["attack_point"].size() == 3);
+    CHECK(ja["attack_solver"]["converged"] == true);
+    CHECK(ja["inputs"]["evader"]["position"] == nlohmann::json::array({2.2, 1, 0.4}));
+    const CliResult text = run_cli({"solve", sphere});
+    CHECK(text.status == 0);
+    CHECK(text.out.find("Apollonius sphere") != std::string::npos);
+  }
+
+  TEST_CASE("barrier in 3-D: a closed mesh as JSON, PLY and OBJ, about --points vertices, at least 500 by default") {
+    const std::string sphere = k_examples + "sphere-3d.yaml";
+    const CliResult r = run_cli({"barrier", sphere, "--format", "json"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    const std::size_t nv = j["vertices"].size(), nt = j["triangles"].size();
+    CHECK(nv >= 500);
+    CHECK(nt == 2 * nv - 4);  // Euler: a closed surface of genus 0
+    std::map<std::pair<int, int>, int> directed;
+    for (const auto& t : j["triangles"]) {
+      for (int k = 0; k < 3; ++k) ++directed[{t[k].get<int>(), t[(k + 1) % 3].get<int>()}];
+    }
+    bool closed = true;
+    for (const auto& [e, count] : directed) closed = closed && count == 1 && directed.count({e.second, e.first}) == 1;
+    CHECK(closed);
+    const CliResult ply = run_cli({"barrier", sphere, "--format", "ply", "--points", "2000"});
+    REQUIRE(ply.status == 0);
+    CHECK(ply.out.rfind("ply\nformat ascii 1.0\n", 0) == 0);
+    CHECK(ply.out.find("element vertex 2002\n") != std::string::npos);  // 10 * 14^2 + 2
+    CHECK(ply.out.find("element face 4000\n") != std::string::npos);
+    const CliResult obj = run_cli({"barrier", sphere, "--format", "obj", "--points", "2000"});
+    REQUIRE(obj.status == 0);
+    std::istringstream lines(obj.out);
+    int v = 0, f = 0;
+    for (std::string line; std::getline(lines, line);) v += line.rfind("v ", 0) == 0, f += line.rfind("f ", 0) == 0;
+    CHECK(v == 2002);
+    CHECK(f == 4000);
+    CHECK(run_cli({"barrier", sphere, "--format", "json"}).out == r.out);  // deterministic
+  }
+
+  TEST_CASE("bad input in 3-D: mixed dimensions, a bad X,Y,Z, an empty sphere or ellipsoid: one line, exit 2") {
+    const std::string sphere = k_examples + "sphere-3d.yaml";
+    check_bad_input({"solve", sphere, "--evader", "3,2"}, "evader position has 2 coordinates but the target is 3-D");
+    check_bad_input({"barrier", sphere, "--pursuer", "0,-2"}, "pursuer position has 2 coordinates but the target is 3-D");
+    check_bad_input(circle("solve", {"--evader", "3,2,1"}), "evader position has 3 coordinates but the target is 2-D");
+    check_bad_input({"solve", sphere, "--evader", "3,2,z"}, "two finite numbers (X,Y,Z with three in 3-D)");
+    check_bad_input({"solve", sphere, "--evader", "3,2,1,0"}, "X,Y,Z with three in 3-D");
+    check_bad_input({"solve", sphere, "--interior-point", "0,0"}, "the target is 3-D; give X,Y,Z");
+    check_bad_input({"render", sphere}, "this command takes 2-D scenarios only");
+    check_bad_input({"solve", sphere, "--capture-radius", "0.1"}, "capture radius is not supported in 3-D");
+    const std::filesystem::path dir = std::filesystem::path(TPTDG_BINARY_DIR) / "tests";
+    const auto bad = [&](const std::string& name, const std::string& text, const std::string& message) {
+      const std::string path = (dir / (name + ".yaml")).string();
+      std::ofstream(path) << text;
+      check_bad_input({"solve", path}, message);
+    };
+    const std::string players = "pursuer: {position: [0, -2, 0], speed: 1}\nevader: {position: [3, 2, 1], speed: 0.5}\n";
+    bad("cli3_empty_sphere", "target: {sphere: {center: [0, 0, 0], radius: 0}}\n" + players, "sphere radius must be a positive");
+    bad("cli3_flat_ellipsoid", "target: {ellipsoid: {center: [0, 0, 0], semi_axes: [1, -1, 1]}}\n" + players,
+        "ellipsoid semi-axis 2 must be a positive");
+    bad("cli3_centre", "target: {sphere: {center: [0, 0], radius: 1}}\n" + players, "expected a point [x, y, z]");
+    bad("cli3_mixed", "target: {circle: {center: [0, 0], radius: 1}}\n" + players,
+        "pursuer position has 3 coordinates but the target is 2-D");
+    bad("cli3_position", "target: {sphere: {center: [0, 0, 0], radius: 1}}\npursuer: {position: [0, -2, 0, 1], speed: 1}\n",
+        "expected a point [x, y] (or [x, y, z]");
   }
 }

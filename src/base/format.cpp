@@ -21,7 +21,9 @@ std::string format_point(const Vec2& p, int digits, double zero_below) {
   return "(" + format_number(snap(p.x()), digits) + ", " + format_number(snap(p.y()), digits) + ")";
 }
 
-std::string format_point(const Vec3& p, int digits, double zero_below) {
+template <int D>
+  requires(D == 3)
+std::string format_point(const Vec<D>& p, int digits, double zero_below) {
   auto snap = [&](double v) { return std::abs(v) < zero_below ? 0.0 : v; };
   return "(" + format_number(snap(p.x()), digits) + ", " + format_number(snap(p.y()), digits) + ", " +
          format_number(snap(p.z()), digits) + ")";
@@ -37,9 +39,14 @@ std::string format_shortest_point(const Vec2& p) {
   return "(" + format_shortest(p.x()) + ", " + format_shortest(p.y()) + ")";
 }
 
-std::string format_shortest_point(const Vec3& p) {
+template <int D>
+  requires(D == 3)
+std::string format_shortest_point(const Vec<D>& p) {
   return "(" + format_shortest(p.x()) + ", " + format_shortest(p.y()) + ", " + format_shortest(p.z()) + ")";
 }
+
+template std::string format_point<3>(const Vec<3>&, int, double);
+template std::string format_shortest_point<3>(const Vec<3>&);
 
 namespace {
 

@@ -39,9 +39,13 @@ void check_point(const Vec2& p, std::string_view subject) {
         "move it nearer the origin (or scale the whole scenario)");
 }
 
-void check_point(const Vec3& p, std::string_view subject) {
+template <int D>
+  requires(D == 3)
+void check_point(const Vec<D>& p, std::string_view subject) {
   check(coordinate, std::max({std::abs(p.x()), std::abs(p.y()), std::abs(p.z())}), std::string(subject) + " " + format_point(p),
         "move it nearer the origin (or scale the whole scenario)");
 }
+
+template void check_point<3>(const Vec<3>&, std::string_view);
 
 }  // namespace tptdg::limits

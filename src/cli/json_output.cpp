@@ -20,6 +20,11 @@ Json target_inputs(const TargetSpec& t) {
       j["ellipse"] = {{"center", json_point(t.center)}, {"semi_axes", json_point(t.semi_axes)},
                       {"rotation_deg", t.rotation_deg}};
       break;
+    case TargetSpec::Kind::sphere: j["sphere"] = {{"center", json_point(t.center3)}, {"radius", t.radius}}; break;
+    case TargetSpec::Kind::ellipsoid:
+      j["ellipsoid"] = {{"center", json_point(t.center3)}, {"semi_axes", json_point(t.semi_axes3)},
+                        {"rotation_deg", json_point(t.rotation3_deg)}};
+      break;
     case TargetSpec::Kind::polygon: {
       Json vertices = Json::array();
       for (const Vec2& v : t.vertices) vertices.push_back(json_point(v));
@@ -33,7 +38,9 @@ Json target_inputs(const TargetSpec& t) {
 }
 
 Json player_inputs(const PlayerSpec& p) {
-  return {{"position", p.position ? json_point(*p.position) : Json(nullptr)},
+  Json position = nullptr;
+  if (p.position) position = p.z ? json_point(Vec3(p.position->x(), p.position->y(), *p.z)) : json_point(*p.position);
+  return {{"position", position},
           {"speed", p.speed ? Json(*p.speed) : Json(nullptr)}};
 }
 
@@ -103,6 +110,8 @@ void write_value(std::ostream& out, const Json& v, int indent) {
 
 Json json_point(const Vec2& p) { return Json::array({p.x(), p.y()}); }
 
+Json json_point(const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
+
 Json json_document(const char* command, const Scenario& scenario) {
   Json j;
   j["tptdg"] = std::string(version());
@@ -120,7 +129,8 @@ Json json_document(const char* command, const Scenario& scenario) {
   return j;
 }
 
-Json solve_json(const Scenario& sc, const Target& target, const GameSolution& s,
+template <int D>
+Json solve_json(const Scenario& sc, const TargetSet<D>& target, const GameSolutionOf<D>& s,
                 const std::vector<std::string>& warnings) {
   Json j = json_document("solve", sc);
   j["gamma"] = s.gamma;
@@ -139,7 +149,7 @@ Json solve_json(const Scenario& sc, const Target& target, const GameSolution& s,
   if (!s.dispersal.empty()) {
     j["dispersal"] = true;
     j["dispersal_points"] = Json::array();
-    for (const Vec2& p : s.dispersal) j["dispersal_points"].push_back(json_point(p));
+    for (const Vec<D>& p : s.dispersal) j["dispersal_points"].push_back(json_point(p));
   }
   j["winner"] = to_string(s.winner);
   j["game"] = to_string(s.game);
@@ -162,6 +172,11 @@ Json solve_json(const Scenario& sc, const Target& target, const GameSolution& s,
   if (!target.accepted_warnings().empty()) j["accepted_warnings"] = target.accepted_warnings();
   return j;
 }
+
+template Json solve_json(const Scenario&, const TargetSet<2>&, const GameSolutionOf<2>&,
+                         const std::vector<std::string>&);
+template Json solve_json(const Scenario&, const TargetSet<3>&, const GameSolutionOf<3>&,
+                         const std::vector<std::string>&);
 
 Json team_solve_json(const Scenario& sc, const Target& target, const team::TeamGame& game, int max_group,
                      const team::TeamSolution& s, const std::vector<std::string>& warnings) {

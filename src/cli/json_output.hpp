@@ -23,6 +23,8 @@ using Json = nlohmann::ordered_json;  // keys in the order they are set
 
 /// [x, y]
 Json json_point(const Vec2& p);
+/// [x, y, z]
+Json json_point(const Vec3& p);
 
 /// {"tptdg": version, "command": command, "inputs": {...}}; the evader's position is null when
 /// the command does not need it and none was given. A team scenario's inputs have `pursuers` and
@@ -32,7 +34,10 @@ Json json_document(const char* command, const Scenario& scenario);
 /// The document of `solve --format json` (also the dict of the Python package's tptdg.solve):
 /// the game's solution at the scenario's state, then `warnings` (the target's and the state's),
 /// and the target's warnings the scenario accepted, if any.
-Json solve_json(const Scenario& scenario, const Target& target, const GameSolution& solution,
+/// In a 3-D scenario the same keys hold 3-vectors (the Apollonius sphere's centre, the points, the
+/// headings). Instantiated for D = 2 and 3.
+template <int D>
+Json solve_json(const Scenario& scenario, const TargetSet<D>& target, const GameSolutionOf<D>& solution,
                 const std::vector<std::string>& warnings);
 
 /// The document of `solve --format json` on a team scenario: `max_group`, the players (`pursuers`,

@@ -13,10 +13,10 @@ void add_scenario_options(cxxopts::Options& options) {
   options.add_options()
       ("scenario", "scenario file (YAML); flags override it", cxxopts::value<std::string>())
       ("target", "target h(x,y) <= 0, e.g. \"x^2 + y^2 - 1\"", cxxopts::value<std::string>())
-      ("interior-point", "a point X,Y with h < 0 (else one is searched for)", cxxopts::value<std::string>())
+      ("interior-point", "a point X,Y with h < 0 (else one is searched for); X,Y,Z in 3-D", cxxopts::value<std::string>())
       ("strict", "treat a non-convex or non-smooth target as an error")
-      ("pursuer", "pursuer start X,Y (repeat for a team)", cxxopts::value<std::string>())
-      ("evader", "evader start X,Y (repeat for a team)", cxxopts::value<std::string>())
+      ("pursuer", "pursuer start X,Y, or X,Y,Z in 3-D (repeat for a team)", cxxopts::value<std::string>())
+      ("evader", "evader start X,Y, or X,Y,Z in 3-D (repeat for a team)", cxxopts::value<std::string>())
       ("vp", "pursuer speed (> ve); a team: one value, or V1,V2,... one per pursuer", cxxopts::value<std::string>())
       ("ve", "evader speed (< vp); a team: one value, or V1,V2,... one per evader", cxxopts::value<std::string>())
       ("attack-solver", "attack-point solver: ipopt or newton", cxxopts::value<std::string>())
@@ -67,7 +67,11 @@ void apply_positions(std::vector<PlayerSpec>& side, const std::vector<std::strin
       side[k].speed = speed;
     }
   }
-  for (std::size_t k = 0; k < side.size(); ++k) side[k].position = parse_point_argument(values[k], flag);
+  for (std::size_t k = 0; k < side.size(); ++k) {
+    const std::vector<double> v = parse_coordinates_argument(values[k], flag);
+    side[k].position = Vec2(v[0], v[1]);
+    side[k].z = v.size() == 3 ? std::optional<double>(v[2]) : std::nullopt;
+  }
 }
 
 // --vp (or --ve): one speed for every player of the side, or one per player (comma-separated or
@@ -121,7 +125,14 @@ Scenario scenario_from(const cxxopts::ParseResult& args, Scenario::EvaderPositio
   }
   if (auto p = flag("interior-point")) {
     if (!s.target) throw Error("--interior-point needs a target: pass --target EXPR or a scenario file");
-    s.target->interior_point = parse_point_argument(*p, "--interior-point");
+    if (s.target->dimension() == 3) {
+      // Checked, then unused: the built-in 3-D shapes know their centre is inside.
+      if (parse_coordinates_argument(*p, "--interior-point").size() != 3) {
+        throw Error("--interior-point " + quote_input(*p) + ": the target is 3-D; give X,Y,Z");
+      }
+    } else {
+      s.target->interior_point = parse_point_argument(*p, "--interior-point");
+    }
   }
   if (args.count("strict")) {
     if (!s.target) throw Error("--strict needs a target: pass --target EXPR or a scenario file");

@@ -10,19 +10,25 @@
 namespace tptdg::cli {
 namespace {
 
-void print_text(std::ostream& out, const Scenario& sc, const Target& target, const GameSolution& s) {
+// The start as given: (x, y), or (x, y, z) in a 3-D scenario.
+std::string start_text(const PlayerSpec& p) {
+  return p.z ? format_shortest_point(Vec3(p.position->x(), p.position->y(), *p.z)) : format_shortest_point(*p.position);
+}
+
+template <int D>
+void print_text(std::ostream& out, const Scenario& sc, const TargetSet<D>& target, const GameSolutionOf<D>& s) {
   TextTable t;
   t.row("target", target.description());
-  t.row("pursuer", format_shortest_point(*sc.pursuer.position) + ", speed " + format_shortest(*sc.pursuer.speed));
-  t.row("evader", format_shortest_point(*sc.evader.position) + ", speed " + format_shortest(*sc.evader.speed));
+  t.row("pursuer", start_text(sc.pursuer) + ", speed " + format_shortest(*sc.pursuer.speed));
+  t.row("evader", start_text(sc.evader) + ", speed " + format_shortest(*sc.evader.speed));
   t.row("gamma = vE/vP", format_number(s.gamma));
   const bool equal = s.gamma == 1.0;
   if (equal) {
-    t.row("bisector", "evader's half-plane n.z >= c, n = " + format_point(s.bisector.normal) + ", c = " +
+    t.row("bisector", std::string(D == 3 ? "evader's half-space" : "evader's half-plane") + " n.z >= c, n = " + format_point(s.bisector.normal) + ", c = " +
                           format_number(s.bisector.offset));
     t.row("support point", format_point(s.projection.point) + " (furthest point of the target along n)");
   } else {
-    t.row("Apollonius circle", "centre " + format_point(s.apollonius.center) + ", radius " +
+    t.row(D == 3 ? "Apollonius sphere" : "Apollonius circle", "centre " + format_point(s.apollonius.center) + ", radius " +
                                    format_number(s.apollonius.radius) + " (length units)");
     t.row("projection of centre", format_point(s.projection.point));
   }
@@ -36,7 +42,7 @@ void print_text(std::ostream& out, const Scenario& sc, const Target& target, con
         format_number(s.barrier) + (s.barrier > 0.0 ? "  (capture set)" : "  (attack set)"));
   if (!s.dispersal.empty()) {
     std::string points;
-    for (const Vec2& p : s.dispersal) points += (points.empty() ? "" : ", ") + format_point(p);
+    for (const Vec<D>& p : s.dispersal) points += (points.empty() ? "" : ", ") + format_point(p);
     t.row("dispersal", std::to_string(s.dispersal.size()) + " nearest points: " + points);
   }
   t.row("winner", to_string(s.winner));
@@ -117,8 +123,8 @@ int solve_command(int argc, char** argv, std::ostream& out) {
   const std::string format = format_from(args, {"json", "text"});
   const int max_group = parse_whole_argument(args["max-group"].as<std::string>(), "--max-group", 1, 64);
   const Scenario sc = scenario_from(args, Scenario::EvaderPosition::required, Teams::allowed);
-  const auto target = sc.target->build();
   if (sc.is_team()) {
+    const auto target = sc.target->build();
     const team::TeamGame game = team::team_game_of(sc);
     const team::TeamSolution s = team::solve_team(*target, game, {max_group});
     std::vector<std::string> warnings = target->warnings();
@@ -128,6 +134,17 @@ int solve_command(int argc, char** argv, std::ostream& out) {
     else print_team_text(out, *target, game, max_group, s);
     return k_exit_ok;
   }
+  if (sc.dimension() == 3) {
+    const auto target3 = sc.target->build3();
+    const GameSolution3 s = solve_game(*target3, sc.state3(), sc.speeds(),
+                                       {sc.attack_solver.value_or(AttackSolver::ipopt), true,
+                                        sc.simulation.capture_radius.value_or(0.0)});
+    print_warnings("solve", s.warnings);
+    if (format == "json") write_json(out, solve_json(sc, *target3, s, s.warnings));
+    else print_text(out, sc, *target3, s);
+    return k_exit_ok;
+  }
+  const auto target = sc.target->build();
   const GameSolution s = solve_game(*target, sc.state(), sc.speeds(),
                                     {sc.attack_solver.value_or(AttackSolver::ipopt), true,
                                      sc.simulation.capture_radius.value_or(0.0)});

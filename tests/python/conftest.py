@@ -10,9 +10,10 @@ import pytest
 
 SOURCE_DIR = pathlib.Path(os.environ["TPTDG_SOURCE_DIR"])
 CLI = os.environ["TPTDG_CLI"]
-# The two-player examples, and the team ones (examples/team-*.yaml: solve only).
+# The two-player examples, and the team ones (examples/team-*.yaml: solve only). The 3-D ones
+# (examples/*-3d.yaml) are for the CLI's solve and barrier, not yet the Python package.
 EXAMPLES = sorted(str(p) for p in (SOURCE_DIR / "examples").glob("*.yaml")
-                  if "manifest" not in p.name and not p.name.startswith("team-"))
+                  if "manifest" not in p.name and not p.name.startswith("team-") and not p.stem.endswith("-3d"))
 TEAM_EXAMPLES = sorted(str(p) for p in (SOURCE_DIR / "examples").glob("team-*.yaml"))
 
 

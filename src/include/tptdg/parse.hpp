@@ -3,6 +3,7 @@
 /// Parsing of the small values given on command lines and in strategy names.
 
 #include <string>
+#include <vector>
 
 #include "tptdg/vec2.hpp"
 
@@ -10,6 +11,10 @@ namespace tptdg {
 
 /// Parses "X,Y" (as in --pursuer 1,-0.5); throws tptdg::Error naming `what` otherwise.
 Vec2 parse_point_argument(const std::string& text, const std::string& what);
+
+/// Parses "X,Y" or "X,Y,Z" (a position in a 3-D scenario): the 2 or 3 numbers in order; throws
+/// tptdg::Error naming `what` otherwise.
+std::vector<double> parse_coordinates_argument(const std::string& text, const std::string& what);
 
 /// Parses one finite number; throws tptdg::Error naming `what` otherwise.
 double parse_number_argument(const std::string& text, const std::string& what);

@@ -11,12 +11,14 @@
 #include <vector>
 
 #include "tptdg/simulate.hpp"
+#include "tptdg/target3.hpp"
 
 namespace tptdg {
 
-/// How the target is given: an expression h(x, y), or a built-in shape.
+/// How the target is given: an expression h(x, y), or a built-in shape (sphere and ellipsoid:
+/// a 3-D scenario).
 struct TargetSpec {
-  enum class Kind { expression, circle, ellipse, polygon };
+  enum class Kind { expression, circle, ellipse, polygon, sphere, ellipsoid };
   Kind kind = Kind::expression;
   std::string expression;        ///< Kind::expression
   Vec2 center = Vec2::Zero();    ///< circle and ellipse
@@ -24,6 +26,9 @@ struct TargetSpec {
   Vec2 semi_axes = Vec2(1, 1);   ///< ellipse, along its own axes
   double rotation_deg = 0.0;     ///< ellipse, counter-clockwise
   std::vector<Vec2> vertices;    ///< polygon, in order round it
+  Vec3 center3 = Vec3::Zero();   ///< sphere and ellipsoid
+  Vec3 semi_axes3 = Vec3(1, 1, 1);  ///< ellipsoid, along its own axes
+  Vec3 rotation3_deg = Vec3::Zero();  ///< ellipsoid, ZYX Euler angles (rotation_from_euler_zyx_deg)
   std::optional<Vec2> interior_point;
   bool strict = false;           ///< warnings about the target are errors
   /// `accept: [non-convex, non-smooth]`: acknowledged properties, whose warnings are kept quiet
@@ -31,8 +36,13 @@ struct TargetSpec {
   bool accept_non_convex = false;
   bool accept_non_smooth = false;
 
-  /// Builds the target (parsing, checks); throws tptdg::Error.
+  /// 3 for a sphere or an ellipsoid, 2 otherwise.
+  int dimension() const { return kind == Kind::sphere || kind == Kind::ellipsoid ? 3 : 2; }
+  /// Builds the target (parsing, checks); throws tptdg::Error, also for a 3-D target (the
+  /// commands that take 3-D scenarios call build3()).
   std::shared_ptr<const Target> build() const;
+  /// Builds a 3-D target; throws tptdg::Error.
+  std::shared_ptr<const TargetSet<3>> build3() const;
 };
 
 /// One player's start, top speed and strategy name (see make_strategy()); a name in team games.
@@ -41,6 +51,7 @@ struct PlayerSpec {
   std::optional<double> speed;
   std::string strategy = "optimal";
   std::string name = "";  ///< team scenarios: from the file, else P1, P2, ... and E1, E2, ...
+  std::optional<double> z = std::nullopt;  ///< the third coordinate of the position, in a 3-D scenario
 };
 
 /// A scenario, from a file or assembled from command-line flags.
@@ -69,7 +80,11 @@ struct Scenario {
   /// two-player games only); require_complete_team() checks one.
   void require_complete(EvaderPosition evader_position = EvaderPosition::required) const;
   void require_complete_team() const;
+  /// 3 when the target is 3-D (a sphere or an ellipsoid), else 2. require_complete() checks
+  /// that every position has the scenario's dimension.
+  int dimension() const { return target ? target->dimension() : 2; }
   GameState state() const;    ///< after require_complete()
+  GameState3 state3() const;  ///< after require_complete(), in a 3-D scenario
   Speeds speeds() const;      ///< after require_complete()
 };
 

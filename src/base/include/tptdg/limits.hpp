@@ -72,6 +72,9 @@ const std::string& check_text(const std::string& text, std::string_view subject)
 /// Checks |x| and |y| of `p` against limits::coordinate (its squares and products must not
 /// overflow); `subject` names the point.
 void check_point(const Vec2& p, std::string_view subject);
-void check_point(const Vec3& p, std::string_view subject);
+/// The same for a point in space (a template, so that a braced {x, y} still means a Vec2).
+template <int D>
+  requires(D == 3)
+void check_point(const Vec<D>& p, std::string_view subject);
 
 }  // namespace tptdg::limits

@@ -1,0 +1,11 @@
+# A rotated ellipsoid in space (a 3-D scenario). rotation_deg: ZYX Euler angles in degrees,
+# R = Rz(30) Ry(20) Rx(10); the ellipsoid's own axis k is column k of R.
+title: "Ellipsoidal target"
+target:
+  ellipsoid: {center: [0, 0, 0], semi_axes: [2, 1, 0.7], rotation_deg: [30, 20, 10]}
+pursuer:
+  position: [0.5, -2.5, 1]
+  speed: 1
+evader:
+  position: [3.5, 2, 1.5]
+  speed: 0.7

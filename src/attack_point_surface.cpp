@@ -1,0 +1,96 @@
+// The attack point in 3-D: a scan of the target's surface certifies the global minimum, Ipopt
+// (three variables, the same problem as in the plane) refines it (docs/math.md, "The game in R^n").
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "attack_objective.hpp"
+#include "attack_point_ipopt.hpp"
+#include "tptdg/attack_point.hpp"
+#include "tptdg/dominance.hpp"
+#include "tptdg/surface_mesh.hpp"
+
+namespace tptdg {
+namespace {
+
+// The scan's unit normals (a geodesic sphere of 10 * 32^2 + 2 = 10242 vertices, about 1.1 degrees
+// apart) and each vertex's neighbours, built once.
+struct NormalScan {
+  TriangleMesh sphere = geodesic_sphere(32);
+  std::vector<std::vector<int>> neighbours;
+  NormalScan() {
+    neighbours.resize(sphere.vertices.size());
+    for (const auto& t : sphere.triangles) {
+      for (int k = 0; k < 3; ++k) neighbours[t[k]].push_back(t[(k + 1) % 3]);  // each edge is seen once each way
+    }
+  }
+};
+
+const NormalScan& normal_scan() {
+  static const NormalScan scan;
+  return scan;
+}
+
+// Local solves from at most this many of the scan's lowest local minima (and extra seeds).
+constexpr int k_max_seeds = 4;
+
+}  // namespace
+
+AttackPointOf<3> solve_attack_point(const TargetSet<3>& target, const Vec3& pursuer, const Vec3& evader, double gamma,
+                                    AttackSolver solver) {
+  const AttackObjectiveOf<3> f{pursuer, evader, gamma};
+  const double scale = target.size() + (evader - target.interior_point()).norm() +
+                       (pursuer - target.interior_point()).norm();
+  const double tolerance = 1e-11 * scale;
+  AttackPointOf<3> out;
+  out.solver = solver;
+
+  // gamma f at every scanned surface point; the feasible (f <= 0) local minima over the mesh
+  // (ties broken by index, so a flat patch gives one) seed the local solver.
+  const NormalScan& scan = normal_scan();
+  const int n = static_cast<int>(scan.sphere.vertices.size());
+  std::vector<Vec3> points(n);
+  std::vector<double> value(n);
+  for (int i = 0; i < n; ++i) {
+    points[i] = target.support(scan.sphere.vertices[i]).point;
+    value[i] = (points[i] - evader).norm() - gamma * (points[i] - pursuer).norm();
+  }
+  std::vector<std::pair<double, Vec3>> seeds;
+  for (int i = 0; i < n; ++i) {
+    if (value[i] > 0.0) continue;
+    bool minimum = true;
+    for (const int j : scan.neighbours[i]) minimum = minimum && (value[i] < value[j] || (value[i] == value[j] && i < j));
+    if (minimum) seeds.emplace_back(f.value(points[i]), points[i]);
+  }
+  out.local_minima = static_cast<int>(seeds.size());
+  // As in the plane: f has a sharp minimum near the evader's nearest surface point, and just
+  // inside the barrier the feasible patch can fall between scan points around the point
+  // nearest the Apollonius centre.
+  const ProjectionOf<3> near = target.project(evader);
+  if (!near.inside && f.value(near.point) <= 0.0) seeds.emplace_back(f.value(near.point), near.point);
+  const DominanceContactOf<3> contact = dominance_contact<3>(target, pursuer, evader, gamma);
+  if (contact.barrier <= 0.0 && !contact.centre_inside && f.value(contact.point) <= 0.0) {
+    seeds.emplace_back(f.value(contact.point), contact.point);
+  }
+  if (seeds.empty()) {
+    out.point = evader;
+    out.objective = f.value(evader);
+    out.status = "no boundary point is reached by the evader first: the state is not in the attack set";
+    return out;
+  }
+  std::sort(seeds.begin(), seeds.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (seeds.size() > k_max_seeds) seeds.resize(k_max_seeds);
+  bool first = true;
+  for (const auto& [v, seed] : seeds) {
+    AttackPointOf<3> trial = out;
+    finish_with_ipopt<3>(target, f, seed, v, scale, tolerance, "the surface scan", trial);
+    const bool better = (trial.converged && !out.converged) ||
+                        (trial.converged == out.converged && trial.objective < out.objective);
+    if (first || better) out = trial;
+    first = false;
+  }
+  return out;
+}
+
+}  // namespace tptdg
