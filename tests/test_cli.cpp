@@ -1,7 +1,6 @@
 #include <doctest/doctest.h>
 
 #include <fontconfig/fontconfig.h>
-#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -863,9 +862,13 @@ TEST_SUITE("cli") {
     CHECK(j["inputs"]["target"]["sphere"]["radius"] == 1);
     // B = |C - c| - rho - R for the unit sphere at the origin.
     const double g = 0.6, g2 = g * g;
-    const Eigen::Vector3d xp(0, -2, 0.5), xe(3, 2, 1);
-    const Eigen::Vector3d c = (xe - g2 * xp) / (1 - g2);
-    CHECK(j["barrier"].get<double>() == doctest::Approx(c.norm() - 1.0 - g * (xe - xp).norm() / (1 - g2)).epsilon(1e-12));
+    const double xp[3] = {0, -2, 0.5}, xe[3] = {3, 2, 1};
+    double c2 = 0.0, d2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      c2 += std::pow((xe[k] - g2 * xp[k]) / (1 - g2), 2);
+      d2 += std::pow(xe[k] - xp[k], 2);
+    }
+    CHECK(j["barrier"].get<double>() == doctest::Approx(std::sqrt(c2) - 1.0 - g * std::sqrt(d2) / (1 - g2)).epsilon(1e-12));
     // The flags move the players in space; the attack game has a 3-D attack point.
     const CliResult a = run_cli({"solve", k_examples + "ellipsoid-3d.yaml", "--pursuer", "-4,-3,2", "--evader",
                                  "2.2,1,0.4", "--format", "json"});
@@ -900,15 +903,15 @@ TEST_SUITE("cli") {
     const CliResult ply = run_cli({"barrier", sphere, "--format", "ply", "--points", "2000"});
     REQUIRE(ply.status == 0);
     CHECK(ply.out.rfind("ply\nformat ascii 1.0\n", 0) == 0);
-    CHECK(ply.out.find("element vertex 2002\n") != std::string::npos);  // 10 * 14^2 + 2
-    CHECK(ply.out.find("element face 4000\n") != std::string::npos);
+    CHECK(ply.out.find("element vertex 1962\n") != std::string::npos);  // 10 * 14^2 + 2
+    CHECK(ply.out.find("element face 3920\n") != std::string::npos);   // 20 * 14^2
     const CliResult obj = run_cli({"barrier", sphere, "--format", "obj", "--points", "2000"});
     REQUIRE(obj.status == 0);
     std::istringstream lines(obj.out);
     int v = 0, f = 0;
     for (std::string line; std::getline(lines, line);) v += line.rfind("v ", 0) == 0, f += line.rfind("f ", 0) == 0;
-    CHECK(v == 2002);
-    CHECK(f == 4000);
+    CHECK(v == 1962);
+    CHECK(f == 3920);
     CHECK(run_cli({"barrier", sphere, "--format", "json"}).out == r.out);  // deterministic
   }
 
@@ -916,11 +919,16 @@ TEST_SUITE("cli") {
     const std::string sphere = k_examples + "sphere-3d.yaml";
     check_bad_input({"solve", sphere, "--evader", "3,2"}, "evader position has 2 coordinates but the target is 3-D");
     check_bad_input({"barrier", sphere, "--pursuer", "0,-2"}, "pursuer position has 2 coordinates but the target is 3-D");
-    check_bad_input(circle("solve", {"--evader", "3,2,1"}), "evader position has 3 coordinates but the target is 2-D");
+    check_bad_input({"solve", "--target", "x^2 + y^2 - 1", "--pursuer", "0,-2", "--evader", "3,2,1", "--vp", "1", "--ve", "0.5"},
+                    "evader position has 3 coordinates but the target is 2-D");
     check_bad_input({"solve", sphere, "--evader", "3,2,z"}, "two finite numbers (X,Y,Z with three in 3-D)");
     check_bad_input({"solve", sphere, "--evader", "3,2,1,0"}, "X,Y,Z with three in 3-D");
     check_bad_input({"solve", sphere, "--interior-point", "0,0"}, "the target is 3-D; give X,Y,Z");
-    check_bad_input({"render", sphere}, "this command takes 2-D scenarios only");
+    const std::string png = (std::filesystem::path(TPTDG_BINARY_DIR) / "tests" / "cli3_render.png").string();
+    std::filesystem::remove(png);
+    check_bad_input({"render", sphere, "-o", png}, "this command takes 2-D scenarios only");
+    CHECK(!std::filesystem::exists(png));
+    check_bad_input({"simulate", sphere}, "this command takes 2-D scenarios only");
     check_bad_input({"solve", sphere, "--capture-radius", "0.1"}, "capture radius is not supported in 3-D");
     const std::filesystem::path dir = std::filesystem::path(TPTDG_BINARY_DIR) / "tests";
     const auto bad = [&](const std::string& name, const std::string& text, const std::string& message) {
