@@ -56,6 +56,13 @@ AttackPointOf<3> solve_attack_point(const TargetSet<3>& target, const Vec3& purs
     points[i] = target.support(scan.sphere.vertices[i]).point;
     value[i] = (points[i] - evader).norm() - gamma * (points[i] - pursuer).norm();
   }
+  // The longest mesh edge between scanned points: every surface point is about that close to
+  // one, and |grad f| <= 1 + 1/gamma.
+  double spacing = 0.0;
+  for (const auto& t : scan.sphere.triangles) {
+    for (int k = 0; k < 3; ++k) spacing = std::max(spacing, (points[t[k]] - points[t[(k + 1) % 3]]).squaredNorm());
+  }
+  spacing = std::sqrt(spacing);
   std::vector<std::pair<double, Vec3>> seeds;
   for (int i = 0; i < n; ++i) {
     if (value[i] > 0.0) continue;
@@ -66,11 +73,17 @@ AttackPointOf<3> solve_attack_point(const TargetSet<3>& target, const Vec3& purs
   out.local_minima = static_cast<int>(seeds.size());
   // As in the plane: f has a sharp minimum near the evader's nearest surface point, and just
   // inside the barrier the feasible patch can fall between scan points around the point
-  // nearest the Apollonius centre.
+  // nearest the Apollonius centre. They are seeds where they beat every scanned point (where
+  // they do not, the scan's own seeds hold the minimum: see `reach` below).
+  double scan_best = std::numeric_limits<double>::infinity();
+  for (const auto& seed : seeds) scan_best = std::min(scan_best, seed.first);
   const ProjectionOf<3> near = target.project(evader);
-  if (!near.inside && f.value(near.point) <= 0.0) seeds.emplace_back(f.value(near.point), near.point);
+  if (!near.inside && f.value(near.point) <= 0.0 && f.value(near.point) < scan_best) {
+    seeds.emplace_back(f.value(near.point), near.point);
+  }
   const DominanceContactOf<3> contact = dominance_contact<3>(target, pursuer, evader, gamma);
-  if (contact.barrier <= 0.0 && !contact.centre_inside && f.value(contact.point) <= 0.0) {
+  if (contact.barrier <= 0.0 && !contact.centre_inside && f.value(contact.point) <= 0.0 &&
+      f.value(contact.point) < scan_best) {
     seeds.emplace_back(f.value(contact.point), contact.point);
   }
   if (seeds.empty()) {
@@ -81,8 +94,13 @@ AttackPointOf<3> solve_attack_point(const TargetSet<3>& target, const Vec3& purs
   }
   std::sort(seeds.begin(), seeds.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   if (seeds.size() > k_max_seeds) seeds.resize(k_max_seeds);
+  // From the lowest seed up. The scanned point nearest the global minimum z is within `spacing`
+  // of it, so its value is at most f(z) + (1 + 1/gamma) spacing, and so is that of the seed the
+  // scan descends to from it: seeds above the best answer by more than that are not tried.
+  const double reach = (1.0 + 1.0 / gamma) * spacing;
   bool first = true;
   for (const auto& [v, seed] : seeds) {
+    if (!first && out.converged && v > out.objective + reach) break;
     AttackPointOf<3> trial = out;
     finish_with_ipopt<3>(target, f, seed, v, scale, tolerance, "the surface scan", trial);
     const bool better = (trial.converged && !out.converged) ||
