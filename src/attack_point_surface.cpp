@@ -38,13 +38,13 @@ constexpr int k_max_seeds = 4;
 }  // namespace
 
 AttackPointOf<3> solve_attack_point(const TargetSet<3>& target, const Vec3& pursuer, const Vec3& evader, double gamma,
-                                    AttackSolver solver) {
+                                    AttackSolver /*solver: Ipopt either way*/) {
   const AttackObjectiveOf<3> f{pursuer, evader, gamma};
   const double scale = target.size() + (evader - target.interior_point()).norm() +
                        (pursuer - target.interior_point()).norm();
   const double tolerance = 1e-11 * scale;
   AttackPointOf<3> out;
-  out.solver = solver;
+  out.solver = AttackSolver::ipopt;  // the newton path of the plane has no 3-D twin: Ipopt refines
 
   // gamma f at every scanned surface point; the feasible (f <= 0) local minima over the mesh
   // (ties broken by index, so a flat patch gives one) seed the local solver.

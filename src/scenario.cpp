@@ -75,12 +75,15 @@ TargetSpec read_target(YamlMap m) {
   return t;
 }
 
-PlayerSpec read_player(YamlMap m) {
+// `dimension`: the target's (2, or 3 for a sphere or an ellipsoid); the position must match it.
+PlayerSpec read_player(YamlMap m, int dimension) {
   PlayerSpec p;
   const std::vector<double> v = m.numbers("position");  // [x, y], or [x, y, z] in space
-  if (v.size() != 2 && v.size() != 3) {
-    m.fail("position", "expected a point [x, y] (or [x, y, z] in a 3-D scenario), found a list of " +
-                           std::to_string(v.size()) + " numbers");
+  if (static_cast<int>(v.size()) != dimension) {
+    m.fail("position", (dimension == 3 ? "expected a point [x, y, z] (the target is 3-D), found a list of "
+                                       : "expected a point [x, y], found a list of ") +
+                           std::to_string(v.size()) + " numbers" +
+                           (dimension == 2 && v.size() == 3 ? " ([x, y, z] needs a 3-D target: sphere or ellipsoid)" : ""));
   }
   p.position = Vec2(v[0], v[1]);
   if (v.size() == 3) p.z = v[2];
@@ -93,11 +96,11 @@ PlayerSpec read_player(YamlMap m) {
 // `single:` (one player) or `plural:` (a non-empty list of them, each with an optional name;
 // unnamed ones are <prefix>1, <prefix>2, ... by place in the list).
 std::vector<PlayerSpec> read_players(YamlMap& root, const std::string& source, const std::string& single,
-                                     const std::string& plural, const char* prefix) {
+                                     const std::string& plural, const char* prefix, int dimension) {
   if (root.has(single) && root.has(plural)) {
     root.fail(plural, "give either '" + single + "' or '" + plural + "', not both");
   }
-  if (!root.has(plural)) return {read_player(root.map(single))};
+  if (!root.has(plural)) return {read_player(root.map(single), dimension)};
   const YAML::Node list = root.node(plural);
   if (!list.IsSequence()) root.fail(plural, "expected a list of players such as [{position: [1, 0], speed: 1}]");
   if (list.size() == 0) root.fail(plural, "the list is empty: give at least one player");
@@ -105,7 +108,7 @@ std::vector<PlayerSpec> read_players(YamlMap& root, const std::string& source, c
   for (std::size_t k = 0; k < list.size(); ++k) {
     YamlMap item(list[k], source, plural + "[" + std::to_string(k) + "]");
     const auto name = item.optional_string("name");
-    PlayerSpec p = read_player(item);
+    PlayerSpec p = read_player(item, dimension);
     p.name = name ? limits::check_text(*name, item.where() + ": name") : prefix + std::to_string(k + 1);
     out.push_back(p);
   }
@@ -159,8 +162,8 @@ Scenario load_scenario(const std::string& path) {
   s.source = path;
   s.title = limits::check_text(root.optional_string("title").value_or(""), root.where() + ": title");
   s.target = read_target(root.map("target"));
-  std::vector<PlayerSpec> pursuers = read_players(root, path, "pursuer", "pursuers", "P");
-  std::vector<PlayerSpec> evaders = read_players(root, path, "evader", "evaders", "E");
+  std::vector<PlayerSpec> pursuers = read_players(root, path, "pursuer", "pursuers", "P", s.target->dimension());
+  std::vector<PlayerSpec> evaders = read_players(root, path, "evader", "evaders", "E", s.target->dimension());
   set_players(s, std::move(pursuers), std::move(evaders));
   s.simulation.capture_radius = root.optional_number("capture_radius");
   if (auto a = root.optional_string("attack_solver")) {

@@ -942,8 +942,10 @@ TEST_SUITE("cli") {
         "ellipsoid semi-axis 2 must be a positive");
     bad("cli3_centre", "target: {sphere: {center: [0, 0], radius: 1}}\n" + players, "expected a point [x, y, z]");
     bad("cli3_mixed", "target: {circle: {center: [0, 0], radius: 1}}\n" + players,
-        "pursuer position has 3 coordinates but the target is 2-D");
+        "expected a point [x, y], found a list of 3 numbers ([x, y, z] needs a 3-D target");
     bad("cli3_position", "target: {sphere: {center: [0, 0, 0], radius: 1}}\npursuer: {position: [0, -2, 0, 1], speed: 1}\n",
-        "expected a point [x, y] (or [x, y, z]");
+        "expected a point [x, y, z] (the target is 3-D), found a list of 4 numbers");
+    bad("cli3_flat_position", "target: {sphere: {center: [0, 0, 0], radius: 1}}\npursuer: {position: [0, -2], speed: 1}\n",
+        "expected a point [x, y, z] (the target is 3-D), found a list of 2 numbers");
   }
 }

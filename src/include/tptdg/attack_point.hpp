@@ -49,7 +49,7 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
 /// In 3-D: scans the surface (the support points of a fine sphere of normals, the target being
 /// convex and smooth), solves with Ipopt from every local minimum of f on that scan's mesh and
 /// returns the best that lies on the boundary and beats its start (or the scan's best, with
-/// converged false and why). Ipopt refines whichever solver is asked for (recorded in `solver`).
+/// converged false and why). Ipopt refines whichever solver is asked for (`solver` says ipopt).
 AttackPointOf<3> solve_attack_point(const TargetSet<3>& target, const Vec3& pursuer, const Vec3& evader,
                                     double gamma, AttackSolver solver);
 
