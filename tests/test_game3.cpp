@@ -65,8 +65,9 @@ TEST_SUITE("game3") {
     const auto circle = make_circle_target({0.5, 0.25}, 1.0);
     const Speeds v{1.0, 0.6};
     int captures = 0, attacks = 0;
-    for (const auto& [p, e] : {std::pair{Vec2(0, -2), Vec2(3, 2)}, {Vec2(1, -0.5), Vec2(2.5, 1)},
-                               {Vec2(-3, 0), Vec2(2, 0.5)}, {Vec2(4, 4), Vec2(1.5, -1)}, {Vec2(0, 3), Vec2(0.2, -2.5)}}) {
+    for (const auto& state : {std::pair{Vec2(0, -2), Vec2(3, 2)}, {Vec2(1, -0.5), Vec2(2.5, 1)},
+                              {Vec2(-3, 0), Vec2(2, 0.5)}, {Vec2(4, 4), Vec2(1.5, -1)}, {Vec2(0, 3), Vec2(0.2, -2.5)}}) {
+      const Vec2 p = state.first, e = state.second;  // not a structured binding: CAPTURE takes it by reference
       const GameSolution s2 = solve_game(*circle, {p, e}, v);
       const GameSolution3 s3 = solve_game(*sphere, {lift(p), lift(e)}, v);
       CAPTURE(p);
