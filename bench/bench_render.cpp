@@ -15,7 +15,7 @@ using namespace tptdg::render;
 const std::vector<std::string> k_roles{
     "target",        "barrier",       "apollonius",    "dominance",     "pursuer_path",
     "evader_path",   "pursuer_start", "evader_start",  "pursuer_final", "evader_final",
-    "capture_point", "projection",    "attack_point",  "crossing"};
+    "capture_point", "projection",    "attack_point",  "crossing",      "target_surface", "barrier_surface", "apollonius_surface"};
 
 struct Fixture {
   Style style = find_style("slides", k_roles);

@@ -1,10 +1,11 @@
 // The 3-D views: the value grid of the landscape (the expensive part, threaded), one 1280x720
 // landscape frame (GL render, labels, Cairo composition), both together as the CLI does them,
-// and the barrier tube. Wall-clock times (UseRealTime): the grid runs on several threads.
+// the barrier tube, and the game in space (a 3-D scenario: solve and meshes, then a frame). Wall-clock times (UseRealTime): the grid runs on several threads.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
+#include "game3d.hpp"
 #include "game_panel.hpp"
 #include "game_play.hpp"
 #include "landscape.hpp"
@@ -109,5 +110,40 @@ void BM_TubeFrame(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(figures::render_tube(data, style(), options, 1280, 720, &canvas));
 }
 BENCHMARK(BM_TubeFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// examples/ellipsoid-3d.yaml, built in code.
+Scenario ellipsoid_3d() {
+  Scenario s;
+  s.source = "bench";
+  TargetSpec target;
+  target.kind = TargetSpec::Kind::ellipsoid;
+  target.center3 = Vec3(0.0, 0.0, 0.0);
+  target.semi_axes3 = Vec3(2.0, 1.0, 0.7);
+  target.rotation3_deg = Vec3(30.0, 20.0, 10.0);
+  s.target = target;
+  s.pursuer.position = Vec2(0.5, -2.5);
+  s.pursuer.z = 1.0;
+  s.pursuer.speed = 1.0;
+  s.evader.position = Vec2(3.0, 1.5);
+  s.evader.z = 1.0;
+  s.evader.speed = 0.7;
+  return s;
+}
+
+// Solving at the start (Ipopt's attack point) and meshing the target and the barrier surface.
+void BM_Game3dCompute(benchmark::State& state) {
+  const Scenario s = ellipsoid_3d();
+  for (auto _ : state) benchmark::DoNotOptimize(figures::compute_game3d(s));
+}
+BENCHMARK(BM_Game3dCompute)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One 1280x720 frame of the game in space, with a kept canvas (translucent triangles sorted).
+void BM_Game3dFrame(benchmark::State& state) {
+  const auto data = figures::compute_game3d(ellipsoid_3d());
+  render::GlCanvas canvas;
+  const auto options = figures::game3d_view_defaults();
+  for (auto _ : state) benchmark::DoNotOptimize(figures::render_game3d(data, style(), options, 1280, 720, &canvas));
+}
+BENCHMARK(BM_Game3dFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -79,6 +79,7 @@ tptdg_add_cli_test(team_cli nlohmann_json::nlohmann_json)
 tptdg_add_cli_test(limits tptdg::base)
 tptdg_add_cli_test(animate tptdg_figures)
 tptdg_add_cli_test(views3d tptdg_figures)
+tptdg_add_cli_test(game3d tptdg_figures)
 tptdg_add_cli_test(report_command tptdg_figures nlohmann_json::nlohmann_json)
 # The PGF/TikZ canvas; it compiles the paper's figures with pdflatex (TeX Live from install-deps.sh).
 tptdg_add_cli_test(pgf_canvas tptdg_figures)

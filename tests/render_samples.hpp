@@ -16,7 +16,7 @@ namespace tptdg::render::samples {
 inline const std::vector<std::string> k_roles{
     "target",        "barrier",       "dispersal",     "apollonius",    "dominance",     "pursuer_path",
     "evader_path",   "pursuer_start", "evader_start",  "pursuer_final", "evader_final",
-    "capture_point", "projection",    "attack_point",  "crossing"};
+    "capture_point", "projection",    "attack_point",  "crossing",      "target_surface", "barrier_surface", "apollonius_surface"};
 
 inline Style style(const std::string& name) { return find_style(name, k_roles); }
 

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "figure_options.hpp"
+#include "game3d.hpp"
 #include "game_panel.hpp"
 #include "landscape.hpp"
 #include "run.hpp"
@@ -20,13 +21,46 @@ double degrees(const cxxopts::ParseResult& args, const char* name) {
   return parse_number_argument(args[name].as<std::string>(), std::string("--") + name);
 }
 
+// A 3-D scenario drawn in space (game3d.hpp): the only view of it, so the plane's and the 2-D
+// views' flags are errors, as are outputs that cannot hold its raster.
+int render_in_space(const cxxopts::ParseResult& args, const Scenario& scenario, const std::string& path,
+                    render::OutputFormat format) {
+  for (const char* flag : {"view", "grid", "what", "legend", "bounds", "svg-text", "dt", "t-max"}) {
+    if (!args.count(flag)) continue;
+    const std::string given = std::string("--") + flag + (std::string(flag) == "view" ? " " + args["view"].as<std::string>() : "");
+    throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere or an ellipsoid target) is drawn in space "
+                        "under optimal play: leave it out");
+  }
+  if (format == render::OutputFormat::pgf || format == render::OutputFormat::tikz) {
+    throw Error("a 3-D scenario is drawn as a raster layer, which PGF and TikZ output cannot hold; write .png, .svg, .pdf or .eps");
+  }
+  figures::View3dOptions view3d = figures::game3d_view_defaults();
+  if (args.count("azimuth")) view3d.azimuth_deg = degrees(args, "azimuth");
+  if (args.count("elevation")) view3d.elevation_deg = degrees(args, "elevation");
+  figures::validate(view3d);
+  figures::FigureSettings settings = figures::read_figure_settings(scenario);
+  apply_figure_flags(args, settings);
+  if (settings.bounds) throw Error("figure: bounds applies to 2-D scenarios; a 3-D view frames everything it draws: leave it out");
+  const render::Style style = figures::settings_style(settings);
+  view3d.title = settings.title;
+  view3d.caption = settings.caption;
+  view3d.size = settings.size;
+  const auto [width, height] = figures::view3d_pixel_size(style, settings.size, settings.output);
+  const figures::Game3dData data = figures::compute_game3d(scenario);
+  print_warnings("render", data.solution.warnings);
+  const figures::Figure3d figure = figures::game3d_figure(data, style, view3d, width, height);
+  render::render_file(figure.figure, style, path, figure.output);
+  return k_exit_ok;
+}
+
 }  // namespace
 
 int render_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure render",
                            "Draws a scenario as PNG, SVG, PDF, EPS, or PGF/TikZ for LaTeX (by the extension of -o): the evader's plane "
                            "(target, barrier curve, Apollonius circle, trajectories, the game's points), the "
-                           "value landscape, or the barrier tube.");
+                           "value landscape, or the barrier tube; a 3-D scenario in space (target, barrier surface, Apollonius sphere, "
+                           "optimal paths).");
   add_scenario_options(options);
   add_simulation_options(options);
   add_figure_options(options);
@@ -39,9 +73,9 @@ int render_command(int argc, char** argv, std::ostream& out) {
                "evader's plane, 3-D) or tube (the barrier curve for the moving pursuer stacked in time, 3-D)",
        cxxopts::value<std::string>()->default_value("plane"));
   options.add_options("3-D view")
-      ("azimuth", "camera azimuth, degrees counter-clockwise from +x (default: landscape -125, tube -60)",
+      ("azimuth", "camera azimuth, degrees counter-clockwise from +x (default: landscape -125, tube -60, 3-D scenario -60)",
        cxxopts::value<std::string>())
-      ("elevation", "camera elevation, degrees from -90 to 90 (default: landscape 40, tube 22)",
+      ("elevation", "camera elevation, degrees from -90 to 90 (default: landscape 40, tube 22, 3-D scenario 25)",
        cxxopts::value<std::string>())
       ("grid", "landscape: value grid nodes per side, " + std::to_string(figures::k_landscape_min_grid) + " to " +
                    std::to_string(figures::k_landscape_max_grid) + " (default " +
@@ -57,6 +91,8 @@ int render_command(int argc, char** argv, std::ostream& out) {
   if (!args.count("output")) throw Error("no output file: pass -o FILE.png, FILE.svg, FILE.pdf, FILE.eps, FILE.pgf or FILE.tikz");
   const std::string path = args["output"].as<std::string>();
   const render::OutputFormat format = render::format_from_path(path);  // an unknown extension fails before any work
+  const Scenario scenario = scenario_from(args);
+  if (scenario.dimension() == 3) return render_in_space(args, scenario, path, format);
   const std::string view = args["view"].as<std::string>();
   if (view != "plane" && view != "landscape" && view != "tube") {
     throw Error("unknown --view " + quote_input(view) + "; use plane, landscape or tube");
@@ -94,7 +130,6 @@ int render_command(int argc, char** argv, std::ostream& out) {
                                                              figures::k_landscape_min_grid, figures::k_landscape_max_grid)
                                       : figures::k_landscape_default_grid;
 
-  const Scenario scenario = scenario_from(args);
   figures::FigureSettings settings = figures::read_figure_settings(scenario);
   apply_figure_flags(args, settings);
   settings.output.svg_text = svg_text;

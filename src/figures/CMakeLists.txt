@@ -18,6 +18,7 @@ add_library(tptdg_figures STATIC
   target3d.cpp
   landscape.cpp
   tube.cpp
+  game3d.cpp
   compare_figure.cpp
 )
 add_library(tptdg::figures ALIAS tptdg_figures)

@@ -35,7 +35,8 @@ std::string with_minus_signs(const std::string& s) {
 const std::vector<std::string>& game_roles() {
   static const std::vector<std::string> roles{
       "target", "barrier", "dispersal", "apollonius", "dominance", "pursuer_path", "evader_path", "pursuer_start",
-      "evader_start", "pursuer_final", "evader_final", "capture_point", "projection", "attack_point", "crossing"};
+      "evader_start", "pursuer_final", "evader_final", "capture_point", "projection", "attack_point", "crossing",
+      "target_surface", "barrier_surface", "apollonius_surface"};
   return roles;
 }
 

@@ -6,7 +6,6 @@
 #include <exception>
 #include <limits>
 #include <mutex>
-#include <numeric>
 #include <thread>
 
 #include "game_panel.hpp"
@@ -125,28 +124,6 @@ render::GlPolyline path_line(const std::vector<Vec3>& points, const render::Look
   faded.a = 0.55f;
   line.hidden_color = faded;
   return line;
-}
-
-// Back-to-front order of a translucent mesh's triangles for one view, so unsorted blending with
-// depth writes still shows the far wall through the near one.
-void sort_back_to_front(render::GlMesh& mesh, const render::GlView& view) {
-  const std::size_t count = mesh.triangles.size() / 3;
-  std::vector<double> depth(count);
-  for (std::size_t t = 0; t < count; ++t) {
-    const Vec3 c = (mesh.positions[mesh.triangles[3 * t]] + mesh.positions[mesh.triangles[3 * t + 1]] +
-                    mesh.positions[mesh.triangles[3 * t + 2]]) / 3.0;
-    depth[t] = view.project(c).depth;
-  }
-  std::vector<std::size_t> order(count);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] > depth[b]; });
-  std::vector<std::uint32_t> sorted;
-  sorted.reserve(mesh.triangles.size());
-  for (std::size_t t : order) {
-    sorted.insert(sorted.end(), mesh.triangles.begin() + static_cast<std::ptrdiff_t>(3 * t),
-                  mesh.triangles.begin() + static_cast<std::ptrdiff_t>(3 * t + 3));
-  }
-  mesh.triangles = std::move(sorted);
 }
 
 }  // namespace
@@ -362,13 +339,7 @@ View3dContent tube_content(const TubeData& d, const render::Style& style) {
                                      crossing, render::GlDepth::on_top));
   }
   c.scene.meshes.push_back(tube_mesh(d, tube_color));
-  c.prepare = [](render::GlScene& scene, const render::GlView& view) {
-    for (render::GlMesh& mesh : scene.meshes) {
-      if (!mesh.backdrop && mesh.colors.empty() && mesh.values.empty() && mesh.color.a < 1.0f) {
-        sort_back_to_front(mesh, view);
-      }
-    }
-  };
+  c.prepare = sort_translucent_meshes;
 
   c.axis_titles = {"<i>x</i>", "<i>y</i>", "<i>t</i>"};
   render::Look patch;

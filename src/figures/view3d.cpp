@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numeric>
 #include <stdexcept>
 
 #include "tptdg/error.hpp"
@@ -597,6 +598,32 @@ render::Look stroke_look(const std::optional<render::Color>& color, double width
   look.stroke = color;
   look.width_pt = width_pt;
   return look;
+}
+
+void sort_translucent_meshes(render::GlScene& scene, const render::GlView& view) {
+  for (render::GlMesh& mesh : scene.meshes) {
+    const bool translucent =
+        mesh.colors.empty() ? mesh.color.a < 1.0f
+                            : std::any_of(mesh.colors.begin(), mesh.colors.end(), [](const render::GlColor& c) { return c.a < 1.0f; });
+    if (mesh.backdrop || !mesh.values.empty() || !translucent) continue;
+    const std::size_t count = mesh.triangles.size() / 3;
+    std::vector<double> depth(count);
+    for (std::size_t t = 0; t < count; ++t) {
+      const Vec3 c = (mesh.positions[mesh.triangles[3 * t]] + mesh.positions[mesh.triangles[3 * t + 1]] +
+                      mesh.positions[mesh.triangles[3 * t + 2]]) / 3.0;
+      depth[t] = view.project(c).depth;
+    }
+    std::vector<std::size_t> order(count);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] > depth[b]; });
+    std::vector<std::uint32_t> sorted;
+    sorted.reserve(mesh.triangles.size());
+    for (const std::size_t t : order) {
+      sorted.insert(sorted.end(), mesh.triangles.begin() + static_cast<std::ptrdiff_t>(3 * t),
+                    mesh.triangles.begin() + static_cast<std::ptrdiff_t>(3 * t + 3));
+    }
+    mesh.triangles = std::move(sorted);
+  }
 }
 
 render::GlColor gl_color(const render::Color& c) {

@@ -1,8 +1,9 @@
 #pragma once
 // A 3-D view as a figure: an OSMesa render of a GlScene inside a matplotlib-style axes box, under
 // 2-D labels drawn by the Cairo canvas in the style's fonts (tick labels, axis titles, a colour
-// bar, a legend, the title and the caption). Shared by the value landscape (landscape.hpp) and the
-// barrier tube (tube.hpp); they build the 3-D content, this lays it out and renders it.
+// bar, a legend, the title and the caption). Shared by the value landscape (landscape.hpp), the
+// barrier tube (tube.hpp) and the game in space (game3d.hpp); they build the 3-D content, this
+// lays it out and renders it.
 
 #include <array>
 #include <functional>
@@ -122,6 +123,12 @@ render::GlMarkers gl_marker(const render::Vec3& at, const render::Look& look, re
 
 /// The legend look of a gl_marker: the shape as drawn (circle or square), the size as drawn.
 render::Look legend_marker(render::Look look);
+
+/// Orders the triangles of every translucent mesh of `scene` (not a backdrop, not colour-mapped,
+/// with its colour's or some vertex colour's alpha below 1) back to front for `view`, so that
+/// blending with depth writes shows the far wall through the near one; for
+/// View3dContent::prepare.
+void sort_translucent_meshes(render::GlScene& scene, const render::GlView& view);
 
 /// A style colour as a GL colour.
 render::GlColor gl_color(const render::Color& color);

@@ -78,6 +78,10 @@ roles:
   projection:    {marker: square, size: 3.5, stroke: "#c05800", width: 0.5, fill: "#ff8c00"}
   attack_point:  {marker: square, size: 3.5, stroke: "#a00000", width: 0.5, fill: "#e00000"}
   crossing:      {marker: diamond, size: 4, stroke: black, width: 0.6, fill: "#ffd700"}
+  # 3-D views: surfaces, lit (fill; fill_alpha < 1 makes them translucent)
+  target_surface:     {stroke: none, fill: "#a8a8a8"}
+  barrier_surface:    {stroke: none, fill: "#d00000", fill_alpha: 0.28}
+  apollonius_surface: {stroke: none, fill: "#e69f00", fill_alpha: 0.22}
 
 # PGF/TikZ output: each text is LaTeX typeset in the document's fonts, converted from its markup
 # ("<i>x</i><sub>P</sub>(0)" gives $x_{\mathrm{P}}(0)$); a label listed here is written as given.

@@ -83,3 +83,7 @@ roles:
   projection:    {marker: square, size: 11, stroke: "#c05800", width: 1.5, fill: "#ff8c00"}
   attack_point:  {marker: square, size: 11, stroke: "#a00000", width: 1.5, fill: "#e00000"}
   crossing:      {marker: diamond, size: 12, stroke: black, width: 1.5, fill: "#ffd700"}
+  # 3-D views: surfaces, lit (fill; fill_alpha < 1 makes them translucent)
+  target_surface:     {stroke: none, fill: "#a8a8a8"}
+  barrier_surface:    {stroke: none, fill: "#d00000", fill_alpha: 0.28}
+  apollonius_surface: {stroke: none, fill: "#e69f00", fill_alpha: 0.22}

@@ -80,3 +80,7 @@ roles:
   projection:    {marker: square, size: 9px, stroke: "#b35900", width: 1px, fill: "#ff8c00"}
   attack_point:  {marker: square, size: 9px, stroke: "#8b0000", width: 1px, fill: "#e00000"}
   crossing:      {marker: diamond, size: 10px, stroke: "#111111", width: 1px, fill: "#ffd700"}
+  # 3-D views: surfaces, lit (fill; fill_alpha < 1 makes them translucent)
+  target_surface:     {stroke: none, fill: "#a8a8a8"}
+  barrier_surface:    {stroke: none, fill: "#d62728", fill_alpha: 0.28}
+  apollonius_surface: {stroke: none, fill: "#ff7f0e", fill_alpha: 0.22}

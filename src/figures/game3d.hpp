@@ -1,0 +1,71 @@
+#pragma once
+// The game in space as a 3-D view: the target surface (opaque, lit), the barrier surface B = 0
+// for the pursuer held at its start and the Apollonius sphere (both translucent, so the target
+// shows through), both players' starts, the capture or attack point and the optimal paths to it.
+// Solving and meshing is the expensive part (once per scenario); rendering is per frame.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tptdg/game.hpp"
+#include "tptdg/scenario.hpp"
+#include "tptdg/surface_mesh.hpp"
+#include "view3d.hpp"
+
+namespace tptdg::figures {
+
+/// About this many vertices in the meshes of the target, the barrier surface and the Apollonius
+/// sphere (geodesic spheres of frequency 16, 20, 14).
+inline constexpr int k_game3d_target_vertices = 2562;
+inline constexpr int k_game3d_barrier_vertices = 4002;
+inline constexpr int k_game3d_sphere_vertices = 1962;
+
+/// A 3-D scenario solved at its start, with the meshes drawn of it.
+struct Game3dData {
+  std::shared_ptr<const TargetSet<3>> target;
+  GameState3 start;
+  Speeds speeds;
+  GameSolution3 solution;   ///< at t = 0 (Ipopt's attack point unless the scenario asks otherwise)
+  TriangleMesh target_mesh;   ///< target_surface_mesh
+  TriangleMesh barrier_mesh;  ///< barrier_surface for the pursuer at its start
+  /// Optimal play: each player runs straight along its optimal heading until the evader reaches
+  /// the terminal point (x* or x+) at solution.terminal_time. Start and end of each segment;
+  /// empty when the game has no terminal time (the capture game at gamma = 1).
+  std::vector<Vec3> pursuer_path, evader_path;
+  std::string caption;  ///< the scenario line (target, speeds, starts, B, winner), markup
+  std::string title;    ///< the scenario's title, may be empty
+};
+
+/// Builds the target, solves the game at the start and meshes the surfaces. Throws tptdg::Error
+/// for a 2-D scenario, a strategy other than optimal (3-D play is drawn as optimal play), and
+/// whatever the solver rejects.
+Game3dData compute_game3d(const Scenario& scenario);
+
+/// The mesh of a closed surface as the canvas draws it: lit, in `color`, with the surface's
+/// exact normals when it has them.
+render::GlMesh game3d_mesh(const TriangleMesh& mesh, const render::GlColor& color);
+
+/// Camera defaults for the game in space (azimuth -60, elevation 25).
+View3dOptions game3d_view_defaults();
+
+/// The 3-D content: meshes[0] is the target (opaque), meshes[1] the barrier surface and the
+/// Apollonius sphere in one translucent mesh (its triangles sorted back to front by `prepare`);
+/// the optimal paths (faded where a surface hides them), the starts, the pursuer's end and the
+/// terminal point as markers; the box holds it all at equal scales; axes x, y, z; legend; caption.
+/// Colours from the style's roles target_surface, barrier_surface, apollonius_surface,
+/// pursuer_path, evader_path, pursuer_start, evader_start, pursuer_final, capture_point and
+/// attack_point.
+View3dContent game3d_content(const Game3dData& data, const render::Style& style);
+
+/// game3d_content laid out and rendered at width x height px (see compose_view3d).
+Figure3d game3d_figure(const Game3dData& data, const render::Style& style,
+                       const View3dOptions& options, int width, int height,
+                       render::GlCanvas* canvas = nullptr);
+
+/// The game in space as an image (one frame): render_image of game3d_figure.
+render::Image render_game3d(const Game3dData& data, const render::Style& style,
+                            const View3dOptions& options, int width, int height,
+                            render::GlCanvas* canvas = nullptr);
+
+}  // namespace tptdg::figures

@@ -1,0 +1,270 @@
+// Tests of the game in space (game3d.hpp): optimal paths that end where the solution says, the
+// content's surfaces and legend, renders that are byte-identical and show the target where it
+// projects, and `render` of a 3-D scenario from the command line with its errors.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli_runner.hpp"
+#include "game3d.hpp"
+#include "game_panel.hpp"
+#include "tptdg/error.hpp"
+#include "tptdg/render/cairo_canvas.hpp"
+#include "tptdg/render/image.hpp"
+
+using namespace tptdg;
+using render::Vec3;
+
+namespace {
+
+const std::string k_examples = std::string(TPTDG_SOURCE_DIR) + "/examples/";
+
+const figures::Game3dData& example(const std::string& name) {
+  static const figures::Game3dData sphere = figures::compute_game3d(load_scenario(k_examples + "sphere-3d.yaml"));
+  static const figures::Game3dData ellipsoid =
+      figures::compute_game3d(load_scenario(k_examples + "ellipsoid-3d.yaml"));
+  return name == "sphere" ? sphere : ellipsoid;
+}
+
+const render::Style& style(const std::string& name = "paper") {
+  static const render::Style paper = render::find_style("paper", figures::game_roles());
+  static const render::Style slides = render::find_style("slides", figures::game_roles());
+  static const render::Style web = render::find_style("web", figures::game_roles());
+  return name == "slides" ? slides : name == "web" ? web : paper;
+}
+
+struct Rgb {
+  int r, g, b;
+};
+
+Rgb pixel(const render::Image& image, double x, double y) {
+  const std::uint32_t p = image.at(static_cast<int>(x), static_cast<int>(y));
+  return {static_cast<int>((p >> 16) & 0xFF), static_cast<int>((p >> 8) & 0xFF), static_cast<int>(p & 0xFF)};
+}
+
+bool has_label(const std::vector<figures::LegendEntry3d>& legend, const std::string& label) {
+  return std::any_of(legend.begin(), legend.end(), [&](const auto& e) { return e.label.find(label) != std::string::npos; });
+}
+
+}  // namespace
+
+TEST_SUITE("game3d") {
+  TEST_CASE("compute_game3d: the optimal paths end where the solution's terminal point says") {
+    SUBCASE("capture game (sphere): both players reach x* together") {
+      const figures::Game3dData& d = example("sphere");
+      REQUIRE(d.solution.game == GameKind::capture);
+      REQUIRE(d.pursuer_path.size() == 2u);
+      CHECK((d.pursuer_path.front() - d.start.pursuer).norm() == 0.0);
+      CHECK((d.evader_path.front() - d.start.evader).norm() == 0.0);
+      CHECK((d.pursuer_path.back() - d.solution.point).norm() < 1e-9);
+      CHECK((d.evader_path.back() - d.solution.point).norm() < 1e-9);
+      // x* lies outside the target by the value Vc = B.
+      CHECK(d.target->project(d.solution.point).distance == doctest::Approx(d.solution.value).epsilon(1e-9));
+    }
+    SUBCASE("attack game (ellipsoid): the evader reaches x+, the pursuer is Va short of it") {
+      const figures::Game3dData& d = example("ellipsoid");
+      REQUIRE(d.solution.game == GameKind::attack);
+      REQUIRE(d.evader_path.size() == 2u);
+      CHECK((d.evader_path.back() - d.solution.point).norm() < 1e-9);
+      CHECK(std::abs(d.target->h(d.solution.point)) < 1e-6);
+      CHECK((d.pursuer_path.back() - d.solution.point).norm() == doctest::Approx(d.solution.value).epsilon(1e-9));
+    }
+    CHECK(example("sphere").caption.find("the pursuer wins") != std::string::npos);
+    CHECK(example("ellipsoid").caption.find("the evader wins") != std::string::npos);
+    CHECK(example("ellipsoid").caption.find("ellipsoid centre") != std::string::npos);
+  }
+
+  TEST_CASE("compute_game3d: 2-D scenarios and non-optimal strategies are errors") {
+    CHECK_THROWS_AS(figures::compute_game3d(load_scenario(k_examples + "circle.yaml")), Error);
+    Scenario s = load_scenario(k_examples + "sphere-3d.yaml");
+    s.pursuer.strategy = "pure-pursuit";
+    CHECK_THROWS_WITH_AS(figures::compute_game3d(s), doctest::Contains("optimal play"), Error);
+  }
+
+  TEST_CASE("game3d_content: an opaque target, translucent surfaces, a box around it all, a full legend") {
+    for (const std::string name : {"sphere", "ellipsoid"}) {
+      CAPTURE(name);
+      const figures::Game3dData& d = example(name);
+      const figures::View3dContent c = figures::game3d_content(d, style());
+      REQUIRE(c.scene.meshes.size() == 2u);
+      CHECK(c.scene.meshes[0].color.a == 1.0f);
+      CHECK(c.scene.meshes[0].positions.size() == d.target_mesh.vertices.size());
+      const render::GlMesh& translucent = c.scene.meshes[1];
+      CHECK(translucent.positions.size() > d.barrier_mesh.vertices.size());  // barrier and Apollonius sphere
+      CHECK(std::all_of(translucent.colors.begin(), translucent.colors.end(), [](const auto& k) { return k.a < 1.0f; }));
+      for (const Vec3& p : translucent.positions) {
+        CHECK((p.array() >= c.box.min.array()).all());
+        CHECK((p.array() <= c.box.max.array()).all());
+      }
+      // The Apollonius sphere, cut at the box: its vertices on the sphere |z - C| = R, or on a
+      // chord of it where a wall cuts it (within the sagitta of a mesh edge, under 1% here).
+      const std::size_t first = d.barrier_mesh.vertices.size();
+      REQUIRE(translucent.positions.size() > first + 100);
+      int on_sphere = 0;
+      for (std::size_t i = first; i < translucent.positions.size(); ++i) {
+        const double r = (translucent.positions[i] - d.solution.apollonius.center).norm();
+        CHECK(r == doctest::Approx(d.solution.apollonius.radius).epsilon(0.01));
+        on_sphere += std::abs(r - d.solution.apollonius.radius) <= 1e-12 * d.solution.apollonius.radius;
+      }
+      CHECK(on_sphere > 100);
+      // The target and the barrier surface are whole in the box (the sphere is cut to it).
+      for (const Vec3& p : d.target_mesh.vertices) {
+        CHECK((p.array() >= c.box.min.array()).all());
+        CHECK((p.array() <= c.box.max.array()).all());
+      }
+      for (const char* label : {"Target", "Barrier surface", "Apollonius sphere", "Pursuer", "Evader"}) {
+        CHECK(has_label(c.legend, label));
+      }
+      CHECK(has_label(c.legend, d.solution.game == GameKind::capture ? "Capture point" : "Attack point"));
+      CHECK(c.caption == d.caption);
+    }
+  }
+
+  TEST_CASE("game3d_content: at equal speeds there is no Apollonius sphere") {
+    Scenario s = load_scenario(k_examples + "sphere-3d.yaml");
+    s.evader.speed = s.pursuer.speed;
+    const figures::Game3dData d = figures::compute_game3d(s);
+    const figures::View3dContent c = figures::game3d_content(d, style());
+    CHECK(c.scene.meshes[1].positions.size() == d.barrier_mesh.vertices.size());
+    CHECK_FALSE(has_label(c.legend, "Apollonius"));
+  }
+
+  TEST_CASE("prepare: the translucent triangles are sorted back to front for the camera") {
+    const figures::Game3dData& d = example("ellipsoid");
+    figures::View3dContent c = figures::game3d_content(d, style());
+    const figures::Figure3d f = figures::compose_view3d(c, style(), figures::game3d_view_defaults(), 400, 300);
+    REQUIRE(c.prepare);
+    render::GlScene scene = c.scene;
+    c.prepare(scene, f.view);
+    const render::GlMesh& m = scene.meshes[1];
+    double last = 2.0;
+    int out_of_order = 0;
+    for (std::size_t t = 0; t + 2 < m.triangles.size(); t += 3) {
+      const Vec3 centre = (m.positions[m.triangles[t]] + m.positions[m.triangles[t + 1]] + m.positions[m.triangles[t + 2]]) / 3.0;
+      const double depth = f.view.project(centre).depth;
+      out_of_order += depth > last;
+      last = depth;
+    }
+    CHECK(out_of_order == 0);
+    CHECK(m.triangles.size() == c.scene.meshes[1].triangles.size());
+    CHECK(scene.meshes[0].triangles == c.scene.meshes[0].triangles);  // the opaque target is left as it is
+  }
+
+  TEST_CASE("render_game3d: byte-identical renders in every style and at the size asked for") {
+    for (const std::string name : {"paper", "slides", "web"}) {
+      CAPTURE(name);
+      const render::Image a = figures::render_game3d(example("sphere"), style(name), figures::game3d_view_defaults(), 480, 360);
+      const render::Image b = figures::render_game3d(example("sphere"), style(name), figures::game3d_view_defaults(), 480, 360);
+      CHECK(a.width == 480);
+      CHECK(a.height == 360);
+      CHECK(a.pixels == b.pixels);
+    }
+  }
+
+  TEST_CASE("game3d_figure: the target shows where its centre projects, through the translucent barrier") {
+    for (const std::string name : {"sphere", "ellipsoid"}) {
+      CAPTURE(name);
+      const figures::Game3dData& d = example(name);
+      const figures::View3dOptions options = figures::game3d_view_defaults();
+      const figures::View3dContent full = figures::game3d_content(d, style());
+      // The target alone, in the same box (so the same view): its lit grey, no red.
+      figures::View3dContent alone = full;
+      alone.scene.meshes.resize(1);
+      alone.scene.lines.clear();
+      alone.scene.markers.clear();
+      const figures::Figure3d fa = figures::compose_view3d(alone, style(), options, 640, 480);
+      const figures::Figure3d ff = figures::compose_view3d(full, style(), options, 640, 480);
+      const render::GlProjected centre = ff.view.project(d.target->interior_point());
+      const render::GlProjected centre_alone = fa.view.project(d.target->interior_point());
+      REQUIRE(centre.in_front);
+      CHECK(centre.x == doctest::Approx(centre_alone.x));
+      CHECK(centre.y == doctest::Approx(centre_alone.y));
+      const render::Image ia = render::render_image(fa.figure, style(), fa.output);
+      const render::Image iff = render::render_image(ff.figure, style(), ff.output);
+      const Rgb t = pixel(ia, centre.x, centre.y);
+      CAPTURE(t.r);
+      CAPTURE(t.g);
+      CAPTURE(t.b);
+      CHECK(std::abs(t.r - t.g) <= 4);
+      CHECK(std::abs(t.g - t.b) <= 4);
+      CHECK(t.r > 60);
+      CHECK(t.r < 240);  // not the white background
+      // With the barrier surface in front of it: the same grey tinted red (the barrier's colour).
+      const Rgb seen = pixel(iff, centre.x, centre.y);
+      CAPTURE(seen.r);
+      CAPTURE(seen.g);
+      CAPTURE(seen.b);
+      CHECK(seen.r - seen.g >= 15);
+      CHECK(seen.g < 240);
+      // A point far outside the box, beyond its corner: the background shows there.
+      const Vec3 span = full.box.max - full.box.min;
+      const Vec3 outside = full.box.max + Vec3(0.6 * span.x(), -1.2 * span.y(), 0.0);
+      const render::GlProjected far = ff.view.project(outside);
+      CAPTURE(far.x);
+      CAPTURE(far.y);
+      REQUIRE(far.in_front);
+      REQUIRE(far.x >= 0.0);
+      REQUIRE(far.x < iff.width);
+      REQUIRE(far.y >= 0.0);
+      REQUIRE(far.y < iff.height);
+      const Rgb bg = pixel(iff, far.x, far.y);
+      CHECK(bg.r == 255);
+      CHECK(bg.g == 255);
+      CHECK(bg.b == 255);
+    }
+  }
+
+  TEST_CASE("render of a 3-D scenario from the command line, and its errors") {
+    const std::filesystem::path dir = scratch_dir("game3d", "cli");
+    SUBCASE("the examples as PNG, SVG and PDF, the camera as asked") {
+      for (const std::string name : {"sphere-3d", "ellipsoid-3d"}) {
+        CAPTURE(name);
+        const std::string png = (dir / (name + ".png")).string();
+        const CliResult r = run_cli({"render", k_examples + name + ".yaml", "--width", "480", "--height", "360",
+                                     "--azimuth", "-40", "--elevation", "30", "-o", png});
+        CHECK(r.status == 0);
+        CHECK(r.error_lines() == 0);
+        const render::Image image = render::read_png(png);
+        CHECK(image.width == 480);
+        CHECK(image.height == 360);
+      }
+      for (const std::string ext : {"svg", "pdf"}) {
+        const std::string out = (dir / ("sphere." + ext)).string();
+        const CliResult r = run_cli({"render", k_examples + "sphere-3d.yaml", "--width", "400", "-o", out});
+        CHECK(r.status == 0);
+        const std::string bytes = read_file(out);
+        CHECK(bytes.find(ext == "svg" ? "<svg" : "%PDF") != std::string::npos);
+        if (ext == "svg") CHECK(bytes.find("<image") != std::string::npos);  // the raster under vector labels
+      }
+    }
+    SUBCASE("2-D-only options and bad angles: one line, exit 2, nothing written") {
+      const std::string out = (dir / "bad.png").string();
+      auto bad = [&](std::vector<std::string> more, const std::string& message) {
+        std::vector<std::string> args{"render", k_examples + "ellipsoid-3d.yaml", "-o", out};
+        args.insert(args.end(), more.begin(), more.end());
+        const CliResult r = run_cli(args);
+        CAPTURE(message);
+        CHECK(r.status == 2);
+        CHECK(r.out.empty());
+        CHECK(r.error_lines() == 1);
+        CHECK(r.err.find(message) != std::string::npos);
+        CHECK_FALSE(std::filesystem::exists(out));
+      };
+      bad({"--view", "landscape"}, "--view landscape applies to 2-D scenarios");
+      bad({"--view", "plane"}, "--view plane applies to 2-D scenarios");
+      bad({"--grid", "40"}, "--grid applies to 2-D scenarios");
+      bad({"--what", "target"}, "--what applies to 2-D scenarios");
+      bad({"--bounds", "0,0,1,1"}, "--bounds applies to 2-D scenarios");
+      bad({"--pursuer-strategy", "pure-pursuit"}, "optimal play");
+      bad({"--elevation", "95"}, "--elevation must be a number of degrees from -90 to 90");
+      bad({"--azimuth", "east"}, "--azimuth");
+      bad({"-o", (dir / "bad.tikz").string()}, "PGF and TikZ");
+      CHECK_FALSE(std::filesystem::exists(dir / "bad.tikz"));
+    }
+  }
+}
