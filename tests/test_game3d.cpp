@@ -177,13 +177,19 @@ TEST_SUITE("game3d") {
       alone.scene.meshes.resize(1);
       alone.scene.lines.clear();
       alone.scene.markers.clear();
+      // The surfaces without the paths and markers (a path may cross the target's centre).
+      figures::View3dContent surfaces = full;
+      surfaces.scene.lines.clear();
+      surfaces.scene.markers.clear();
       const figures::Figure3d fa = figures::compose_view3d(alone, style(), options, 640, 480);
+      const figures::Figure3d fs = figures::compose_view3d(surfaces, style(), options, 640, 480);
       const figures::Figure3d ff = figures::compose_view3d(full, style(), options, 640, 480);
       const render::GlProjected centre = ff.view.project(d.target->interior_point());
       const render::GlProjected centre_alone = fa.view.project(d.target->interior_point());
       REQUIRE(centre.in_front);
       CHECK(centre.x == doctest::Approx(centre_alone.x));
       CHECK(centre.y == doctest::Approx(centre_alone.y));
+      CHECK(fs.view.project(d.target->interior_point()).x == doctest::Approx(centre.x));
       const render::Image ia = render::render_image(fa.figure, style(), fa.output);
       const render::Image iff = render::render_image(ff.figure, style(), ff.output);
       const Rgb t = pixel(ia, centre.x, centre.y);
@@ -195,7 +201,7 @@ TEST_SUITE("game3d") {
       CHECK(t.r > 60);
       CHECK(t.r < 240);  // not the white background
       // With the barrier surface in front of it: the same grey tinted red (the barrier's colour).
-      const Rgb seen = pixel(iff, centre.x, centre.y);
+      const Rgb seen = pixel(render::render_image(fs.figure, style(), fs.output), centre.x, centre.y);
       CAPTURE(seen.r);
       CAPTURE(seen.g);
       CAPTURE(seen.b);
