@@ -1,4 +1,5 @@
 #include "figure_options.hpp"
+#include "game3d_animation.hpp"
 #include "game_animation.hpp"
 #include "game_panel.hpp"
 #include "orbit_animation.hpp"
@@ -44,7 +45,7 @@ int animate_command(int argc, char** argv, std::ostream& out) {
       ("what", "layers to draw (as for render)", cxxopts::value<std::string>()->default_value("all"))
       ("view", "plane (the game played out), or landscape or tube with --orbit",
        cxxopts::value<std::string>()->default_value("plane"))
-      ("orbit", "3-D views: one full turn of the camera (default 8 s)")
+      ("orbit", "3-D views: one full turn of the camera (default 8 s); a 3-D scenario: while the game plays")
       ("elevation", "3-D views: camera elevation in degrees", cxxopts::value<std::string>())
       ("grid", "landscape: value grid size", cxxopts::value<std::string>()->default_value("200"))
       ("quiet", "no progress bar")
@@ -77,6 +78,25 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   // Interrupted and EncodeError reach run(): 128 + signal, and 1.
   const auto encode = [&](const render::DrawFrame& draw) { render::export_animation(spec, draw, run); };
 
+  const Scenario scenario = scenario_from(args);
+  if (scenario.dimension() == 3) {
+    // The game in space: optimal play, the barrier surface recomputed each frame (game3d_animation.hpp).
+    for (const char* flag : {"view", "what", "grid", "bounds", "dt", "t-max"}) {
+      if (!args.count(flag)) continue;
+      const std::string given = std::string("--") + flag + (std::string(flag) == "view" ? " " + args["view"].as<std::string>() : "");
+      throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere or an ellipsoid target) is played in space "
+                          "under optimal play: leave it out");
+    }
+    const render::Style style = render::find_style(args["style"].as<std::string>(), figures::game_roles());
+    figures::Game3dData data = figures::compute_game3d(scenario);
+    print_warnings("animate", data.solution.warnings);
+    const figures::FrameClock clock = figures::game3d_frame_clock(data, timing);
+    spec.frame_count = clock.frames;
+    figures::Game3dAnimation animation(std::move(data), style, clock, spec.width, spec.height, args.count("orbit") > 0,
+                                       given_number(args, "elevation"));
+    encode([&](int i, render::Image& frame) { animation.draw(i, frame); });
+    return k_exit_ok;
+  }
   const std::string view = args["view"].as<std::string>();
   std::optional<figures::View3d> view3d;
   if (view != "plane") view3d = figures::parse_view3d(view);
@@ -86,7 +106,6 @@ int animate_command(int argc, char** argv, std::ostream& out) {
   const std::optional<render::Rect> bounds = bounds_from(args);
   if (view3d && bounds) throw Error("--bounds applies to --view plane; an orbit frames the whole view");
 
-  const Scenario scenario = scenario_from(args);
   const render::Style style = render::find_style(args["style"].as<std::string>(), figures::game_roles());
   auto play = std::make_shared<const figures::GamePlay>(figures::play(scenario));
   print_warnings("animate", play->target->warnings());

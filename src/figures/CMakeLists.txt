@@ -19,6 +19,7 @@ add_library(tptdg_figures STATIC
   landscape.cpp
   tube.cpp
   game3d.cpp
+  game3d_animation.cpp
   compare_figure.cpp
 )
 add_library(tptdg::figures ALIAS tptdg_figures)

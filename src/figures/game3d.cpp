@@ -169,9 +169,8 @@ Game3dData compute_game3d(const Scenario& scenario) {
   d.target = scenario.target->build3();
   d.start = scenario.state3();
   d.speeds = scenario.speeds();
-  d.solution = solve_game(*d.target, d.start, d.speeds,
-                          {scenario.attack_solver.value_or(AttackSolver::ipopt), true,
-                           scenario.simulation.capture_radius.value_or(0.0)});
+  d.attack_solver = scenario.attack_solver.value_or(AttackSolver::ipopt);
+  d.solution = solve_game(*d.target, d.start, d.speeds, {d.attack_solver, true, scenario.simulation.capture_radius.value_or(0.0)});
   d.target_mesh = target_surface_mesh(*d.target, k_game3d_target_vertices);
   d.barrier_mesh = barrier_surface(*d.target, d.start.pursuer, d.speeds.gamma(), k_game3d_barrier_vertices);
   const GameSolution3& s = d.solution;
@@ -182,6 +181,41 @@ Game3dData compute_game3d(const Scenario& scenario) {
   d.title = scenario.title;
   d.caption = game3d_caption(d);
   return d;
+}
+
+Game3dData game3d_at(const Game3dData& d0, double t) {
+  if (d0.pursuer_path.empty()) throw Error("the game has no terminal time (the capture game at gamma = 1): nothing to play out");
+  const double end = d0.solution.terminal_time;
+  if (!(t >= 0.0 && t <= end)) throw Error("game3d_at: t = " + format_number(t) + " is outside the play [0, " + format_number(end) + "]");
+  // Just short of the end, where the players would stand on one point (capture) and the state
+  // has no game left to solve.
+  const double f = std::min(t, end * (1.0 - 1e-6)) / end;
+  Game3dData d = d0;
+  d.time = t;
+  d.start.pursuer = d0.pursuer_path[0] + f * (d0.pursuer_path[1] - d0.pursuer_path[0]);
+  d.start.evader = d0.evader_path[0] + f * (d0.evader_path[1] - d0.evader_path[0]);
+  d.solution = solve_game(*d.target, d.start, d.speeds, {d.attack_solver, false, 0.0});
+  d.barrier_mesh = barrier_surface(*d.target, d.start.pursuer, d.speeds.gamma(), k_game3d_barrier_vertices);
+  return d;
+}
+
+render::GlBox game3d_box(const Game3dData& d) {
+  render::GlBox box{d.solution.point, d.solution.point};
+  auto add = [&](const Vec3& p) {
+    box.min = box.min.cwiseMin(p);
+    box.max = box.max.cwiseMax(p);
+  };
+  for (const Vec3& p : d.target_mesh.vertices) add(p);
+  for (const Vec3& p : d.barrier_mesh.vertices) add(p);
+  for (const auto* path : {&d.pursuer_path, &d.evader_path}) {
+    for (const Vec3& p : *path) add(p);
+  }
+  add(d.start.pursuer);
+  add(d.start.evader);
+  const double pad = 0.03 * (box.max - box.min).maxCoeff();
+  box.min.array() -= pad;
+  box.max.array() += pad;
+  return box;
 }
 
 render::GlMesh game3d_mesh(const TriangleMesh& mesh, const render::GlColor& color) {
@@ -204,7 +238,7 @@ View3dOptions game3d_view_defaults() {
   return o;
 }
 
-View3dContent game3d_content(const Game3dData& d, const render::Style& style) {
+View3dContent game3d_content(const Game3dData& d, const render::Style& style, const std::optional<render::GlBox>& frame) {
   View3dContent c;
   const GameSolution3& s = d.solution;
   const bool capture = s.game == GameKind::capture;
@@ -215,23 +249,7 @@ View3dContent game3d_content(const Game3dData& d, const render::Style& style) {
   const render::Look& apollonius = style.role("apollonius_surface");
   c.scene.meshes.push_back(game3d_mesh(d.target_mesh, fill_color(target)));
   const bool paths = !d.pursuer_path.empty();
-  // The box frames the target, the barrier surface, the players and the terminal point, with a
-  // margin of 3% of its largest side; the Apollonius sphere, often much larger, is cut at it.
-  render::GlBox box{s.point, s.point};
-  auto add = [&](const Vec3& p) {
-    box.min = box.min.cwiseMin(p);
-    box.max = box.max.cwiseMax(p);
-  };
-  for (const Vec3& p : d.target_mesh.vertices) add(p);
-  for (const Vec3& p : d.barrier_mesh.vertices) add(p);
-  for (const auto* path : {&d.pursuer_path, &d.evader_path}) {
-    for (const Vec3& p : *path) add(p);
-  }
-  add(d.start.pursuer);
-  add(d.start.evader);
-  const double pad = 0.03 * (box.max - box.min).maxCoeff();
-  box.min.array() -= pad;
-  box.max.array() += pad;
+  const render::GlBox box = frame ? *frame : game3d_box(d);
   c.box = box;
   c.box_aspect = box.max - box.min;  // equal scales: a sphere looks round
 

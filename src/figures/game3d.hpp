@@ -5,6 +5,7 @@
 // Solving and meshing is the expensive part (once per scenario); rendering is per frame.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,15 +25,18 @@ inline constexpr int k_game3d_sphere_vertices = 1962;
 /// A 3-D scenario solved at its start, with the meshes drawn of it.
 struct Game3dData {
   std::shared_ptr<const TargetSet<3>> target;
-  GameState3 start;
+  GameState3 start;  ///< the state drawn (the players' markers)
   Speeds speeds;
   GameSolution3 solution;   ///< at t = 0 (Ipopt's attack point unless the scenario asks otherwise)
   TriangleMesh target_mesh;   ///< target_surface_mesh
   TriangleMesh barrier_mesh;  ///< barrier_surface for the pursuer at its start
-  /// Optimal play: each player runs straight along its optimal heading until the evader reaches
-  /// the terminal point (x* or x+) at solution.terminal_time. Start and end of each segment;
-  /// empty when the game has no terminal time (the capture game at gamma = 1).
+  /// Optimal play from the scenario's start: each player runs straight along its optimal heading
+  /// until the evader reaches the terminal point (x* or x+) at the terminal time. Start and end of
+  /// each segment; empty when the game has no terminal time (the capture game at gamma = 1).
   std::vector<Vec3> pursuer_path, evader_path;
+  /// The time of `start` along the paths: 0 for the scenario's start (game3d_at moves it).
+  double time = 0.0;
+  AttackSolver attack_solver = AttackSolver::ipopt;  ///< the scenario's, for solving again
   std::string caption;  ///< the scenario line (target, speeds, starts, B, winner), markup
   std::string title;    ///< the scenario's title, may be empty
 };
@@ -41,6 +45,18 @@ struct Game3dData {
 /// for a 2-D scenario, a strategy other than optimal (3-D play is drawn as optimal play), and
 /// whatever the solver rejects.
 Game3dData compute_game3d(const Scenario& scenario);
+
+/// Optimal play at time t in [0, terminal time] from data's start (as a frame of `animate`
+/// shows it): the players moved along their paths (the paths themselves kept), the game solved
+/// again there (the same terminal point: optimal play keeps it), the barrier surface recomputed
+/// for the pursuer there. The end itself is drawn a hair before it (1e-6 of the time), where the
+/// players have not yet met. Throws tptdg::Error for t outside the play or a game without a
+/// terminal time.
+Game3dData game3d_at(const Game3dData& data, double t);
+
+/// The box a view of `data` frames: the target, the barrier surface, the paths, the players and
+/// the terminal point, with a margin of 3% of its largest side.
+render::GlBox game3d_box(const Game3dData& data);
 
 /// The mesh of a closed surface as the canvas draws it: lit, in `color`, with the surface's
 /// exact normals when it has them.
@@ -51,12 +67,14 @@ View3dOptions game3d_view_defaults();
 
 /// The 3-D content: meshes[0] is the target (opaque), meshes[1] the barrier surface and the
 /// Apollonius sphere in one translucent mesh (its triangles sorted back to front by `prepare`);
-/// the optimal paths (faded where a surface hides them), the starts, the pursuer's end and the
-/// terminal point as markers; the box holds it all at equal scales; axes x, y, z; legend; caption.
+/// the optimal paths (faded where a surface hides them), the players, the pursuer's end and the
+/// terminal point as markers; the box `frame` (default game3d_box) at equal scales, the Apollonius
+/// sphere cut at it; axes x, y, z; legend; caption.
 /// Colours from the style's roles target_surface, barrier_surface, apollonius_surface,
 /// pursuer_path, evader_path, pursuer_start, evader_start, pursuer_final, capture_point and
 /// attack_point.
-View3dContent game3d_content(const Game3dData& data, const render::Style& style);
+View3dContent game3d_content(const Game3dData& data, const render::Style& style,
+                             const std::optional<render::GlBox>& frame = std::nullopt);
 
 /// game3d_content laid out and rendered at width x height px (see compose_view3d).
 Figure3d game3d_figure(const Game3dData& data, const render::Style& style,
