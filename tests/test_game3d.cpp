@@ -12,6 +12,7 @@
 
 #include "cli_runner.hpp"
 #include "game3d.hpp"
+#include "game3d_animation.hpp"
 #include "game_panel.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
@@ -84,6 +85,48 @@ TEST_SUITE("game3d") {
     Scenario s = load_scenario(k_examples + "sphere-3d.yaml");
     s.pursuer.strategy = "pure-pursuit";
     CHECK_THROWS_WITH_AS(figures::compute_game3d(s), doctest::Contains("optimal play"), Error);
+  }
+
+  TEST_CASE("game3d_at: the players move along their paths and optimal play keeps the terminal point") {
+    for (const std::string name : {"sphere", "ellipsoid"}) {
+      CAPTURE(name);
+      const figures::Game3dData& d = example(name);
+      const double end = d.solution.terminal_time;
+      for (const double f : {0.0, 0.3, 0.75, 1.0}) {
+        CAPTURE(f);
+        const figures::Game3dData now = figures::game3d_at(d, f * end);
+        const double moved = std::min(f, 1.0 - 1e-6);
+        CHECK((now.start.pursuer - (d.start.pursuer + moved * (d.pursuer_path[1] - d.pursuer_path[0]))).norm() < 1e-12);
+        CHECK((now.start.evader - (d.start.evader + moved * (d.evader_path[1] - d.evader_path[0]))).norm() < 1e-12);
+        CHECK(now.solution.game == d.solution.game);
+        CHECK((now.solution.point - d.solution.point).norm() < 1e-5 * d.target->size());
+        CHECK(now.solution.terminal_time == doctest::Approx((1.0 - moved) * end).epsilon(1e-5));
+        CHECK(now.pursuer_path == d.pursuer_path);
+        // The barrier surface is the one of the pursuer where it is now: B = 0 on it.
+        for (std::size_t i = 0; i < now.barrier_mesh.vertices.size(); i += 211) {
+          CHECK(std::abs(barrier(*now.target, {now.start.pursuer, now.barrier_mesh.vertices[i]}, now.speeds.gamma())) < 1e-9);
+        }
+      }
+      CHECK_THROWS_AS(figures::game3d_at(d, -0.1), Error);
+      CHECK_THROWS_AS(figures::game3d_at(d, 1.01 * end), Error);
+    }
+  }
+
+  TEST_CASE("Game3dAnimation: the clock spans the play, the first frame is the still's state") {
+    const figures::Game3dData& d = example("sphere");
+    figures::AnimationTiming timing;
+    timing.fps = 10.0;
+    timing.duration = 1.0;
+    const figures::FrameClock clock = figures::game3d_frame_clock(d, timing);
+    CHECK(clock.t_final == d.solution.terminal_time);
+    CHECK(clock.frames == 11);
+    CHECK(clock.time_of(clock.frames - 1) == d.solution.terminal_time);
+    figures::Game3dAnimation animation(d, style(), clock, 320, 240, false);
+    render::Image first, last;
+    animation.draw(0, first);
+    animation.draw(clock.frames - 1, last);
+    CHECK(first.width == 320);
+    CHECK(first.pixels != last.pixels);
   }
 
   TEST_CASE("game3d_content: an opaque target, translucent surfaces, a box around it all, a full legend") {
@@ -247,6 +290,31 @@ TEST_SUITE("game3d") {
         CHECK(bytes.find(ext == "svg" ? "<svg" : "%PDF") != std::string::npos);
         if (ext == "svg") CHECK(bytes.find("<image") != std::string::npos);  // the raster under vector labels
       }
+    }
+    SUBCASE("animate: PNG frames of optimal play with a turning camera, byte-identical run to run") {
+      const std::string frames = (dir / "frames").string() + "/";
+      const std::vector<std::string> args{"animate", k_examples + "ellipsoid-3d.yaml", "--duration", "0.5", "--fps", "6",
+                                          "--hold", "0", "--width", "320", "--height", "180", "--orbit", "--quiet",
+                                          "-o", frames};
+      const CliResult r = run_cli(args);
+      INFO(r.err);
+      REQUIRE(r.status == 0);
+      std::vector<std::string> first;
+      for (const auto& e : std::filesystem::directory_iterator(frames)) first.push_back(read_file(e.path()));
+      CHECK(first.size() == 4u);  // 0.5 s at 6 fps: 3 steps, 4 frames
+      REQUIRE(run_cli(args).status == 0);
+      std::vector<std::string> second;
+      for (const auto& e : std::filesystem::directory_iterator(frames)) second.push_back(read_file(e.path()));
+      std::sort(first.begin(), first.end());
+      std::sort(second.begin(), second.end());
+      CHECK(first == second);
+      CHECK(first.front() != first.back());  // the frames differ: the players and the camera move
+      const CliResult bad = run_cli({"animate", k_examples + "ellipsoid-3d.yaml", "--view", "tube", "--orbit",
+                                     "-o", (dir / "bad.mp4").string()});
+      CHECK(bad.status == 2);
+      CHECK(bad.error_lines() == 1);
+      CHECK(bad.err.find("--view tube applies to 2-D scenarios") != std::string::npos);
+      CHECK_FALSE(std::filesystem::exists(dir / "bad.mp4"));
     }
     SUBCASE("2-D-only options and bad angles: one line, exit 2, nothing written") {
       const std::string out = (dir / "bad.png").string();
