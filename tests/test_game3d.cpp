@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -315,6 +316,27 @@ TEST_SUITE("game3d") {
       CHECK(bad.error_lines() == 1);
       CHECK(bad.err.find("--view tube applies to 2-D scenarios") != std::string::npos);
       CHECK_FALSE(std::filesystem::exists(dir / "bad.mp4"));
+    }
+    SUBCASE("a figure manifest lists a 3-D scenario: built, then --check finds it fresh") {
+      std::filesystem::copy_file(k_examples + "sphere-3d.yaml", dir / "sphere-3d.yaml");
+      std::ofstream(dir / "m.yaml") << "output_dir: out\nfigures:\n"
+                                       "  - {name: space, scenario: sphere-3d.yaml, title: \"(a) In space\", width: 480, "
+                                       "outputs: [space.png, space.pdf]}\n";
+      const CliResult r = run_cli({"build", (dir / "m.yaml").string()});
+      INFO(r.out, r.err);
+      REQUIRE(r.status == 0);
+      const render::Image image = render::read_png((dir / "out" / "space.png").string());
+      CHECK(image.width == 480);
+      CHECK(image.height == 360);
+      CHECK(read_file(dir / "out" / "space.pdf").rfind("%PDF", 0) == 0);
+      const CliResult check = run_cli({"build", (dir / "m.yaml").string(), "--check"});
+      INFO(check.out, check.err);
+      CHECK(check.status == 0);
+      std::ofstream(dir / "two.yaml") << "figures:\n  - name: two\n    panels: [{scenario: sphere-3d.yaml}, {scenario: sphere-3d.yaml}]\n"
+                                         "    outputs: [two.png]\n";
+      const CliResult two = run_cli({"build", (dir / "two.yaml").string()});
+      CHECK(two.status == 2);
+      CHECK(two.err.find("give it one panel") != std::string::npos);
     }
     SUBCASE("2-D-only options and bad angles: one line, exit 2, nothing written") {
       const std::string out = (dir / "bad.png").string();

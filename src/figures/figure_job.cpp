@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "game3d.hpp"
 #include "game_panel.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/render/atomic_output.hpp"
@@ -21,8 +22,29 @@ std::string scenario_key(const Scenario& s) {
     << s.evader.position->transpose() << '|' << *s.evader.speed << '|' << s.evader.strategy << '|'
     << s.simulation.dt << '|' << s.simulation.t_max << '|' << s.simulation.capture_radius.value_or(-1) << '|'
     << (s.attack_solver ? to_string(*s.attack_solver) : "default");
+  if (s.dimension() == 3) {
+    k << "#3d|" << t.center3.transpose() << '|' << t.semi_axes3.transpose() << '|' << t.rotation3_deg.transpose() << '|'
+      << s.pursuer.z.value_or(0.0) << '|' << s.evader.z.value_or(0.0);
+  }
   return k.str();
 }
+
+namespace {
+
+// A figure of a 3-D scenario: its one panel drawn in space (game3d.hpp).
+bool in_space(const FigureJob& job) { return !job.panels.empty() && job.panels.front().scenario.dimension() == 3; }
+
+Figure3d space_figure(const FigureJob& job, const render::Style& style) {
+  const Game3dData data = compute_game3d(job.panels.front().scenario);
+  View3dOptions options = game3d_view_defaults();
+  options.title = job.panels.front().title;
+  options.caption = job.caption;
+  options.size = job.size;
+  const auto [width, height] = view3d_pixel_size(style, job.size, job.raster);
+  return game3d_figure(data, style, options, width, height);
+}
+
+}  // namespace
 
 std::shared_ptr<const Target> PlayCache::target(const Scenario& scenario) {
   scenario.require_complete();
@@ -55,11 +77,22 @@ void check_job(const FigureJob& job, PlayCache& cache) {
   for (const auto& o : job.outputs) render::format_from_path(o);
   find_figure_style(job.style, job.size, job.preset).size(job.size);
   if (job.panels.empty()) throw Error("figure '" + job.name + "' has no panels");
-  for (const PanelJob& p : job.panels) cache.target(p.scenario);
+  for (const PanelJob& p : job.panels) {
+    if (p.scenario.dimension() == 3) {
+      if (job.panels.size() > 1) {
+        throw Error("figure '" + job.name + "': a 3-D scenario is drawn in space, a figure of its own; give it one panel");
+      }
+      p.scenario.require_complete();
+      p.scenario.target->build3();
+    } else {
+      cache.target(p.scenario);
+    }
+  }
 }
 
 std::string job_caption(const FigureJob& job, PlayCache& cache) {
   if (job.caption) return *job.caption;
+  if (in_space(job)) return compute_game3d(job.panels.front().scenario).caption;
   return job.panels.size() == 1 ? scenario_caption(*cache.get(job.panels.front().scenario)) : "";
 }
 
@@ -78,8 +111,14 @@ std::vector<std::string> render_job(const FigureJob& job, PlayCache& cache) {
   std::vector<render::OutputFormat> formats;
   for (const auto& o : job.outputs) formats.push_back(render::format_from_path(o));  // fail before work
   const render::Style style = find_figure_style(job.style, job.size, job.preset);
-  const render::Figure fig = make_figure(job, style, cache);
   std::vector<std::string> bytes;
+  if (in_space(job)) {
+    check_job(job, cache);
+    const Figure3d fig = space_figure(job, style);
+    for (const auto f : formats) bytes.push_back(render::render_bytes(fig.figure, style, f, fig.output));
+    return bytes;
+  }
+  const render::Figure fig = make_figure(job, style, cache);
   for (const auto f : formats) bytes.push_back(render::render_bytes(fig, style, f, job.raster));
   return bytes;
 }

@@ -20,7 +20,9 @@ struct PanelJob {
 
 struct FigureJob {
   std::string name;               ///< names the figure in messages ("fig1a")
-  std::vector<PanelJob> panels;   ///< one for a single figure; several side by side
+  /// One for a single figure; several side by side. A 3-D scenario is drawn in space
+  /// (game3d.hpp), alone: one panel, its title the view's.
+  std::vector<PanelJob> panels;
   std::string style = "paper";    ///< a style name or file
   std::string size;               ///< a size of the style; empty: its default
   std::string preset;             ///< a venue preset over the style (then no size); empty: none

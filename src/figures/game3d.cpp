@@ -165,6 +165,7 @@ Game3dData compute_game3d(const Scenario& scenario) {
                   "drop the strategy or give optimal");
     }
   }
+  scenario.require_complete();
   Game3dData d;
   d.target = scenario.target->build3();
   d.start = scenario.state3();
