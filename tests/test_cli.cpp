@@ -924,10 +924,7 @@ TEST_SUITE("cli") {
     check_bad_input({"solve", sphere, "--evader", "3,2,z"}, "two finite numbers (X,Y,Z with three in 3-D)");
     check_bad_input({"solve", sphere, "--evader", "3,2,1,0"}, "X,Y,Z with three in 3-D");
     check_bad_input({"solve", sphere, "--interior-point", "0,0"}, "the target is 3-D; give X,Y,Z");
-    const std::string png = (std::filesystem::path(TPTDG_BINARY_DIR) / "tests" / "cli3_render.png").string();
-    std::filesystem::remove(png);
-    check_bad_input({"render", sphere, "-o", png}, "this command takes 2-D scenarios only");
-    CHECK(!std::filesystem::exists(png));
+    // render and animate draw 3-D scenarios in space (test_game3d); simulate does not play them yet.
     check_bad_input({"simulate", sphere}, "this command takes 2-D scenarios only");
     check_bad_input({"solve", sphere, "--capture-radius", "0.1"}, "capture radius is not supported in 3-D");
     const std::filesystem::path dir = std::filesystem::path(TPTDG_BINARY_DIR) / "tests";
