@@ -18,6 +18,8 @@ add_library(tptdg_figures STATIC
   target3d.cpp
   landscape.cpp
   tube.cpp
+  game3d.cpp
+  game3d_animation.cpp
   compare_figure.cpp
   team_play.cpp
   team_panel.cpp

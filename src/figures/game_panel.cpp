@@ -37,7 +37,9 @@ const std::vector<std::string>& game_roles() {
       "target", "barrier", "dispersal", "apollonius", "dominance", "pursuer_path", "evader_path", "pursuer_start",
       "evader_start", "pursuer_final", "evader_final", "capture_point", "projection", "attack_point", "crossing",
       // Team figures (team_panel.hpp).
-      "team_pursuer", "team_evader", "lens", "free_lens", "assignment", "team_barrier", "capture_event", "attack_event"};
+      "team_pursuer", "team_evader", "lens", "free_lens", "assignment", "team_barrier", "capture_event", "attack_event",
+      // 3-D scenes (game3d.hpp).
+      "target_surface", "barrier_surface", "apollonius_surface"};
   return roles;
 }
 

@@ -88,6 +88,10 @@ roles:
   team_barrier:  {stroke: "#7b3294", width: 1.0}
   capture_event: {marker: cross, size: 4.5, stroke: black, width: 0.9}
   attack_event:  {marker: diamond, size: 4.5, stroke: "#a00000", width: 0.5, fill: "#e00000"}
+  # 3-D views: surfaces, lit (fill; fill_alpha < 1 makes them translucent)
+  target_surface:     {stroke: none, fill: "#a8a8a8"}
+  barrier_surface:    {stroke: none, fill: "#d00000", fill_alpha: 0.28}
+  apollonius_surface: {stroke: none, fill: "#e69f00", fill_alpha: 0.22}
 
 # PGF/TikZ output: each text is LaTeX typeset in the document's fonts, converted from its markup
 # ("<i>x</i><sub>P</sub>(0)" gives $x_{\mathrm{P}}(0)$); a label listed here is written as given.

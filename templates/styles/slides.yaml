@@ -93,3 +93,7 @@ roles:
   team_barrier:  {stroke: "#7b3294", width: 3}
   capture_event: {marker: cross, size: 14, stroke: black, width: 3}
   attack_event:  {marker: diamond, size: 14, stroke: "#a00000", width: 1.5, fill: "#e00000"}
+  # 3-D views: surfaces, lit (fill; fill_alpha < 1 makes them translucent)
+  target_surface:     {stroke: none, fill: "#a8a8a8"}
+  barrier_surface:    {stroke: none, fill: "#d00000", fill_alpha: 0.28}
+  apollonius_surface: {stroke: none, fill: "#e69f00", fill_alpha: 0.22}

@@ -90,3 +90,7 @@ roles:
   team_barrier:  {stroke: "#9467bd", width: 2px}
   capture_event: {marker: cross, size: 12px, stroke: "#111111", width: 2px}
   attack_event:  {marker: diamond, size: 12px, stroke: "#8b0000", width: 1px, fill: "#e00000"}
+  # 3-D views: surfaces, lit (fill; fill_alpha < 1 makes them translucent)
+  target_surface:     {stroke: none, fill: "#a8a8a8"}
+  barrier_surface:    {stroke: none, fill: "#d62728", fill_alpha: 0.28}
+  apollonius_surface: {stroke: none, fill: "#ff7f0e", fill_alpha: 0.22}
