@@ -2,7 +2,9 @@
 #   tptdg-figure build examples/paper.manifest.yaml -j 2          # render what changed
 #   tptdg-figure build examples/paper.manifest.yaml --check       # fail if a committed one is stale
 # The same figures as `tptdg-figure paper -o DIR` (a test checks they agree), then the team figure of
-# examples/team-3v2.yaml (issue 8).
+# examples/team-3v2.yaml (issue 8) and the 3-D game of examples/ellipsoid-3d.yaml (issue 9; PNG only:
+# its OSMesa raster is compared within a tolerance, which a PDF or SVG embedding it byte for byte
+# would not get).
 output_dir: ../figures
 style: paper
 figures:
@@ -38,3 +40,4 @@ figures:
       the state retreats into the capture set and the evader is captured.
     outputs: [fig2.png, fig2.svg, fig2.pdf]
   - {name: team-3v2, scenario: team-3v2.yaml, size: column, outputs: [team-3v2.png, team-3v2.svg, team-3v2.pdf]}
+  - {name: ellipsoid-3d, scenario: ellipsoid-3d.yaml, size: column, outputs: [ellipsoid-3d.png]}

@@ -349,14 +349,18 @@ TEST_SUITE("figures") {
     CHECK(build_figures(fig2, o).stale == 0);
   }
 
-  TEST_CASE("load_manifest: the paper manifest gives the paper command's figures, then the team figure") {
+  TEST_CASE("load_manifest: the paper manifest gives the paper command's figures, then the team and 3-D figures") {
     const Manifest m = load_manifest((k_source / "examples" / "paper.manifest.yaml").string());
     CHECK(fs::path(m.output_dir).filename() == "figures");
     const auto paper = paper_figure_jobs("paper", {"png", "svg", "pdf"});
-    REQUIRE(m.figures.size() == paper.size() + 1);
-    CHECK(m.figures.back().name == "team-3v2");
+    REQUIRE(m.figures.size() == paper.size() + 2);
+    const FigureJob& team = m.figures[paper.size()];
+    CHECK(team.name == "team-3v2");
+    REQUIRE(team.panels.size() == 1);
+    CHECK(team.panels.front().scenario.is_team());
+    CHECK(m.figures.back().name == "ellipsoid-3d");
     REQUIRE(m.figures.back().panels.size() == 1);
-    CHECK(m.figures.back().panels.front().scenario.is_team());
+    CHECK(m.figures.back().panels.front().scenario.dimension() == 3);
     for (std::size_t i = 0; i < paper.size(); ++i) {
       CAPTURE(paper[i].name);
       CHECK(m.figures[i].name == paper[i].name);

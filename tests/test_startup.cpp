@@ -56,8 +56,9 @@ TEST_SUITE("startup") {
         {"render", circle, "-o", "circle.svg"},
         {"paper", "-o", "paper"},
         // --check renders into a temporary place (exit 1 only if the committed figures are stale);
-        // shard 2/6 is fig1b alone (1/6 holds the team figure too, whose assignment needs CBC)
-        {"build", k_examples + "paper.manifest.yaml", "--check", "--shard", "2/6"},
+        // shard 3/6 is fig2a alone (1/6 holds the team figure too, whose assignment needs CBC, and
+        // 2/6 the 3-D figure, drawn with OSMesa)
+        {"build", k_examples + "paper.manifest.yaml", "--check", "--shard", "3/6"},
     };
     for (const auto& args : commands) {
       const TracedRun run = traced_run(args, dir);

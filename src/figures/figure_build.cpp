@@ -228,7 +228,7 @@ BuildReport build_figures(const std::vector<FigureJob>& jobs, const BuildOptions
         write_job(job, o.output_dir, cache);
         std::lock_guard lock(mutex);
         stamps[job.name] = fp;
-        lines[k] = "wrote: " + job.name + " (" + std::to_string(job.outputs.size()) + " files)";
+        lines[k] = "wrote: " + job.name + " (" + std::to_string(job.outputs.size()) + (job.outputs.size() == 1 ? " file)" : " files)");
         outcome[k] = 1;
       } catch (const Error& e) {
         std::lock_guard lock(mutex);
