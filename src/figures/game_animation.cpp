@@ -289,19 +289,29 @@ render::Figure GameAnimation::frame_figure(int index) const {
                                                         : "attack game, <i>V</i><sub>a</sub> = ") +
                          format_number(sol.value, 3);
     if (ts && t >= *ts) status += "   crossed at <i>t</i><sub>s</sub> = " + format_number(*ts, 3);
-    s.add_text({{bounds_.min.x(), bounds_.max.y()}, with_minus_signs(status), {6.0, -6.0}, Anchor::north_west}, 20);
-    if (last) {
-      const std::string outcome = std::string("<b>") + (g.simulation.outcome == Outcome::capture ? "Captured" :
-                                  g.simulation.outcome == Outcome::attack ? "Target reached" : "Time out") +
-                                  " at <i>t</i> = " + format_number(g.simulation.t_final, 3) + "</b>";
-      s.add_text({{0.5 * (bounds_.min.x() + bounds_.max.x()), bounds_.min.y()}, outcome, {0.0, 8.0}, Anchor::south, 0.0}, 20);
-    }
+    const std::string outcome = !last ? "" : std::string("<b>") + (g.simulation.outcome == Outcome::capture ? "Captured" :
+                                g.simulation.outcome == Outcome::attack ? "Target reached" : "Time out") +
+                                " at <i>t</i> = " + format_number(g.simulation.t_final, 3) + "</b>";
+    add_frame_texts(s, bounds_, with_minus_signs(status), outcome);
   }
+  const bool captioned = caption_ && has(layers_, Layer::labels);
+  return frame_figure_of(std::move(panel), captioned ? std::optional(scenario_caption(g)) : std::nullopt, style_, width_);
+}
+
+void add_frame_texts(render::Scene& scene, const render::Rect& bounds, const std::string& status,
+                     const std::string& outcome) {
+  scene.add_text({{bounds.min.x(), bounds.max.y()}, status, {6.0, -6.0}, Anchor::north_west}, 20);
+  if (!outcome.empty()) {
+    scene.add_text({{0.5 * (bounds.min.x() + bounds.max.x()), bounds.min.y()}, outcome, {0.0, 8.0}, Anchor::south, 0.0}, 20);
+  }
+}
+
+render::Figure frame_figure_of(render::Panel panel, const std::optional<std::string>& caption,
+                               const render::Style& style, int width_px) {
   render::Figure fig;
   fig.panels.push_back(std::move(panel));
-  if (caption_ && has(layers_, Layer::labels)) fig.caption = scenario_caption(g);
-  // Laid out narrower than the style's size when the frame has few pixels, so text stays legible.
-  fig.width_pt = render::legible_width_pt(style_, style_.size(fig.size).width_pt, width_);
+  if (caption) fig.caption = *caption;
+  fig.width_pt = render::legible_width_pt(style, style.size(fig.size).width_pt, width_px);
   return fig;
 }
 

@@ -57,6 +57,17 @@ inline constexpr int k_frame_barrier_points = 400;
 /// barrier curves, the terminal point; the Apollonius circle is clipped, not fitted), the legend
 /// sits outside the plot with the same rows on every frame (every row any frame draws). Frames
 /// with few pixels are laid out narrower so that no text is below render::k_min_text_px.
+/// A frame's labels, shared by the two-player and the team animation: `status` (markup) at the
+/// upper left of `bounds` and, when `outcome` is non-empty (the last frame), `outcome` centred at
+/// its bottom.
+void add_frame_texts(render::Scene& scene, const render::Rect& bounds, const std::string& status,
+                     const std::string& outcome);
+
+/// A frame's figure: `panel`, then `caption` when given, laid out narrower than the style's size
+/// when the frame has few pixels (`width_px`), so text stays legible.
+render::Figure frame_figure_of(render::Panel panel, const std::optional<std::string>& caption,
+                               const render::Style& style, int width_px);
+
 class GameAnimation {
  public:
   /// `bounds`: the world rectangle to show instead of the action's (padded to the frame's aspect).

@@ -10,7 +10,6 @@
 namespace tptdg::figures {
 namespace {
 
-using render::Anchor;
 
 bool left_by(const team::TeamEvaderResult& e, double t) { return e.outcome != team::TeamOutcome::timeout && t >= e.t; }
 
@@ -154,18 +153,12 @@ render::Figure TeamAnimation::figure_of(int index, const TeamMoment& m) const {
                                std::to_string(ne) + " evaders in the game\n" + std::to_string(m.assignment.size()) +
                                " stopped now, " + std::to_string(captured) + " captured, " + std::to_string(attacked) +
                                " at the target";
-    s.add_text({{bounds_.min.x(), bounds_.max.y()}, status, {6.0, -6.0}, Anchor::north_west}, 20);
-    if (last) {
-      const std::string outcome = "<b>" + std::to_string(captured) + " captured, " + std::to_string(attacked) +
-                                  " reached the target at <i>t</i> = " + format_number(g.result.t_final, 3) + "</b>";
-      s.add_text({{0.5 * (bounds_.min.x() + bounds_.max.x()), bounds_.min.y()}, outcome, {0.0, 8.0}, Anchor::south, 0.0}, 20);
-    }
+    const std::string outcome = !last ? "" : "<b>" + std::to_string(captured) + " captured, " + std::to_string(attacked) +
+                                " reached the target at <i>t</i> = " + format_number(g.result.t_final, 3) + "</b>";
+    add_frame_texts(s, bounds_, status, outcome);
   }
-  render::Figure fig;
-  fig.panels.push_back(std::move(panel));
-  if (caption_ && has(layers_, Layer::labels)) fig.caption = team_caption(g);
-  fig.width_pt = render::legible_width_pt(style_, style_.size(fig.size).width_pt, width_);
-  return fig;
+  const bool captioned = caption_ && has(layers_, Layer::labels);
+  return frame_figure_of(std::move(panel), captioned ? std::optional(team_caption(g)) : std::nullopt, style_, width_);
 }
 
 void TeamAnimation::draw(int index, render::Image& out) const {
