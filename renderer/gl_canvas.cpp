@@ -40,11 +40,22 @@ struct LineVertex {
   float side;
 };
 
+// When a mesh is drawn: the backdrop first, then opaque meshes, then translucent ones (see
+// GlCanvas::render).
+enum class DrawGroup { backdrop, opaque, translucent };
+
+// Translucent: some colour's alpha below 1, not colour-mapped.
+bool is_translucent(const GlMesh& mesh) {
+  if (!mesh.values.empty()) return false;
+  if (mesh.colors.empty()) return mesh.color.a < 1.0f;
+  return std::any_of(mesh.colors.begin(), mesh.colors.end(), [](const GlColor& c) { return c.a < 1.0f; });
+}
+
 struct MeshDraw {
   std::size_t first = 0;  // into the index buffer
   std::size_t count = 0;
   bool lit = true;
-  bool backdrop = false;
+  DrawGroup group = DrawGroup::opaque;
   GlMaterial material;
   int map_count = 0;  // colour-map stops, 0: vertex colours
   float map_value[k_max_color_stops] = {};
@@ -455,7 +466,7 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
     draw.first = mesh_indices.size();
     draw.count = mesh.triangles.size();
     draw.lit = mesh.lit;
-    draw.backdrop = mesh.backdrop;
+    draw.group = mesh.backdrop ? DrawGroup::backdrop : is_translucent(mesh) ? DrawGroup::translucent : DrawGroup::opaque;
     draw.material = mesh.material;
     if (mapped) {
       draw.map_count = static_cast<int>(mesh.colormap.size());
@@ -557,7 +568,7 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
                   static_cast<GLsizeiptr>(mesh_indices.size() * sizeof(std::uint32_t)),
                   mesh_indices.data(), GL_STREAM_DRAW);
   }
-  auto meshes_pass = [&](bool backdrop) {
+  auto meshes_pass = [&](DrawGroup group) {
     if (mesh_draws.empty()) return;
     gl.UseProgram(im.mesh_program.id);
     gl.UniformMatrix4fv(im.mesh_program.view, 1, GL_FALSE, view_matrix.data());
@@ -568,7 +579,7 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
     gl.Uniform1i(im.mesh_program.ortho, view.orthographic() ? 1 : 0);
     gl.BindVertexArray(im.mesh_vao);
     for (const MeshDraw& draw : mesh_draws) {
-      if (draw.backdrop != backdrop) continue;
+      if (draw.group != group) continue;
       gl.Uniform1i(im.mesh_program.lit, draw.lit ? 1 : 0);
       gl.Uniform4f(im.mesh_program.material, draw.material.ambient, draw.material.diffuse,
                    draw.material.specular, draw.material.shininess);
@@ -657,7 +668,7 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
   // the line); then everything drawn on top, each group in scene order.
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);
-  meshes_pass(true);
+  meshes_pass(DrawGroup::backdrop);
   lines_pass(GlDepth::backdrop, false);
   markers_pass(GlDepth::backdrop);
   gl.Enable(GL_DEPTH_TEST);
@@ -668,7 +679,17 @@ Image GlCanvas::render(const GlScene& scene, const GlView& view) {
   gl.Enable(GL_POLYGON_OFFSET_FILL);
   gl.PolygonOffset(std::min(1.0f + static_cast<float>(offset_half_width), k_offset_factor_max),
                    k_offset_units);
-  meshes_pass(false);
+  meshes_pass(DrawGroup::opaque);
+  // Translucent meshes blend without writing depth, so a triangle never hides part of one drawn
+  // later (their triangles come sorted back to front, and where two cross, the wrong-order
+  // fragment still blends instead of vanishing); then their depth alone, so that lines behind
+  // them take their hidden colour.
+  gl.DepthMask(GL_FALSE);
+  meshes_pass(DrawGroup::translucent);
+  gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl.DepthMask(GL_TRUE);
+  meshes_pass(DrawGroup::translucent);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl.Disable(GL_POLYGON_OFFSET_FILL);
   lines_pass(GlDepth::tested, false);
   markers_pass(GlDepth::tested);

@@ -27,6 +27,7 @@ using DrawElementsFn = void(APIENTRY*)(GLenum mode, GLsizei count, GLenum type, 
   X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                         \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                         \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                         \
+  X(PFNGLCOLORMASKPROC, ColorMask)                                         \
   X(PolygonOffsetFn, PolygonOffset)                                        \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                     \
   X(PFNGLREADPIXELSPROC, ReadPixels)                                       \

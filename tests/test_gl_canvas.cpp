@@ -296,6 +296,42 @@ TEST_SUITE("gl_canvas") {
     }
   }
 
+  TEST_CASE("render: two crossing translucent surfaces both show on either side of the crossing") {
+    // Two half-transparent quads of one colour that cross along x = 0, seen from above: every
+    // pixel they both cover has two layers (alpha 0.75 over the background) whichever is nearer,
+    // also where the one drawn second lies behind the first. One layer alone would be 0.5.
+    GlScene scene;
+    scene.background = GlColor{1.0f, 1.0f, 1.0f, 0.0f};
+    const GlColor half{0.0f, 0.0f, 1.0f, 0.5f};
+    GlMesh a;
+    a.positions = {Vec3(-1, -1, -0.5), Vec3(1, -1, 0.5), Vec3(1, 1, 0.5), Vec3(-1, 1, -0.5)};
+    a.triangles = {0, 1, 2, 0, 2, 3};
+    a.color = half;
+    a.lit = false;
+    GlMesh b = a;
+    for (Vec3& p : b.positions) p.z() = -p.z();
+    scene.meshes = {a, b};
+    GlCanvas canvas;
+    const GlView view = make_view(scene, top_view(), 100, 100);
+    const Image image = canvas.render(scene, view);
+    for (const double x : {-0.6, -0.3, 0.3, 0.6}) {
+      const GlProjected q = view.project(Vec3(x, 0.0, 0.0));
+      CAPTURE(x);
+      CHECK(pixel_at(image, q.x, q.y).a == doctest::Approx(191).epsilon(0.02));
+    }
+    SUBCASE("a line behind both still takes its hidden colour") {
+      GlPolyline line;
+      line.points = {Vec3(-1.5, 0.0, -0.9), Vec3(1.5, 0.0, -0.9)};
+      line.color = k_red;
+      line.hidden_color = k_green;
+      line.width_px = 4.0;
+      scene.lines.push_back(line);
+      const Image with_line = canvas.render(scene, view);
+      const GlProjected q = view.project(Vec3(0.5, 0.0, -0.9));
+      CHECK(with_line.at(static_cast<int>(q.x), static_cast<int>(q.y)) == 0xFF00FF00u);
+    }
+  }
+
   TEST_CASE("render: MSAA smooths a diagonal edge, interiors stay solid") {
     GlScene scene;
     GlMesh triangle;

@@ -126,8 +126,8 @@ render::Look legend_marker(render::Look look);
 
 /// Orders the triangles of every translucent mesh of `scene` (not a backdrop, not colour-mapped,
 /// with its colour's or some vertex colour's alpha below 1) back to front for `view`, so that
-/// blending with depth writes shows the far wall through the near one; for
-/// View3dContent::prepare.
+/// blending shows the far wall through the near one (the canvas blends translucent meshes after
+/// the opaque ones, without depth writes); for View3dContent::prepare.
 void sort_translucent_meshes(render::GlScene& scene, const render::GlView& view);
 
 /// A style colour as a GL colour.
