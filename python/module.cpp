@@ -1,12 +1,14 @@
 // tptdg._tptdg: the Python bindings, a thin layer over the libraries. Argument checks that only
 // Python needs (array shapes and dtypes, broadcasting) are in tptdg/__init__.py; here the arrays
-// arrive as C-contiguous float64 (n, 2).
+// arrive as C-contiguous float64 (n, D), D the target's dimension (2, or 3 in space).
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <span>
@@ -16,6 +18,8 @@
 
 #include "figure_settings.hpp"
 #include "game_panel.hpp"
+#include "game3d.hpp"
+#include "space_figure.hpp"
 #include "compare_json.hpp"
 #include "json_output.hpp"
 #include "tptdg/grid/compare.hpp"
@@ -24,10 +28,13 @@
 #include "tptdg/grid/parallel_states.hpp"
 #include "tptdg/barrier_curve.hpp"
 #include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 #include "tptdg/game.hpp"
+#include "tptdg/limits.hpp"
 #include "tptdg/render/style.hpp"
 #include "tptdg/scenario.hpp"
 #include "tptdg/simulate.hpp"
+#include "tptdg/surface_mesh.hpp"
 #include "tptdg/team/team_game.hpp"
 #include "tptdg/team/team_simulate.hpp"
 #include "tptdg/version.hpp"
@@ -37,15 +44,39 @@ namespace py = pybind11;
 namespace tptdg::python {
 namespace {
 
-// A target as given (for the "inputs" of solve's dict) and as built.
+// A target as given (for the "inputs" of solve's dict) and as built: in the plane (`built`) or,
+// for a sphere or an ellipsoid, in space (`built3`).
 struct PyTarget {
   TargetSpec spec;
   std::shared_ptr<const Target> built;
-  explicit PyTarget(TargetSpec s) : spec(std::move(s)), built(spec.build()) {}
+  std::shared_ptr<const TargetSet<3>> built3;
+  explicit PyTarget(TargetSpec s) : spec(std::move(s)) {
+    if (spec.dimension() == 3) built3 = spec.build3();
+    else built = spec.build();
+  }
+  int dimension() const { return spec.dimension(); }
+  std::string description() const { return built3 ? built3->description() : built->description(); }
+  const std::vector<std::string>& warnings() const { return built3 ? built3->warnings() : built->warnings(); }
 };
 
 Vec2 to_vec(const std::pair<double, double>& p) { return {p.first, p.second}; }
+Vec3 to_vec3(const std::array<double, 3>& p) { return {p[0], p[1], p[2]}; }
 py::tuple to_tuple(const Vec2& v) { return py::make_tuple(v.x(), v.y()); }
+
+// A player's start from a point of the target's dimension (the Python side checked the length).
+void place(PlayerSpec& player, const std::vector<double>& point, const char* who) {
+  if (point.size() != 2 && point.size() != 3) {
+    throw Error(std::string(who) + ": " + std::to_string(point.size()) + " coordinates; pass (x, y) or, for a 3-D target, (x, y, z)");
+  }
+  player.position = Vec2(point[0], point[1]);
+  if (point.size() == 3) player.z = point[2];
+}
+
+// A player's start as a tuple: (x, y), or (x, y, z) in a 3-D scenario.
+py::object start_tuple(const PlayerSpec& p) {
+  if (!p.position) return py::none();
+  return p.z ? py::object(py::make_tuple(p.position->x(), p.position->y(), *p.z)) : py::object(to_tuple(*p.position));
+}
 
 // nlohmann's JSON as Python objects (non-finite numbers stay floats, unlike the CLI's null).
 py::object to_python(const cli::Json& j) {
@@ -66,14 +97,14 @@ py::object to_python(const cli::Json& j) {
   return py::none();
 }
 
-Scenario scenario_of(const PyTarget& target, const Vec2& pursuer, const std::optional<Vec2>& evader, double vp,
-                     double ve) {
+Scenario scenario_of(const PyTarget& target, const std::vector<double>& pursuer, const std::vector<double>& evader,
+                     double vp, double ve) {
   Scenario sc;
   sc.source = "python";
   sc.target = target.spec;
-  sc.pursuer.position = pursuer;
+  place(sc.pursuer, pursuer, "pursuer");
   sc.pursuer.speed = vp;
-  sc.evader.position = evader;
+  place(sc.evader, evader, "evader");
   sc.evader.speed = ve;
   return sc;
 }
@@ -91,6 +122,13 @@ py::dict solve_scenario(const Scenario& sc, int max_group) {
     return to_python(cli::team_solve_json(sc, *target, game, max_group, s, warnings));
   }
   sc.require_complete();
+  if (sc.dimension() == 3) {  // as solve_command does: the warnings are the solution's
+    const auto target3 = sc.target->build3();
+    const GameSolution3 s = solve_game(*target3, sc.state3(), sc.speeds(),
+                                       {sc.attack_solver.value_or(AttackSolver::ipopt), true,
+                                        sc.simulation.capture_radius.value_or(0.0)});
+    return to_python(cli::solve_json(sc, *target3, s, s.warnings));
+  }
   const auto target = sc.target->build();
   const GameSolution s = solve_game(*target, sc.state(), sc.speeds(),
                                     {sc.attack_solver.value_or(AttackSolver::ipopt), true,
@@ -100,28 +138,54 @@ py::dict solve_scenario(const Scenario& sc, int max_group) {
   return to_python(cli::solve_json(sc, *target, s, warnings));
 }
 
-py::array_t<double> points_array(const std::vector<Vec2>& points) {
-  py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
+template <int D>
+py::array_t<double> points_array(const std::vector<Vec<D>>& points) {
+  py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t{D}});
   auto o = out.mutable_unchecked<2>();
   for (std::size_t i = 0; i < points.size(); ++i) {
-    o(i, 0) = points[i].x();
-    o(i, 1) = points[i].y();
+    for (int k = 0; k < D; ++k) o(i, k) = points[i][k];
   }
   return out;
 }
 
-enum class Quantity { barrier, value, winner };
-
-// One quantity at every state: pursuers and evaders are (n, 2) or (1, 2) (broadcast); a state
-// with a non-finite coordinate gives NaN.
-py::array_t<double> per_state(Quantity quantity, const PyTarget& target,
-                              const py::array_t<double, py::array::c_style>& pursuers,
-                              const py::array_t<double, py::array::c_style>& evaders, double vp, double ve,
-                              std::optional<int> threads) {
+// The barrier surface B = 0 for the pursuer fixed at `pursuer`, as barrier --format json gives
+// it: (vertices (V, 3) float64, triangles (T, 3) int64).
+py::tuple barrier_surface_arrays(const PyTarget& t, const std::array<double, 3>& pursuer, double vp, double ve,
+                                 int points) {
+  if (!t.built3) throw Error("barrier_surface takes a 3-D target (Target.sphere, Target.ellipsoid); for a 2-D one use barrier_curve");
   const Speeds speeds{vp, ve};
   validate_speeds(speeds);
-  if (pursuers.ndim() != 2 || pursuers.shape(1) != 2 || evaders.ndim() != 2 || evaders.shape(1) != 2) {
-    throw Error("pursuers and evaders must be arrays of shape (n, 2)");
+  const Vec3 p = to_vec3(pursuer);
+  if (!is_finite<3>(p)) throw Error("pursuer position must be finite, got " + format_point(p));
+  if (points < 8 || points > static_cast<int>(limits::barrier_points.value)) {
+    throw Error("points " + std::to_string(points) + ": use 8 to " + std::to_string(static_cast<long long>(limits::barrier_points.value)) +
+                " (about that many vertices)");
+  }
+  limits::check_point(p, "pursuer position");
+  TriangleMesh mesh;
+  {
+    py::gil_scoped_release release;
+    mesh = barrier_surface(*t.built3, p, speeds.gamma(), points);
+  }
+  py::array_t<std::int64_t> triangles({static_cast<py::ssize_t>(mesh.triangles.size()), py::ssize_t{3}});
+  auto tr = triangles.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    for (int k = 0; k < 3; ++k) tr(i, k) = mesh.triangles[i][k];
+  }
+  return py::make_tuple(points_array<3>(mesh.vertices), triangles);
+}
+
+enum class Quantity { barrier, value, winner };
+
+// One quantity at every state of a D-dimensional game: pursuers and evaders are (n, D) or (1, D)
+// (broadcast); a state with a non-finite coordinate gives NaN.
+template <int D, class TargetType>
+py::array_t<double> per_state_of(Quantity quantity, const TargetType& t,
+                                 const py::array_t<double, py::array::c_style>& pursuers,
+                                 const py::array_t<double, py::array::c_style>& evaders, double gamma, int threads) {
+  if (pursuers.ndim() != 2 || pursuers.shape(1) != D || evaders.ndim() != 2 || evaders.shape(1) != D) {
+    throw Error("pursuers and evaders must be arrays of shape (n, " + std::to_string(D) + ") for a " + std::to_string(D) +
+                "-D target");
   }
   const auto np = static_cast<std::size_t>(pursuers.shape(0));
   const auto ne = static_cast<std::size_t>(evaders.shape(0));
@@ -129,24 +193,21 @@ py::array_t<double> per_state(Quantity quantity, const PyTarget& target,
     throw Error("pursuers (" + std::to_string(np) + " points) and evaders (" + std::to_string(ne) +
                 " points) do not broadcast; give the same number of each, or one of either");
   }
-  if (threads && *threads < 1) throw Error("threads must be at least 1, or None for all cores");
   const std::size_t n = np == 1 ? ne : np;
   py::array_t<double> out(static_cast<py::ssize_t>(n));
   double* result = out.mutable_data();
   const double* p = pursuers.data();
   const double* e = evaders.data();
-  const Target& t = *target.built;
-  const double gamma = speeds.gamma();
   {
     py::gil_scoped_release release;
-    grid::for_each_state(n, threads.value_or(static_cast<int>(std::thread::hardware_concurrency())), [&](std::size_t i) {
-      const double* pi = p + 2 * (np == 1 ? 0 : i);
-      const double* ei = e + 2 * (ne == 1 ? 0 : i);
-      if (!(std::isfinite(pi[0]) && std::isfinite(pi[1]) && std::isfinite(ei[0]) && std::isfinite(ei[1]))) {
+    grid::for_each_state(n, threads, [&](std::size_t i) {
+      const Vec<D> pi = Eigen::Map<const Vec<D>>(p + D * (np == 1 ? 0 : i));
+      const Vec<D> ei = Eigen::Map<const Vec<D>>(e + D * (ne == 1 ? 0 : i));
+      if (!(is_finite<D>(pi) && is_finite<D>(ei))) {
         result[i] = std::numeric_limits<double>::quiet_NaN();
         return;
       }
-      const GameState state{{pi[0], pi[1]}, {ei[0], ei[1]}};
+      const GameStateOf<D> state{pi, ei};
       try {
         switch (quantity) {
           case Quantity::barrier: result[i] = barrier(t, state, gamma); break;
@@ -161,6 +222,18 @@ py::array_t<double> per_state(Quantity quantity, const PyTarget& target,
     });
   }
   return out;
+}
+
+py::array_t<double> per_state(Quantity quantity, const PyTarget& target,
+                              const py::array_t<double, py::array::c_style>& pursuers,
+                              const py::array_t<double, py::array::c_style>& evaders, double vp, double ve,
+                              std::optional<int> threads) {
+  const Speeds speeds{vp, ve};
+  validate_speeds(speeds);
+  if (threads && *threads < 1) throw Error("threads must be at least 1, or None for all cores");
+  const int n_threads = threads.value_or(static_cast<int>(std::thread::hardware_concurrency()));
+  if (target.built3) return per_state_of<3>(quantity, *target.built3, pursuers, evaders, speeds.gamma(), n_threads);
+  return per_state_of<2>(quantity, *target.built, pursuers, evaders, speeds.gamma(), n_threads);
 }
 
 // The values of flat C-order nodes [first, first + count) of a lattice (the whole of it from
@@ -266,6 +339,10 @@ py::dict simulate_team_scenario(const Scenario& sc, int max_group, const std::st
 
 py::dict simulate_scenario(Scenario sc, int max_group, const std::string& reassign) {
   if (sc.is_team()) return simulate_team_scenario(sc, max_group, reassign);
+  if (sc.dimension() == 3) {
+    throw Error("tptdg.simulate plays 2-D scenarios only for now; a 3-D one (sphere or ellipsoid target) has solve, "
+                "barrier, value, winner, barrier_surface, render and figure");
+  }
   sc.require_complete();
   sc.simulation.attack_solver = sc.attack_solver.value_or(AttackSolver::newton);
   validate(sc.simulation);
@@ -309,18 +386,23 @@ py::dict simulate_scenario(Scenario sc, int max_group, const std::string& reassi
   return d;
 }
 
-// The plane view of `render`: the scenario's figure: section, its style unless `style` is given.
+// The figure `render` draws of a scenario (its plane view; a 3-D scenario in space): the
+// scenario's figure: section, its style unless `style` is given.
 struct SceneFigure {
   render::Figure figure;
   render::Style style;
   render::RenderOptions output;
 };
 
-SceneFigure scene_figure(const Scenario& sc, const std::optional<std::string>& style_name) {
+SceneFigure scene_figure(const Scenario& sc, const std::optional<std::string>& style_name, render::OutputFormat format) {
   if (sc.is_team()) sc.require_complete_team();
   else sc.require_complete();
   figures::FigureSettings settings = figures::read_figure_settings(sc);
   if (style_name) settings.style = *style_name;
+  if (sc.dimension() == 3) {  // drawn in space, as `render` draws it (space_figure.hpp)
+    figures::SpaceFigure f = figures::space_figure(sc, settings, figures::game3d_view_defaults(), format);
+    return {std::move(f.figure.figure), std::move(f.style), f.figure.output};
+  }
   render::Style style = render::find_style(settings.style, figures::game_roles());
   if (sc.is_team()) {  // as `render` draws it (team_panel.hpp)
     const figures::TeamGamePlay play = figures::play_team(sc, sc.target->build(), settings.team);
@@ -352,7 +434,8 @@ PYBIND11_MODULE(_tptdg, m) {
   py::class_<PyTarget, std::shared_ptr<PyTarget>>(m, "Target", R"(A compact target set {h(x, y) <= 0}, built and checked once.
 
 Target(expression, interior_point=None, strict=False): h as text ("x^2 + y^2 - 1"), as the
-CLI's --target takes it; the built-in shapes are Target.circle, Target.ellipse, Target.polygon.
+CLI's --target takes it; the built-in shapes are Target.circle, Target.ellipse, Target.polygon
+and, in space (a 3-D game: points (x, y, z)), Target.sphere and Target.ellipsoid.
 A non-convex or non-smooth target has warnings (errors with strict=True).)")
       .def(py::init([](const std::string& expression, std::optional<std::pair<double, double>> interior_point,
                        bool strict) {
@@ -387,21 +470,52 @@ A non-convex or non-smooth target has warnings (errors with strict=True).)")
              for (const auto& v : vertices) s.vertices.push_back(to_vec(v));
              return std::make_shared<PyTarget>(s);
            }, py::arg("vertices"), "The convex polygon through `vertices`, in order round it.")
-      .def("h", [](const PyTarget& t, double x, double y) { return t.built->h({x, y}); }, py::arg("x"), py::arg("y"),
-           "h(x, y): negative inside the target, zero on its boundary.")
-      .def_property_readonly("description", [](const PyTarget& t) { return t.built->description(); })
-      .def_property_readonly("warnings", [](const PyTarget& t) { return t.built->warnings(); })
-      .def("__repr__", [](const PyTarget& t) { return "<tptdg.Target " + t.built->description() + ">"; });
+      .def_static("sphere", [](std::array<double, 3> center, double radius) {
+             TargetSpec s;
+             s.kind = TargetSpec::Kind::sphere;
+             s.center3 = to_vec3(center);
+             s.radius = radius;
+             return std::make_shared<PyTarget>(s);
+           }, py::arg("center"), py::arg("radius"), "The ball of `radius` about `center` (x, y, z): a 3-D target.")
+      .def_static("ellipsoid", [](std::array<double, 3> center, std::array<double, 3> semi_axes,
+                                  std::array<double, 3> rotation_deg) {
+             TargetSpec s;
+             s.kind = TargetSpec::Kind::ellipsoid;
+             s.center3 = to_vec3(center);
+             s.semi_axes3 = to_vec3(semi_axes);
+             s.rotation3_deg = to_vec3(rotation_deg);
+             return std::make_shared<PyTarget>(s);
+           }, py::arg("center"), py::arg("semi_axes"), py::arg("rotation_deg") = std::array<double, 3>{0.0, 0.0, 0.0},
+           R"(The ellipsoid with semi-axes (a, b, c) along its own axes about `center`: a 3-D target.
 
-  auto optional_point = [](const std::optional<Vec2>& v) { return v ? py::object(to_tuple(*v)) : py::object(py::none()); };
+rotation_deg = (a, b, c): ZYX Euler angles in degrees, R = Rz(a) Ry(b) Rx(c), as a scenario
+file's `ellipsoid: rotation_deg`; the ellipsoid's own axis k is column k of R, so (a, 0, 0)
+turns it counter-clockwise about z as Target.ellipse's rotation_deg does in the plane.)")
+      .def("h", [](const PyTarget& t, double x, double y, std::optional<double> z) {
+             if (t.built3) {
+               if (!z) throw Error("h of a 3-D target takes x, y and z");
+               return t.built3->h({x, y, *z});
+             }
+             if (z) throw Error("h of a 2-D target takes x and y only, no z");
+             return t.built->h({x, y});
+           }, py::arg("x"), py::arg("y"), py::arg("z") = py::none(),
+           "h(x, y) (h(x, y, z) of a 3-D target): negative inside the target, zero on its boundary.")
+      .def_property_readonly("dimension", &PyTarget::dimension, "2 for a target in the plane, 3 in space")
+      .def_property_readonly("description", &PyTarget::description)
+      .def_property_readonly("warnings", &PyTarget::warnings)
+      .def("__repr__", [](const PyTarget& t) { return "<tptdg.Target " + t.description() + ">"; });
+
   py::class_<Scenario>(m, "Scenario", "A scenario file as loaded (tptdg.load_scenario): target, players, speeds, settings.")
       .def_readonly("source", &Scenario::source)
       .def_readonly("title", &Scenario::title)
       .def_property_readonly("target", [](const Scenario& s) {
         return s.target ? py::cast(std::make_shared<PyTarget>(*s.target)) : py::object(py::none());
       })
-      .def_property_readonly("pursuer", [=](const Scenario& s) { return optional_point(s.pursuer.position); })
-      .def_property_readonly("evader", [=](const Scenario& s) { return optional_point(s.evader.position); })
+      .def_property_readonly("pursuer", [](const Scenario& s) { return start_tuple(s.pursuer); },
+                             "the pursuer's start: (x, y), (x, y, z) in a 3-D scenario, or None")
+      .def_property_readonly("evader", [](const Scenario& s) { return start_tuple(s.evader); },
+                             "the evader's start: (x, y), (x, y, z) in a 3-D scenario, or None")
+      .def_property_readonly("dimension", &Scenario::dimension, "3 for a 3-D scenario (a sphere or ellipsoid target), else 2")
       .def_property_readonly("vp", [](const Scenario& s) { return s.pursuer.speed; })
       .def_property_readonly("ve", [](const Scenario& s) { return s.evader.speed; })
       .def_property_readonly("is_team", &Scenario::is_team, "True for pursuers: and evaders: lists (a team game)")
@@ -410,9 +524,9 @@ A non-convex or non-smooth target has warnings (errors with strict=True).)")
   m.def("load_scenario", &load_scenario, py::arg("path"),
         "Reads and checks a scenario file (YAML); errors name FILE:LINE:COLUMN as the CLI's do.");
   m.def("solve_scenario", &solve_scenario, py::arg("scenario"), py::arg("max_group"));
-  m.def("solve", [](const PyTarget& t, std::pair<double, double> p, std::pair<double, double> e, double vp, double ve,
+  m.def("solve", [](const PyTarget& t, const std::vector<double>& p, const std::vector<double>& e, double vp, double ve,
                     const std::string& attack_solver) {
-          Scenario sc = scenario_of(t, to_vec(p), to_vec(e), vp, ve);
+          Scenario sc = scenario_of(t, p, e, vp, ve);
           sc.attack_solver = parse_attack_solver(attack_solver);
           return solve_scenario(sc, 2);  // two players: no groups
         }, py::arg("target"), py::arg("pursuer"), py::arg("evader"), py::arg("vp"), py::arg("ve"),
@@ -425,20 +539,23 @@ A non-convex or non-smooth target has warnings (errors with strict=True).)")
           py::arg("target"), py::arg("pursuers"), py::arg("evaders"), py::arg("vp"), py::arg("ve"), py::arg("threads"));
   }
   m.def("barrier_curve", [](const PyTarget& t, std::pair<double, double> p, double vp, double ve, int points) {
+          if (t.built3) throw Error("barrier_curve takes a 2-D target; for a 3-D one use barrier_surface");
           const Speeds speeds{vp, ve};
           validate_speeds(speeds);
-          return points_array(barrier_curve(*t.built, to_vec(p), speeds.gamma(), points).points());
+          return points_array<2>(barrier_curve(*t.built, to_vec(p), speeds.gamma(), points).points());
         }, py::arg("target"), py::arg("pursuer"), py::arg("vp"), py::arg("ve"), py::arg("points"));
+  m.def("barrier_surface", &barrier_surface_arrays, py::arg("target"), py::arg("pursuer"), py::arg("vp"), py::arg("ve"),
+        py::arg("points"));
   m.def("grid_values", &grid_values, py::arg("scenario"), py::arg("over"), py::arg("box"), py::arg("shape"),
         py::arg("quantity"), py::arg("first"), py::arg("count"), py::arg("threads"));
   m.def("read_grid", &read_grid_file, py::arg("path"));
   m.def("compare_values", &compare_values, py::arg("scenario"), py::arg("values"), py::arg("over"), py::arg("box"),
         py::arg("shape"), py::arg("sign"), py::arg("threads"));
   m.def("simulate_scenario", &simulate_scenario, py::arg("scenario"), py::arg("max_group"), py::arg("reassign"));
-  m.def("simulate", [](const PyTarget& t, std::pair<double, double> p, std::pair<double, double> e, double vp,
+  m.def("simulate", [](const PyTarget& t, const std::vector<double>& p, const std::vector<double>& e, double vp,
                        double ve, const std::string& pursuer_strategy, const std::string& evader_strategy, double dt,
                        double t_max, std::optional<double> capture_radius, const std::string& attack_solver) {
-          Scenario sc = scenario_of(t, to_vec(p), to_vec(e), vp, ve);
+          Scenario sc = scenario_of(t, p, e, vp, ve);
           sc.pursuer.strategy = pursuer_strategy;
           sc.evader.strategy = evader_strategy;
           sc.simulation.dt = dt;
@@ -450,13 +567,13 @@ A non-convex or non-smooth target has warnings (errors with strict=True).)")
         py::arg("pursuer_strategy"), py::arg("evader_strategy"), py::arg("dt"), py::arg("t_max"),
         py::arg("capture_radius"), py::arg("attack_solver"));
   m.def("render", [](const Scenario& sc, const std::string& path, std::optional<std::string> style) {
-          const SceneFigure f = scene_figure(sc, style);
+          const SceneFigure f = scene_figure(sc, style, render::format_from_path(path));
           py::gil_scoped_release release;
           render::render_file(f.figure, f.style, path, f.output);
         }, py::arg("scenario"), py::arg("path"), py::arg("style"));
   m.def("render_bytes", [](const Scenario& sc, const std::string& format, std::optional<std::string> style) {
           const render::OutputFormat f = format_named(format);
-          const SceneFigure scene = scene_figure(sc, style);
+          const SceneFigure scene = scene_figure(sc, style, f);
           std::string bytes;
           {
             py::gil_scoped_release release;

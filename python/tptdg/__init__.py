@@ -6,6 +6,12 @@ figures and the same error messages (``tptdg.Error``, a ``ValueError``).
 Positions are pairs ``(x, y)``; speeds ``vp > ve > 0``. The vectorised functions (``barrier``,
 ``value``, ``winner``) take NumPy arrays of points of shape ``(n, 2)`` or one point ``(2,)``, which
 broadcasts against the other argument, and return float64 arrays.
+
+The game in space: a ``Target.sphere`` or ``Target.ellipsoid`` (or a loaded scenario with such a
+target) is 3-D (``target.dimension == 3``); its positions are triples ``(x, y, z)``, the arrays of
+the vectorised functions ``(n, 3)``, ``solve`` gives the CLI's keys with 3-vectors,
+``barrier_surface`` the closed surface B = 0, and ``render``/``figure`` draw it in space.
+``simulate`` plays 2-D scenarios only for now.
 """
 
 import operator as _operator
@@ -16,7 +22,7 @@ import numpy as _np
 from ._tptdg import Error, Scenario, Target, __version__
 from . import _tptdg
 
-__all__ = ["Error", "Figure", "Scenario", "Target", "__version__", "barrier", "barrier_curve", "figure", "grid",
+__all__ = ["Error", "Figure", "Scenario", "Target", "__version__", "barrier", "barrier_curve", "barrier_surface", "figure", "grid",
            "compare", "load_scenario", "read_grid", "render", "simulate", "solve", "value", "winner"]
 
 
@@ -33,6 +39,8 @@ def solve(target, pursuer=None, evader=None, vp=None, ve=None, attack_solver="ip
     a team scenario, with ``pursuers:`` and ``evaders:`` lists, as ``solve --max-group
     max_group``: pairwise and team barriers, the assignment); ``solve(target, pursuer, evader, vp,
     ve)`` a two-player state given here. Non-finite numbers stay floats (the CLI writes them as null).
+    For a 3-D target the positions are ``(x, y, z)`` and the points of the dict (``apollonius.center``,
+    ``projection``, ``capture_point`` or ``attack_point``, ``u_pursuer``, ``u_evader``) 3-vectors.
     """
     if isinstance(target, Scenario):
         if pursuer is not None or evader is not None or vp is not None or ve is not None:
@@ -43,19 +51,20 @@ def solve(target, pursuer=None, evader=None, vp=None, ve=None, attack_solver="ip
     return _tptdg.solve(target, pursuer, evader, vp, ve, attack_solver)
 
 
-def _points(name, a):
-    """``a`` as C-contiguous float64 points (m, 2), and whether it was a single point."""
+def _points(name, a, dimension):
+    """``a`` as C-contiguous float64 points (m, dimension), and whether it was a single point."""
     a = _np.asarray(a)
     if a.dtype.kind not in "fiu":
         raise Error(f"{name}: dtype {a.dtype} is not a real number type; pass float64 coordinates")
-    if a.ndim not in (1, 2) or a.shape[-1] != 2:
-        raise Error(f"{name}: shape {a.shape}; pass an array of points of shape (n, 2) or one point of shape (2,)")
-    return _np.ascontiguousarray(a, dtype=_np.float64).reshape(-1, 2), a.ndim == 1
+    if a.ndim not in (1, 2) or a.shape[-1] != dimension:
+        raise Error(f"{name}: shape {a.shape} for a {dimension}-D target; pass an array of points of shape "
+                    f"(n, {dimension}) or one point of shape ({dimension},)")
+    return _np.ascontiguousarray(a, dtype=_np.float64).reshape(-1, dimension), a.ndim == 1
 
 
 def _per_state(quantity, target, pursuers, evaders, vp, ve, threads):
-    p, p_single = _points("pursuers", pursuers)
-    e, e_single = _points("evaders", evaders)
+    p, p_single = _points("pursuers", pursuers, target.dimension)
+    e, e_single = _points("evaders", evaders, target.dimension)
     if len(p) != len(e) and 1 not in (len(p), len(e)):
         raise Error(f"pursuers {p.shape} and evaders {e.shape} do not broadcast; "
                     "give the same number of each, or one of either")
@@ -66,7 +75,8 @@ def _per_state(quantity, target, pursuers, evaders, vp, ve, threads):
 _VECTORISED_DOC = """
 
     ``pursuers`` and ``evaders`` are points of shape ``(n, 2)`` or a single point ``(2,)`` (or
-    ``(1, 2)``), broadcast as NumPy does; the result has shape ``(n,)`` (``()`` for two single
+    ``(1, 2)``); for a 3-D target ``(n, 3)``, ``(3,)`` or ``(1, 3)``. They are broadcast as NumPy
+    does; the result has shape ``(n,)`` (``()`` for two single
     points), float64. A state with a NaN or infinite coordinate gives NaN. Computed on ``threads``
     threads (None: all cores) with the GIL released; the result does not depend on the thread
     count. Arrays of another shape or of a non-real dtype raise ``tptdg.Error``.
@@ -174,6 +184,16 @@ def barrier_curve(target, pursuer, vp, ve, points=400):
     return _tptdg.barrier_curve(target, pursuer, vp, ve, points)
 
 
+def barrier_surface(target, pursuer, vp, ve, points=642):
+    """The closed surface of evader positions where B = 0 for the pursuer at ``pursuer`` (a 3-D
+    target; ``(x, y, z)``), as ``tptdg-figure barrier --format json`` gives it: ``(vertices,
+    triangles)``, a float64 array ``(V, 3)`` and an int64 array ``(T, 3)`` of vertex indices, every
+    triangle counter-clockwise seen from outside, every edge in exactly two triangles. About
+    ``points`` vertices (a geodesic sphere's count: 642 by default, ``10 m^2 + 2``), at least 8. The
+    GIL is released while the mesh is made."""
+    return _tptdg.barrier_surface(target, pursuer, vp, ve, points)
+
+
 def simulate(target, pursuer=None, evader=None, vp=None, ve=None, *, pursuer_strategy="optimal",
              evader_strategy="optimal", dt=1e-3, t_max=100.0, capture_radius=None, attack_solver="newton",
              max_group=2, reassign="events"):
@@ -191,6 +211,8 @@ def simulate(target, pursuer=None, evader=None, vp=None, ve=None, *, pursuer_str
     (name, outcome ``captured``/``attack``/``timeout``, ``t``, ``by``, ``final``), ``pursuers``
     (name, ``final``), ``t_final``, ``capture_radius``, ``warnings``, and ``trajectory``, an
     ``(n, 1 + 2 P + 2 E)`` array of rows ``[t, xP_0, yP_0, ..., xE_0, yE_0, ...]``.
+
+    A 3-D scenario or target raises ``tptdg.Error``: the package does not play the game in space yet.
     """
     if isinstance(target, Scenario):
         if pursuer is not None or evader is not None or vp is not None or ve is not None:
@@ -206,12 +228,16 @@ def simulate(target, pursuer=None, evader=None, vp=None, ve=None, *, pursuer_str
 
 def render(scenario, path, style=None):
     """Draws the scenario's plane figure to ``path`` (.png, .svg, .pdf, .pgf or .tikz) as
-    ``tptdg-figure render SCENARIO -o PATH`` does; ``style`` overrides its ``figure: style``."""
+    ``tptdg-figure render SCENARIO -o PATH`` does; ``style`` overrides its ``figure: style``.
+    A 3-D scenario is drawn in space as ``render`` draws it (target and barrier surfaces, the
+    Apollonius sphere, the optimal paths; camera azimuth -60, elevation 25): a raster, so .png, or
+    .svg and .pdf with it embedded under vector labels (not .pgf or .tikz)."""
     _tptdg.render(scenario, str(path), style)
 
 
 class Figure:
-    """A scenario's figure, drawn on demand; shows itself in Jupyter (PNG and SVG)."""
+    """A scenario's figure, drawn on demand; shows itself in Jupyter (PNG and SVG). A 3-D
+    scenario's is its view in space (``render``)."""
 
     def __init__(self, scenario, style=None):
         self.scenario = scenario
@@ -233,5 +259,6 @@ class Figure:
 
 
 def figure(scenario, style=None):
-    """The scenario's plane figure as a ``Figure`` (``_repr_png_``, ``_repr_svg_``, ``to_bytes``)."""
+    """The scenario's figure as a ``Figure`` (``_repr_png_``, ``_repr_svg_``, ``to_bytes``): the plane
+    view, or the view in space of a 3-D scenario."""
     return Figure(scenario, style)

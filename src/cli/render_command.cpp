@@ -3,6 +3,7 @@
 
 #include "figure_options.hpp"
 #include "game3d.hpp"
+#include "space_figure.hpp"
 #include "game_panel.hpp"
 #include "landscape.hpp"
 #include "run.hpp"
@@ -31,25 +32,14 @@ int render_in_space(const cxxopts::ParseResult& args, const Scenario& scenario, 
     throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere or an ellipsoid target) is drawn in space "
                         "under optimal play: leave it out");
   }
-  if (format == render::OutputFormat::pgf || format == render::OutputFormat::tikz) {
-    throw Error("a 3-D scenario is drawn as a raster layer, which PGF and TikZ output cannot hold; write .png, .svg, .pdf or .eps");
-  }
   figures::View3dOptions view3d = figures::game3d_view_defaults();
   if (args.count("azimuth")) view3d.azimuth_deg = degrees(args, "azimuth");
   if (args.count("elevation")) view3d.elevation_deg = degrees(args, "elevation");
-  figures::validate(view3d);
   figures::FigureSettings settings = figures::read_figure_settings(scenario);
   apply_figure_flags(args, settings);
-  if (settings.bounds) throw Error("figure: bounds applies to 2-D scenarios; a 3-D view frames everything it draws: leave it out");
-  const render::Style style = figures::settings_style(settings);
-  view3d.title = settings.title;
-  view3d.caption = settings.caption;
-  view3d.size = settings.size;
-  const auto [width, height] = figures::view3d_pixel_size(style, settings.size, settings.output);
-  const figures::Game3dData data = figures::compute_game3d(scenario);
-  print_warnings("render", data.solution.warnings);
-  const figures::Figure3d figure = figures::game3d_figure(data, style, view3d, width, height);
-  render::render_file(figure.figure, style, path, figure.output);
+  const figures::SpaceFigure f = figures::space_figure(scenario, settings, view3d, format);
+  print_warnings("render", f.warnings);
+  render::render_file(f.figure.figure, f.style, path, f.figure.output);
   return k_exit_ok;
 }
 

@@ -20,6 +20,7 @@ add_library(tptdg_figures STATIC
   tube.cpp
   game3d.cpp
   game3d_animation.cpp
+  space_figure.cpp
   compare_figure.cpp
   team_play.cpp
   team_panel.cpp

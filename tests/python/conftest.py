@@ -10,11 +10,12 @@ import pytest
 
 SOURCE_DIR = pathlib.Path(os.environ["TPTDG_SOURCE_DIR"])
 CLI = os.environ["TPTDG_CLI"]
-# The two-player examples, and the team ones (examples/team-*.yaml). The 3-D ones
-# (examples/*-3d.yaml) are for the CLI, not yet the Python package.
+# The two-player examples in the plane, the team ones (examples/team-*.yaml) and the 3-D ones
+# (examples/*-3d.yaml, test_space.py).
 EXAMPLES = sorted(str(p) for p in (SOURCE_DIR / "examples").glob("*.yaml")
                   if "manifest" not in p.name and not p.name.startswith("team-") and not p.stem.endswith("-3d"))
 TEAM_EXAMPLES = sorted(str(p) for p in (SOURCE_DIR / "examples").glob("team-*.yaml"))
+SPACE_EXAMPLES = sorted(str(p) for p in (SOURCE_DIR / "examples").glob("*-3d.yaml"))
 
 
 def run_cli(*args):
