@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -33,6 +35,14 @@ const std::string k_examples = std::string(TPTDG_SOURCE_DIR) + "/examples/";
 fs::path scratch(const std::string& name) { return scratch_dir("report_command", name); }
 
 Vec2 point(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>()}; }
+Vec3 point3(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+
+// How often `what` occurs in `text`.
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
 
 // The field `field` (1-based, after the command name) of /proc/PID/stat, or -1.
 long stat_field(const std::string& pid, int field) {
@@ -197,6 +207,97 @@ TEST_SUITE("report_command") {
     CHECK(html.find("Barrier B") != std::string::npos);  // the two-player section too
   }
 
+  TEST_CASE("report of 3-D scenarios: solve's 3-vectors in the HTML and the PDF, the figure in space, deterministic") {
+    const fs::path a = scratch("space-a"), b = scratch("space-b");
+    for (const fs::path& dir : {a, b}) {
+      fs::remove_all(dir);
+      const CliResult r = run_cli({"report", k_examples + "sphere-3d.yaml", k_examples + "ellipsoid-3d.yaml", "-o",
+                                   dir.string(), "--no-video"});
+      REQUIRE_MESSAGE(r.status == 0, r.err);
+    }
+    const std::string html = read_file(a / "report.html");
+    const std::string pdf = read_file(a / "report.pdf");
+    CHECK(html == read_file(b / "report.html"));
+    CHECK(pdf.rfind("%PDF", 0) == 0);
+    CHECK(pdf == read_file(b / "report.pdf"));
+    std::string text;  // the PDF's text, when poppler-utils are there
+    if (std::system("command -v pdftotext > /dev/null") == 0) {
+      REQUIRE(std::system(("pdftotext -layout '" + (a / "report.pdf").string() + "' '" + (a / "text.txt").string() + "'").c_str()) == 0);
+      text = read_file(a / "text.txt");
+      CHECK(text.find("Spherical target") != std::string::npos);
+    } else {
+      MESSAGE("poppler-utils missing: the PDF's text not checked (apt-get install poppler-utils)");
+    }
+    std::set<std::string> games;
+    for (const char* name : {"sphere-3d.yaml", "ellipsoid-3d.yaml"}) {
+      CAPTURE(name);
+      const CliResult s = run_cli({"solve", k_examples + name, "--format", "json"});
+      REQUIRE(s.status == 0);
+      const auto j = nlohmann::json::parse(s.out);
+      const bool capture = j.at("game") == "capture";
+      games.insert(j.at("game").get<std::string>());
+      const std::vector<std::string> numbers = {figures::report_number(j.at("barrier").get<double>()),
+                                                figures::report_number(j.at("value").get<double>()),
+                                                figures::report_number(j.at("apollonius").at("radius").get<double>()),
+                                                j.at("winner").get<std::string>()};
+      const std::vector<std::string> points = {figures::report_point(point3(j.at(capture ? "capture_point" : "attack_point"))),
+                                               figures::report_point(point3(j.at("projection"))),
+                                               figures::report_point(point3(j.at("apollonius").at("center"))),
+                                               figures::report_point(point3(j.at("u_pursuer"))),
+                                               figures::report_point(point3(j.at("u_evader"))),
+                                               figures::report_point(point3(j.at("inputs").at("pursuer").at("position")))};
+      for (const std::vector<std::string>* list : {&numbers, &points}) {
+        for (const std::string& expected : *list) {
+          CAPTURE(expected);
+          CHECK(html.find(">" + expected + "<") != std::string::npos);
+          if (!text.empty()) CHECK(text.find(expected) != std::string::npos);
+        }
+      }
+      for (const std::string& p : points) CHECK(count_of(p, ",") == 2);  // (x, y, z)
+    }
+    CHECK(games == std::set<std::string>{"capture", "attack"});
+    CHECK(count_of(html, "<figure") == 2);  // per scenario: the game in space (no video here)
+    CHECK(count_of(html, "data:image/png;base64,") == 2);
+    CHECK(html.find("Barrier crossing") == std::string::npos);  // no simulated rows, no landscape
+    CHECK(html.find("Value landscape") == std::string::npos);
+  }
+
+  TEST_CASE("report_section of a 3-D game: the figure in space shows the game, the animation plays it") {
+    const Scenario sc = load_scenario(k_examples + "sphere-3d.yaml");
+    const figures::Game3dData g = figures::compute_game3d(sc);
+    figures::ReportSettings settings;
+    const render::ReportSection sec = figures::report_section(g, settings);
+    CHECK(sec.heading == "Spherical target");
+    REQUIRE(sec.figures.size() == 1);
+    const render::ReportFigure& fig = sec.figures[0];
+    REQUIRE(fig.png.size() > 24);
+    CHECK(fig.svg.empty());
+    CHECK(fig.pixel_ratio >= 2.0);
+    CHECK(fig.caption.find("The game in space") != std::string::npos);
+    const fs::path png = scratch("space-section") / "figure.png";
+    fs::create_directories(png.parent_path());
+    std::ofstream(png, std::ios::binary).write(reinterpret_cast<const char*>(fig.png.data()), static_cast<std::streamsize>(fig.png.size()));
+    const render::Image image = render::read_png(png.string());
+    const render::Style style = render::find_style(settings.style, figures::game_roles());
+    CHECK(image.width / fig.pixel_ratio * 72.0 / 96.0 == doctest::Approx(style.size("").width_pt).epsilon(0.01));
+    CHECK(render::ink_fraction(image) > 0.05);  // surfaces drawn, not a blank raster
+    std::string rows;
+    for (const auto* table : {&sec.parameters, &sec.solution}) {
+      for (const auto& row : table->rows) rows += row.label + ": " + row.value + "\n";
+    }
+    CAPTURE(rows);
+    CHECK(rows.find("Pursuer start: (0, -2, 0.5)") != std::string::npos);
+    CHECK(rows.find("Evader start: (3, 2, 1)") != std::string::npos);
+    CHECK(rows.find("Barrier B: " + figures::report_number(g.solution.barrier)) != std::string::npos);
+    CHECK(rows.find("Simulated outcome") == std::string::npos);  // optimal play, no simulation
+    const HjiCheckOf<3> hji = hji_check(*g.target, g.start, g.speeds);
+    CHECK(std::abs(hji.residual) < 1e-5);
+    REQUIRE(sec.video);
+    CHECK(sec.video->mp4.size() > 1000);
+    CHECK(sec.video->poster_png.size() > 1000);
+    CHECK(sec.video->caption.find("in space") != std::string::npos);
+  }
+
   TEST_CASE("report: bad input, one line, exit 2, no output") {
     const fs::path dir = scratch("bad");
     const auto bad = [&](const std::vector<std::string>& args, const std::string& message) {
@@ -221,6 +322,11 @@ TEST_SUITE("report_command") {
     bad({"animate", k_examples + "circle.yaml", "--view", "top", "--orbit", "-o", (dir / "x.mp4").string()},
         "unknown --view 'top'");
     bad({"animate", k_examples + "circle.yaml", "--view", "landscape", "-o", (dir / "x.mp4").string()}, "--orbit");
+    // A 3-D scenario with a position in the plane.
+    fs::create_directories(dir);
+    std::ofstream(dir / "flat.yaml") << "target:\n  sphere: {center: [0, 0, 0], radius: 1}\npursuer: {position: [0, -2], speed: 1}\n"
+                                        "evader: {position: [3, 2, 1], speed: 0.6}\n";
+    bad({"report", (dir / "flat.yaml").string(), "-o", (dir / "out").string()}, "expected a point [x, y, z]");
     CHECK(!fs::exists(dir / "out"));
     CHECK(!fs::exists(dir / "x.png"));
     CHECK(!fs::exists(dir / "x.mp4"));

@@ -15,7 +15,8 @@ int report_command(int argc, char** argv, std::ostream& out) {
   cxxopts::Options options("tptdg-figure report",
                            "Compiles a self-contained HTML report and a PDF of the same content (printed by headless "
                            "Chromium) for one or more scenarios: parameters, solution table, 2-D figure, 3-D value "
-                           "landscape and animation.");
+                           "landscape and animation; a 3-D scenario (sphere or ellipsoid target): its figure and "
+                           "animation in space.");
   options.positional_help("SCENARIO.yaml...");
   options.add_options()
       ("scenarios", "scenario files", cxxopts::value<std::vector<std::string>>())
@@ -59,6 +60,13 @@ int report_command(int argc, char** argv, std::ostream& out) {
   model.generator = "tptdg " + std::string(version());
   for (const auto& path : args["scenarios"].as<std::vector<std::string>>()) {
     Scenario scenario = load_scenario(path);
+    if (scenario.dimension() == 3) {  // the game in space: optimal play from the start
+      scenario.require_complete();
+      const figures::Game3dData game = figures::compute_game3d(scenario);
+      print_warnings("report", game.solution.warnings);
+      model.sections.push_back(figures::report_section(game, settings));
+      continue;
+    }
     if (scenario.is_team()) {
       scenario.require_complete_team();
       const figures::TeamGamePlay play =

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <utility>
 
+#include "game3d_animation.hpp"
 #include "game_animation.hpp"
 #include "game_panel.hpp"
 #include "landscape.hpp"
@@ -81,7 +82,7 @@ std::string plain_text(const std::string& markup) {
 constexpr int k_video_width = 640, k_video_height = 360;
 
 template <class Animation>
-render::ReportVideo video_of(const Animation& animation, std::string caption, std::string alt) {
+render::ReportVideo video_of(Animation& animation, std::string caption, std::string alt) {
   static std::atomic<int> counter{0};
   const fs::path mp4 = fs::temp_directory_path() /
                        ("tptdg-report-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".mp4");
@@ -116,6 +117,18 @@ render::ReportVideo video_of(const GamePlay& play, const render::Style& style) {
                   "Animation of the simulated game");
 }
 
+// A raster figure (the landscape, the game in space) is shown at the style's physical size, like
+// the SVG figure (text as large as in print), in pixels up to k_landscape_pixel_ratio times as fine.
+struct RasterSize {
+  int width;           ///< pixels
+  double pixel_ratio;  ///< image pixels per CSS pixel
+};
+RasterSize raster_size(const render::Style& style) {
+  const double css_px = style.size("").width_pt * 96.0 / 72.0;
+  const int width = std::min(k_landscape_max_width_px, static_cast<int>(std::lround(css_px * k_landscape_pixel_ratio)));
+  return {width, width / css_px};
+}
+
 std::string group_names(const TeamGamePlay& g, const std::vector<int>& group) {
   std::string out;
   for (const int i : group) out += (out.empty() ? "" : ", ") + g.game.pursuers[i].name;
@@ -126,6 +139,7 @@ std::string group_names(const TeamGamePlay& g, const std::vector<int>& group) {
 
 std::string report_number(double v) { return format_number(v, 6); }
 std::string report_point(const Vec2& p) { return format_point(p, 6); }
+std::string report_point(const Vec3& p) { return format_point<3>(p, 6); }
 
 render::ReportSection report_section(const GamePlay& g, const ReportSettings& settings) {
   const render::Style style = render::find_style(settings.style, game_roles());
@@ -180,17 +194,68 @@ render::ReportSection report_section(const GamePlay& g, const ReportSettings& se
     const LandscapeData data = compute_landscape(g, settings.grid);
     View3dOptions view = landscape_view_defaults();
     view.caption = "";
-    // Shown at the style's physical size, like the SVG figure (text as large as in print), in
-    // pixels up to k_landscape_pixel_ratio times as fine.
-    const double css_px = style.size("").width_pt * 96.0 / 72.0;
-    const int width = std::min(k_landscape_max_width_px, static_cast<int>(std::lround(css_px * k_landscape_pixel_ratio)));
-    const render::Image image = render_landscape(data, style, view, width, width * 3 / 4);
+    const RasterSize size = raster_size(style);
+    const render::Image image = render_landscape(data, style, view, size.width, size.width * 3 / 4);
     sec.figures.push_back(render::png_figure(bytes_of(png_bytes(image)),
                                              "The value over the evader's plane (pursuer at its start): +Vc in the "
                                              "capture set, −Va in the attack set; the barrier curve is the zero level.",
-                                             "Value landscape", width / css_px));
+                                             "Value landscape", size.pixel_ratio));
   }
   if (settings.video) sec.video = video_of(g, render::find_style("slides", game_roles()));
+  return sec;
+}
+
+render::ReportSection report_section(const Game3dData& g, const ReportSettings& settings) {
+  const render::Style style = render::find_style(settings.style, game_roles());
+  const GameSolution3& s = g.solution;
+  render::ReportSection sec;
+  sec.heading = g.title.empty() ? g.target->description() : g.title;
+
+  auto& p = sec.parameters.rows;
+  p.push_back({"Target", g.target->description(), ""});
+  for (const auto& w : g.target->warnings()) p.push_back({"Target check", w, ""});
+  p.push_back({"Pursuer start", report_point(g.start.pursuer), ""});
+  p.push_back({"Evader start", report_point(g.start.evader), ""});
+  p.push_back({"Pursuer speed", report_number(g.speeds.pursuer), "length/time"});
+  p.push_back({"Evader speed", report_number(g.speeds.evader), "length/time"});
+  p.push_back({"γ = vE/vP", report_number(s.gamma), ""});
+  p.push_back({"Play", "optimal, both players (the game in space)", ""});
+
+  auto& r = sec.solution.rows;
+  const bool capture = s.game == GameKind::capture;
+  r.push_back({"Barrier B", report_number(s.barrier), "length"});
+  r.push_back({"Winner", to_string(s.winner), ""});
+  r.push_back({"Game", std::string(to_string(s.game)) + " game", ""});
+  r.push_back({capture ? "Value Vc" : "Value Va", report_number(s.value), "length"});
+  r.push_back({capture ? "Capture point x*" : "Attack point x†", report_point(s.point), ""});
+  r.push_back({"Projection of C", report_point(s.projection.point), ""});
+  r.push_back({"Apollonius centre C", report_point(s.apollonius.center), ""});
+  r.push_back({"Apollonius radius R", report_number(s.apollonius.radius), "length"});
+  r.push_back({"Pursuer heading", report_point(s.u_pursuer), ""});
+  r.push_back({"Evader heading", report_point(s.u_evader), ""});
+  r.push_back({"Time to the terminal point (optimal play)", report_number(s.terminal_time), "time"});
+  if (!capture) {
+    r.push_back({"Attack solver", std::string(to_string(s.attack.solver)) + ": " + s.attack.status, ""});
+  }
+  const HjiCheckOf<3> hji = hji_check(*g.target, g.start, g.speeds);
+  r.push_back({"HJI residual at the start", format_number(hji.residual, 3), "vP|∇P V| − vE|∇E V|"});
+
+  View3dOptions view = game3d_view_defaults();
+  view.caption = "";  // the report's caption is the figure's only one
+  const RasterSize size = raster_size(style);
+  const render::Image image = render_game3d(g, style, view, size.width, size.width * 3 / 4);
+  sec.figures.push_back(render::png_figure(bytes_of(png_bytes(image)),
+                                           "The game in space with the pursuer fixed at its start: the target, the "
+                                           "barrier surface B = 0, the Apollonius sphere and the optimal paths. " +
+                                               plain_text(g.caption),
+                                           "Target, barrier surface, Apollonius sphere and optimal paths in space",
+                                           size.pixel_ratio));
+  if (settings.video && !g.pursuer_path.empty()) {
+    const FrameClock clock = game3d_frame_clock(g, {});
+    Game3dAnimation animation(g, render::find_style("slides", game_roles()), clock, k_video_width, k_video_height, false);
+    sec.video = video_of(animation, "Optimal play in space: the barrier surface and the Apollonius sphere follow the players.",
+                         "Animation of the game in space");
+  }
   return sec;
 }
 
