@@ -129,6 +129,47 @@ RasterSize raster_size(const render::Style& style) {
   return {width, width / css_px};
 }
 
+// The rows a two-player game's section has in the plane and in space: the target and the start,
+template <int D>
+void add_start_rows(std::vector<render::ReportRow>& p, const TargetSet<D>& target, const GameStateOf<D>& start,
+                    const Speeds& speeds, const GameSolutionOf<D>& s) {
+  p.push_back({"Target", target.description(), ""});
+  for (const auto& w : target.warnings()) p.push_back({"Target check", w, ""});
+  p.push_back({"Pursuer start", report_point(start.pursuer), ""});
+  p.push_back({"Evader start", report_point(start.evader), ""});
+  p.push_back({"Pursuer speed", report_number(speeds.pursuer), "length/time"});
+  p.push_back({"Evader speed", report_number(speeds.evader), "length/time"});
+  p.push_back({"γ = vE/vP", report_number(s.gamma), ""});
+}
+
+// the solution at the start,
+template <int D>
+void add_solution_rows(std::vector<render::ReportRow>& r, const GameSolutionOf<D>& s) {
+  const bool capture = s.game == GameKind::capture;
+  r.push_back({"Barrier B", report_number(s.barrier), "length"});
+  r.push_back({"Winner", to_string(s.winner), ""});
+  r.push_back({"Game", std::string(to_string(s.game)) + " game", ""});
+  r.push_back({capture ? "Value Vc" : "Value Va", report_number(s.value), "length"});
+  r.push_back({capture ? "Capture point x*" : "Attack point x†", report_point(s.point), ""});
+  r.push_back({"Projection of C", report_point(s.projection.point), ""});
+  r.push_back({"Apollonius centre C", report_point(s.apollonius.center), ""});
+  r.push_back({"Apollonius radius R", report_number(s.apollonius.radius), "length"});
+  r.push_back({"Pursuer heading", report_point(s.u_pursuer), ""});
+  r.push_back({"Evader heading", report_point(s.u_evader), ""});
+  r.push_back({"Time to the terminal point (optimal play)", report_number(s.terminal_time), "time"});
+  if (!capture) {
+    r.push_back({"Attack solver", std::string(to_string(s.attack.solver)) + ": " + s.attack.status, ""});
+  }
+}
+
+// and the HJI residual there.
+template <class TargetType, int D>
+void add_hji_row(std::vector<render::ReportRow>& r, const TargetType& target, const GameStateOf<D>& start,
+                 const Speeds& speeds) {
+  const HjiCheckOf<D> hji = hji_check(target, start, speeds);
+  r.push_back({"HJI residual at the start", format_number(hji.residual, 3), "vP|∇P V| − vE|∇E V|"});
+}
+
 std::string group_names(const TeamGamePlay& g, const std::vector<int>& group) {
   std::string out;
   for (const int i : group) out += (out.empty() ? "" : ", ") + g.game.pursuers[i].name;
@@ -149,39 +190,18 @@ render::ReportSection report_section(const GamePlay& g, const ReportSettings& se
   sec.heading = g.title.empty() ? g.target->description() : g.title;
 
   auto& p = sec.parameters.rows;
-  p.push_back({"Target", g.target->description(), ""});
-  for (const auto& w : g.target->warnings()) p.push_back({"Target check", w, ""});
-  p.push_back({"Pursuer start", report_point(g.start.pursuer), ""});
-  p.push_back({"Evader start", report_point(g.start.evader), ""});
-  p.push_back({"Pursuer speed", report_number(g.speeds.pursuer), "length/time"});
-  p.push_back({"Evader speed", report_number(g.speeds.evader), "length/time"});
-  p.push_back({"γ = vE/vP", report_number(s.gamma), ""});
+  add_start_rows(p, *g.target, g.start, g.speeds, s);
   p.push_back({"Pursuer strategy", describe_strategy(g.pursuer_strategy), ""});
   p.push_back({"Evader strategy", describe_strategy(g.evader_strategy), ""});
   p.push_back({"Time step", report_number(g.dt), "time"});
   p.push_back({"Capture radius", report_number(sim.capture_radius), "length"});
 
   auto& r = sec.solution.rows;
-  const bool capture = s.game == GameKind::capture;
-  r.push_back({"Barrier B", report_number(s.barrier), "length"});
-  r.push_back({"Winner", to_string(s.winner), ""});
-  r.push_back({"Game", std::string(to_string(s.game)) + " game", ""});
-  r.push_back({capture ? "Value Vc" : "Value Va", report_number(s.value), "length"});
-  r.push_back({capture ? "Capture point x*" : "Attack point x†", report_point(s.point), ""});
-  r.push_back({"Projection of C", report_point(s.projection.point), ""});
-  r.push_back({"Apollonius centre C", report_point(s.apollonius.center), ""});
-  r.push_back({"Apollonius radius R", report_number(s.apollonius.radius), "length"});
-  r.push_back({"Pursuer heading", report_point(s.u_pursuer), ""});
-  r.push_back({"Evader heading", report_point(s.u_evader), ""});
-  r.push_back({"Time to the terminal point (optimal play)", report_number(s.terminal_time), "time"});
-  if (!capture) {
-    r.push_back({"Attack solver", std::string(to_string(s.attack.solver)) + ": " + s.attack.status, ""});
-  }
+  add_solution_rows(r, s);
   r.push_back({"Simulated outcome", to_string(sim.outcome), ""});
   r.push_back({"End time", report_number(sim.t_final), "time"});
   r.push_back({"Barrier crossing t_s", sim.t_switch ? report_number(*sim.t_switch) : "none", sim.t_switch ? "time" : ""});
-  const HjiCheck hji = hji_check(*g.target, g.start, g.speeds);
-  r.push_back({"HJI residual at the start", format_number(hji.residual, 3), "vP|∇P V| − vE|∇E V|"});
+  add_hji_row(r, *g.target, g.start, g.speeds);
 
   // One caption per figure: the report's (HTML) caption; the images carry none.
   render::Figure fig;
@@ -212,33 +232,12 @@ render::ReportSection report_section(const Game3dData& g, const ReportSettings& 
   sec.heading = g.title.empty() ? g.target->description() : g.title;
 
   auto& p = sec.parameters.rows;
-  p.push_back({"Target", g.target->description(), ""});
-  for (const auto& w : g.target->warnings()) p.push_back({"Target check", w, ""});
-  p.push_back({"Pursuer start", report_point(g.start.pursuer), ""});
-  p.push_back({"Evader start", report_point(g.start.evader), ""});
-  p.push_back({"Pursuer speed", report_number(g.speeds.pursuer), "length/time"});
-  p.push_back({"Evader speed", report_number(g.speeds.evader), "length/time"});
-  p.push_back({"γ = vE/vP", report_number(s.gamma), ""});
+  add_start_rows(p, *g.target, g.start, g.speeds, s);
   p.push_back({"Play", "optimal, both players (the game in space)", ""});
 
   auto& r = sec.solution.rows;
-  const bool capture = s.game == GameKind::capture;
-  r.push_back({"Barrier B", report_number(s.barrier), "length"});
-  r.push_back({"Winner", to_string(s.winner), ""});
-  r.push_back({"Game", std::string(to_string(s.game)) + " game", ""});
-  r.push_back({capture ? "Value Vc" : "Value Va", report_number(s.value), "length"});
-  r.push_back({capture ? "Capture point x*" : "Attack point x†", report_point(s.point), ""});
-  r.push_back({"Projection of C", report_point(s.projection.point), ""});
-  r.push_back({"Apollonius centre C", report_point(s.apollonius.center), ""});
-  r.push_back({"Apollonius radius R", report_number(s.apollonius.radius), "length"});
-  r.push_back({"Pursuer heading", report_point(s.u_pursuer), ""});
-  r.push_back({"Evader heading", report_point(s.u_evader), ""});
-  r.push_back({"Time to the terminal point (optimal play)", report_number(s.terminal_time), "time"});
-  if (!capture) {
-    r.push_back({"Attack solver", std::string(to_string(s.attack.solver)) + ": " + s.attack.status, ""});
-  }
-  const HjiCheckOf<3> hji = hji_check(*g.target, g.start, g.speeds);
-  r.push_back({"HJI residual at the start", format_number(hji.residual, 3), "vP|∇P V| − vE|∇E V|"});
+  add_solution_rows(r, s);
+  add_hji_row(r, *g.target, g.start, g.speeds);
 
   View3dOptions view = game3d_view_defaults();
   view.caption = "";  // the report's caption is the figure's only one

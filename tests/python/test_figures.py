@@ -2,14 +2,14 @@
 import pytest
 
 import tptdg
-from conftest import SOURCE_DIR, run_cli
+from conftest import SOURCE_DIR, SPACE_EXAMPLES, run_cli
 
 CIRCLE = str(SOURCE_DIR / "examples" / "circle.yaml")
 TEAM = str(SOURCE_DIR / "examples" / "team-3v2.yaml")
 
 
 @pytest.mark.parametrize("extension", ["png", "svg"])
-@pytest.mark.parametrize("scenario", [CIRCLE, TEAM])
+@pytest.mark.parametrize("scenario", [CIRCLE, TEAM, *SPACE_EXAMPLES])  # a 3-D one is drawn in space
 def test_render_writes_the_cli_figure(tmp_path, extension, scenario):
     ours, theirs = tmp_path / f"ours.{extension}", tmp_path / f"cli.{extension}"
     tptdg.render(tptdg.load_scenario(scenario), ours, style="web")

@@ -1,13 +1,13 @@
 # The game in space (3-D scenarios: sphere and ellipsoid targets) in the Python package: solve
 # against the CLI's JSON, the vectorised functions over (n, 3) arrays, the barrier surface, the
-# figure, and the errors of mixing dimensions.
+# figure (its bytes against the CLI's: test_figures.py), and the errors of mixing dimensions.
 import json
 
 import numpy as np
 import pytest
 
 import tptdg
-from conftest import SPACE_EXAMPLES, as_cli_json, cli_json, run_cli
+from conftest import SPACE_EXAMPLES, as_cli_json, cli_json
 
 VP, VE = 1.0, 0.6
 SPHERE = tptdg.Target.sphere((0.3, -0.2, 0.1), 1.2)
@@ -195,15 +195,6 @@ def test_barrier_surface_and_curve_refuse_the_other_dimension():
         tptdg.barrier_surface(SPHERE, (0, np.nan, 0), VP, VE)
     with pytest.raises(tptdg.Error, match="evader speed"):
         tptdg.barrier_surface(SPHERE, (0, -3, 0), 0.5, 0.6)
-
-
-@pytest.mark.parametrize("extension", ["png", "svg"])
-def test_render_of_a_3d_scenario_writes_the_cli_figure(tmp_path, space_example, extension):
-    ours, theirs = tmp_path / f"ours.{extension}", tmp_path / f"cli.{extension}"
-    tptdg.render(tptdg.load_scenario(space_example), ours, style="web")
-    code, _, err = run_cli("render", space_example, "--style", "web", "-o", theirs)
-    assert code == 0, err
-    assert ours.read_bytes() == theirs.read_bytes()
 
 
 def test_figure_of_a_3d_scenario_shows_itself(tmp_path):
