@@ -251,7 +251,10 @@ render::ReportSection report_section(const Game3dData& g, const ReportSettings& 
                                            size.pixel_ratio));
   if (settings.video && !g.pursuer_path.empty()) {
     const FrameClock clock = game3d_frame_clock(g, {});
-    Game3dAnimation animation(g, render::find_style("slides", game_roles()), clock, k_video_width, k_video_height, false);
+    Game3dData uncaptioned = g;  // the frames' caption is the data's: none, the report's is the video's only one
+    uncaptioned.caption = "";
+    Game3dAnimation animation(std::move(uncaptioned), render::find_style("slides", game_roles()), clock, k_video_width,
+                              k_video_height, false);
     sec.video = video_of(animation, "Optimal play in space: the barrier surface and the Apollonius sphere follow the players.",
                          "Animation of the game in space");
   }
