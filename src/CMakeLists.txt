@@ -12,6 +12,7 @@ add_library(tptdg_solver SHARED
   ellipsoid_target.cpp
   surface_mesh.cpp
   expression_target.cpp
+  expression_target3.cpp
   polygon_target.cpp
   attack_point.cpp
   attack_point_ipopt.cpp

@@ -18,13 +18,7 @@ namespace {
 // apart) and each vertex's neighbours, built once.
 struct NormalScan {
   TriangleMesh sphere = geodesic_sphere(32);
-  std::vector<std::vector<int>> neighbours;
-  NormalScan() {
-    neighbours.resize(sphere.vertices.size());
-    for (const auto& t : sphere.triangles) {
-      for (int k = 0; k < 3; ++k) neighbours[t[k]].push_back(t[(k + 1) % 3]);  // each edge is seen once each way
-    }
-  }
+  std::vector<std::vector<int>> neighbours = vertex_neighbours(sphere);
 };
 
 const NormalScan& normal_scan() {

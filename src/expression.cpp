@@ -9,22 +9,38 @@
 
 namespace tptdg {
 
-Expression Expression::parse(const std::string& text) {
+int expression_dimension(const std::string& text) { return detail::names_z(text) ? 3 : 2; }
+
+template <int D>
+ExpressionOf<D> ExpressionOf<D>::parse(const std::string& text) {
   // GiNaC is not thread-safe (shared, non-atomic reference counts and caches): every use of it
   // happens here, under one lock. The compiled tapes are plain data, free to share.
   static std::mutex ginac;
   std::lock_guard lock(ginac);
-  // One pair of symbols for the whole process, shared by the parser and the tape compiler.
+  // One set of symbols for the whole process, shared by the parser and the tape compiler.
   static const detail::Coordinates c;
   const GiNaC::ex h = detail::parse_expression(text, c);
-  Expression e;
+  if (D == 2 && h.has(c.z)) {
+    throw Error("target expression " + quote_input(text) +
+                " uses z: it is a 3-D target h(x, y, z), which this takes 2-D ones only; give 3-D positions "
+                "(X,Y,Z) to a command that plays in space, or write h(x, y)");
+  }
+  const GiNaC::realsymbol* const axes[] = {&c.x, &c.y, &c.z};
+  ExpressionOf e;
   e.text_ = text;
   try {
-    const GiNaC::ex hx = h.diff(c.x), hy = h.diff(c.y);
-    const GiNaC::ex hxx = hx.diff(c.x), hxy = hx.diff(c.y), hyy = hy.diff(c.y);
-    e.value_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h}, c);
-    e.first_order_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h, hx, hy}, c);
-    e.jet_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h, hx, hy, hxx, hxy, hyy}, c);
+    // h, then its gradient, then the Hessian's upper triangle row by row.
+    std::vector<GiNaC::ex> first{h}, jet{h};
+    std::vector<GiNaC::ex> gradient;
+    for (int i = 0; i < D; ++i) gradient.push_back(h.diff(*axes[i]));
+    first.insert(first.end(), gradient.begin(), gradient.end());
+    jet = first;
+    for (int i = 0; i < D; ++i) {
+      for (int j = i; j < D; ++j) jet.push_back(gradient[i].diff(*axes[j]));
+    }
+    e.value_tape_ = std::make_shared<const Tape>(std::vector<GiNaC::ex>{h}, c, D);
+    e.first_order_tape_ = std::make_shared<const Tape>(first, c, D);
+    e.jet_tape_ = std::make_shared<const Tape>(jet, c, D);
   } catch (const Error&) {
     throw;
   } catch (const std::exception& failure) {
@@ -35,26 +51,37 @@ Expression Expression::parse(const std::string& text) {
   return e;
 }
 
-double Expression::value(const Vec2& z) const {
+template <int D>
+double ExpressionOf<D>::value(const Vec<D>& z) const {
   double v = 0.0;
-  value_tape_->evaluate(z.x(), z.y(), &v);
+  value_tape_->evaluate<D>(z, &v);
   return v;
 }
 
-Jet Expression::jet(const Vec2& z) const {
-  double v[6];
-  jet_tape_->evaluate(z.x(), z.y(), v);
-  Jet j;
+template <int D>
+JetOf<D> ExpressionOf<D>::jet(const Vec<D>& z) const {
+  double v[1 + D + D * (D + 1) / 2];
+  jet_tape_->evaluate<D>(z, v);
+  JetOf<D> j;
   j.value = v[0];
-  j.gradient = {v[1], v[2]};
-  j.hessian << v[3], v[4], v[4], v[5];
+  for (int i = 0; i < D; ++i) j.gradient[i] = v[1 + i];
+  for (int i = 0, k = 1 + D; i < D; ++i) {
+    for (int m = i; m < D; ++m, ++k) j.hessian(i, m) = j.hessian(m, i) = v[k];
+  }
   return j;
 }
 
-FirstOrderJet Expression::first_order_jet(const Vec2& z) const {
-  double v[3];
-  first_order_tape_->evaluate(z.x(), z.y(), v);
-  return {v[0], {v[1], v[2]}};
+template <int D>
+FirstOrderJetOf<D> ExpressionOf<D>::first_order_jet(const Vec<D>& z) const {
+  double v[1 + D];
+  first_order_tape_->evaluate<D>(z, v);
+  FirstOrderJetOf<D> j;
+  j.value = v[0];
+  for (int i = 0; i < D; ++i) j.gradient[i] = v[1 + i];
+  return j;
 }
+
+template class ExpressionOf<2>;
+template class ExpressionOf<3>;
 
 }  // namespace tptdg

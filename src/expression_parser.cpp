@@ -54,7 +54,7 @@ REGISTER_FUNCTION(maximum, eval_func(maximum_eval).derivative_func(maximum_deriv
                                .conjugate_func(maximum_conjugate).real_part_func(maximum_real_part)
                                .imag_part_func(maximum_imag_part))
 
-const std::string k_allowed = std::string("use numbers, x, y, pi, + - * / ^, parentheses and ") + k_function_names;
+const std::string k_allowed = std::string("use numbers, x, y, z (3-D), pi, + - * / ^, parentheses and ") + k_function_names;
 
 // Decimal order of magnitude log10 |q| of a non-zero rational: exact where q fits a double, else
 // from the bit lengths of numerator and denominator (within a third), without computing q.
@@ -304,6 +304,7 @@ class Parser {
     }
     if (id == "x") return c_.x;
     if (id == "y") return c_.y;
+    if (id == "z") return c_.z;
     if (id == "pi") return GiNaC::Pi;
     fail_at(start, "unknown symbol " + quote_input(id));
   }
@@ -342,6 +343,21 @@ GiNaC::ex parse_expression(const std::string& text, const Coordinates& coordinat
     throw Error("target expression " + quote_input(text) + " cannot be evaluated (" + e.what() +
                 "); check for a division by zero or a logarithm of zero");
   }
+}
+
+bool names_z(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (!(std::isalpha(c) || c == '_' || std::isdigit(c))) {
+      ++i;
+      continue;
+    }
+    // A name or a number (whose exponent letter is no name): [A-Za-z0-9_.]+ as one token.
+    const std::size_t start = i;
+    while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '_' || text[i] == '.')) ++i;
+    if (i - start == 1 && text[start] == 'z') return true;
+  }
+  return false;
 }
 
 }  // namespace tptdg::detail

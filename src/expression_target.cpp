@@ -6,7 +6,9 @@
 #include <limits>
 #include <queue>
 
+#include "interior_search.hpp"
 #include "radial_curve.hpp"
+#include "target_checks.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/limits.hpp"
 #include "tptdg/expression.hpp"
@@ -17,69 +19,6 @@
 
 namespace tptdg {
 namespace {
-
-// The openings of the two kinds of warning a scenario can accept (TargetOptions).
-const std::string k_not_convex = "target is not convex: ";
-const std::string k_not_smooth = "target boundary is not smooth";
-
-// Moves from a point with h < 0 towards a minimum of h (damped Newton, gradient steps where the
-// Hessian is not positive definite), so that the interior point sits well inside. h only falls.
-Vec2 deepen(const Expression& e, Vec2 z, double max_step) {
-  for (int iteration = 0; iteration < 30; ++iteration) {
-    const Jet j = e.jet(z);
-    Vec2 step = -j.gradient;
-    if (j.hessian.determinant() > 0.0 && j.hessian(0, 0) > 0.0) step = -j.hessian.inverse() * j.gradient;
-    if (!is_finite(step) || step.norm() == 0.0) break;
-    if (step.norm() > max_step) step *= max_step / step.norm();
-    bool moved = false;
-    for (int k = 0; k < 30 && !moved; ++k, step *= 0.5) {
-      const double v = e.value(z + step);
-      if (v < j.value) {
-        z += step;
-        moved = true;
-      }
-    }
-    if (!moved || step.norm() < 1e-12 * max_step) break;
-  }
-  return z;
-}
-
-struct InteriorSearch {
-  Vec2 point;
-  double scale;  // half-width of the search box where it was found
-};
-
-// A point with h < 0: the best of nested grids around the origin, then deepened.
-InteriorSearch find_interior_point(const Expression& e) {
-  constexpr int k_grid = 40;
-  double best_value = std::numeric_limits<double>::infinity();
-  Vec2 best = Vec2::Zero();
-  double half_width = 1.0;
-  for (; half_width <= 1024.0; half_width *= 4.0) {
-    for (int i = 0; i <= k_grid; ++i) {
-      for (int j = 0; j <= k_grid; ++j) {
-        const Vec2 z(half_width * (2.0 * i / k_grid - 1.0), half_width * (2.0 * j / k_grid - 1.0));
-        const double v = e.value(z);
-        if (v < best_value) {
-          best_value = v;
-          best = z;
-        }
-      }
-    }
-    if (best_value < 0.0) break;
-  }
-  half_width = std::min(half_width, 1024.0);
-  const Vec2 deepest = deepen(e, best, half_width / 4.0);
-  const double v = e.value(deepest);
-  if (!(v < 0.0)) {
-    throw Error("target is empty: h(x, y) = " + quote_input(e.text()) + " is >= 0 at every point searched " +
-                "(|x|, |y| <= 1024); its smallest value found is " + format_number(std::min(v, best_value)) +
-                " at " + format_point(v <= best_value ? deepest : best, 4) +
-                "; h must be negative inside the target (if it lies farther out, give a point "
-                "inside it with --interior-point X,Y or interior_point in the scenario)");
-  }
-  return {deepest, half_width};
-}
 
 // Area centroid of a closed polygon.
 Vec2 centroid(const std::vector<BoundarySample>& ring) {
@@ -110,7 +49,7 @@ class ExpressionTarget final : public Target {
       }
       scale = std::max(1.0, origin.norm());
     } else {
-      const InteriorSearch found = find_interior_point(e_);
+      const InteriorSearch<2> found = find_interior_point<2>(e_);
       origin = found.point;
       scale = found.scale;
     }
@@ -125,10 +64,7 @@ class ExpressionTarget final : public Target {
     find_other_parts();
     check_curvature();
     finish_construction();
-    accept(options);
-    if (options.strict && !warnings_.empty()) {
-      throw Error(warnings_.front() + " (an error under --strict; drop --strict to solve anyway)");
-    }
+    apply_target_options(options, warnings_, accepted_warnings_);
   }
 
   double h(const Vec2& z) const override { return e_.value(z); }
@@ -137,17 +73,6 @@ class ExpressionTarget final : public Target {
   std::string description() const override { return "h(x, y) = " + e_.text(); }
 
  private:
-  // Moves the warnings of the properties the options acknowledge to accepted_warnings_.
-  void accept(const TargetOptions& options) {
-    std::vector<std::string> kept;
-    for (auto& w : warnings_) {
-      const bool accepted = (options.accept_non_convex && w.rfind(k_not_convex, 0) == 0) ||
-                            (options.accept_non_smooth && w.rfind(k_not_smooth, 0) == 0);
-      (accepted ? accepted_warnings_ : kept).push_back(std::move(w));
-    }
-    warnings_ = std::move(kept);
-  }
-
   const RadialCurve& curve(std::size_t i) const { return static_cast<const RadialCurve&>(*boundary_[i]); }
 
   // Parts of {h <= 0} outside the main one, from grids over the main part's neighbourhood: a fine
@@ -228,7 +153,7 @@ class ExpressionTarget final : public Target {
         }
       }
       if (in_a_part(lowest)) continue;
-      add_part(deepen(e_, lowest, step.norm()), step.norm());
+      add_part(deepen<2>(e_, lowest, step.norm()), step.norm());
     }
   }
 

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "ray_crossing.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/target.hpp"
 
@@ -48,45 +49,12 @@ RadialCurve::RadialCurve(const Target& target, const Vec2& origin, double typica
   }
 }
 
-// The first root of g(t) = h(o + t u). The march steps by half the first-order distance to the
-// zero set, -h / |grad h| (sphere tracing), between 1e-4 and 1 times `step`, so it slows down
-// near any part of the boundary and does not jump over a thin sliver of the outside.
 std::optional<double> RadialCurve::first_crossing(const Vec2& u, double step) const {
-  const double min_step = 1e-4 * step * 32.0;
-  double lo = 0.0;
-  double t = 0.0;
-  for (int k = 0;; ++k) {
-    const FirstOrderJet j = target_.first_order_jet(origin_ + t * u);
-    // Where h is undefined (NaN: log or sqrt of a negative number) the point is not in the set.
-    if (!(j.value < 0.0)) return refine(u, lo, t, 0.5 * (lo + t), nullptr);
-    lo = t;
-    double distance = -j.value / j.gradient.norm();
-    if (!std::isfinite(distance)) distance = 0.0;  // grad h is 0 or undefined here: a short step
-    const double max_step = k < 64 ? step : step * std::pow(1.25, k - 64);  // far out: speed up
-    // At least 1e-5 of the way travelled: no change near the target (min_step is 1e-4 of the last
-    // radius), but a ray along which h never rises (an unbounded set, h constant along the ray)
-    // still reaches k_max_radius, in under a million steps.
-    t += std::clamp(0.5 * distance, std::max(min_step, 1e-5 * t), std::max(max_step, 1e-5 * t));
-    if (!(t <= k_max_radius)) return std::nullopt;
-  }
+  return first_ray_crossing<2>(target_, origin_, u, step, k_max_radius);
 }
 
-// Safeguarded Newton on g(t) = h(o + t u) in a bracket g(lo) < 0 <= g(hi): a Newton step when it
-// stays inside the bracket, bisection otherwise.
 double RadialCurve::refine(const Vec2& u, double lo, double hi, double guess, Vec2* gradient) const {
-  double t = (guess > lo && guess < hi) ? guess : 0.5 * (lo + hi);
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    const FirstOrderJet j = target_.first_order_jet(origin_ + t * u);
-    if (gradient != nullptr) *gradient = j.gradient;  // at the last iterate: within a step of the root
-    if (j.value == 0.0) return t;
-    if (j.value < 0.0) lo = t; else hi = t;
-    const double slope = j.gradient.dot(u);
-    const double newton = slope > 0.0 ? t - j.value / slope : lo - 1.0;
-    const double next = (newton > lo && newton < hi) ? newton : 0.5 * (lo + hi);
-    if (std::abs(next - t) <= 2e-16 * t || hi - lo <= 4e-16 * hi) return next;
-    t = next;
-  }
-  return t;
+  return refine_ray_crossing<2>(target_, origin_, u, lo, hi, guess, gradient);
 }
 
 double RadialCurve::interpolated_radius(double s) const {

@@ -1,6 +1,7 @@
 #include "tptdg/scenario.hpp"
 
 #include "tptdg/error.hpp"
+#include "tptdg/expression.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/limits.hpp"
 #include "tptdg/yaml_reader.hpp"
@@ -59,7 +60,11 @@ TargetSpec read_target(YamlMap m) {
     t.vertices = p->points("vertices");
     p->finish();
   }
-  t.interior_point = m.optional_point("interior_point");
+  if (t.dimension() == 3 && t.kind == TargetSpec::Kind::expression && m.has("interior_point")) {
+    t.interior_point3 = space_point(m, "interior_point");
+  } else {
+    t.interior_point = m.optional_point("interior_point");
+  }
   t.strict = m.optional_boolean("strict").value_or(false);
   if (m.has("accept")) {
     const YAML::Node list = m.node("accept");
@@ -83,7 +88,7 @@ PlayerSpec read_player(YamlMap m, int dimension) {
     m.fail("position", (dimension == 3 ? "expected a point [x, y, z] (the target is 3-D), found a list of "
                                        : "expected a point [x, y], found a list of ") +
                            std::to_string(v.size()) + " numbers" +
-                           (dimension == 2 && v.size() == 3 ? " ([x, y, z] needs a 3-D target: sphere or ellipsoid)" : ""));
+                           (dimension == 2 && v.size() == 3 ? " ([x, y, z] needs a 3-D target: sphere, ellipsoid or h(x, y, z))" : ""));
   }
   p.position = Vec2(v[0], v[1]);
   if (v.size() == 3) p.z = v[2];
@@ -131,15 +136,23 @@ void set_players(Scenario& s, std::vector<PlayerSpec> pursuers, std::vector<Play
   }
 }
 
+int TargetSpec::dimension() const {
+  if (kind == Kind::expression) return expression_dimension(expression);
+  return kind == Kind::sphere || kind == Kind::ellipsoid ? 3 : 2;
+}
+
 std::shared_ptr<const Target> TargetSpec::build() const {
+  if (dimension() == 3) {
+    throw Error("the target is 3-D (" +
+                std::string(kind == Kind::sphere ? "a sphere" : kind == Kind::ellipsoid ? "an ellipsoid" : "h(x, y, z)") +
+                "): this command takes 2-D scenarios only; 3-D scenarios work with solve, barrier, render and animate");
+  }
   switch (kind) {
     case Kind::circle: return make_circle_target(center, radius);
     case Kind::ellipse: return make_ellipse_target(center, semi_axes, rotation_deg);
     case Kind::polygon: return make_polygon_target(vertices);
     case Kind::sphere:
     case Kind::ellipsoid:
-      throw Error(std::string("the target is 3-D (") + (kind == Kind::sphere ? "a sphere" : "an ellipsoid") +
-                  "): this command takes 2-D scenarios only; 3-D scenarios work with solve and barrier");
     case Kind::expression: break;
   }
   TargetOptions options;
@@ -153,7 +166,15 @@ std::shared_ptr<const Target> TargetSpec::build() const {
 std::shared_ptr<const TargetSet<3>> TargetSpec::build3() const {
   if (kind == Kind::sphere) return make_sphere_target(center3, radius);
   if (kind == Kind::ellipsoid) return make_ellipsoid_target(center3, semi_axes3, rotation3_deg);
-  throw Error("the target is 2-D: give a sphere or an ellipsoid for a 3-D scenario");
+  if (dimension() == 3) {
+    TargetOptionsOf<3> options;
+    options.interior_point = interior_point3;
+    options.strict = strict;
+    options.accept_non_convex = accept_non_convex;
+    options.accept_non_smooth = accept_non_smooth;
+    return make_expression_target3(expression, options);
+  }
+  throw Error("the target is 2-D: give a sphere, an ellipsoid or h(x, y, z) for a 3-D scenario");
 }
 
 Scenario load_scenario(const std::string& path) {
@@ -201,7 +222,7 @@ void Scenario::require_complete(EvaderPosition evader_position) const {
     const char* who = p == &pursuer ? "pursuer" : "evader";
     throw Error(std::string(who) + " position has " + (d == 3 ? "2" : "3") + " coordinates but the target is " +
                 std::to_string(d) + "-D" + in + ": give " + (d == 3 ? "X,Y,Z ([x, y, z])" : "X,Y ([x, y])") +
-                " for every position, or a " + (d == 3 ? "3-D target (sphere, ellipsoid)" : "2-D target"));
+                " for every position, or a " + (d == 3 ? "3-D target (sphere, ellipsoid, h(x, y, z))" : "2-D target"));
   }
 }
 

@@ -82,6 +82,14 @@ TriangleMesh geodesic_sphere(int frequency) {
   return mesh;
 }
 
+std::vector<std::vector<int>> vertex_neighbours(const TriangleMesh& mesh) {
+  std::vector<std::vector<int>> neighbours(mesh.vertices.size());
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) neighbours[t[k]].push_back(t[(k + 1) % 3]);
+  }
+  return neighbours;
+}
+
 int geodesic_frequency(int vertices) {
   return std::max(1, static_cast<int>(std::lround(std::sqrt(std::max(0.0, (vertices - 2.0) / 10.0)))));
 }

@@ -11,10 +11,10 @@
 
 namespace tptdg {
 
-Tape::Tape(const std::vector<GiNaC::ex>& roots, const detail::Coordinates& coordinates)
-    : constants_{0.0, 0.0}, is_constant_{true, true} {
-  memo_[coordinates.x] = 0;
-  memo_[coordinates.y] = 1;
+Tape::Tape(const std::vector<GiNaC::ex>& roots, const detail::Coordinates& coordinates, int dimension)
+    : constants_(dimension, 0.0), is_constant_(dimension, true) {
+  const GiNaC::realsymbol* symbols[] = {&coordinates.x, &coordinates.y, &coordinates.z};
+  for (int k = 0; k < dimension; ++k) memo_[*symbols[k]] = static_cast<std::uint32_t>(k);
   for (const auto& r : roots) roots_.push_back(emit(r));
   memo_.clear();  // only needed while compiling
   keys_.clear();
@@ -22,7 +22,7 @@ Tape::Tape(const std::vector<GiNaC::ex>& roots, const detail::Coordinates& coord
   schedule_in_runs();
 }
 
-// Depth 0 holds x, y and the constants; an instruction lies one deeper than its deepest operand.
+// Depth 0 holds the coordinates and the constants; an instruction lies one deeper than its deepest operand.
 // Scheduled depth by depth, instructions read only slots written before them, and those of one
 // depth are independent. Within a depth they are grouped by operation, the previous depth's last
 // operation first, so that neighbours with the same operation share a run. Slots are then
@@ -228,7 +228,8 @@ std::vector<GiNaC::ex> Tape::operands_in_canonical_order(const GiNaC::ex& e) {
   return terms;
 }
 
-void Tape::evaluate(double x, double y, double* out) const {
+template <int D>
+void Tape::evaluate(const Vec<D>& z, double* out) const {
   constexpr std::size_t k_stack_slots = 512;
   double stack_slots[k_stack_slots];
   std::vector<double> heap_slots;
@@ -238,8 +239,7 @@ void Tape::evaluate(double x, double y, double* out) const {
     s = heap_slots.data();
   }
   std::copy(constants_.begin(), constants_.end(), s);
-  s[0] = x;
-  s[1] = y;
+  for (int k = 0; k < D; ++k) s[k] = z[k];
   double* const result = s + constants_.size();  // the k-th instruction's slot is result + k
   const std::uint64_t* const operands = operands_.data();
   for (const Run& r : runs_) {
@@ -273,5 +273,8 @@ void Tape::evaluate(double x, double y, double* out) const {
   }
   for (std::size_t r = 0; r < roots_.size(); ++r) out[r] = s[roots_[r]];
 }
+
+template void Tape::evaluate<2>(const Vec2& z, double* out) const;
+template void Tape::evaluate<3>(const Vec3& z, double* out) const;
 
 }  // namespace tptdg

@@ -1,5 +1,5 @@
 #pragma once
-// A straight-line program evaluating several GiNaC expressions of (x, y) at once, with common
+// A straight-line program evaluating several GiNaC expressions of (x, y) or (x, y, z) at once, with common
 // subexpressions computed once. The instructions run in runs of one operation each (all of one
 // depth in the dependency graph, so independent of each other): one dispatch per run instead of
 // one per instruction, with every instruction's operands and rounding as in program order.
@@ -12,16 +12,19 @@
 #include <vector>
 
 #include "expression_parser.hpp"
+#include "tptdg/vec2.hpp"
 
 namespace tptdg {
 
 class Tape {
  public:
-  /// Compiles `roots`; throws tptdg::Error for constructs outside the supported set.
-  Tape(const std::vector<GiNaC::ex>& roots, const detail::Coordinates& coordinates);
+  /// Compiles `roots`, functions of the first `dimension` (2 or 3) coordinates; throws
+  /// tptdg::Error for constructs outside the supported set.
+  Tape(const std::vector<GiNaC::ex>& roots, const detail::Coordinates& coordinates, int dimension);
 
-  /// Evaluates all roots at (x, y) into out[0 .. roots.size()).
-  void evaluate(double x, double y, double* out) const;
+  /// Evaluates all roots at z (D = the tape's dimension) into out[0 .. roots.size()).
+  template <int D>
+  void evaluate(const Vec<D>& z, double* out) const;
 
   std::size_t slot_count() const { return slot_count_; }
   std::size_t instruction_count() const { return operands_.size(); }
@@ -49,7 +52,7 @@ class Tape {
   const std::string& canonical_key(const GiNaC::ex& e);
   std::vector<GiNaC::ex> operands_in_canonical_order(const GiNaC::ex& e);
 
-  // Slots 0 and 1 hold x and y, then the constants, then the results of code_ in order, so an
+  // Slots 0 .. dimension - 1 hold the coordinates, then the constants, then the results of code_ in order, so an
   // evaluation copies only the constants.
   std::vector<double> constants_;
   std::vector<bool> is_constant_;  // while compiling: which slots are constants

@@ -153,7 +153,8 @@ TEST_SUITE("expression") {
     };
     const Case cases[] = {
         {"x^2 +* y", "unexpected '*' at column 6"},
-        {"z + x", "unknown symbol 'z' at column 1"},
+        {"w + x", "unknown symbol 'w' at column 1"},
+        {"z + x", "uses z: it is a 3-D target h(x, y, z)"},
         {"asin(x)", "unknown function 'asin' at column 1"},
         {"sin(x, y)", "takes one argument"},
         {"(x + 1", "missing ')'"},
@@ -206,5 +207,30 @@ TEST_SUITE("expression") {
                          doctest::Contains("too large"), tptdg::Error);
     const auto e = tptdg::Expression::parse("x^10000 + y^2 - 1");
     CHECK(e.value({0.5, 0.5}) == doctest::Approx(-0.75));
+  }
+  TEST_CASE("parse: h(x, y, z) in space, its exact gradient and Hessian match central differences") {
+    const char* text = "x^4 + 2*y^2*z - sin(x*z) + hypot(y, z + 2) + max(x, z^2)";
+    CHECK(tptdg::expression_dimension(text) == 3);
+    CHECK(tptdg::expression_dimension("x^2 + y^2 - 1") == 2);
+    CHECK(tptdg::expression_dimension("z2 + x_z + 1e5 - y") == 2);  // names, not letters
+    CHECK(tptdg::expression_dimension("0*z + x") == 3);
+    const auto e = tptdg::ExpressionOf<3>::parse(text);
+    const tptdg::Vec3 z(0.7, -0.4, 0.3);
+    const auto j = e.jet(z);
+    const auto first = e.first_order_jet(z);
+    CHECK(first.value == j.value);
+    CHECK(first.gradient == j.gradient);
+    CHECK(j.value == doctest::Approx(std::pow(0.7, 4) + 2 * 0.16 * 0.3 - std::sin(0.21) + std::hypot(-0.4, 2.3) + 0.7).epsilon(1e-15));
+    const double h = 1e-5;
+    for (int k = 0; k < 3; ++k) {
+      tptdg::Vec3 d = tptdg::Vec3::Zero();
+      d[k] = h;
+      CHECK(j.gradient[k] == doctest::Approx((e.value(z + d) - e.value(z - d)) / (2 * h)).epsilon(1e-8));
+      const auto jp = e.jet(z + d), jm = e.jet(z - d);
+      for (int m = 0; m < 3; ++m) {
+        CHECK(j.hessian(m, k) == doctest::Approx((jp.gradient[m] - jm.gradient[m]) / (2 * h)).epsilon(1e-7));
+      }
+    }
+    CHECK(j.hessian == j.hessian.transpose());
   }
 }

@@ -86,11 +86,12 @@ int animate_command(int argc, char** argv, std::ostream& out) {
     for (const char* flag : {"view", "what", "grid", "bounds", "dt", "t-max"}) {
       if (!args.count(flag)) continue;
       const std::string given = std::string("--") + flag + (std::string(flag) == "view" ? " " + args["view"].as<std::string>() : "");
-      throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere or an ellipsoid target) is played in space "
+      throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere, an ellipsoid or an h(x, y, z) target) is played in space "
                           "under optimal play: leave it out");
     }
     const render::Style style = render::find_style(args["style"].as<std::string>(), figures::game_roles());
     figures::Game3dData data = figures::compute_game3d(scenario);
+    print_warnings("animate", data.target->warnings());
     print_warnings("animate", data.solution.warnings);
     const figures::FrameClock clock = figures::game3d_frame_clock(data, timing);
     spec.frame_count = clock.frames;

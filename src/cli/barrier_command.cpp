@@ -22,6 +22,7 @@ void write_barrier_surface(std::ostream& out, const Scenario& sc, const std::str
     throw Error("a capture radius is not supported in 3-D yet; leave it out (point capture)");
   }
   const auto target = sc.target->build3();
+  print_warnings("barrier", target->warnings());
   validate_speeds(sc.speeds());
   const Vec3 pursuer = sc.state3().pursuer;
   if (!is_finite<3>(pursuer)) throw Error("pursuer position must be finite, got " + format_point(pursuer));

@@ -28,7 +28,7 @@ int render_in_space(const cxxopts::ParseResult& args, const Scenario& scenario, 
   for (const char* flag : {"view", "grid", "what", "legend", "bounds", "svg-text", "dt", "t-max"}) {
     if (!args.count(flag)) continue;
     const std::string given = std::string("--") + flag + (std::string(flag) == "view" ? " " + args["view"].as<std::string>() : "");
-    throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere or an ellipsoid target) is drawn in space "
+    throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere, an ellipsoid or an h(x, y, z) target) is drawn in space "
                         "under optimal play: leave it out");
   }
   if (format == render::OutputFormat::pgf || format == render::OutputFormat::tikz) {
@@ -47,6 +47,7 @@ int render_in_space(const cxxopts::ParseResult& args, const Scenario& scenario, 
   view3d.size = settings.size;
   const auto [width, height] = figures::view3d_pixel_size(style, settings.size, settings.output);
   const figures::Game3dData data = figures::compute_game3d(scenario);
+  print_warnings("render", data.target->warnings());
   print_warnings("render", data.solution.warnings);
   const figures::Figure3d figure = figures::game3d_figure(data, style, view3d, width, height);
   render::render_file(figure.figure, style, path, figure.output);

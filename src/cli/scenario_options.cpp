@@ -12,7 +12,7 @@ void add_scenario_options(cxxopts::Options& options) {
   options.positional_help("[SCENARIO.yaml]");
   options.add_options()
       ("scenario", "scenario file (YAML); flags override it", cxxopts::value<std::string>())
-      ("target", "target h(x,y) <= 0, e.g. \"x^2 + y^2 - 1\"", cxxopts::value<std::string>())
+      ("target", "target h(x,y) <= 0, e.g. \"x^2 + y^2 - 1\"; h(x,y,z) in 3-D", cxxopts::value<std::string>())
       ("interior-point", "a point X,Y with h < 0 (else one is searched for); X,Y,Z in 3-D", cxxopts::value<std::string>())
       ("strict", "treat a non-convex or non-smooth target as an error")
       ("pursuer", "pursuer start X,Y, or X,Y,Z in 3-D (repeat for a team)", cxxopts::value<std::string>())
@@ -126,10 +126,10 @@ Scenario scenario_from(const cxxopts::ParseResult& args, Scenario::EvaderPositio
   if (auto p = flag("interior-point")) {
     if (!s.target) throw Error("--interior-point needs a target: pass --target EXPR or a scenario file");
     if (s.target->dimension() == 3) {
-      // Checked, then unused: the built-in 3-D shapes know their centre is inside.
-      if (parse_coordinates_argument(*p, "--interior-point").size() != 3) {
-        throw Error("--interior-point " + quote_input(*p) + ": the target is 3-D; give X,Y,Z");
-      }
+      // Unused by the built-in 3-D shapes, which know their centre is inside.
+      const std::vector<double> v = parse_coordinates_argument(*p, "--interior-point");
+      if (v.size() != 3) throw Error("--interior-point " + quote_input(*p) + ": the target is 3-D; give X,Y,Z");
+      s.target->interior_point3 = Vec3(v[0], v[1], v[2]);
     } else {
       s.target->interior_point = parse_point_argument(*p, "--interior-point");
     }

@@ -139,8 +139,10 @@ int solve_command(int argc, char** argv, std::ostream& out) {
     const GameSolution3 s = solve_game(*target3, sc.state3(), sc.speeds(),
                                        {sc.attack_solver.value_or(AttackSolver::ipopt), true,
                                         sc.simulation.capture_radius.value_or(0.0)});
-    print_warnings("solve", s.warnings);
-    if (format == "json") write_json(out, solve_json(sc, *target3, s, s.warnings));
+    std::vector<std::string> warnings = target3->warnings();
+    warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
+    print_warnings("solve", warnings);
+    if (format == "json") write_json(out, solve_json(sc, *target3, s, warnings));
     else print_text(out, sc, *target3, s);
     return k_exit_ok;
   }

@@ -15,8 +15,8 @@
 
 namespace tptdg {
 
-/// How the target is given: an expression h(x, y), or a built-in shape (sphere and ellipsoid:
-/// a 3-D scenario).
+/// How the target is given: an expression h(x, y), or h(x, y, z), or a built-in shape (sphere,
+/// ellipsoid and an expression naming z: a 3-D scenario).
 struct TargetSpec {
   enum class Kind { expression, circle, ellipse, polygon, sphere, ellipsoid };
   Kind kind = Kind::expression;
@@ -30,14 +30,15 @@ struct TargetSpec {
   Vec3 semi_axes3 = Vec3(1, 1, 1);  ///< ellipsoid, along its own axes
   Vec3 rotation3_deg = Vec3::Zero();  ///< ellipsoid, ZYX Euler angles (rotation_from_euler_zyx_deg)
   std::optional<Vec2> interior_point;
+  std::optional<Vec3> interior_point3;  ///< an expression h(x, y, z)
   bool strict = false;           ///< warnings about the target are errors
   /// `accept: [non-convex, non-smooth]`: acknowledged properties, whose warnings are kept quiet
   /// (TargetOptions::accept_non_convex, accept_non_smooth).
   bool accept_non_convex = false;
   bool accept_non_smooth = false;
 
-  /// 3 for a sphere or an ellipsoid, 2 otherwise.
-  int dimension() const { return kind == Kind::sphere || kind == Kind::ellipsoid ? 3 : 2; }
+  /// 3 for a sphere, an ellipsoid or an expression naming z (expression_dimension()), 2 otherwise.
+  int dimension() const;
   /// Builds the target (parsing, checks); throws tptdg::Error, also for a 3-D target (the
   /// commands that take 3-D scenarios call build3()).
   std::shared_ptr<const Target> build() const;
@@ -80,7 +81,7 @@ struct Scenario {
   /// two-player games only); require_complete_team() checks one.
   void require_complete(EvaderPosition evader_position = EvaderPosition::required) const;
   void require_complete_team() const;
-  /// 3 when the target is 3-D (a sphere or an ellipsoid), else 2. require_complete() checks
+  /// 3 when the target is 3-D (a sphere, an ellipsoid, h(x, y, z)), else 2. require_complete() checks
   /// that every position has the scenario's dimension.
   int dimension() const { return target ? target->dimension() : 2; }
   GameState state() const;    ///< after require_complete()

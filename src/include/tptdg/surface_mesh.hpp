@@ -27,6 +27,10 @@ struct TriangleMesh {
 /// `normals` are the vertices.
 TriangleMesh geodesic_sphere(int frequency);
 
+/// Each vertex's neighbours along the mesh's edges, in the order the triangles list them (each
+/// edge of a closed mesh is seen once each way, so each neighbour is listed once).
+std::vector<std::vector<int>> vertex_neighbours(const TriangleMesh& mesh);
+
 /// The frequency whose geodesic sphere has the vertex count nearest `vertices` (at least 1).
 int geodesic_frequency(int vertices);
 

@@ -13,17 +13,8 @@
 
 namespace tptdg {
 
-/// How an expression target is loaded.
-struct TargetOptions {
-  /// A point with h < 0, used instead of searching for one.
-  std::optional<Vec2> interior_point;
-  /// Turn the non-convexity and singular-boundary warnings into errors.
-  bool strict = false;
-  /// Known properties the user acknowledges (a scenario's `target: {accept: [...]}`): their
-  /// warnings move to accepted_warnings(), are not printed, and do not fail under `strict`.
-  bool accept_non_convex = false;  ///< "non-convex"
-  bool accept_non_smooth = false;  ///< "non-smooth"
-};
+/// How an expression target h(x, y) is loaded.
+using TargetOptions = TargetOptionsOf<2>;
 
 /// A compact target set. Built once (with its checks), then immutable and safe to share between
 /// threads. Lengths are in scenario units.

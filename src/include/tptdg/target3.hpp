@@ -1,9 +1,10 @@
 #pragma once
 /// \file
-/// Targets in space (3-D scenarios): the ball and the rotated ellipsoid, with exact projection
-/// and support (docs/math.md, "The game in R^n").
+/// Targets in space (3-D scenarios): the ball, the rotated ellipsoid and h(x, y, z) <= 0, with
+/// exact projection and support (docs/math.md, "The game in R^n").
 
 #include <memory>
+#include <string>
 
 #include "tptdg/target_set.hpp"
 #include "tptdg/vec2.hpp"
@@ -23,5 +24,12 @@ Mat3 rotation_from_euler_zyx_deg(const Vec3& angles_deg);
 /// and finite throws tptdg::Error.
 std::shared_ptr<const TargetSet<3>> make_ellipsoid_target(const Vec3& center, const Vec3& semi_axes,
                                                           const Vec3& rotation_deg);
+
+/// h(x, y, z) given as text (docs/math.md, "Expression targets in space"). Checks that Omega is
+/// non-empty and bounded (else throws tptdg::Error), and that it is convex with a smooth surface
+/// (else warnings() saying where; a tptdg::Error under options.strict). The projection and the
+/// support points are those of the part around the interior point.
+std::shared_ptr<const TargetSet<3>> make_expression_target3(const std::string& expression,
+                                                            const TargetOptionsOf<3>& options = {});
 
 }  // namespace tptdg

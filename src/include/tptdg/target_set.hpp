@@ -5,6 +5,7 @@
 /// point, a description and what the load-time checks found. The 2-D Target adds its boundary
 /// curves; 3-D targets (tptdg/target3.hpp) their surface.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,19 @@ struct SupportOf {
   double value = 0.0;  ///< sigma(n)
 };
 using Support = SupportOf<2>;
+
+/// How an expression target is loaded (in the plane, D = 2, or in space).
+template <int D>
+struct TargetOptionsOf {
+  /// A point with h < 0, used instead of searching for one.
+  std::optional<Vec<D>> interior_point;
+  /// Turn the non-convexity and singular-boundary warnings into errors.
+  bool strict = false;
+  /// Known properties the user acknowledges (a scenario's `target: {accept: [...]}`): their
+  /// warnings move to accepted_warnings(), are not printed, and do not fail under `strict`.
+  bool accept_non_convex = false;  ///< "non-convex"
+  bool accept_non_smooth = false;  ///< "non-smooth"
+};
 
 /// A compact target set in R^D. Built once (with its checks), then immutable and safe to share
 /// between threads. Lengths are in scenario units.
