@@ -433,27 +433,36 @@ class ExpressionTarget3 final : public TargetSet<3> {
   }
 
   // Derivative-free descent over the directions from the origin (where Newton cannot go: at a
-  // crease, or where grad h = 0): a compass search from table point k, halving the angle.
+  // crease, or where grad h = 0): a pattern search (Hooke and Jeeves) from table point k. Each
+  // round first repeats the last move, then tries 8 directions (turned by the golden angle from
+  // round to round, so that a valley along a crease is followed), and halves the angle when
+  // none descends; at most 2000 rounds.
   template <class Objective>
   Vec3 compass_search(const Objective& f, int k) const {
-    Vec3 u = rays_[k], best = points_[k];
+    Vec3 u = rays_[k], previous = u, best = points_[k];
     double level = f.level_at(best);
     double angle = spacing_ / std::max(radii_[k], 1e-300);
-    for (int iteration = 0; iteration < 400 && angle > 1e-13; ++iteration) {
+    const auto try_direction = [&](const Vec3& v) {
+      const Vec3 p = point_along(v, (best - origin_).norm());
+      if (!(f.level_at(p) < level)) return false;
+      level = f.level_at(p);
+      best = p;
+      previous = u;
+      u = v;
+      return true;
+    };
+    for (int round = 0; round < 2000 && angle > 1e-13; ++round) {
+      if (previous != u && try_direction((2.0 * u - previous).normalized())) continue;
       const auto [t1, t2] = tangent_basis(u);
       bool moved = false;
-      for (const Vec3& d : {t1, Vec3(-t1), t2, Vec3(-t2)}) {
-        const Vec3 v = (u + std::tan(angle) * d).normalized();
-        const Vec3 p = point_along(v, (best - origin_).norm());
-        if (f.level_at(p) < level) {
-          level = f.level_at(p);
-          best = p;
-          u = v;
-          moved = true;
-          break;
-        }
+      for (int d = 0; d < 8 && !moved; ++d) {
+        const double turn = d * std::numbers::pi / 4.0 + round * 2.399963229728653;
+        moved = try_direction((u + std::tan(angle) * (std::cos(turn) * t1 + std::sin(turn) * t2)).normalized());
       }
-      if (!moved) angle *= 0.5;
+      if (!moved) {
+        angle *= 0.5;
+        previous = u;
+      }
     }
     return best;
   }

@@ -924,6 +924,21 @@ TEST_SUITE("cli") {
     check_bad_input({"solve", sphere, "--evader", "3,2,z"}, "two finite numbers (X,Y,Z with three in 3-D)");
     check_bad_input({"solve", sphere, "--evader", "3,2,1,0"}, "X,Y,Z with three in 3-D");
     check_bad_input({"solve", sphere, "--interior-point", "0,0"}, "the target is 3-D; give X,Y,Z");
+    // h(x, y, z): a z makes the target 3-D, and every position then has three coordinates.
+    const std::vector<std::string> space = {"--pursuer", "0,-2,0.5", "--evader", "3,2,1", "--vp", "1", "--ve", "0.6"};
+    const auto in_space = [&](std::vector<std::string> head) {
+      head.insert(head.end(), space.begin(), space.end());
+      return head;
+    };
+    check_bad_input({"solve", "--target", "x^2 + y^2 + z^2 - 1", "--pursuer", "0,-2", "--evader", "3,2,1", "--vp", "1", "--ve", "0.6"},
+                    "pursuer position has 2 coordinates but the target is 3-D");
+    check_bad_input(in_space({"solve", "--target", "x^2 + y^2 + z^2 + 1"}), "target is empty: h(x, y, z)");
+    check_bad_input(in_space({"barrier", "--target", "x^2 + y^2 - 1 + 0*z"}), "target is unbounded");
+    check_bad_input(in_space({"solve", "--target", "(x^2 + y^2 + z^2)^2 - 4*x^2 - 0.5", "--strict"}),
+                    "target is not convex: its surface curves inward near");
+    check_bad_input(in_space({"solve", "--target", "x^2 + y^2 + z^2 - 1", "--interior-point", "2,0,0"}),
+                    "target.interior_point (2, 0, 0) is not inside the target");
+    check_bad_input(in_space({"simulate", "--target", "x^2 + y^2 + z^2 - 1"}), "this command takes 2-D scenarios only");
     // render and animate draw 3-D scenarios in space (test_game3d); simulate does not play them yet.
     check_bad_input({"simulate", sphere}, "this command takes 2-D scenarios only");
     check_bad_input({"solve", sphere, "--capture-radius", "0.1"}, "capture radius is not supported in 3-D");

@@ -84,7 +84,8 @@ TEST_SUITE("surface_mesh") {
   TEST_CASE("barrier_surface: every vertex has |B| <= 1e-9, the mesh is closed, oriented and holds the target") {
     const Vec3 xp(0.5, -3, 1);
     for (const double gamma : {0.3, 0.7, 0.95}) {
-      for (const auto& t : {make_sphere_target({0, 0, 0}, 1.0), make_ellipsoid_target({0, 1, 0}, {2, 1, 0.6}, {15, 25, 35})}) {
+      for (const auto& t : {make_sphere_target({0, 0, 0}, 1.0), make_ellipsoid_target({0, 1, 0}, {2, 1, 0.6}, {15, 25, 35}),
+                            make_expression_target3("x^4 + (y - 1)^4 + 2*(x + z)^2 + z^2 - 1")}) {
         const TriangleMesh m = barrier_surface(*t, xp, gamma, 2000);
         CAPTURE(gamma);
         CAPTURE(t->description());

@@ -33,6 +33,7 @@ Json target_inputs(const TargetSpec& t) {
     }
   }
   if (t.interior_point) j["interior_point"] = json_point(*t.interior_point);
+  if (t.interior_point3) j["interior_point"] = json_point(*t.interior_point3);
   if (t.strict) j["strict"] = true;
   return j;
 }
