@@ -40,6 +40,7 @@ struct Directions {
   std::vector<std::vector<int>> neighbours = vertex_neighbours(table);
   std::vector<int> order;  // the table's vertices block by block
   std::vector<int> block_start;  // block b holds order[block_start[b] .. block_start[b + 1])
+  std::vector<int> coarse;  // the table's vertex at each block direction (a finer geodesic sphere holds the coarser's)
   Directions() {
     const int n = static_cast<int>(table.vertices.size()), m = static_cast<int>(blocks.vertices.size());
     std::vector<std::vector<int>> members(m);
@@ -55,6 +56,11 @@ struct Directions {
       order.insert(order.end(), list.begin(), list.end());
     }
     block_start.push_back(n);
+    for (const Vec3& b : blocks.vertices) {
+      int nearest = 0;
+      for (int i = 1; i < n; ++i) nearest = table.vertices[i].dot(b) > table.vertices[nearest].dot(b) ? i : nearest;
+      coarse.push_back(nearest);
+    }
   }
 };
 
@@ -182,6 +188,8 @@ class ExpressionTarget3 final : public TargetSet<3> {
     for (int k = 0; k < n; ++k) {
       for (const int j : d.neighbours[d.order[k]]) neighbours_[k].push_back(place[j]);
     }
+    coarse_.clear();
+    for (const int c : d.coarse) coarse_.push_back(place[c]);
     triangles_.clear();
     for (const auto& t : d.table.triangles) triangles_.push_back({place[t[0]], place[t[1]], place[t[2]]});
   }
@@ -262,6 +270,7 @@ class ExpressionTarget3 final : public TargetSet<3> {
     const int flattest = static_cast<int>(std::min_element(gradient_norms_.begin(), gradient_norms_.end()) - gradient_norms_.begin());
     const bool singular = !(gradient_norms_[flattest] >= 1e-6 * mean_gradient);
     if (singular) {
+      smooth_failure_ = true;
       warnings_.push_back(k_not_smooth + " at " + format_point(points_[flattest], 3, 1e-9 * size_) + ": grad h = 0 there");
     }
     for (int k = 0; k < n; ++k) near_crease[k] = !(gradient_norms_[k] >= 1e-6 * mean_gradient);
@@ -302,6 +311,7 @@ class ExpressionTarget3 final : public TargetSet<3> {
       }
       const double left = angle_between(n_lo, n_hi);
       if (left > 0.1 && !singular) {
+        smooth_failure_ = true;
         warnings_.push_back(k_not_smooth + " at " + format_point(at, 3, 1e-9 * size_) +
                             ": an edge or a corner, where the normal turns by " +
                             format_number(std::round(left * 180.0 / std::numbers::pi)) + " degrees");
@@ -401,13 +411,14 @@ class ExpressionTarget3 final : public TargetSet<3> {
   }
 
   // Newton's method on the optimality system of min phi on {h = 0}: grad phi + mu grad h = 0,
-  // h = 0, in (z, mu); steps clipped to max_step. The point, if it settles within 40 iterations
-  // with grad h along the objective's outward direction.
+  // h = 0, in (z, mu); steps clipped to max_step. The point, if it settles within 100 iterations
+  // (quadratic convergence takes about 4; where the surface is flat to higher order, as at the
+  // face centres of |x|^4 + ..., it is linear) with grad h along the objective's outward direction.
   template <class Objective>
   std::optional<Vec3> kkt_newton(const Objective& f, Vec3 z, double max_step, double tolerance) const {
     JetOf<3> h = e_.jet(z);
     double mu = -f.gradient(z).dot(h.gradient) / h.gradient.squaredNorm();
-    for (int iteration = 0; iteration < 40; ++iteration) {
+    for (int iteration = 0; iteration < 100; ++iteration) {
       if (iteration > 0) h = e_.jet(z);
       Eigen::Matrix4d J = Eigen::Matrix4d::Zero();
       J.topLeftCorner<3, 3>() = Objective::hessian() + mu * h.hessian;
@@ -436,7 +447,7 @@ class ExpressionTarget3 final : public TargetSet<3> {
   // crease, or where grad h = 0): a pattern search (Hooke and Jeeves) from table point k. Each
   // round first repeats the last move, then tries 8 directions (turned by the golden angle from
   // round to round, so that a valley along a crease is followed), and halves the angle when
-  // none descends; at most 2000 rounds.
+  // none descends; at most 300 rounds.
   template <class Objective>
   Vec3 compass_search(const Objective& f, int k) const {
     Vec3 u = rays_[k], previous = u, best = points_[k];
@@ -451,7 +462,7 @@ class ExpressionTarget3 final : public TargetSet<3> {
       u = v;
       return true;
     };
-    for (int round = 0; round < 2000 && angle > 1e-13; ++round) {
+    for (int round = 0; round < 300 && angle > 1e-13; ++round) {
       if (previous != u && try_direction((2.0 * u - previous).normalized())) continue;
       const auto [t1, t2] = tangent_basis(u);
       bool moved = false;
@@ -477,7 +488,38 @@ class ExpressionTarget3 final : public TargetSet<3> {
     int first = 0;
     for (int b = 1; b < block_count; ++b) first = f.block_key(blocks_[b].centre) < f.block_key(blocks_[first].centre) ? b : first;
     double lowest = std::numeric_limits<double>::infinity();
-    for (int k = blocks_[first].begin; k < blocks_[first].end; ++k) lowest = std::min(lowest, f.scan(points_[k]));
+    int lowest_at = blocks_[first].begin;
+    const auto visit = [&](int b) {
+      for (int k = blocks_[b].begin; k < blocks_[b].end; ++k) {
+        const double v = f.scan(points_[k]);
+        if (v < lowest) lowest = v, lowest_at = k;
+      }
+    };
+    const double tolerance = 1e-11 * scale;
+    if (convex_ && !smooth_failure_) {
+      // A smooth convex body: a KKT point whose normal is the objective's outward direction is
+      // the global minimiser, whatever the seed. The seed: the lowest of the table points at the
+      // blocks' directions (a coarser geodesic sphere), then steps to the lowest neighbour while
+      // one is lower. The full search below if Newton fails.
+      int k = coarse_.front();
+      double v = f.scan(points_[k]);
+      for (const int c : coarse_) {
+        const double w = f.scan(points_[c]);
+        if (w < v) v = w, k = c;
+      }
+      for (bool descended = true; descended;) {
+        descended = false;
+        for (const int j : neighbours_[k]) {
+          const double w = f.scan(points_[j]);
+          if (w < v) v = w, k = j, descended = true;
+        }
+      }
+      if (const std::optional<Vec3> z = kkt_newton(f, points_[k], 2.0 * spacing_, tolerance);
+          z && f.level_at(*z) <= Objective::level(v) + tolerance) {
+        return *z;
+      }
+    }
+    visit(first);
     const double reach = Objective::level(lowest) + 2.0 * spacing_ + 1e-12 * scale;
     // Seeds: table points within reach that are no higher than any neighbour (ties by index).
     std::vector<std::pair<double, int>> seeds;
@@ -495,7 +537,6 @@ class ExpressionTarget3 final : public TargetSet<3> {
       }
     }
     std::sort(seeds.begin(), seeds.end());
-    const double tolerance = 1e-11 * scale;
     Vec3 best = points_[seeds.empty() ? 0 : seeds.front().second];
     double best_level = std::numeric_limits<double>::infinity();
     for (const auto& [v, k] : seeds) {
@@ -520,9 +561,11 @@ class ExpressionTarget3 final : public TargetSet<3> {
   std::vector<double> radii_, gradient_norms_;
   std::vector<std::vector<int>> neighbours_;
   std::vector<std::array<int, 3>> triangles_;
+  std::vector<int> coarse_;  // the table points at the blocks' directions
   std::vector<Block> blocks_;
   double spacing_ = 0.0;  // the longest edge between neighbouring table points
   bool convex_ = true;
+  bool smooth_failure_ = false;  // a crease or grad h = 0 found on the surface
 };
 
 }  // namespace
