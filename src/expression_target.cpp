@@ -37,22 +37,9 @@ Vec2 centroid(const std::vector<BoundarySample>& ring) {
 class ExpressionTarget final : public Target {
  public:
   ExpressionTarget(Expression e, const TargetOptions& options) : e_(std::move(e)) {
-    Vec2 origin;
-    double scale = 1.0;
-    if (options.interior_point) {
-      origin = *options.interior_point;
-      limits::check_point(origin, "target.interior_point");
-      const double v = e_.value(origin);
-      if (!(v < 0.0)) {
-        throw Error("target.interior_point " + format_point(origin) + " is not inside the target (h = " +
-                    format_number(v) + "); give a point where h < 0, or leave it out to search");
-      }
-      scale = std::max(1.0, origin.norm());
-    } else {
-      const InteriorSearch<2> found = find_interior_point<2>(e_);
-      origin = found.point;
-      scale = found.scale;
-    }
+    const InteriorSearch<2> start = interior_point_of<2>(e_, options.interior_point);
+    const Vec2 origin = start.point;
+    const double scale = start.scale;
     auto main = std::make_unique<RadialCurve>(*this, origin, scale);
     // Rays from the centroid sample the part more evenly than rays from wherever h is smallest.
     const Vec2 c = centroid(main->reference());

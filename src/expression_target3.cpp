@@ -109,22 +109,9 @@ struct SupportPoint {  // -n . z: the support point in the unit direction n
 class ExpressionTarget3 final : public TargetSet<3> {
  public:
   ExpressionTarget3(ExpressionOf<3> e, const TargetOptionsOf<3>& options) : e_(std::move(e)) {
-    Vec3 origin;
-    double scale = 1.0;
-    if (options.interior_point) {
-      origin = *options.interior_point;
-      limits::check_point(origin, "target.interior_point");
-      const double v = e_.value(origin);
-      if (!(v < 0.0)) {
-        throw Error("target.interior_point " + format_point(origin) + " is not inside the target (h = " +
-                    format_number(v) + "); give a point where h < 0, or leave it out to search");
-      }
-      scale = std::max(1.0, origin.norm());
-    } else {
-      const InteriorSearch<3> found = find_interior_point<3>(e_);
-      origin = found.point;
-      scale = found.scale;
-    }
+    const InteriorSearch<3> start = interior_point_of<3>(e_, options.interior_point);
+    const Vec3 origin = start.point;
+    const double scale = start.scale;
     trace(origin, scale);
     if (!options.interior_point) {
       // Rays from the centroid sample the body more evenly than rays from wherever h is smallest.

@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "tptdg/error.hpp"
 #include "tptdg/expression.hpp"
 #include "tptdg/format.hpp"
+#include "tptdg/limits.hpp"
 
 namespace tptdg {
 
@@ -87,6 +89,20 @@ InteriorSearch<D> find_interior_point(const ExpressionOf<D>& e) {
                 (space ? "--interior-point X,Y,Z" : "--interior-point X,Y") + " or interior_point in the scenario)");
   }
   return {deepest, half_width};
+}
+
+/// The interior point given (checked: finite, within the limits, h < 0 there; the scale then
+/// max(1, |point|)), or else the one find_interior_point() finds.
+template <int D>
+InteriorSearch<D> interior_point_of(const ExpressionOf<D>& e, const std::optional<Vec<D>>& given) {
+  if (!given) return find_interior_point<D>(e);
+  limits::check_point(*given, "target.interior_point");
+  const double v = e.value(*given);
+  if (!(v < 0.0)) {
+    throw Error("target.interior_point " + format_point(*given) + " is not inside the target (h = " +
+                format_number(v) + "); give a point where h < 0, or leave it out to search");
+  }
+  return {*given, std::max(1.0, given->norm())};
 }
 
 }  // namespace tptdg

@@ -915,6 +915,39 @@ TEST_SUITE("cli") {
     CHECK(run_cli({"barrier", sphere, "--format", "json"}).out == r.out);  // deterministic
   }
 
+  TEST_CASE("solve and barrier in 3-D with h(x, y, z): the sphere's B, the interior point, warnings in the JSON") {
+    const std::vector<std::string> space = {"--pursuer", "0,-2,0.5", "--evader", "8,2,1", "--vp", "1", "--ve", "0.6", "--format", "json"};
+    std::vector<std::string> args = {"solve", "--target", "(x - 5)^2 + y^2 + z^2 - 1", "--interior-point", "5.2,0,0"};
+    args.insert(args.end(), space.begin(), space.end());
+    const CliResult r = run_cli(args);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["inputs"]["target"]["interior_point"] == nlohmann::json::array({5.2, 0, 0}));
+    CHECK(j["projection"].size() == 3);
+    // B = |C - c| - rho - R for the unit ball at (5, 0, 0).
+    const double g = 0.6, g2 = g * g;
+    const double xp[3] = {0, -2, 0.5}, xe[3] = {8, 2, 1}, centre[3] = {5, 0, 0};
+    double c2 = 0.0, d2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      c2 += std::pow((xe[k] - g2 * xp[k]) / (1 - g2) - centre[k], 2);
+      d2 += std::pow(xe[k] - xp[k], 2);
+    }
+    CHECK(j["barrier"].get<double>() == doctest::Approx(std::sqrt(c2) - 1.0 - g * std::sqrt(d2) / (1 - g2)).epsilon(1e-12));
+    std::vector<std::string> peanut = {"solve", "--target", "(x^2 + y^2 + z^2)^2 - 4*x^2 - 0.5"};
+    peanut.insert(peanut.end(), space.begin(), space.end());
+    const CliResult w = run_cli(peanut);
+    REQUIRE(w.status == 0);
+    CHECK(w.err.find("warning: target is not convex: its surface curves inward near (") != std::string::npos);
+    CHECK(nlohmann::json::parse(w.out)["warnings"].size() == 1);
+    const CliResult b = run_cli({"barrier", "--target", "x^4 + y^4 + z^4 - 1", "--pursuer", "0,-3,0.5", "--vp", "1", "--ve", "0.6",
+                                 "--format", "json", "--points", "200"});
+    REQUIRE(b.status == 0);
+    const auto mesh = nlohmann::json::parse(b.out);
+    CHECK(mesh["vertices"].size() == 162);
+    CHECK(mesh["triangles"].size() == 320);
+  }
+
   TEST_CASE("bad input in 3-D: mixed dimensions, a bad X,Y,Z, an empty sphere or ellipsoid: one line, exit 2") {
     const std::string sphere = k_examples + "sphere-3d.yaml";
     check_bad_input({"solve", sphere, "--evader", "3,2"}, "evader position has 2 coordinates but the target is 3-D");

@@ -244,7 +244,9 @@ TEST_SUITE("target3") {
         {make_ellipsoid_target(c, a, angles), make_expression_target3(ellipsoid_expression(c, a, angles))}};
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(-4.0, 4.0);
-    for (const auto& [shape, text] : pairs) {
+    for (const auto& pair : pairs) {
+      const auto& shape = pair.first;
+      const auto& text = pair.second;
       CAPTURE(text->description());
       CHECK(text->warnings().empty());
       CHECK(text->size() == doctest::Approx(shape->size()).epsilon(1e-3));
