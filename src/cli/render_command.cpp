@@ -29,7 +29,7 @@ int render_in_space(const cxxopts::ParseResult& args, const Scenario& scenario, 
   for (const char* flag : {"view", "grid", "what", "legend", "bounds", "svg-text", "dt", "t-max"}) {
     if (!args.count(flag)) continue;
     const std::string given = std::string("--") + flag + (std::string(flag) == "view" ? " " + args["view"].as<std::string>() : "");
-    throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere or an ellipsoid target) is drawn in space "
+    throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere, an ellipsoid or an h(x, y, z) target) is drawn in space "
                         "under optimal play: leave it out");
   }
   figures::View3dOptions view3d = figures::game3d_view_defaults();

@@ -19,7 +19,9 @@ SpaceFigure space_figure(const Scenario& scenario, const FigureSettings& setting
   const auto [width, height] = view3d_pixel_size(style, settings.size, settings.output);
   const Game3dData data = compute_game3d(scenario);
   Figure3d figure = game3d_figure(data, style, view, width, height);
-  return {std::move(figure), std::move(style), data.solution.warnings};
+  std::vector<std::string> warnings = data.target->warnings();
+  warnings.insert(warnings.end(), data.solution.warnings.begin(), data.solution.warnings.end());
+  return {std::move(figure), std::move(style), std::move(warnings)};
 }
 
 }  // namespace tptdg::figures

@@ -15,7 +15,7 @@ namespace tptdg::figures {
 struct SpaceFigure {
   Figure3d figure;  ///< draw it with render_file / render_bytes and figure.output
   render::Style style;
-  std::vector<std::string> warnings;  ///< the solver's, for the front end to print
+  std::vector<std::string> warnings;  ///< the target's and the solver's, for the front end to print
 };
 
 /// The figure of a 3-D scenario: `view`'s camera (game3d_view_defaults() unless the front end
