@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 
+#include "detail/cairo_paint.hpp"
 #include "detail/figure_walk.hpp"
 #include "detail/text_engine.hpp"
 #include "tptdg/error.hpp"
@@ -157,11 +158,15 @@ class CairoPen final : public detail::Pen {
 };
 
 void paint(cairo_surface_t* surface, double px_per_pt, const Figure& figure, const Style& style,
-           const FigureLayout& layout) {
+           const FigureLayout& layout, const detail::WalkParts& parts = {},
+           const std::vector<detail::PixelBox>& clip = {}) {
   ContextPtr cr(cairo_create(surface));
+  // Whole pixels in device space: the clip changes no pixel inside it.
+  for (const detail::PixelBox& b : clip) cairo_rectangle(cr.get(), b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
+  if (!clip.empty()) cairo_clip(cr.get());
   cairo_scale(cr.get(), px_per_pt, px_per_pt);
   CairoPen pen(cr.get(), style);
-  detail::walk_figure(figure, layout, style, pen);
+  detail::walk_figure(figure, layout, style, pen, parts);
   check_status(cairo_status(cr.get()), "figure");
 }
 
@@ -174,24 +179,9 @@ void check_px(const std::optional<int>& v, const char* name) {
 
 Image draw_image(const Figure& figure, const Style& style, const FigureLayout& layout,
                  const RenderSize& size) {
-  if (size.width_px < 1 || size.height_px < 1 || size.width_px > k_max_image_side ||
-      size.height_px > k_max_image_side) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "figure of %.0f x %.0f pt at %g dpi is %d x %d px, out of range; use 1 to %d px "
-                  "per side (lower the dpi or give a pixel size)",
-                  size.width_pt, size.height_pt, size.px_per_pt * 72.0, size.width_px,
-                  size.height_px, k_max_image_side);
-    throw Error(buf);
-  }
-  check_image_size(size.width_px, size.height_px, "figure");  // the pixel budget
+  detail::check_render_size(size);
   Image image(size.width_px, size.height_px, 0u);
-  SurfacePtr surface(cairo_image_surface_create_for_data(
-      reinterpret_cast<unsigned char*>(image.pixels.data()), CAIRO_FORMAT_ARGB32, image.width,
-      image.height, image.width * 4));
-  check_status(cairo_surface_status(surface.get()), "image surface");
-  paint(surface.get(), size.px_per_pt, figure, style, layout);
-  cairo_surface_flush(surface.get());
+  detail::paint_image(image, size.px_per_pt, figure, style, layout);
   return image;
 }
 
@@ -299,6 +289,31 @@ bool id_char(char c) {
 }
 
 }  // namespace
+
+void detail::check_render_size(const RenderSize& size) {
+  if (size.width_px < 1 || size.height_px < 1 || size.width_px > k_max_image_side ||
+      size.height_px > k_max_image_side) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "figure of %.0f x %.0f pt at %g dpi is %d x %d px, out of range; use 1 to %d px "
+                  "per side (lower the dpi or give a pixel size)",
+                  size.width_pt, size.height_pt, size.px_per_pt * 72.0, size.width_px,
+                  size.height_px, k_max_image_side);
+    throw Error(buf);
+  }
+  check_image_size(size.width_px, size.height_px, "figure");  // the pixel budget
+}
+
+void detail::paint_image(Image& image, double px_per_pt, const Figure& figure, const Style& style,
+                         const FigureLayout& layout, const WalkParts& parts,
+                         const std::vector<PixelBox>& clip) {
+  SurfacePtr surface(cairo_image_surface_create_for_data(
+      reinterpret_cast<unsigned char*>(image.pixels.data()), CAIRO_FORMAT_ARGB32, image.width,
+      image.height, image.width * 4));
+  check_status(cairo_surface_status(surface.get()), "image surface");
+  paint(surface.get(), px_per_pt, figure, style, layout, parts, clip);
+  cairo_surface_flush(surface.get());
+}
 
 OutputFormat format_from_path(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();

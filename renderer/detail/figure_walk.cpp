@@ -34,20 +34,22 @@ Anchor anchor_towards(const Vec2& point, const Rect& box) {
 
 class Walk {
  public:
-  Walk(Pen& pen, const Style& style) : pen_(pen), style_(style) {}
+  Walk(Pen& pen, const Style& style, const WalkParts& parts) : pen_(pen), style_(style), parts_(parts) {}
 
   void figure(const Figure& figure, const FigureLayout& layout) {
-    if (style_.page.background) pen_.paint(*style_.page.background);
+    if (style_.page.background && drawn(Rect{Vec2(0.0, 0.0), Vec2(layout.width_pt, layout.height_pt)})) {
+      pen_.paint(*style_.page.background);
+    }
     for (std::size_t i = 0; i < figure.panels.size(); ++i) panel(figure.panels[i], layout.panels[i]);
     if (layout.legend) legend(*layout.legend);
-    if (layout.caption) pen_.text(*layout.caption, Anchor::north);
+    if (layout.caption) text(*layout.caption, Anchor::north);
   }
 
  private:
   void panel(const Panel& panel, const PanelLayout& pl) {
     pen_.save();
     pen_.clip(pl.plot);
-    if (panel.axes && style_.axes.grid) grid(pl);
+    if (panel.axes && style_.axes.grid && drawn(pl.plot)) grid(pl);
     const auto& items = panel.scene.items();
     // Text items are numbered in insertion order in the layout.
     std::vector<std::size_t> text_index(items.size(), 0);
@@ -55,17 +57,51 @@ class Walk {
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (std::holds_alternative<TextShape>(items[i].shape)) text_index[i] = next_text++;
     }
-    for (const std::size_t i : panel.scene.draw_order()) item(items[i], pl, text_index[i], i);
+    for (const std::size_t i : panel.scene.draw_order()) {
+      if (drawn(items[i])) item(items[i], pl, text_index[i], i);
+    }
     pen_.restore();
-    if (panel.axes) frame(pl);
-    for (const Tick& t : pl.x_ticks) pen_.text(t.label, Anchor::north);
-    for (const Tick& t : pl.y_ticks) pen_.text(t.label, Anchor::east);
-    if (pl.x_label) pen_.text(*pl.x_label, Anchor::north);
-    if (pl.y_label) pen_.text(*pl.y_label, pl.y_label->rotated ? Anchor::center : Anchor::east);
+    const AxesStyle& ax = style_.axes;
+    if (panel.axes && drawn(pl.plot.expanded(ax.tick_length_pt + ax.width_pt))) frame(pl);
+    for (const Tick& t : pl.x_ticks) text(t.label, Anchor::north);
+    for (const Tick& t : pl.y_ticks) text(t.label, Anchor::east);
+    if (pl.x_label) text(*pl.x_label, Anchor::north);
+    if (pl.y_label) text(*pl.y_label, pl.y_label->rotated ? Anchor::center : Anchor::east);
     if (pl.title) {
-      pen_.text(*pl.title, style_.page.title_position == TitlePosition::below ? Anchor::north : Anchor::south);
+      text(*pl.title, style_.page.title_position == TitlePosition::below ? Anchor::north : Anchor::south);
     }
     if (pl.legend) legend(*pl.legend);
+  }
+
+  // Whether the parts select an item; the first moving one starts the frame's own drawing.
+  bool drawn(const Item& item) {
+    if (!item.options.still) seen_moving_ = true;
+    switch (parts_.mode) {
+      case WalkParts::Mode::all: return true;
+      case WalkParts::Mode::still: return item.options.still;
+      case WalkParts::Mode::before_moving: return !seen_moving_;
+      case WalkParts::Mode::from_moving: return seen_moving_;
+    }
+    return true;
+  }
+
+  // Whether the parts select a static part of the figure whose marks lie within `box`.
+  bool drawn(const Rect& box) const {
+    switch (parts_.mode) {
+      case WalkParts::Mode::all:
+      case WalkParts::Mode::still: return true;
+      case WalkParts::Mode::before_moving: return !seen_moving_;
+      case WalkParts::Mode::from_moving:
+        return seen_moving_ && (parts_.near.empty() ||
+                                std::any_of(parts_.near.begin(), parts_.near.end(),
+                                            [&](const Rect& r) { return r.intersects(box); }));
+    }
+    return true;
+  }
+
+  // A text outside the plots; its ink may stick out of its logical box (italics, accents).
+  void text(const TextBlock& block, Anchor anchor) {
+    if (drawn(block.box.expanded(block.size_pt + block.halo_pt))) pen_.text(block, anchor);
   }
 
   void grid(const PanelLayout& pl) {
@@ -219,6 +255,8 @@ class Walk {
 
   void legend(const LegendLayout& lg) {
     const LegendStyle& ls = style_.legend;
+    // Samples and labels lie inside the box; a marker sample may overhang it a little.
+    if (!drawn(lg.box.expanded(ls.border_width_pt + style_.page.legend_font_size_pt))) return;
     pen_.save();
     rectangle(pen_, lg.box);
     Look box;
@@ -267,12 +305,15 @@ class Walk {
 
   Pen& pen_;
   const Style& style_;
+  const WalkParts& parts_;
+  bool seen_moving_ = false;  // the walk has passed its first moving item
 };
 
 }  // namespace
 
-void walk_figure(const Figure& figure, const FigureLayout& layout, const Style& style, Pen& pen) {
-  Walk(pen, style).figure(figure, layout);
+void walk_figure(const Figure& figure, const FigureLayout& layout, const Style& style, Pen& pen,
+                 const WalkParts& parts) {
+  Walk(pen, style, parts).figure(figure, layout);
 }
 
 void Pen::fill_page(const Color& color, double width_pt, double height_pt) {

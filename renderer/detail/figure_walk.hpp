@@ -4,6 +4,7 @@
 // points (origin top-left, y down); the Cairo canvas and the PGF canvas only implement the Pen.
 
 #include <string>
+#include <vector>
 
 #include "detail/text_engine.hpp"
 #include "tptdg/render/figure.hpp"
@@ -44,8 +45,26 @@ class Pen {
   void fill_page(const Color& color, double width_pt, double height_pt);
 };
 
-/// Draws `figure` as laid out by `layout` in `style` with `pen`.
-void walk_figure(const Figure& figure, const FigureLayout& layout, const Style& style, Pen& pen);
+/// Which parts of a figure a walk draws: all of it, or the layers of a FrameRenderer
+/// (frame_renderer.cpp). The moving items are those not marked ItemOptions::still; everything
+/// else (background, grid, still items, frame, ticks, labels, titles, legends, caption) is static.
+struct WalkParts {
+  enum class Mode {
+    all,            ///< everything
+    still,          ///< everything but the moving items
+    before_moving,  ///< what the walk draws before its first moving item
+    from_moving,    ///< the first moving item and everything the walk draws after it
+  };
+  Mode mode = Mode::all;
+  /// With from_moving: page rectangles the caller clips to. A frame, text or legend whose box
+  /// (widened by its stroke, halo and a font size of ink overhang) meets none of them is
+  /// skipped. Empty: nothing is skipped.
+  std::vector<Rect> near;
+};
+
+/// Draws `figure` as laid out by `layout` in `style` with `pen`, the parts `parts` selects.
+void walk_figure(const Figure& figure, const FigureLayout& layout, const Style& style, Pen& pen,
+                 const WalkParts& parts = {});
 
 /// The point of `box` (page points, y down) that `anchor` names.
 Vec2 anchor_point(const Rect& box, Anchor anchor);

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <mutex>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "tptdg/error.hpp"
@@ -106,19 +107,39 @@ class ThreadContext {
 
   PangoContext* context() const { return context_; }
 
+  // The layout of a text set before, or nullptr. Layouts are reused as they are, never changed:
+  // an animation sets the same tick labels, legend and caption on every frame.
+  PangoLayout* cached(const TextSpec& spec) const {
+    const auto it = layouts_.find(key(spec));
+    return it == layouts_.end() ? nullptr : it->second.get();
+  }
+  void keep(const TextSpec& spec, PangoLayout* layout) {
+    // Memory stays flat when every frame has new texts (a clock): past the bound, start afresh.
+    if (layouts_.size() >= k_max_layouts) layouts_.clear();
+    layouts_.emplace(key(spec), LayoutPtr(PANGO_LAYOUT(g_object_ref(layout))));
+  }
+
  private:
+  static constexpr std::size_t k_max_layouts = 1024;
+  // The context is per font files; the families' order is the layout's own.
+  using Key = std::tuple<std::vector<std::string>, std::string, double, double, int>;
+  static Key key(const TextSpec& spec) {
+    return {spec.fonts->families, spec.markup, spec.size_pt, spec.wrap_width_pt, static_cast<int>(spec.align)};
+  }
+
   PangoFontMap* font_map_ = nullptr;
   PangoContext* context_ = nullptr;
+  std::map<Key, LayoutPtr> layouts_;
 };
 
-PangoContext* thread_context(const FontSet& fonts) {
+ThreadContext& thread_context(const FontSet& fonts) {
   if (fonts.families.empty() || fonts.files.empty()) {
     throw Error("the style names no fonts; list them under page.fonts (see templates/styles/paper.yaml)");
   }
   thread_local std::map<std::vector<std::string>, std::unique_ptr<ThreadContext>> contexts;
   std::unique_ptr<ThreadContext>& context = contexts[fonts.files];
   if (!context) context = std::make_unique<ThreadContext>(fonts);
-  return context->context();
+  return *context;
 }
 
 std::string joined(const std::vector<std::string>& names, const char* separator) {
@@ -188,7 +209,9 @@ std::string escape_markup(const std::string& text) {
 
 LayoutPtr make_layout(const TextSpec& spec) {
   const FontSet& fonts = *spec.fonts;
-  LayoutPtr layout(pango_layout_new(thread_context(fonts)));
+  ThreadContext& context = thread_context(fonts);
+  if (PangoLayout* cached = context.cached(spec)) return LayoutPtr(PANGO_LAYOUT(g_object_ref(cached)));
+  LayoutPtr layout(pango_layout_new(context.context()));
   PangoFontDescription* font = pango_font_description_new();
   // A family list: the fallbacks in the style's order, not fontconfig's.
   pango_font_description_set_family(font, joined(fonts.families, ",").c_str());
@@ -202,6 +225,7 @@ LayoutPtr make_layout(const TextSpec& spec) {
   pango_layout_set_alignment(layout.get(), spec.align);
   pango_layout_set_markup(layout.get(), spec.markup.c_str(), -1);
   check_glyphs(layout.get(), fonts);
+  context.keep(spec, layout.get());
   return layout;
 }
 

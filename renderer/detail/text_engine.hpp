@@ -47,8 +47,9 @@ void check_markup(const std::string& markup, const std::string& what);
 std::string escape_markup(const std::string& text);
 
 /// A PangoLayout for `spec` in this thread's context for its font set (the markup must be
-/// valid). Throws tptdg::Error naming the character (U+XXXX) and the text if a character is in
-/// none of the font set's files.
+/// valid), shared with earlier calls for the same spec on this thread: read it, never change it.
+/// Throws tptdg::Error naming the character (U+XXXX) and the text if a character is in none of
+/// the font set's files.
 LayoutPtr make_layout(const TextSpec& spec);
 
 /// The logical extent of a layout.

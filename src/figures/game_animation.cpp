@@ -125,7 +125,7 @@ GameAnimation::GameAnimation(std::shared_ptr<const GamePlay> play, render::Style
                              Layers layers, int width, int height, std::optional<render::Rect> bounds,
                              bool caption)
     : play_(std::move(play)), style_(std::move(style)), clock_(clock), layers_(layers), width_(width), height_(height),
-      caption_(caption) {
+      caption_(caption), frames_(style_, {width_, height_, std::nullopt}) {
   legend_rows_ = legend_rows();
   if (bounds) {
     bounds_ = *bounds;
@@ -235,7 +235,7 @@ render::Figure GameAnimation::frame_figure(int index) const {
     else s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("dominance"), {"", -20});
   }
   if (has(layers_, Layer::target)) {
-    for (const auto& curve : g.target->boundary()) s.add_path(boundary_points(*curve), true, style_.role("target"), {"", 0});
+    for (const auto& curve : g.target->boundary()) s.add_path(boundary_points(*curve), true, style_.role("target"), {"", 0, true});
   }
   if (has(layers_, Layer::barrier)) {
     const double l = g.solution.capture_radius;
@@ -254,8 +254,8 @@ render::Figure GameAnimation::frame_figure(int index) const {
       add_trail(s, [&](double a, double b) { return path_between(g.simulation, a, b, pursuer); }, t, recent,
                 style_.role(pursuer ? "pursuer_path" : "evader_path"));
     }
-    s.add_marker(g.start.pursuer, style_.role("pursuer_start"), {"", 5});
-    s.add_marker(g.start.evader, style_.role("evader_start"), {"", 5});
+    s.add_marker(g.start.pursuer, style_.role("pursuer_start"), {"", 5, true});
+    s.add_marker(g.start.evader, style_.role("evader_start"), {"", 5, true});
     s.add_marker(now.pursuer, style_.role("pursuer_final"), {"", 6});
     s.add_marker(now.evader, style_.role("evader_final"), {"", 6});
   }
@@ -315,8 +315,6 @@ render::Figure frame_figure_of(render::Panel panel, const std::optional<std::str
   return fig;
 }
 
-void GameAnimation::draw(int index, render::Image& out) const {
-  out = render::render_image(frame_figure(index), style_, {width_, height_, std::nullopt});
-}
+void GameAnimation::draw(int index, render::Image& out) const { frames_.draw(frame_figure(index), out); }
 
 }  // namespace tptdg::figures

@@ -11,6 +11,7 @@
 #include "game_play.hpp"
 #include "layers.hpp"
 #include "tptdg/render/figure.hpp"
+#include "tptdg/render/frame_renderer.hpp"
 #include "tptdg/render/image.hpp"
 #include "tptdg/render/style.hpp"
 
@@ -89,6 +90,8 @@ class GameAnimation {
   Layers layers_;
   int width_, height_;
   bool caption_;
+  // The target, the axes, the legend and the caption are drawn once for all frames.
+  render::FrameRenderer frames_;
   render::Rect bounds_;
   std::vector<render::LegendEntry> legend_rows_;
 

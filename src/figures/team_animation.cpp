@@ -40,7 +40,7 @@ TeamMoment team_moment_at(const TeamGamePlay& g, double t) {
 TeamAnimation::TeamAnimation(std::shared_ptr<const TeamGamePlay> play, render::Style style, FrameClock clock,
                              Layers layers, int width, int height, std::optional<render::Rect> bounds, bool caption)
     : play_(std::move(play)), style_(std::move(style)), clock_(clock), layers_(layers), width_(width), height_(height),
-      caption_(caption) {
+      caption_(caption), frames_(style_, {width_, height_, std::nullopt}) {
   for (int i = 0; i < clock_.frames; ++i) moments_.push_back(team_moment_at(*play_, clock_.time_of(i)));
   legend_rows_ = legend_rows();
   if (bounds) {
@@ -116,7 +116,7 @@ render::Figure TeamAnimation::figure_of(int index, const TeamMoment& m) const {
   panel.y_label = "<i>y</i>";
   render::Scene& s = panel.scene;
   if (has(layers_, Layer::target)) {
-    for (const auto& curve : g.target->boundary()) s.add_path(boundary_points(*curve), true, style_.role("target"), {"", 0});
+    for (const auto& curve : g.target->boundary()) s.add_path(boundary_points(*curve), true, style_.role("target"), {"", 0, true});
   }
   if (has(layers_, Layer::trajectories)) {
     const double recent = k_trail_seconds_of_video * clock_.game_time_per_frame * clock_.fps;
@@ -161,8 +161,6 @@ render::Figure TeamAnimation::figure_of(int index, const TeamMoment& m) const {
   return frame_figure_of(std::move(panel), captioned ? std::optional(team_caption(g)) : std::nullopt, style_, width_);
 }
 
-void TeamAnimation::draw(int index, render::Image& out) const {
-  out = render::render_image(frame_figure(index), style_, {width_, height_, std::nullopt});
-}
+void TeamAnimation::draw(int index, render::Image& out) const { frames_.draw(frame_figure(index), out); }
 
 }  // namespace tptdg::figures

@@ -38,6 +38,8 @@ class TeamAnimation {
   Layers layers_;
   int width_, height_;
   bool caption_;
+  // The target, the axes, the legend and the caption are drawn once for all frames.
+  render::FrameRenderer frames_;
   std::vector<TeamMoment> moments_;
   render::Rect bounds_;
   std::vector<render::LegendEntry> legend_rows_;

@@ -43,6 +43,8 @@ struct RenderSize {
   int width_px = 0;
   int height_px = 0;
   double px_per_pt = 1.0;
+
+  bool operator==(const RenderSize&) const = default;
 };
 
 /// The layout and the sizes `options` give for `figure`; throws tptdg::Error for a size of zero

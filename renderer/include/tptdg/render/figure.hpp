@@ -68,6 +68,8 @@ struct TextBlock {
   /// > 0: an outline of the page background this wide is drawn under the glyphs, so a label
   /// that no place keeps clear of lines stays legible where it crosses one.
   double halo_pt = 0.0;
+
+  bool operator==(const TextBlock&) const = default;
 };
 
 /// A placed legend: the box, and per entry the sample rectangle and the label.
@@ -79,8 +81,12 @@ struct LegendLayout {
     LegendEntry entry;
     Rect sample;
     TextBlock label;
+
+    bool operator==(const Row&) const = default;
   };
   std::vector<Row> rows;  ///< in legend order (row-major over columns)
+
+  bool operator==(const LegendLayout&) const = default;
 };
 
 /// A placed axis tick.
@@ -88,6 +94,8 @@ struct Tick {
   double value = 0.0;      ///< world coordinate
   double position_pt = 0.0;  ///< page x (x axis) or page y (y axis)
   TextBlock label;         ///< placed beside the axis
+
+  bool operator==(const Tick&) const = default;
 };
 
 /// A placed panel.
@@ -107,6 +115,8 @@ struct PanelLayout {
   std::vector<double> marker_sizes_pt;
   std::optional<LegendLayout> legend;  ///< this panel's legend, if it has one
 
+  bool operator==(const PanelLayout&) const = default;
+
   /// World point to page point (y flips).
   Vec2 to_page(const Vec2& world_point) const;
 };
@@ -118,6 +128,8 @@ struct FigureLayout {
   std::vector<PanelLayout> panels;  ///< in Figure::panels order
   std::optional<LegendLayout> legend;  ///< the shared legend (Figure::shared_legend)
   std::optional<TextBlock> caption;  ///< under everything
+
+  bool operator==(const FigureLayout&) const = default;
 
   /// Boxes of every text outside the plots (ticks, axis labels, titles, legends, caption).
   std::vector<Rect> text_boxes() const;

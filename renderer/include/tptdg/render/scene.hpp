@@ -67,6 +67,8 @@ struct Rect {
   Vec2 min{1.0, 1.0};
   Vec2 max{-1.0, -1.0};
 
+  bool operator==(const Rect&) const = default;
+
   /// A rectangle from two corners in any order.
   static Rect from_corners(const Vec2& a, const Vec2& b);
   /// True until a point is added (min > max).
@@ -101,17 +103,23 @@ enum class Anchor {
 struct PathShape {
   std::vector<Vec2> points;  ///< world points, at least 2
   bool closed = false;       ///< joins the last point to the first; only closed paths fill
+
+  bool operator==(const PathShape&) const = default;
 };
 
 /// A true circle (kept as a circle in SVG and PDF).
 struct CircleShape {
   Vec2 center;          ///< world point
   double radius = 0.0;  ///< world units, > 0
+
+  bool operator==(const CircleShape&) const = default;
 };
 
 /// A point marker; shape, size, stroke and fill come from the item's look.
 struct MarkerShape {
   Vec2 at;  ///< world point
+
+  bool operator==(const MarkerShape&) const = default;
 };
 
 /// A filled arrow head at `at` pointing along `direction`; size from the look or `head_pt`.
@@ -119,6 +127,8 @@ struct ArrowShape {
   Vec2 at;         ///< world point the head is centred on
   Vec2 direction;  ///< unit world direction it points to
   double head_pt = 0.0;  ///< head length; 0 uses the look's arrow_size_pt
+
+  bool operator==(const ArrowShape&) const = default;
 };
 
 /// Text (Pango markup) anchored at a world point, moved by `offset_pt` (x right, y up).
@@ -133,23 +143,33 @@ struct TextShape {
   /// `offset_pt` says, the one `anchor` and `offset_pt` give first, then its neighbours) and takes
   /// the first inside the plot that covers no drawn geometry, else the one covering least.
   bool avoid_data = false;
+
+  bool operator==(const TextShape&) const = default;
 };
 
 /// A raster image stretched over the world rectangle `where` (row 0 at the top, at max.y).
 struct RasterShape {
   std::shared_ptr<const Image> image;  ///< shared, never copied
   Rect where;                          ///< world rectangle it fills
+
+  bool operator==(const RasterShape&) const = default;
 };
 
 /// One drawable thing.
 using Shape =
     std::variant<PathShape, CircleShape, MarkerShape, ArrowShape, TextShape, RasterShape>;
 
-/// Options shared by every item: a legend label (Pango markup; empty for none) and a z-order
-/// (higher draws later; equal z keeps insertion order).
+/// Options shared by every item: a legend label (Pango markup; empty for none), a z-order
+/// (higher draws later; equal z keeps insertion order), and whether it stays the same on every
+/// frame of an animation.
 struct ItemOptions {
   std::string legend;  ///< legend label (Pango markup); empty: not in the legend
   int z = 0;           ///< drawing order
+  /// The same on every frame: a FrameRenderer (frame_renderer.hpp) draws it once with the axes
+  /// and the legend instead of on each frame. Still images ignore it.
+  bool still = false;
+
+  bool operator==(const ItemOptions&) const = default;
 };
 
 /// One entry of the drawing list.
@@ -157,6 +177,8 @@ struct Item {
   Shape shape;          ///< what to draw
   Look look;            ///< how
   ItemOptions options;  ///< legend label and z
+
+  bool operator==(const Item&) const = default;
 };
 
 /// What a legend sample draws for one part of an entry.
@@ -169,8 +191,12 @@ struct LegendEntry {
   struct Sample {
     SampleKind kind;
     Look look;
+
+    bool operator==(const Sample&) const = default;
   };
   std::vector<Sample> samples;  ///< drawn patch first, then lines, arrows, markers
+
+  bool operator==(const LegendEntry&) const = default;
 };
 
 /// A drawing list in world coordinates (y up). Adding validates its input and throws
