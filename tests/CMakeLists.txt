@@ -49,6 +49,7 @@ tptdg_add_test(scene tptdg::render)
 tptdg_add_test(style tptdg::render)
 tptdg_add_test(figure tptdg::render)
 tptdg_add_test(cairo_canvas tptdg::render)
+tptdg_add_test(frame_renderer tptdg::render)
 tptdg_add_test(svg_text_canvas tptdg::render)
 tptdg_add_test(preset tptdg::render)
 tptdg_add_test(image tptdg::render PkgConfig::TEST_CAIRO)  # compared with Cairo's own PNG writer

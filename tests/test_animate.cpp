@@ -172,6 +172,28 @@ TEST_SUITE("animate") {
     CHECK(yellow(clock.frames - 1) > 20);
   }
 
+  TEST_CASE("GameAnimation: frames drawn incrementally are byte-identical to frames drawn from scratch") {
+    Scenario s = figures::paper_capture_scenario();
+    s.pursuer.strategy = "pure-pursuit";
+    const auto play = std::make_shared<const figures::GamePlay>(figures::play(s));
+    const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {});
+    for (const char* name : {"slides", "paper"}) {
+      CAPTURE(name);
+      const render::Style style = render::find_style(name, figures::game_roles());
+      const figures::GameAnimation animation(play, style, clock, figures::default_layers(), 640, 360);
+      // Every frame in order, as an animation draws them (the barrier crossing and the outcome
+      // line on the last frame included).
+      render::Image cached;
+      int differing = 0;
+      for (int i = 0; i < clock.frames; ++i) {
+        animation.draw(i, cached);
+        const render::Image fresh = render::render_image(animation.frame_figure(i), style, {640, 360, std::nullopt});
+        differing += cached.pixels != fresh.pixels;
+      }
+      CHECK(differing == 0);
+    }
+  }
+
   TEST_CASE("GameAnimation: given bounds are what every frame shows, padded only to the frame's aspect") {
     const auto play = std::make_shared<const figures::GamePlay>(figures::play(figures::paper_capture_scenario()));
     const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {});

@@ -297,6 +297,12 @@ TEST_SUITE("team_figures") {
       a.draw(i, two);
       CHECK(one.pixels == two.pixels);
     }
+    // Drawn incrementally (the target, axes, legend and caption once), every frame is the one
+    // render_image draws from scratch, byte for byte.
+    for (int i = 0; i < a.frame_count(); ++i) {
+      a.draw(i, one);
+      CHECK(one.pixels == render::render_image(a.frame_figure(i), style, {640, 360, std::nullopt}).pixels);
+    }
     // At t = 0 the frame's assignment is the solution's; later it is solved afresh for the
     // positions then (recomputed: it matches solve_team on the interpolated state).
     CHECK(team_moment_at(*g, 0.0).assignment.size() == g->solution.assignment.size());

@@ -32,6 +32,23 @@ Anchor anchor_towards(const Vec2& point, const Rect& box) {
   return k_table[sx + 1][sy + 1];
 }
 
+// Pango's ink extents are in its units of 1/1024 pt; antialiasing reaches no further.
+constexpr double k_ink_margin_pt = 0.1;
+
+// The page box of the marks a text block's glyphs make, as Pango measures their outlines.
+Rect ink_box(const TextBlock& b, const Style& style) {
+  const LayoutPtr layout = block_layout(b, style);
+  PangoRectangle ink;
+  pango_layout_get_extents(layout.get(), &ink, nullptr);
+  const Vec2 origin = block_origin(b, extent_of(layout.get()));
+  const Vec2 a = origin + Vec2(ink.x, ink.y) / PANGO_SCALE;
+  const Vec2 c = a + Vec2(ink.width, ink.height) / PANGO_SCALE;
+  if (!b.rotated) return Rect::from_corners(a, c);
+  // The rotated frame: translated to the box's lower left corner, turned by -90 degrees.
+  const auto page = [&](const Vec2& p) { return Vec2(b.box.min.x() + p.y(), b.box.max.y() - p.x()); };
+  return Rect::from_corners(page(a), page(c));
+}
+
 class Walk {
  public:
   Walk(Pen& pen, const Style& style, const WalkParts& parts) : pen_(pen), style_(style), parts_(parts) {}
@@ -99,9 +116,13 @@ class Walk {
     return true;
   }
 
-  // A text outside the plots; its ink may stick out of its logical box (italics, accents).
+  // A text outside the plots; its ink may stick out of its logical box (italics, accents), so
+  // only its ink box tells whether it is near what a frame draws.
   void text(const TextBlock& block, Anchor anchor) {
-    if (drawn(block.box.expanded(block.size_pt + block.halo_pt))) pen_.text(block, anchor);
+    const bool culling = parts_.mode == WalkParts::Mode::from_moving && seen_moving_ && !parts_.near.empty();
+    if (drawn(culling ? ink_box(block, style_).expanded(block.halo_pt + k_ink_margin_pt) : block.box)) {
+      pen_.text(block, anchor);
+    }
   }
 
   void grid(const PanelLayout& pl) {

@@ -56,9 +56,10 @@ struct WalkParts {
     from_moving,    ///< the first moving item and everything the walk draws after it
   };
   Mode mode = Mode::all;
-  /// With from_moving: page rectangles the caller clips to. A frame, text or legend whose box
-  /// (widened by its stroke, halo and a font size of ink overhang) meets none of them is
-  /// skipped. Empty: nothing is skipped.
+  /// With from_moving: page rectangles the caller clips to. A plot frame, a text or a legend
+  /// whose marks (a frame widened by its ticks and stroke, a text's ink box by its halo, a legend's
+  /// box by its border and a font size for marker samples) meet none of them is skipped.
+  /// Empty: nothing is skipped.
   std::vector<Rect> near;
 };
 
