@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <variant>
 
 #include "detail/cairo_paint.hpp"
@@ -98,15 +97,15 @@ void FrameRenderer::draw(const Figure& figure, Image& out) const {
     ++static_draws_;
   }
   if (out.width != size.width_px || out.height != size.height_px) out = Image(size.width_px, size.height_px, 0u);
+  // The whole static part, then what lies under the moving items inside the plots they move in.
   std::copy(all_.pixels.begin(), all_.pixels.end(), out.pixels.begin());
+  if (part_->region.empty()) return;
   for (const detail::PixelBox& b : part_->region) {
     for (int y = b.y0; y < b.y1; ++y) {
-      const std::size_t row = static_cast<std::size_t>(y) * out.width;
-      std::memcpy(out.pixels.data() + row + b.x0, under_.pixels.data() + row + b.x0,
-                  static_cast<std::size_t>(b.x1 - b.x0) * sizeof(std::uint32_t));
+      const auto row = static_cast<std::ptrdiff_t>(y) * out.width;
+      std::copy(under_.pixels.begin() + row + b.x0, under_.pixels.begin() + row + b.x1, out.pixels.begin() + row + b.x0);
     }
   }
-  if (part_->region.empty()) return;
   detail::paint_image(out, size.px_per_pt, figure, style_, layout, {detail::WalkParts::Mode::from_moving, part_->near},
                       part_->region);
 }

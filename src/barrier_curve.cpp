@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numbers>
+#include <optional>
+#include <unordered_map>
 
 #include "curve_projection.hpp"
 #include "tptdg/apollonius.hpp"
@@ -46,11 +49,74 @@ Vec2 rotate_towards(const Vec2& from, const Vec2& to, double t) {
   return {std::cos(a) * from.x() - std::sin(a) * from.y(), std::sin(a) * from.x() + std::cos(a) * from.y()};
 }
 
+}  // namespace
+
+struct BarrierWarmStart::Store {
+  // A candidate's generator and the part of the target its disk was tested against.
+  struct Key {
+    int curve, corner;
+    double param;
+    int part;
+    bool operator==(const Key&) const = default;
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      return std::hash<double>()(k.param) ^ (static_cast<std::size_t>(k.curve) * 0x9E3779B97F4A7C15ull) ^
+             (static_cast<std::size_t>(k.corner + 1) << 20) ^ (static_cast<std::size_t>(k.part) << 40);
+    }
+  };
+
+  std::mutex mutex;
+  const Target* target = nullptr;
+  // The nearest or rejecting points of the other parts: found by the last call (read) and by
+  // this one (written), so memory holds one curve's worth.
+  std::unordered_map<Key, Vec2, Hash> previous, current;
+  std::vector<std::optional<Vec2>> latest;  // per part: the last one this call found
+  long projections = 0, spared = 0;
+
+  void start(const Target& t) {
+    if (target != &t) current.clear();
+    target = &t;
+    previous.swap(current);
+    current.clear();
+    latest.assign(t.boundary().size(), std::nullopt);
+  }
+
+  // True when a witness lies in the disk about `centre` closer than `limit`: a point of the part.
+  bool rejects(const Generator& g, int part, const Vec2& centre, double limit) {
+    const Key key{g.curve, g.corner, g.param, part};
+    const auto inside = [&](const Vec2& q) { return (q - centre).norm() < limit; };
+    const auto it = previous.find(key);
+    std::optional<Vec2> witness;
+    if (it != previous.end() && inside(it->second)) witness = it->second;
+    else if (latest[part] && inside(*latest[part])) witness = latest[part];
+    if (!witness) return false;
+    current[key] = *witness;
+    latest[part] = witness;
+    ++spared;
+    return true;
+  }
+
+  void projected(const Generator& g, int part, const Vec2& nearest) {
+    current[Key{g.curve, g.corner, g.param, part}] = nearest;
+    latest[part] = nearest;
+    ++projections;
+  }
+};
+
+BarrierWarmStart::BarrierWarmStart() : store_(std::make_unique<Store>()) {}
+BarrierWarmStart::~BarrierWarmStart() = default;
+long BarrierWarmStart::projections() const { return store_->projections; }
+long BarrierWarmStart::spared() const { return store_->spared; }
+
+namespace {
+
 class Builder {
  public:
-  Builder(const Target& target, const Vec2& pursuer, double gamma, double capture_radius = 0.0)
+  Builder(const Target& target, const Vec2& pursuer, double gamma, double capture_radius,
+          BarrierWarmStart::Store* warm)
       : target_(target), pursuer_(pursuer), gamma_(gamma), capture_radius_(capture_radius),
-        tolerance_(1e-9 * (target.size() + (pursuer - target.interior_point()).norm())) {}
+        tolerance_(1e-9 * (target.size() + (pursuer - target.interior_point()).norm())), warm_(warm) {}
 
   BoundaryPoint boundary(const Generator& g) const {
     const BoundaryCurve& c = *target_.boundary()[g.curve];
@@ -88,7 +154,16 @@ class Builder {
       const auto& [centre, radius] = curves[k]->bounding_disk();
       if ((a.center - centre).norm() - radius > a.radius) continue;
       if (curves[k]->distance_lower_bound(a.center) > a.radius) continue;
-      c.kept = project_onto_curve(target_, *curves[k], a.center).distance >= a.radius - tolerance_;
+      // A witness well inside the disk rejects as the projection would: its distance is at most
+      // the witness's, and the margin of a tolerance covers the projection's own error.
+      const int part = static_cast<int>(k);
+      if (warm_ != nullptr && warm_->rejects(g, part, a.center, a.radius - 2.0 * tolerance_)) {
+        c.kept = false;
+        continue;
+      }
+      const CurveProjection nearest = project_onto_curve(target_, *curves[k], a.center);
+      c.kept = nearest.distance >= a.radius - tolerance_;
+      if (warm_ != nullptr) warm_->projected(g, part, nearest.point);
     }
     return c;
   }
@@ -223,6 +298,7 @@ class Builder {
   double gamma_;
   double capture_radius_;
   double tolerance_;
+  BarrierWarmStart::Store* warm_;  // nullptr: no warm start
 };
 
 struct Piece {
@@ -334,10 +410,14 @@ BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gam
   return barrier_curve(target, pursuer, gamma, points, 0.0);
 }
 
-BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points, double capture_radius) {
+namespace {
+
+BarrierCurve build(const Target& target, const Vec2& pursuer, double gamma, int points, double capture_radius,
+                   BarrierWarmStart::Store* warm) {
   if (points < 8) throw Error("barrier curve needs at least 8 points, got " + std::to_string(points));
   validate_capture_radius(capture_radius);
-  const Builder b(target, pursuer, gamma, capture_radius);
+  if (warm != nullptr) warm->start(target);
+  const Builder b(target, pursuer, gamma, capture_radius, warm);
   std::vector<std::vector<Candidate>> candidates;
   double length = 0.0;  // of the kept candidates' polylines: short of the curve's, never over
   for (int k = 0; k < static_cast<int>(target.boundary().size()); ++k) {
@@ -366,6 +446,18 @@ BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gam
     if (count >= 3) out.loops.push_back(resample(b, loops[i], count));
   }
   return out;
+}
+
+}  // namespace
+
+BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points, double capture_radius) {
+  return build(target, pursuer, gamma, points, capture_radius, nullptr);
+}
+
+BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points, double capture_radius,
+                           BarrierWarmStart& warm) {
+  std::lock_guard lock(warm.store_->mutex);
+  return build(target, pursuer, gamma, points, capture_radius, warm.store_.get());
 }
 
 }  // namespace tptdg

@@ -240,6 +240,28 @@ TEST_SUITE("barrier_curve") {
     }
   }
 
+  TEST_CASE("barrier_curve: warm-started along a pursuer's path, the same points as cold, with fewer projections") {
+    // The paper's quartic (a main part and a small lobe) and two discs close together: both
+    // have other parts to test candidates against.
+    const auto paper = make_expression_target(k_paper);
+    const auto discs = make_expression_target("min((x - 1.5)^2 + y^2 - 1, (x + 1.5)^2 + y^2 - 1)");
+    REQUIRE(paper->boundary().size() == 2);
+    REQUIRE(discs->boundary().size() == 2);
+    BarrierWarmStart warm;
+    for (const Target* t : {paper.get(), discs.get(), paper.get()}) {  // a new target starts afresh
+      for (int frame = 0; frame < 40; ++frame) {
+        CAPTURE(frame);
+        const Vec2 pursuer(1.0 + 0.02 * frame, -0.5 - 0.03 * frame);
+        const BarrierCurve cold = barrier_curve(*t, pursuer, 0.7, 400, 0.0);
+        const BarrierCurve hot = barrier_curve(*t, pursuer, 0.7, 400, 0.0, warm);
+        REQUIRE(hot.loops.size() == cold.loops.size());
+        for (std::size_t k = 0; k < cold.loops.size(); ++k) CHECK(hot.loops[k] == cold.loops[k]);
+      }
+    }
+    CHECK(warm.projections() > 0);
+    CHECK(warm.spared() > warm.projections());
+  }
+
   TEST_CASE("barrier_curve: too few points is an error") {
     const auto t = make_circle_target({0, 0}, 1);
     CHECK_THROWS_AS(barrier_curve(*t, {0, -2}, 0.6, 3), Error);

@@ -239,7 +239,7 @@ render::Figure GameAnimation::frame_figure(int index) const {
   }
   if (has(layers_, Layer::barrier)) {
     const double l = g.solution.capture_radius;
-    for (const auto& loop : barrier_curve(*g.target, now.pursuer, gamma, k_frame_barrier_points, l).loops) {
+    for (const auto& loop : barrier_curve(*g.target, now.pursuer, gamma, k_frame_barrier_points, l, barrier_warm_).loops) {
       s.add_path(loop, true, style_.role("barrier"), {"", 1});
     }
   }

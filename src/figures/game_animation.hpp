@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "game_play.hpp"
+#include "tptdg/barrier_curve.hpp"
 #include "layers.hpp"
 #include "tptdg/render/figure.hpp"
 #include "tptdg/render/frame_renderer.hpp"
@@ -92,6 +93,8 @@ class GameAnimation {
   bool caption_;
   // The target, the axes, the legend and the caption are drawn once for all frames.
   render::FrameRenderer frames_;
+  // Each frame's barrier curve starts from the previous frame's (the same points, fewer projections).
+  mutable BarrierWarmStart barrier_warm_;
   render::Rect bounds_;
   std::vector<render::LegendEntry> legend_rows_;
 

@@ -4,6 +4,7 @@
 /// docs/math.md ("Barrier curve for a fixed pursuer: closed form").
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "tptdg/target.hpp"
@@ -49,5 +50,35 @@ BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gam
 /// points within l of the pursuer give no state. Throws tptdg::Error for a negative or
 /// non-finite l.
 BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points, double capture_radius);
+
+/// What a barrier curve of a target leaves for the next one of the same target (an animation's
+/// next frame, the pursuer a little further on). A candidate point is dropped when its Apollonius
+/// disk reaches into another part of the target, which a projection onto that part decides; a
+/// point of that part found inside the disk decides it too, at the cost of one distance. The
+/// points that rejected each candidate last time are tried first, and a projection is made only
+/// when none of them lies inside the disk by a margin of the curve's tolerance: the curve is
+/// the same, point for point, as without the warm start. Used with another target, it starts
+/// afresh. Calls with one warm start are serialised.
+class BarrierWarmStart {
+ public:
+  struct Store;  // private to barrier_curve.cpp
+  BarrierWarmStart();
+  ~BarrierWarmStart();
+  BarrierWarmStart(const BarrierWarmStart&) = delete;
+  BarrierWarmStart& operator=(const BarrierWarmStart&) = delete;
+
+  /// Projections the curves with this warm start made, and those their witnesses spared.
+  long projections() const;
+  long spared() const;
+
+ private:
+  friend BarrierCurve barrier_curve(const Target&, const Vec2&, double, int, double, BarrierWarmStart&);
+  std::unique_ptr<Store> store_;
+};
+
+/// barrier_curve(target, pursuer, gamma, points, capture_radius), the same points, sped up by
+/// what the previous call with `warm` found.
+BarrierCurve barrier_curve(const Target& target, const Vec2& pursuer, double gamma, int points, double capture_radius,
+                           BarrierWarmStart& warm);
 
 }  // namespace tptdg
