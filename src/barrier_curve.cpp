@@ -147,7 +147,15 @@ class Builder {
       return c;
     }
     if (check || !curves[g.curve]->convex()) {
-      c.kept = (project_onto_curve(target_, *curves[g.curve], a.center).point - b.point).norm() <= tolerance_;
+      // A point of the own curve nearer to C than p by a margin rejects p as the projection would:
+      // the projection then lands more than the margin away from p.
+      if (warm_ != nullptr && warm_->rejects(g, g.curve, a.center, (b.point - a.center).norm() - 2.0 * tolerance_)) {
+        c.kept = false;
+      } else {
+        const CurveProjection nearest = project_onto_curve(target_, *curves[g.curve], a.center);
+        c.kept = (nearest.point - b.point).norm() <= tolerance_;
+        if (warm_ != nullptr) warm_->projected(g, g.curve, nearest.point);
+      }
     }
     for (std::size_t k = 0; k < curves.size() && c.kept; ++k) {
       if (static_cast<int>(k) == g.curve) continue;
