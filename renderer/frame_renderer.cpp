@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <variant>
+#include <vector>
 
 #include "detail/cairo_paint.hpp"
 
@@ -97,15 +99,28 @@ void FrameRenderer::draw(const Figure& figure, Image& out) const {
     ++static_draws_;
   }
   if (out.width != size.width_px || out.height != size.height_px) out = Image(size.width_px, size.height_px, 0u);
-  // The whole static part, then what lies under the moving items inside the plots they move in.
-  std::copy(all_.pixels.begin(), all_.pixels.end(), out.pixels.begin());
-  if (part_->region.empty()) return;
-  for (const detail::PixelBox& b : part_->region) {
-    for (int y = b.y0; y < b.y1; ++y) {
-      const auto row = static_cast<std::ptrdiff_t>(y) * out.width;
-      std::copy(under_.pixels.begin() + row + b.x0, under_.pixels.begin() + row + b.x1, out.pixels.begin() + row + b.x0);
+  // Each pixel copied once: what lies under the moving items inside the plots they move in, the
+  // whole static part elsewhere.
+  std::vector<std::pair<int, int>> spans;  // of one row, inside the region
+  for (int y = 0; y < out.height; ++y) {
+    spans.clear();
+    for (const detail::PixelBox& b : part_->region) {
+      if (y >= b.y0 && y < b.y1) spans.emplace_back(b.x0, b.x1);
     }
+    std::sort(spans.begin(), spans.end());
+    const auto row = static_cast<std::ptrdiff_t>(y) * out.width;
+    const auto copy = [&](const Image& from, int x0, int x1) {
+      if (x1 > x0) std::copy(from.pixels.begin() + row + x0, from.pixels.begin() + row + x1, out.pixels.begin() + row + x0);
+    };
+    int x = 0;
+    for (const auto& [x0, x1] : spans) {
+      copy(all_, x, x0);
+      copy(under_, std::max(x, x0), x1);
+      x = std::max(x, x1);
+    }
+    copy(all_, x, out.width);
   }
+  if (part_->region.empty()) return;
   detail::paint_image(out, size.px_per_pt, figure, style_, layout, {detail::WalkParts::Mode::from_moving, part_->near},
                       part_->region);
 }
