@@ -32,22 +32,41 @@ Anchor anchor_towards(const Vec2& point, const Rect& box) {
   return k_table[sx + 1][sy + 1];
 }
 
+// Pango's ink extents are in its units of 1/1024 pt; antialiasing reaches no further.
+constexpr double k_ink_margin_pt = 0.1;
+
+// The page box of the marks a text block's glyphs make, as Pango measures their outlines.
+Rect ink_box(const TextBlock& b, const Style& style) {
+  const LayoutPtr layout = block_layout(b, style);
+  PangoRectangle ink;
+  pango_layout_get_extents(layout.get(), &ink, nullptr);
+  const Vec2 origin = block_origin(b, extent_of(layout.get()));
+  const Vec2 a = origin + Vec2(ink.x, ink.y) / PANGO_SCALE;
+  const Vec2 c = a + Vec2(ink.width, ink.height) / PANGO_SCALE;
+  if (!b.rotated) return Rect::from_corners(a, c);
+  // The rotated frame: translated to the box's lower left corner, turned by -90 degrees.
+  const auto page = [&](const Vec2& p) { return Vec2(b.box.min.x() + p.y(), b.box.max.y() - p.x()); };
+  return Rect::from_corners(page(a), page(c));
+}
+
 class Walk {
  public:
-  Walk(Pen& pen, const Style& style) : pen_(pen), style_(style) {}
+  Walk(Pen& pen, const Style& style, const WalkParts& parts) : pen_(pen), style_(style), parts_(parts) {}
 
   void figure(const Figure& figure, const FigureLayout& layout) {
-    if (style_.page.background) pen_.paint(*style_.page.background);
+    if (style_.page.background && drawn(Rect{Vec2(0.0, 0.0), Vec2(layout.width_pt, layout.height_pt)})) {
+      pen_.paint(*style_.page.background);
+    }
     for (std::size_t i = 0; i < figure.panels.size(); ++i) panel(figure.panels[i], layout.panels[i]);
     if (layout.legend) legend(*layout.legend);
-    if (layout.caption) pen_.text(*layout.caption, Anchor::north);
+    if (layout.caption) text(*layout.caption, Anchor::north);
   }
 
  private:
   void panel(const Panel& panel, const PanelLayout& pl) {
     pen_.save();
     pen_.clip(pl.plot);
-    if (panel.axes && style_.axes.grid) grid(pl);
+    if (panel.axes && style_.axes.grid && drawn(pl.plot)) grid(pl);
     const auto& items = panel.scene.items();
     // Text items are numbered in insertion order in the layout.
     std::vector<std::size_t> text_index(items.size(), 0);
@@ -55,17 +74,55 @@ class Walk {
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (std::holds_alternative<TextShape>(items[i].shape)) text_index[i] = next_text++;
     }
-    for (const std::size_t i : panel.scene.draw_order()) item(items[i], pl, text_index[i], i);
+    for (const std::size_t i : panel.scene.draw_order()) {
+      if (drawn(items[i])) item(items[i], pl, text_index[i], i);
+    }
     pen_.restore();
-    if (panel.axes) frame(pl);
-    for (const Tick& t : pl.x_ticks) pen_.text(t.label, Anchor::north);
-    for (const Tick& t : pl.y_ticks) pen_.text(t.label, Anchor::east);
-    if (pl.x_label) pen_.text(*pl.x_label, Anchor::north);
-    if (pl.y_label) pen_.text(*pl.y_label, pl.y_label->rotated ? Anchor::center : Anchor::east);
+    const AxesStyle& ax = style_.axes;
+    if (panel.axes && drawn(pl.plot.expanded(ax.tick_length_pt + ax.width_pt))) frame(pl);
+    for (const Tick& t : pl.x_ticks) text(t.label, Anchor::north);
+    for (const Tick& t : pl.y_ticks) text(t.label, Anchor::east);
+    if (pl.x_label) text(*pl.x_label, Anchor::north);
+    if (pl.y_label) text(*pl.y_label, pl.y_label->rotated ? Anchor::center : Anchor::east);
     if (pl.title) {
-      pen_.text(*pl.title, style_.page.title_position == TitlePosition::below ? Anchor::north : Anchor::south);
+      text(*pl.title, style_.page.title_position == TitlePosition::below ? Anchor::north : Anchor::south);
     }
     if (pl.legend) legend(*pl.legend);
+  }
+
+  // Whether the parts select an item; the first moving one starts the frame's own drawing.
+  bool drawn(const Item& item) {
+    if (!item.options.still) seen_moving_ = true;
+    switch (parts_.mode) {
+      case WalkParts::Mode::all: return true;
+      case WalkParts::Mode::still: return item.options.still;
+      case WalkParts::Mode::before_moving: return !seen_moving_;
+      case WalkParts::Mode::from_moving: return seen_moving_;
+    }
+    return true;
+  }
+
+  // Whether the parts select a static part of the figure whose marks lie within `box`.
+  bool drawn(const Rect& box) const {
+    switch (parts_.mode) {
+      case WalkParts::Mode::all:
+      case WalkParts::Mode::still: return true;
+      case WalkParts::Mode::before_moving: return !seen_moving_;
+      case WalkParts::Mode::from_moving:
+        return seen_moving_ && (parts_.near.empty() ||
+                                std::any_of(parts_.near.begin(), parts_.near.end(),
+                                            [&](const Rect& r) { return r.intersects(box); }));
+    }
+    return true;
+  }
+
+  // A text outside the plots; its ink may stick out of its logical box (italics, accents), so
+  // only its ink box tells whether it is near what a frame draws.
+  void text(const TextBlock& block, Anchor anchor) {
+    const bool culling = parts_.mode == WalkParts::Mode::from_moving && seen_moving_ && !parts_.near.empty();
+    if (drawn(culling ? ink_box(block, style_).expanded(block.halo_pt + k_ink_margin_pt) : block.box)) {
+      pen_.text(block, anchor);
+    }
   }
 
   void grid(const PanelLayout& pl) {
@@ -219,6 +276,8 @@ class Walk {
 
   void legend(const LegendLayout& lg) {
     const LegendStyle& ls = style_.legend;
+    // Samples and labels lie inside the box; a marker sample may overhang it a little.
+    if (!drawn(lg.box.expanded(ls.border_width_pt + style_.page.legend_font_size_pt))) return;
     pen_.save();
     rectangle(pen_, lg.box);
     Look box;
@@ -267,12 +326,15 @@ class Walk {
 
   Pen& pen_;
   const Style& style_;
+  const WalkParts& parts_;
+  bool seen_moving_ = false;  // the walk has passed its first moving item
 };
 
 }  // namespace
 
-void walk_figure(const Figure& figure, const FigureLayout& layout, const Style& style, Pen& pen) {
-  Walk(pen, style).figure(figure, layout);
+void walk_figure(const Figure& figure, const FigureLayout& layout, const Style& style, Pen& pen,
+                 const WalkParts& parts) {
+  Walk(pen, style, parts).figure(figure, layout);
 }
 
 void Pen::fill_page(const Color& color, double width_pt, double height_pt) {

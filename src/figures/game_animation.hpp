@@ -9,8 +9,10 @@
 #include <optional>
 
 #include "game_play.hpp"
+#include "tptdg/barrier_curve.hpp"
 #include "layers.hpp"
 #include "tptdg/render/figure.hpp"
+#include "tptdg/render/frame_renderer.hpp"
 #include "tptdg/render/image.hpp"
 #include "tptdg/render/style.hpp"
 
@@ -89,6 +91,10 @@ class GameAnimation {
   Layers layers_;
   int width_, height_;
   bool caption_;
+  // The target, the axes, the legend and the caption are drawn once for all frames.
+  render::FrameRenderer frames_;
+  // Each frame's barrier curve starts from the previous frame's (the same points, fewer projections).
+  mutable BarrierWarmStart barrier_warm_;
   render::Rect bounds_;
   std::vector<render::LegendEntry> legend_rows_;
 
