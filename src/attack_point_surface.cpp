@@ -1,9 +1,15 @@
 // The attack point in 3-D: a scan of the target's surface certifies the global minimum, Ipopt
-// (three variables, the same problem as in the plane) refines it (docs/math.md, "The game in R^n").
+// (three variables, the same problem as in the plane) or Newton's method on the optimality
+// system (AttackSolver::newton, the simulation's per-step solves) refines it (docs/math.md, "The
+// game in R^n").
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include "attack_objective.hpp"
 #include "attack_point_ipopt.hpp"
@@ -35,16 +41,56 @@ const NormalScan& normal_scan() {
 // Local solves from at most this many of the scan's lowest local minima (and extra seeds).
 constexpr int k_max_seeds = 4;
 
+// Newton's method on the optimality system of min f on h = 0 from a scan seed: grad f + lambda
+// grad h = 0, h = 0, the multiplier by least squares at each iterate. Its answer counts when it
+// converged on the boundary, within the Apollonius ball (f <= 0), with the Lagrangian's Hessian
+// positive definite on the tangent plane (a strict local minimum) and no worse than the seed;
+// otherwise none (Ipopt then refines the seed).
+std::optional<std::pair<Vec3, int>> newton_on_surface(const TargetSet<3>& target, const AttackObjectiveOf<3>& f,
+                                                      Vec3 z, double seed_value, double scale, double tolerance) {
+  constexpr int k_iterations = 30;
+  for (int it = 1; it <= k_iterations; ++it) {
+    const JetOf<3> h = target.jet(z);
+    const JetOf<3> g = f.jet(z);
+    const double n2 = h.gradient.squaredNorm();
+    if (!(n2 > 0.0)) return std::nullopt;
+    const double lambda = -g.gradient.dot(h.gradient) / n2;
+    const Mat3 lagrangian = g.hessian + lambda * h.hessian;
+    Eigen::Matrix4d k = Eigen::Matrix4d::Zero();
+    k.topLeftCorner<3, 3>() = lagrangian;
+    k.topRightCorner<3, 1>() = h.gradient;
+    k.bottomLeftCorner<1, 3>() = h.gradient.transpose();
+    Eigen::Vector4d r;
+    r.head<3>() = g.gradient + lambda * h.gradient;
+    r(3) = h.value;
+    const Vec3 step = k.partialPivLu().solve(-r).head<3>();
+    if (!is_finite<3>(step)) return std::nullopt;
+    z += step;
+    if (step.norm() > 1e-12 * scale) continue;
+    // Converged: the second-order condition on the tangent plane (two directions normal to grad h).
+    const Vec3 n = h.gradient / std::sqrt(n2);
+    const Vec3 t1 = (std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(n).normalized();
+    const Vec3 t2 = n.cross(t1);
+    Eigen::Matrix2d reduced;
+    reduced << t1.dot(lagrangian * t1), t1.dot(lagrangian * t2), t2.dot(lagrangian * t1), t2.dot(lagrangian * t2);
+    const bool minimum = reduced(0, 0) > 0.0 && reduced.determinant() > 0.0;
+    const double v = f.value(z);
+    const bool feasible = std::abs(target.h(z)) <= 1e-9 * scale && v <= tolerance;
+    if (minimum && feasible && v <= seed_value + tolerance) return std::make_pair(z, it);
+    return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 AttackPointOf<3> solve_attack_point(const TargetSet<3>& target, const Vec3& pursuer, const Vec3& evader, double gamma,
-                                    AttackSolver /*solver: Ipopt either way*/) {
+                                    AttackSolver solver) {
   const AttackObjectiveOf<3> f{pursuer, evader, gamma};
   const double scale = target.size() + (evader - target.interior_point()).norm() +
                        (pursuer - target.interior_point()).norm();
   const double tolerance = 1e-11 * scale;
   AttackPointOf<3> out;
-  out.solver = AttackSolver::ipopt;  // the newton path of the plane has no 3-D twin: Ipopt refines
 
   // gamma f at every scanned surface point; the feasible (f <= 0) local minima over the mesh
   // (ties broken by index, so a flat patch gives one) seed the local solver.
@@ -102,7 +148,20 @@ AttackPointOf<3> solve_attack_point(const TargetSet<3>& target, const Vec3& purs
   for (const auto& [v, seed] : seeds) {
     if (!first && out.converged && v > out.objective + reach) break;
     AttackPointOf<3> trial = out;
-    finish_with_ipopt<3>(target, f, seed, v, scale, tolerance, "the surface scan", trial);
+    const auto newton = solver == AttackSolver::newton
+                            ? newton_on_surface(target, f, seed, v, scale, tolerance)
+                            : std::nullopt;
+    if (newton) {
+      trial.point = newton->first;
+      trial.objective = f.value(newton->first);
+      trial.iterations = newton->second;
+      trial.converged = true;
+      trial.solver = AttackSolver::newton;
+      trial.status = "optimal";
+    } else {
+      trial.solver = AttackSolver::ipopt;
+      finish_with_ipopt<3>(target, f, seed, v, scale, tolerance, "the surface scan", trial);
+    }
     const bool better = (trial.converged && !out.converged) ||
                         (trial.converged == out.converged && trial.objective < out.objective);
     if (first || better) out = trial;

@@ -219,6 +219,14 @@ GameSolution solve_game(const Target& target, const GameState& state, const Spee
   return solve_from_contact(target, state, speeds, options, contact);
 }
 
+GameSolution3 solve_game(const TargetSet<3>& target, const GameState3& state, const Speeds& speeds,
+                         const SolveOptions& options, const DominanceContactOf<3>& contact) {
+  if (options.capture_radius != 0.0) {
+    throw Error("a capture radius is not supported in 3-D yet; leave it out (point capture)");
+  }
+  return solve_from_contact(target, state, speeds, options, contact);
+}
+
 GameSolution solve_game(const Target& target, const GameState& state, const Speeds& speeds,
                         const SolveOptions& options, const CaptureContact& contact) {
   validate_speeds(speeds);

@@ -4,7 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
+#include <variant>
 
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
@@ -14,10 +16,11 @@ namespace tptdg {
 namespace {
 
 // Motion over one step with both controls held: x(tau) = x0 + tau v.
+template <int D>
 struct Step {
-  GameState start;
-  Vec2 velocity_pursuer, velocity_evader;
-  GameState at(double tau) const {
+  GameStateOf<D> start;
+  Vec<D> velocity_pursuer, velocity_evader;
+  GameStateOf<D> at(double tau) const {
     return {start.pursuer + tau * velocity_pursuer, start.evader + tau * velocity_evader};
   }
 };
@@ -41,9 +44,10 @@ constexpr double k_capture_rounding = 1e-12;
 
 // First tau in [0, dt] with |xP - xE| <= r: the squared distance is quadratic in tau, so the
 // closest approach over the step decides whether there is one, and the smaller root is it.
-std::optional<double> capture_time(const Step& s, double dt, double r) {
-  const Vec2 d0 = s.start.evader - s.start.pursuer;
-  const Vec2 dv = s.velocity_evader - s.velocity_pursuer;
+template <int D>
+std::optional<double> capture_time(const Step<D>& s, double dt, double r) {
+  const Vec<D> d0 = s.start.evader - s.start.pursuer;
+  const Vec<D> dv = s.velocity_evader - s.velocity_pursuer;
   const double a = dv.squaredNorm(), c = d0.squaredNorm() - r * r;
   if (c <= 0.0) return 0.0;
   if (a == 0.0) return std::nullopt;
@@ -97,28 +101,29 @@ std::optional<double> first_dip(G&& g, double lo, double dt) {
 
 // The evader's arrival in the target over one step, located exactly whatever the target's
 // thickness when the target is convex (docs/math.md, "Simulation"). The target's projection (its
-// global nearest point) proves the half-plane beyond the tangent there free of the target; along
+// global nearest point) proves the half-space beyond the tangent (plane) there free of the target; along
 // the step that excludes an interval, and stepping to its end is Newton's method on the distance,
 // which is convex along the segment, so it never passes the first zero. The last half-plane is
 // kept: a step that stays inside it needs no work. Targets not known to be convex (the checks
 // warned) are sampled: first_dip.
+template <int D>
 class ArrivalLocator {
  public:
-  explicit ArrivalLocator(const Target& target) : target_(target), convex_(target.is_convex()) {}
+  explicit ArrivalLocator(const TargetSet<D>& target) : target_(target), convex_(target.is_convex()) {}
 
   // First tau in [0, dt] with the evader x0 + tau v in the target, given h(x0) > 0.
-  std::optional<double> first_arrival(const Vec2& x0, const Vec2& v, double dt) {
+  std::optional<double> first_arrival(const Vec<D>& x0, const Vec<D>& v, double dt) {
     const auto h = [&](double tau) { return target_.h(x0 + tau * v); };
-    if (v == Vec2::Zero() || (excluded(x0) && excluded(x0 + dt * v))) return std::nullopt;
+    if (v == Vec<D>::Zero() || (excluded(x0) && excluded(x0 + dt * v))) return std::nullopt;
     if (!convex_) return first_dip(h, 0.0, dt);
     // Distances this close to the target are at the projection's own accuracy: arrival.
     const double tolerance = k_arrival_tolerance * (target_.size() + (x0 - target_.interior_point()).norm());
     double tau = 0.0;
     for (int i = 0; i < k_max_iterations; ++i) {
-      const Vec2 z = x0 + tau * v;
-      const Projection p = target_.project(z);
+      const Vec<D> z = x0 + tau * v;
+      const ProjectionOf<D> p = target_.project(z);
       if (p.inside || p.distance == 0.0) return tau;
-      const Vec2 normal = (z - p.point) / p.distance;
+      const Vec<D> normal = (z - p.point) / p.distance;
       const double closing = -normal.dot(v);  // rate at which the distance falls
       if (p.distance <= tolerance) {
         // Within rounding of the target: the crossing of h, if there is one this close.
@@ -140,12 +145,12 @@ class ArrivalLocator {
 
   // The half-plane n . (z - point) > 0, free of the target; none yet (n = 0) excludes nothing.
   struct FreeHalfPlane {
-    Vec2 point = Vec2::Zero();
-    Vec2 normal = Vec2::Zero();
+    Vec<D> point = Vec<D>::Zero();
+    Vec<D> normal = Vec<D>::Zero();
   };
-  bool excluded(const Vec2& z) const { return free_.normal.dot(z - free_.point) > 0.0; }
+  bool excluded(const Vec<D>& z) const { return free_.normal.dot(z - free_.point) > 0.0; }
 
-  const Target& target_;
+  const TargetSet<D>& target_;
   bool convex_;
   FreeHalfPlane free_;
 };
@@ -176,24 +181,31 @@ void validate(const SimulationOptions& o) {
   }
 }
 
-SimulationResult simulate(const Target& target, const GameState& start, const Speeds& speeds,
-                          const Strategy& pursuer, const Strategy& evader, const SimulationOptions& options) {
-  std::vector<TrajectorySample> trajectory;
-  SimulationResult result = simulate(target, start, speeds, pursuer, evader, options,
-                                     [&](const TrajectorySample& s) { trajectory.push_back(s); });
-  result.trajectory = std::move(trajectory);
-  return result;
-}
+namespace {
 
-SimulationResult simulate(const Target& target, const GameState& start, const Speeds& speeds,
-                          const Strategy& pursuer, const Strategy& evader, const SimulationOptions& options,
-                          const TrajectorySink& sink) {
-  validate_speeds(speeds);
-  validate_state(start);
-  validate(options);
-  if (options.capture_radius) validate_capture_radius(*options.capture_radius, start.pursuer, start.evader);
+// The capture radius l of the game: a set radius is the game's (2-D), unset only stands in for
+// point capture (l = 0).
+double game_radius(const SimulationOptions& options) { return options.capture_radius.value_or(0.0); }
+
+// B at a state with the point of the target nearest the dominance region: point capture in any
+// dimension, B_l with a capture radius (2-D).
+template <int D>
+struct Contact {
+  DominanceContactOf<D> point_capture;
+  std::conditional_t<D == 2, CaptureContact, std::monostate> with_radius{};
+  double barrier = 0.0;
+};
+
+// The game written once over the target type T: Target (2-D, which has the capture-radius game)
+// or TargetSet<3>.
+template <class T, int D = T::dimension>
+SimulationResultOf<D> simulate_game(const T& target, const GameStateOf<D>& start, const Speeds& speeds,
+                                    const StrategyOf<D>& pursuer, const StrategyOf<D>& evader,
+                                    const SimulationOptions& options,
+                                    const std::type_identity_t<TrajectorySinkOf<D>>& sink) {
+  validate_simulation(start, speeds, options);
   const double gamma = speeds.gamma();
-  SimulationResult result;
+  SimulationResultOf<D> result;
   result.capture_radius = options.capture_radius.value_or(1e-3 * (start.evader - start.pursuer).norm());
   const double r = result.capture_radius;
 
@@ -202,31 +214,28 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
   // step, not two). A capture radius that is set is the game's: B is then B_l and the optimal
   // strategies are those of the game with radius l (docs/math.md, "Capture radius"); unset, the
   // default radius only stands in for point capture.
-  const double l = options.capture_radius.value_or(0.0);
-  struct Contact {
-    DominanceContact point_capture;
-    CaptureContact with_radius;
-    double barrier = 0.0;
-  };
-  const auto contact_at = [&](const GameState& s) {
-    Contact c;
-    if (l > 0.0) {
-      c.with_radius = capture_contact(target, s.pursuer, s.evader, gamma, l);
-      c.barrier = c.with_radius.barrier;
-    } else {
-      c.point_capture = dominance_contact(target, s.pursuer, s.evader, gamma);
-      c.barrier = c.point_capture.barrier;
+  const double l = game_radius(options);
+  const auto contact_at = [&](const GameStateOf<D>& s) {
+    Contact<D> c;
+    if constexpr (D == 2) {
+      if (l > 0.0) {
+        c.with_radius = capture_contact(target, s.pursuer, s.evader, gamma, l);
+        c.barrier = c.with_radius.barrier;
+        return c;
+      }
     }
+    c.point_capture = dominance_contact<D>(target, s.pursuer, s.evader, gamma);
+    c.barrier = c.point_capture.barrier;
     return c;
   };
-  const auto barrier_at = [&](const GameState& s) { return contact_at(s).barrier; };
-  GameState state = start;
+  const auto barrier_at = [&](const GameStateOf<D>& s) { return contact_at(s).barrier; };
+  GameStateOf<D> state = start;
   double t = 0.0;
-  Contact contact = contact_at(state);
+  Contact<D> contact = contact_at(state);
   double b = contact.barrier;
   // Each sample goes to the sink once the controls held from it to the next are known; the last
   // keeps zero controls.
-  TrajectorySample pending{t, state, b};
+  TrajectorySampleOf<D> pending{t, state, b};
   auto finish = [&](Outcome o) {
     sink(pending);
     result.outcome = o;
@@ -239,27 +248,29 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
 
   const auto steps = static_cast<std::int64_t>(std::ceil(options.t_max / options.dt - 1e-9));
   const SolveOptions solve{options.attack_solver, false, l};  // the headings need no dispersal search
-  ArrivalLocator arrival(target);
+  ArrivalLocator<D> arrival(target);
   for (std::int64_t k = 0; k < steps; ++k) {
     const double t0 = static_cast<double>(k) * options.dt;  // not a running sum: no drift
     const double dt = std::min(options.dt, options.t_max - t0);
-    std::optional<GameSolution> solved;
-    DecisionContext context{target, speeds, dt,
-                            [&]() -> const GameSolution& {
-                              if (!solved) {
-                                solved = l > 0.0 ? solve_game(target, state, speeds, solve, contact.with_radius)
-                                                 : solve_game(target, state, speeds, solve, contact.point_capture);
-                              }
-                              return *solved;
-                            },
-                            Vec2::Zero()};
+    std::optional<GameSolutionOf<D>> solved;
+    DecisionContextOf<D> context{target, speeds, dt,
+                                 [&]() -> const GameSolutionOf<D>& {
+                                   if (!solved) {
+                                     if constexpr (D == 2) {
+                                       if (l > 0.0) solved = solve_game(target, state, speeds, solve, contact.with_radius);
+                                     }
+                                     if (!solved) solved = solve_game(target, state, speeds, solve, contact.point_capture);
+                                   }
+                                   return *solved;
+                                 },
+                                 Vec<D>::Zero()};
     // The evader decides first; the pursuer sees its control (to intercept within the step).
     context.evader_control = evader.control(state, context);
-    const Vec2 u_pursuer = pursuer.control(state, context);
+    const Vec<D> u_pursuer = pursuer.control(state, context);
     pending.u_pursuer = u_pursuer;
     pending.u_evader = context.evader_control;
     sink(pending);
-    const Step step{state, speeds.pursuer * u_pursuer, speeds.evader * context.evader_control};
+    const Step<D> step{state, speeds.pursuer * u_pursuer, speeds.evader * context.evader_control};
 
     const std::optional<double> caught = capture_time(step, dt, r);
     const std::optional<double> reached = arrival.first_arrival(step.start.evader, step.velocity_evader, dt);
@@ -274,8 +285,8 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
       event = Outcome::capture;
     }
 
-    const GameState next = step.at(tau);
-    const Contact contact_next = contact_at(next);
+    const GameStateOf<D> next = step.at(tau);
+    const Contact<D> contact_next = contact_at(next);
     const double b_next = contact_next.barrier;
     if (!result.t_switch && (b > 0.0) != (b_next > 0.0)) {
       const auto side = [&](double s) { return barrier_at(step.at(s)) > 0.0; };
@@ -296,6 +307,59 @@ SimulationResult simulate(const Target& target, const GameState& start, const Sp
     if (event) return finish(*event);
   }
   return finish(Outcome::timeout);
+}
+
+// The whole trajectory kept: the sink overload into a vector.
+template <class T, int D = T::dimension>
+SimulationResultOf<D> simulate_kept(const T& target, const GameStateOf<D>& start, const Speeds& speeds,
+                                    const StrategyOf<D>& pursuer, const StrategyOf<D>& evader,
+                                    const SimulationOptions& options) {
+  std::vector<TrajectorySampleOf<D>> trajectory;
+  SimulationResultOf<D> result = simulate_game(target, start, speeds, pursuer, evader, options,
+                                               [&](const TrajectorySampleOf<D>& s) { trajectory.push_back(s); });
+  result.trajectory = std::move(trajectory);
+  return result;
+}
+
+}  // namespace
+
+template <int D>
+void validate_simulation(const GameStateOf<D>& start, const Speeds& speeds, const SimulationOptions& options) {
+  validate_speeds(speeds);
+  validate_state(start);
+  validate(options);
+  if (!options.capture_radius) return;
+  if constexpr (D == 2) {
+    validate_capture_radius(*options.capture_radius, start.pursuer, start.evader);
+  } else if (*options.capture_radius != 0.0) {
+    throw Error("capture radius " + format_number(*options.capture_radius) +
+                ": the game with a capture radius is 2-D only; leave it out in 3-D (point capture)");
+  }
+}
+
+template void validate_simulation<2>(const GameStateOf<2>&, const Speeds&, const SimulationOptions&);
+template void validate_simulation<3>(const GameStateOf<3>&, const Speeds&, const SimulationOptions&);
+
+SimulationResult simulate(const Target& target, const GameState& start, const Speeds& speeds,
+                          const Strategy& pursuer, const Strategy& evader, const SimulationOptions& options) {
+  return simulate_kept(target, start, speeds, pursuer, evader, options);
+}
+
+SimulationResult simulate(const Target& target, const GameState& start, const Speeds& speeds,
+                          const Strategy& pursuer, const Strategy& evader, const SimulationOptions& options,
+                          const TrajectorySink& sink) {
+  return simulate_game(target, start, speeds, pursuer, evader, options, sink);
+}
+
+SimulationResult3 simulate(const TargetSet<3>& target, const GameState3& start, const Speeds& speeds,
+                           const Strategy3& pursuer, const Strategy3& evader, const SimulationOptions& options) {
+  return simulate_kept(target, start, speeds, pursuer, evader, options);
+}
+
+SimulationResult3 simulate(const TargetSet<3>& target, const GameState3& start, const Speeds& speeds,
+                           const Strategy3& pursuer, const Strategy3& evader, const SimulationOptions& options,
+                           const TrajectorySink3& sink) {
+  return simulate_game(target, start, speeds, pursuer, evader, options, sink);
 }
 
 }  // namespace tptdg

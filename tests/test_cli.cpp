@@ -884,6 +884,57 @@ TEST_SUITE("cli") {
     CHECK(text.out.find("Apollonius sphere") != std::string::npos);
   }
 
+  TEST_CASE("simulate in 3-D: JSON rows [t, xP, yP, zP, xE, yE, zE, B], CSV with z columns, the same keys with 3-vectors") {
+    const std::string sphere = k_examples + "sphere-3d.yaml";
+    const CliResult r = run_cli({"simulate", sphere, "--format", "json"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["command"] == "simulate");
+    CHECK(j["strategies"]["pursuer"] == "optimal");
+    CHECK(j["outcome"] == "capture");
+    CHECK(j["final"]["pursuer"].size() == 3);
+    CHECK(j["final"]["evader"].size() == 3);
+    const auto& rows = j["trajectory"];
+    REQUIRE(rows.size() > 2);
+    CHECK(rows[0] == nlohmann::json::array({0, 0, -2, 0.5, 3, 2, 1, rows[0][7]}));
+    const auto& last = rows.back();
+    CHECK(last.size() == 8);
+    CHECK(last[0].get<double>() == j["t_final"].get<double>());
+    for (int k = 0; k < 3; ++k) {
+      CHECK(last[1 + k].get<double>() == j["final"]["pursuer"][k].get<double>());
+      CHECK(last[4 + k].get<double>() == j["final"]["evader"][k].get<double>());
+    }
+    // Optimal play keeps B, and ends where solve says, to the capture radius.
+    const auto s = nlohmann::json::parse(run_cli({"solve", sphere, "--format", "json"}).out);
+    CHECK(rows[rows.size() / 2][7].get<double>() == doctest::Approx(s["barrier"].get<double>()).epsilon(1e-9));
+    double gap = 0.0;
+    for (int k = 0; k < 3; ++k) gap += std::pow(last[4 + k].get<double>() - s["capture_point"][k].get<double>(), 2);
+    CHECK(std::sqrt(gap) <= 2.0 * j["capture_radius"].get<double>());
+
+    // CSV with z columns; other strategies, the same rows as JSON.
+    const std::vector<std::string> chase{"simulate", sphere, "--pursuer-strategy", "pure-pursuit", "--evader-strategy",
+                                         "straight:0,0,0", "--dt", "0.01"};
+    auto with = [](std::vector<std::string> args, const char* format) {
+      args.insert(args.end(), {"--format", format});
+      return args;
+    };
+    const CliResult c = run_cli(with(chase, "csv"));
+    INFO(c.err);
+    REQUIRE(c.status == 0);
+    CHECK(c.out.rfind("t,xP,yP,zP,xE,yE,zE,B\n0,0,-2,0.5,3,2,1,", 0) == 0);
+    const auto cj = nlohmann::json::parse(run_cli(with(chase, "json")).out);
+    CHECK(cj["strategies"]["evader"] == "straight:0,0,0");
+    const std::size_t lines = static_cast<std::size_t>(std::count(c.out.begin(), c.out.end(), '\n'));
+    CHECK(lines == cj["trajectory"].size() + 2);  // the header and the summary
+    const std::size_t summary = c.out.rfind('\n', c.out.size() - 2) + 1;
+    CHECK(c.out.compare(summary, 10 + cj["outcome"].get<std::string>().size(),
+                        "# outcome=" + cj["outcome"].get<std::string>()) == 0);
+    const CliResult text = run_cli(with(chase, "text"));
+    CHECK(text.status == 0);
+    CHECK(text.out.find("pursuer pure-pursuit, evader straight:0,0,0") != std::string::npos);
+  }
+
   TEST_CASE("barrier in 3-D: a closed mesh as JSON, PLY and OBJ, about --points vertices, at least 500 by default") {
     const std::string sphere = k_examples + "sphere-3d.yaml";
     const CliResult r = run_cli({"barrier", sphere, "--format", "json"});
@@ -924,8 +975,17 @@ TEST_SUITE("cli") {
     check_bad_input({"solve", sphere, "--evader", "3,2,z"}, "two finite numbers (X,Y,Z with three in 3-D)");
     check_bad_input({"solve", sphere, "--evader", "3,2,1,0"}, "X,Y,Z with three in 3-D");
     check_bad_input({"solve", sphere, "--interior-point", "0,0"}, "the target is 3-D; give X,Y,Z");
-    // render and animate draw 3-D scenarios in space (test_game3d); simulate does not play them yet.
-    check_bad_input({"simulate", sphere}, "this command takes 2-D scenarios only");
+    // A straight: point with the other dimension's coordinates, a capture radius in 3-D.
+    check_bad_input({"simulate", sphere, "--evader-strategy", "straight:1,2"},
+                    "strategy straight:1,2: two coordinates in a 3-D scenario; use straight:X,Y,Z");
+    check_bad_input({"simulate", sphere, "--pursuer-strategy", "straight:1,2,x"}, "strategy straight:1,2,x");
+    check_bad_input({"simulate", k_examples + "circle.yaml", "--pursuer-strategy", "straight:1,2,3"},
+                    "strategy straight:1,2,3: three coordinates in a 2-D scenario; use straight:X,Y");
+    check_bad_input({"simulate", sphere, "--pursuer-strategy", "pure-evasion"}, "use optimal, pure-pursuit or straight:X,Y,Z");
+    for (const char* format : {"json", "csv", "text"}) {
+      check_bad_input({"simulate", sphere, "--capture-radius", "0.1", "--format", format},
+                      "the game with a capture radius is 2-D only; leave it out in 3-D");
+    }
     check_bad_input({"solve", sphere, "--capture-radius", "0.1"}, "capture radius is not supported in 3-D");
     const std::filesystem::path dir = std::filesystem::path(TPTDG_BINARY_DIR) / "tests";
     const auto bad = [&](const std::string& name, const std::string& text, const std::string& message) {

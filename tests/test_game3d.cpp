@@ -1,4 +1,4 @@
-// Tests of the game in space (game3d.hpp): optimal paths that end where the solution says, the
+// Tests of the game in space (game3d.hpp): simulated paths that end where the solution says, the
 // content's surfaces and legend, renders that are byte-identical and show the target where it
 // projects, and `render` of a 3-D scenario from the command line with its errors.
 #include <doctest/doctest.h>
@@ -56,52 +56,92 @@ bool has_label(const std::vector<figures::LegendEntry3d>& legend, const std::str
 }  // namespace
 
 TEST_SUITE("game3d") {
-  TEST_CASE("compute_game3d: the optimal paths end where the solution's terminal point says") {
-    SUBCASE("capture game (sphere): both players reach x* together") {
+  TEST_CASE("compute_game3d: the simulated optimal paths are straight and end where the solution's terminal point says") {
+    // Optimal play runs straight at the terminal point: every kept sample lies on the chord.
+    const auto straight = [](const std::vector<Vec3>& path) {
+      double off = 0.0;
+      const Vec3 u = (path.back() - path.front()).normalized();
+      for (const Vec3& p : path) off = std::max(off, ((p - path.front()) - (p - path.front()).dot(u) * u).norm());
+      return off;
+    };
+    SUBCASE("capture game (sphere): both players reach x* together, to the capture radius") {
       const figures::Game3dData& d = example("sphere");
       REQUIRE(d.solution.game == GameKind::capture);
-      REQUIRE(d.pursuer_path.size() == 2u);
+      REQUIRE(d.simulation.outcome == Outcome::capture);
+      REQUIRE(d.pursuer_path.size() >= 2u);
+      CHECK(d.pursuer_path.size() == d.simulation.trajectory.size());
       CHECK((d.pursuer_path.front() - d.start.pursuer).norm() == 0.0);
       CHECK((d.evader_path.front() - d.start.evader).norm() == 0.0);
-      CHECK((d.pursuer_path.back() - d.solution.point).norm() < 1e-9);
-      CHECK((d.evader_path.back() - d.solution.point).norm() < 1e-9);
+      CHECK(straight(d.pursuer_path) < 1e-9);
+      CHECK(straight(d.evader_path) < 1e-9);
+      // Caught when the gap closes to r: up to r / (vP - vE) before both would stand on x*.
+      const double r = d.simulation.capture_radius, left = d.solution.terminal_time - d.simulation.t_final;
+      CHECK((d.evader_path.back() - d.pursuer_path.back()).norm() <= r * (1.0 + 1e-9));
+      CHECK(left >= -1e-9);
+      CHECK(left <= r / (d.speeds.pursuer - d.speeds.evader));
+      CHECK((d.pursuer_path.back() - d.solution.point).norm() == doctest::Approx(d.speeds.pursuer * left).epsilon(1e-7));
+      CHECK((d.evader_path.back() - d.solution.point).norm() == doctest::Approx(d.speeds.evader * left).epsilon(1e-7));
       // x* lies outside the target by the value Vc = B.
       CHECK(d.target->project(d.solution.point).distance == doctest::Approx(d.solution.value).epsilon(1e-9));
     }
     SUBCASE("attack game (ellipsoid): the evader reaches x+, the pursuer is Va short of it") {
       const figures::Game3dData& d = example("ellipsoid");
       REQUIRE(d.solution.game == GameKind::attack);
-      REQUIRE(d.evader_path.size() == 2u);
-      CHECK((d.evader_path.back() - d.solution.point).norm() < 1e-9);
+      REQUIRE(d.simulation.outcome == Outcome::attack);
+      REQUIRE(d.evader_path.size() >= 2u);
+      CHECK(straight(d.pursuer_path) < 1e-9);
+      CHECK(straight(d.evader_path) < 1e-9);
+      CHECK((d.evader_path.back() - d.solution.point).norm() < 1e-8);
       CHECK(std::abs(d.target->h(d.solution.point)) < 1e-6);
-      CHECK((d.pursuer_path.back() - d.solution.point).norm() == doctest::Approx(d.solution.value).epsilon(1e-9));
+      CHECK((d.pursuer_path.back() - d.solution.point).norm() == doctest::Approx(d.solution.value).epsilon(1e-8));
+      CHECK(d.simulation.t_final == doctest::Approx(d.solution.terminal_time).epsilon(1e-9));
     }
     CHECK(example("sphere").caption.find("the pursuer wins") != std::string::npos);
     CHECK(example("ellipsoid").caption.find("the evader wins") != std::string::npos);
     CHECK(example("ellipsoid").caption.find("ellipsoid centre") != std::string::npos);
   }
 
-  TEST_CASE("compute_game3d: 2-D scenarios and non-optimal strategies are errors") {
+  TEST_CASE("compute_game3d: 2-D scenarios and strategies with a point of the plane are errors") {
     CHECK_THROWS_AS(figures::compute_game3d(load_scenario(k_examples + "circle.yaml")), Error);
     Scenario s = load_scenario(k_examples + "sphere-3d.yaml");
-    s.pursuer.strategy = "pure-pursuit";
-    CHECK_THROWS_WITH_AS(figures::compute_game3d(s), doctest::Contains("optimal play"), Error);
+    s.evader.strategy = "straight:1,2";
+    CHECK_THROWS_WITH_AS(figures::compute_game3d(s), doctest::Contains("use straight:X,Y,Z"), Error);
+    s.evader.strategy = "pure-pursuit";
+    CHECK_THROWS_WITH_AS(figures::compute_game3d(s), doctest::Contains("pure-evasion or straight:X,Y,Z"), Error);
   }
 
-  TEST_CASE("game3d_at: the players move along their paths and optimal play keeps the terminal point") {
+  TEST_CASE("compute_game3d: any strategy plays; pure pursuit from the sphere's start is simulated, not drawn straight") {
+    Scenario s = load_scenario(k_examples + "sphere-3d.yaml");
+    s.pursuer.strategy = "pure-pursuit";
+    s.evader.strategy = "straight:0,0,0";  // at the target's centre
+    const figures::Game3dData d = figures::compute_game3d(s);
+    CHECK(d.pursuer_path.size() == d.simulation.trajectory.size());
+    CHECK(d.pursuer_path.size() > 2u);  // a curve: pure pursuit bends towards a moving evader
+    CHECK(d.evader_path.back() == d.simulation.final_state.evader);
+    CHECK(d.caption.find("pursuer pure pursuit, evader straight to (0,0,0)") != std::string::npos);
+    CHECK(d.caption.find(to_string(d.simulation.outcome)) != std::string::npos);
+    // The straight evader heads for the centre until the game ends: at the sphere (attack) or caught.
+    const Vec3 u = (d.evader_path.back() - d.start.evader).normalized();
+    CHECK((u + d.start.evader.normalized()).norm() < 1e-9);
+    if (d.simulation.outcome == Outcome::attack) CHECK(d.evader_path.back().norm() == doctest::Approx(1.0).epsilon(1e-9));
+  }
+
+  TEST_CASE("game3d_at: the players move along their simulated paths and optimal play keeps the terminal point") {
     for (const std::string name : {"sphere", "ellipsoid"}) {
       CAPTURE(name);
       const figures::Game3dData& d = example(name);
-      const double end = d.solution.terminal_time;
+      const double end = d.simulation.t_final;
       for (const double f : {0.0, 0.3, 0.75, 1.0}) {
         CAPTURE(f);
         const figures::Game3dData now = figures::game3d_at(d, f * end);
         const double moved = std::min(f, 1.0 - 1e-6);
-        CHECK((now.start.pursuer - (d.start.pursuer + moved * (d.pursuer_path[1] - d.pursuer_path[0]))).norm() < 1e-12);
-        CHECK((now.start.evader - (d.start.evader + moved * (d.evader_path[1] - d.evader_path[0]))).norm() < 1e-12);
+        // Optimal play is straight at the players' speeds along their optimal headings.
+        const double t = moved * end;
+        CHECK((now.start.pursuer - (d.start.pursuer + d.speeds.pursuer * t * d.solution.u_pursuer)).norm() < 1e-9);
+        CHECK((now.start.evader - (d.start.evader + d.speeds.evader * t * d.solution.u_evader)).norm() < 1e-9);
         CHECK(now.solution.game == d.solution.game);
         CHECK((now.solution.point - d.solution.point).norm() < 1e-5 * d.target->size());
-        CHECK(now.solution.terminal_time == doctest::Approx((1.0 - moved) * end).epsilon(1e-5));
+        CHECK(now.solution.terminal_time == doctest::Approx(d.solution.terminal_time - t).epsilon(1e-5));
         CHECK(now.pursuer_path == d.pursuer_path);
         // The barrier surface is the one of the pursuer where it is now: B = 0 on it.
         for (std::size_t i = 0; i < now.barrier_mesh.vertices.size(); i += 211) {
@@ -119,9 +159,9 @@ TEST_SUITE("game3d") {
     timing.fps = 10.0;
     timing.duration = 1.0;
     const figures::FrameClock clock = figures::game3d_frame_clock(d, timing);
-    CHECK(clock.t_final == d.solution.terminal_time);
+    CHECK(clock.t_final == d.simulation.t_final);
     CHECK(clock.frames == 11);
-    CHECK(clock.time_of(clock.frames - 1) == d.solution.terminal_time);
+    CHECK(clock.time_of(clock.frames - 1) == d.simulation.t_final);
     figures::Game3dAnimation animation(d, style(), clock, 320, 240, false);
     render::Image first, last;
     animation.draw(0, first);
@@ -292,6 +332,28 @@ TEST_SUITE("game3d") {
         if (ext == "svg") CHECK(bytes.find("<image") != std::string::npos);  // the raster under vector labels
       }
     }
+    SUBCASE("render and animate with other strategies: the simulated play, byte-identical run to run") {
+      const auto render_with = [&](const std::string& pursuer, const std::string& evader, const std::string& name) {
+        const std::string png = (dir / name).string();
+        const CliResult r = run_cli({"render", k_examples + "sphere-3d.yaml", "--width", "320", "--height", "240",
+                                     "--pursuer-strategy", pursuer, "--evader-strategy", evader, "-o", png});
+        INFO(r.err);
+        CHECK(r.status == 0);
+        CHECK(r.error_lines() == 0);
+        return read_file(png);
+      };
+      const std::string optimal = render_with("optimal", "optimal", "optimal.png");
+      const std::string chase = render_with("pure-pursuit", "straight:0,0,0", "chase.png");
+      CHECK(chase == render_with("pure-pursuit", "straight:0,0,0", "chase-again.png"));
+      CHECK(chase != optimal);
+      const std::string frames = (dir / "chase-frames").string() + "/";
+      const CliResult a = run_cli({"animate", k_examples + "sphere-3d.yaml", "--pursuer-strategy", "pure-pursuit",
+                                   "--evader-strategy", "pure-evasion", "--dt", "0.01", "--duration", "0.25", "--fps", "4",
+                                   "--hold", "0", "--width", "160", "--height", "120", "--quiet", "-o", frames});
+      INFO(a.err);
+      CHECK(a.status == 0);
+      CHECK(std::distance(std::filesystem::directory_iterator(frames), std::filesystem::directory_iterator{}) == 2);
+    }
     SUBCASE("animate: PNG frames of optimal play with a turning camera, byte-identical run to run") {
       const std::string frames = (dir / "frames").string() + "/";
       const std::vector<std::string> args{"animate", k_examples + "ellipsoid-3d.yaml", "--duration", "0.5", "--fps", "6",
@@ -356,7 +418,8 @@ TEST_SUITE("game3d") {
       bad({"--grid", "40"}, "--grid applies to 2-D scenarios");
       bad({"--what", "target"}, "--what applies to 2-D scenarios");
       bad({"--bounds", "0,0,1,1"}, "--bounds applies to 2-D scenarios");
-      bad({"--pursuer-strategy", "pure-pursuit"}, "optimal play");
+      bad({"--pursuer-strategy", "straight:1,2"}, "two coordinates in a 3-D scenario; use straight:X,Y,Z");
+      bad({"--capture-radius", "0.1"}, "capture radius");
       bad({"--elevation", "95"}, "--elevation must be a number of degrees from -90 to 90");
       bad({"--azimuth", "east"}, "--azimuth");
       bad({"-o", (dir / "bad.tikz").string()}, "PGF and TikZ");

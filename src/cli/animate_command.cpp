@@ -82,12 +82,12 @@ int animate_command(int argc, char** argv, std::ostream& out) {
 
   const Scenario scenario = scenario_from(args, Scenario::EvaderPosition::required, Teams::allowed);
   if (scenario.dimension() == 3) {
-    // The game in space: optimal play, the barrier surface recomputed each frame (game3d_animation.hpp).
-    for (const char* flag : {"view", "what", "grid", "bounds", "dt", "t-max"}) {
+    // The game in space: the simulated play, the barrier surface recomputed each frame (game3d_animation.hpp).
+    for (const char* flag : {"view", "what", "grid", "bounds"}) {
       if (!args.count(flag)) continue;
       const std::string given = std::string("--") + flag + (std::string(flag) == "view" ? " " + args["view"].as<std::string>() : "");
-      throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere or an ellipsoid target) is played in space "
-                          "under optimal play: leave it out");
+      throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere or an ellipsoid target) is played in space: "
+                          "leave it out");
     }
     const render::Style style = render::find_style(args["style"].as<std::string>(), figures::game_roles());
     figures::Game3dData data = figures::compute_game3d(scenario);

@@ -25,11 +25,11 @@ double degrees(const cxxopts::ParseResult& args, const char* name) {
 // views' flags are errors, as are outputs that cannot hold its raster.
 int render_in_space(const cxxopts::ParseResult& args, const Scenario& scenario, const std::string& path,
                     render::OutputFormat format) {
-  for (const char* flag : {"view", "grid", "what", "legend", "bounds", "svg-text", "dt", "t-max"}) {
+  for (const char* flag : {"view", "grid", "what", "legend", "bounds", "svg-text"}) {
     if (!args.count(flag)) continue;
     const std::string given = std::string("--") + flag + (std::string(flag) == "view" ? " " + args["view"].as<std::string>() : "");
-    throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere or an ellipsoid target) is drawn in space "
-                        "under optimal play: leave it out");
+    throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere or an ellipsoid target) is drawn in space: "
+                        "leave it out");
   }
   if (format == render::OutputFormat::pgf || format == render::OutputFormat::tikz) {
     throw Error("a 3-D scenario is drawn as a raster layer, which PGF and TikZ output cannot hold; write .png, .svg, .pdf or .eps");

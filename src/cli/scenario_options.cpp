@@ -26,8 +26,8 @@ void add_scenario_options(cxxopts::Options& options) {
 
 void add_simulation_options(cxxopts::Options& options) {
   options.add_options("simulation")
-      ("pursuer-strategy", "optimal | pure-pursuit | straight:X,Y", cxxopts::value<std::string>())
-      ("evader-strategy", "optimal | pure-evasion | straight:X,Y", cxxopts::value<std::string>())
+      ("pursuer-strategy", "optimal | pure-pursuit | straight:X,Y (X,Y,Z in 3-D)", cxxopts::value<std::string>())
+      ("evader-strategy", "optimal | pure-evasion | straight:X,Y (X,Y,Z in 3-D)", cxxopts::value<std::string>())
       ("dt", "time step (> 0)", cxxopts::value<std::string>())
       ("t-max", "stop at this time (> 0)", cxxopts::value<std::string>());
   add_capture_radius_option(options, "simulation");

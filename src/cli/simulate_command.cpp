@@ -59,40 +59,27 @@ int simulate_team_command(const cxxopts::ParseResult& args, const Scenario& sc, 
   return k_exit_ok;
 }
 
-}  // namespace
-
-int simulate_command(int argc, char** argv, std::ostream& out) {
-  cxxopts::Options options("tptdg-figure simulate",
-                           "Plays the game with feedback strategies (controls held over each step of "
-                           "length --dt) until capture, attack or --t-max.");
-  add_scenario_options(options);
-  add_simulation_options(options);
-  options.add_options()("format", "json, csv (t,xP,yP,xE,yE,B rows after # summary lines) or text",
-                        cxxopts::value<std::string>()->default_value("json"))
-      ("max-group", "team scenarios: pursuers per group at most (>= 1)", cxxopts::value<std::string>()->default_value("2"))
-      ("reassign", "team scenarios: reassign pursuers after a capture (events) or never",
-       cxxopts::value<std::string>()->default_value("events"));
-  cxxopts::ParseResult args;
-  if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
-  const std::string format = format_from(args, {"json", "csv", "text"});
-  Scenario sc = scenario_from(args, Scenario::EvaderPosition::required, Teams::allowed);
-  if (sc.is_team()) return simulate_team_command(args, sc, format, out);
-  sc.simulation.attack_solver = sc.attack_solver.value_or(AttackSolver::newton);
-  validate(sc.simulation);
-  const auto pursuer = make_strategy(Role::pursuer, sc.pursuer.strategy);
-  const auto evader = make_strategy(Role::evader, sc.evader.strategy);
-  const auto target = sc.target->build();
-  print_warnings("simulate", target->warnings());
-  const GameState start = sc.state();
+// The two-player game in R^D: rows t, the pursuer's D coordinates, the evader's, B.
+template <class T, int D = T::dimension>
+int simulate_pair_command(const Scenario& sc, const T& target, const GameStateOf<D>& start, const std::string& format,
+                          std::ostream& out) {
+  const auto pursuer = make_strategy<D>(Role::pursuer, sc.pursuer.strategy);
+  const auto evader = make_strategy<D>(Role::evader, sc.evader.strategy);
+  print_warnings("simulate", target.warnings());
   // Checked before the first row goes out: simulate() would only find them after it.
-  validate_speeds(sc.speeds());
-  validate_state(start);
-  if (sc.simulation.capture_radius) validate_capture_radius(*sc.simulation.capture_radius, start.pursuer, start.evader);
-  const auto run = [&](const TrajectorySink& sink) {
-    return simulate(*target, start, sc.speeds(), *pursuer, *evader, sc.simulation, sink);
+  validate_simulation(start, sc.speeds(), sc.simulation);
+  const auto run = [&](const TrajectorySinkOf<D>& sink) {
+    return simulate(target, start, sc.speeds(), *pursuer, *evader, sc.simulation, sink);
   };
-  const auto row = [](const TrajectorySample& s) {
-    return std::array{s.t, s.state.pursuer.x(), s.state.pursuer.y(), s.state.evader.x(), s.state.evader.y(), s.barrier};
+  const auto row = [](const TrajectorySampleOf<D>& s) {
+    std::array<double, 2 * D + 2> values;
+    values[0] = s.t;
+    for (int k = 0; k < D; ++k) {
+      values[static_cast<std::size_t>(1 + k)] = s.state.pursuer[k];
+      values[static_cast<std::size_t>(1 + D + k)] = s.state.evader[k];
+    }
+    values[2 * D + 1] = s.barrier;
+    return values;
   };
 
   // Rows go out as they are computed (this command streams: run.cpp), the summary after them.
@@ -101,18 +88,18 @@ int simulate_command(int argc, char** argv, std::ostream& out) {
     head["dt"] = sc.simulation.dt;
     head["strategies"] = {{"pursuer", pursuer->name()}, {"evader", evader->name()}};
     JsonRowStream document(out, head, "trajectory");
-    const SimulationResult r = run([&](const TrajectorySample& s) { document.row(row(s)); });
+    const SimulationResultOf<D> r = run([&](const TrajectorySampleOf<D>& s) { document.row(row(s)); });
     Json tail;
     tail["outcome"] = to_string(r.outcome);
     tail["t_final"] = r.t_final;
     tail["t_switch"] = r.t_switch ? Json(*r.t_switch) : Json(nullptr);
     tail["final"] = {{"pursuer", json_point(r.final_state.pursuer)}, {"evader", json_point(r.final_state.evader)}};
     tail["capture_radius"] = r.capture_radius;
-    tail["warnings"] = target->warnings();
+    tail["warnings"] = target.warnings();
     document.finish(tail);
   } else if (format == "csv") {
-    out << "t,xP,yP,xE,yE,B\n";
-    const SimulationResult r = run([&](const TrajectorySample& s) {
+    out << (D == 3 ? "t,xP,yP,zP,xE,yE,zE,B\n" : "t,xP,yP,xE,yE,B\n");
+    const SimulationResultOf<D> r = run([&](const TrajectorySampleOf<D>& s) {
       const auto values = row(s);
       for (std::size_t i = 0; i < values.size(); ++i) out << (i > 0 ? "," : "") << format_shortest(values[i]);
       out << "\n";
@@ -120,7 +107,7 @@ int simulate_command(int argc, char** argv, std::ostream& out) {
     out << "# outcome=" << to_string(r.outcome) << " t_final=" << format_shortest(r.t_final)
         << " t_switch=" << (r.t_switch ? format_shortest(*r.t_switch) : "none") << "\n";
   } else {
-    const SimulationResult r = run([](const TrajectorySample&) {});
+    const SimulationResultOf<D> r = run([](const TrajectorySampleOf<D>&) {});
     TextTable t;
     t.row("strategies", "pursuer " + pursuer->name() + ", evader " + evader->name());
     t.row("outcome", to_string(r.outcome));
@@ -133,6 +120,30 @@ int simulate_command(int argc, char** argv, std::ostream& out) {
     t.print(out);
   }
   return k_exit_ok;
+}
+
+}  // namespace
+
+int simulate_command(int argc, char** argv, std::ostream& out) {
+  cxxopts::Options options("tptdg-figure simulate",
+                           "Plays the game with feedback strategies (controls held over each step of "
+                           "length --dt) until capture, attack or --t-max.");
+  add_scenario_options(options);
+  add_simulation_options(options);
+  options.add_options()("format", "json, csv (t,xP,yP,xE,yE,B rows, t,xP,yP,zP,xE,yE,zE,B in 3-D, then a # summary line) or text",
+                        cxxopts::value<std::string>()->default_value("json"))
+      ("max-group", "team scenarios: pursuers per group at most (>= 1)", cxxopts::value<std::string>()->default_value("2"))
+      ("reassign", "team scenarios: reassign pursuers after a capture (events) or never",
+       cxxopts::value<std::string>()->default_value("events"));
+  cxxopts::ParseResult args;
+  if (parse_or_help(options, argc, argv, args, out)) return k_exit_ok;
+  const std::string format = format_from(args, {"json", "csv", "text"});
+  Scenario sc = scenario_from(args, Scenario::EvaderPosition::required, Teams::allowed);
+  if (sc.is_team()) return simulate_team_command(args, sc, format, out);
+  sc.simulation.attack_solver = sc.attack_solver.value_or(AttackSolver::newton);
+  validate(sc.simulation);
+  if (sc.dimension() == 3) return simulate_pair_command(sc, *sc.target->build3(), sc.state3(), format, out);
+  return simulate_pair_command(sc, *sc.target->build(), sc.state(), format, out);
 }
 
 }  // namespace tptdg::cli

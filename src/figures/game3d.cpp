@@ -5,9 +5,12 @@
 #include <cmath>
 
 #include "game_panel.hpp"
+#include "game_play.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/render/gl_mesh.hpp"
+#include "tptdg/strategy.hpp"
+#include "tptdg/thinned_trajectory.hpp"
 
 namespace tptdg::figures {
 namespace {
@@ -147,26 +150,41 @@ std::string game3d_caption(const Game3dData& d) {
                     ", <i>x</i><sub>E</sub>(0) = " + point_text(d.start.evader) + "; <i>B</i>(<b><i>x</i></b><sub>0</sub>) = " +
                     with_minus_signs(format_number(s.barrier, 3)) + " (" + (capture ? "capture" : "attack") +
                     " set): the " + to_string(s.winner) + " wins";
-  if (!d.pursuer_path.empty()) {
+  const SimulationResult3& play = d.simulation;
+  const bool optimal = d.pursuer_strategy == "optimal" && d.evader_strategy == "optimal";
+  const bool as_solved = play.outcome == (capture ? Outcome::capture : Outcome::attack);
+  if (optimal && as_solved && play.t_final > 0.0) {
     out += std::string(capture ? ", capturing at <i>x</i>*" : ", reaching <i>x</i><sup>†</sup>") +
-           " at <i>t</i> = " + format_number(s.terminal_time, 3) + " under optimal play";
+           " at <i>t</i> = " + format_number(play.t_final, 3) + " under optimal play";
+  } else {
+    // As the 2-D caption says it (scenario_caption).
+    out += "; pursuer " + describe_strategy(d.pursuer_strategy) + ", evader " + describe_strategy(d.evader_strategy) +
+           ": " + to_string(play.outcome) + " at <i>t</i> = " + format_number(play.t_final, 3);
+    if (play.t_switch) out += ", barrier crossed at <i>t</i><sub>s</sub> = " + format_number(*play.t_switch, 3);
   }
   return out + ".";
+}
+
+// The positions of each player along the kept trajectory.
+void set_paths(Game3dData& d) {
+  d.pursuer_path.clear();
+  d.evader_path.clear();
+  for (const TrajectorySample3& row : d.simulation.trajectory) {
+    d.pursuer_path.push_back(row.state.pursuer);
+    d.evader_path.push_back(row.state.evader);
+  }
 }
 
 }  // namespace
 
 Game3dData compute_game3d(const Scenario& scenario) {
   if (scenario.dimension() != 3) throw Error("the 3-D game view takes a 3-D scenario (a sphere or an ellipsoid target)");
-  for (const PlayerSpec* p : {&scenario.pursuer, &scenario.evader}) {
-    if (p->strategy != "optimal") {
-      throw Error("strategy " + quote_input(p->strategy) +
-                  ": a 3-D scenario is drawn under optimal play (there is no 3-D simulation yet); "
-                  "drop the strategy or give optimal");
-    }
-  }
   scenario.require_complete();
+  const auto pursuer = make_strategy<3>(Role::pursuer, scenario.pursuer.strategy);
+  const auto evader = make_strategy<3>(Role::evader, scenario.evader.strategy);
   Game3dData d;
+  d.pursuer_strategy = scenario.pursuer.strategy;
+  d.evader_strategy = scenario.evader.strategy;
   d.target = scenario.target->build3();
   d.start = scenario.state3();
   d.speeds = scenario.speeds();
@@ -174,27 +192,28 @@ Game3dData compute_game3d(const Scenario& scenario) {
   d.solution = solve_game(*d.target, d.start, d.speeds, {d.attack_solver, true, scenario.simulation.capture_radius.value_or(0.0)});
   d.target_mesh = target_surface_mesh(*d.target, k_game3d_target_vertices);
   d.barrier_mesh = barrier_surface(*d.target, d.start.pursuer, d.speeds.gamma(), k_game3d_barrier_vertices);
-  const GameSolution3& s = d.solution;
-  if (std::isfinite(s.terminal_time) && s.terminal_time > 0.0) {
-    d.pursuer_path = {d.start.pursuer, d.start.pursuer + d.speeds.pursuer * s.terminal_time * s.u_pursuer};
-    d.evader_path = {d.start.evader, d.start.evader + d.speeds.evader * s.terminal_time * s.u_evader};
-  }
+  // The per-step solves of the optimal strategies as the 2-D figures' (game_play.cpp).
+  SimulationOptions options = scenario.simulation;
+  options.attack_solver = AttackSolver::newton;
+  ThinnedTrajectory3 thinned(k_trajectory_tolerance * std::max(d.target->size(), (d.start.evader - d.start.pursuer).norm()));
+  d.simulation = simulate(*d.target, d.start, d.speeds, *pursuer, *evader, options,
+                          [&](const TrajectorySample3& row) { thinned.add(row); });
+  d.simulation.trajectory = thinned.take();
+  set_paths(d);
   d.title = scenario.title;
   d.caption = game3d_caption(d);
   return d;
 }
 
 Game3dData game3d_at(const Game3dData& d0, double t) {
-  if (d0.pursuer_path.empty()) throw Error("the game has no terminal time (the capture game at gamma = 1): nothing to play out");
-  const double end = d0.solution.terminal_time;
+  const double end = d0.simulation.t_final;
+  if (!(end > 0.0)) throw Error("the play ends at t = 0 (the evader starts inside the target): nothing to play out");
   if (!(t >= 0.0 && t <= end)) throw Error("game3d_at: t = " + format_number(t) + " is outside the play [0, " + format_number(end) + "]");
   // Just short of the end, where the players would stand on one point (capture) and the state
   // has no game left to solve.
-  const double f = std::min(t, end * (1.0 - 1e-6)) / end;
   Game3dData d = d0;
   d.time = t;
-  d.start.pursuer = d0.pursuer_path[0] + f * (d0.pursuer_path[1] - d0.pursuer_path[0]);
-  d.start.evader = d0.evader_path[0] + f * (d0.evader_path[1] - d0.evader_path[0]);
+  d.start = state_at(d0.simulation, std::min(t, end * (1.0 - 1e-6)));
   d.solution = solve_game(*d.target, d.start, d.speeds, {d.attack_solver, false, 0.0});
   d.barrier_mesh = barrier_surface(*d.target, d.start.pursuer, d.speeds.gamma(), k_game3d_barrier_vertices);
   return d;
@@ -249,7 +268,7 @@ View3dContent game3d_content(const Game3dData& d, const render::Style& style, co
   const render::Look& barrier = style.role("barrier_surface");
   const render::Look& apollonius = style.role("apollonius_surface");
   c.scene.meshes.push_back(game3d_mesh(d.target_mesh, fill_color(target)));
-  const bool paths = !d.pursuer_path.empty();
+  const bool paths = d.pursuer_path.size() > 1;
   const render::GlBox box = frame ? *frame : game3d_box(d);
   c.box = box;
   c.box_aspect = box.max - box.min;  // equal scales: a sphere looks round
@@ -279,8 +298,8 @@ View3dContent game3d_content(const Game3dData& d, const render::Style& style, co
   // On top: the markers sit inside translucent surfaces, which would half hide them.
   c.scene.markers.push_back(gl_marker(d.start.pursuer, pursuer_start, render::GlDepth::on_top));
   c.scene.markers.push_back(gl_marker(d.start.evader, evader_start, render::GlDepth::on_top));
-  // In the attack game the pursuer is short of x+ when the evader gets there: where it is then.
-  const bool pursuer_end = paths && !capture;
+  // When the play ends in an attack the pursuer is short of the evader's arrival: where it is then.
+  const bool pursuer_end = paths && d.simulation.outcome == Outcome::attack;
   if (pursuer_end) c.scene.markers.push_back(gl_marker(d.pursuer_path.back(), pursuer_final, render::GlDepth::on_top));
   c.scene.markers.push_back(gl_marker(s.point, point, render::GlDepth::on_top));
 

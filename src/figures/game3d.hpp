@@ -1,8 +1,9 @@
 #pragma once
 // The game in space as a 3-D view: the target surface (opaque, lit), the barrier surface B = 0
 // for the pursuer held at its start and the Apollonius sphere (both translucent, so the target
-// shows through), both players' starts, the capture or attack point and the optimal paths to it.
-// Solving and meshing is the expensive part (once per scenario); rendering is per frame.
+// shows through), both players' starts, the capture or attack point and the simulated paths
+// under the scenario's strategies. Solving, simulating and meshing is the expensive part (once
+// per scenario); rendering is per frame.
 
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "tptdg/game.hpp"
 #include "tptdg/scenario.hpp"
+#include "tptdg/simulate.hpp"
 #include "tptdg/surface_mesh.hpp"
 #include "view3d.hpp"
 
@@ -22,7 +24,7 @@ inline constexpr int k_game3d_target_vertices = 2562;
 inline constexpr int k_game3d_barrier_vertices = 4002;
 inline constexpr int k_game3d_sphere_vertices = 1962;
 
-/// A 3-D scenario solved at its start, with the meshes drawn of it.
+/// A 3-D scenario solved at its start and played out, with the meshes drawn of it.
 struct Game3dData {
   std::shared_ptr<const TargetSet<3>> target;
   GameState3 start;  ///< the state drawn (the players' markers)
@@ -30,9 +32,12 @@ struct Game3dData {
   GameSolution3 solution;   ///< at t = 0 (Ipopt's attack point unless the scenario asks otherwise)
   TriangleMesh target_mesh;   ///< target_surface_mesh
   TriangleMesh barrier_mesh;  ///< barrier_surface for the pursuer at its start
-  /// Optimal play from the scenario's start: each player runs straight along its optimal heading
-  /// until the evader reaches the terminal point (x* or x+) at the terminal time. Start and end of
-  /// each segment; empty when the game has no terminal time (the capture game at gamma = 1).
+  std::string pursuer_strategy, evader_strategy;  ///< the scenario's strategy names
+  /// The play from the scenario's start under its strategies (simulate, the scenario's dt and
+  /// t_max), the trajectory thinned as the 2-D figures' (k_trajectory_tolerance).
+  SimulationResult3 simulation;
+  /// The players' positions along simulation.trajectory, from the scenario's start to the end
+  /// of the play; a single point each when the play ends at t = 0.
   std::vector<Vec3> pursuer_path, evader_path;
   /// The time of `start` along the paths: 0 for the scenario's start (game3d_at moves it).
   double time = 0.0;
@@ -41,17 +46,18 @@ struct Game3dData {
   std::string title;    ///< the scenario's title, may be empty
 };
 
-/// Builds the target, solves the game at the start and meshes the surfaces. Throws tptdg::Error
-/// for a 2-D scenario, a strategy other than optimal (3-D play is drawn as optimal play), and
-/// whatever the solver rejects.
+/// Builds the target, solves the game at the start, simulates it under the scenario's strategies
+/// (any of make_strategy's, `straight:X,Y,Z` in space) and meshes the surfaces. Throws
+/// tptdg::Error for a 2-D scenario, a bad strategy name, and whatever the solver or the
+/// simulation rejects (a capture radius: 2-D only).
 Game3dData compute_game3d(const Scenario& scenario);
 
-/// Optimal play at time t in [0, terminal time] from data's start (as a frame of `animate`
-/// shows it): the players moved along their paths (the paths themselves kept), the game solved
-/// again there (the same terminal point: optimal play keeps it), the barrier surface recomputed
-/// for the pursuer there. The end itself is drawn a hair before it (1e-6 of the time), where the
-/// players have not yet met. Throws tptdg::Error for t outside the play or a game without a
-/// terminal time.
+/// The play at time t in [0, simulation.t_final] from data's start (as a frame of `animate`
+/// shows it): the players where the simulated trajectory has them (the paths themselves kept),
+/// the game solved again there (under optimal play the same terminal point), the barrier
+/// surface recomputed for the pursuer there. The end itself is drawn a hair before it (1e-6 of
+/// the time), where the players have not yet met. Throws tptdg::Error for t outside the play or
+/// a play that ends at t = 0.
 Game3dData game3d_at(const Game3dData& data, double t);
 
 /// The box a view of `data` frames: the target, the barrier surface, the paths, the players and
@@ -67,7 +73,8 @@ View3dOptions game3d_view_defaults();
 
 /// The 3-D content: meshes[0] is the target (opaque), meshes[1] the barrier surface and the
 /// Apollonius sphere in one translucent mesh (its triangles sorted back to front by `prepare`);
-/// the optimal paths (faded where a surface hides them), the players, the pursuer's end and the
+/// the simulated paths (faded where a surface hides them), the players, the pursuer's end (when
+/// the play ends in an attack) and the
 /// terminal point as markers; the box `frame` (default game3d_box) at equal scales, the Apollonius
 /// sphere cut at it; axes x, y, z; legend; caption.
 /// Colours from the style's roles target_surface, barrier_surface, apollonius_surface,

@@ -6,13 +6,9 @@
 namespace tptdg::figures {
 
 FrameClock game3d_frame_clock(const Game3dData& data, const AnimationTiming& timing) {
-  if (data.pursuer_path.empty()) {
-    throw Error("nothing to animate: the game has no terminal time (the capture game at gamma = 1)");
-  }
-  SimulationResult play;
-  play.t_final = data.solution.terminal_time;
-  play.outcome = data.solution.game == GameKind::capture ? Outcome::capture : Outcome::attack;
-  return make_frame_clock(play, timing);
+  return make_frame_clock(data.simulation.t_final, timing,
+                          std::string("nothing to animate: the play ends at t = 0 (") + to_string(data.simulation.outcome) +
+                              "); start the evader outside the target and away from the pursuer");
 }
 
 Game3dAnimation::Game3dAnimation(Game3dData data, render::Style style, FrameClock clock, int width, int height,

@@ -1,7 +1,7 @@
 #pragma once
-// Frames of the game in space (animate of a 3-D scenario): optimal play from the start to the
-// terminal point, the game solved again and the barrier surface recomputed at every frame, with
-// an optional turning camera.
+// Frames of the game in space (animate of a 3-D scenario): the simulated play from the start to
+// its end, the game solved again and the barrier surface recomputed at every frame, with an
+// optional turning camera.
 
 #include <optional>
 
@@ -12,9 +12,8 @@
 
 namespace tptdg::figures {
 
-/// The clock of optimal play from data's start to its terminal time (make_frame_clock of a game
-/// that lasts that long). Throws tptdg::Error as make_frame_clock does, and for a game without a
-/// terminal time.
+/// The clock of the play from data's start to its end (make_frame_clock of the simulation's
+/// t_final). Throws tptdg::Error as make_frame_clock does, also for a play that ends at t = 0.
 FrameClock game3d_frame_clock(const Game3dData& data, const AnimationTiming& timing);
 
 class Game3dAnimation {

@@ -53,17 +53,21 @@ SolveOptions later_solve_options(const GamePlay& g, const GameState& now) {
   return {AttackSolver::newton, false, (now.evader - now.pursuer).norm() > l ? l : 0.0};
 }
 
-GameState state_at(const SimulationResult& simulation, double t) {
+template <int D>
+GameStateOf<D> state_at(const SimulationResultOf<D>& simulation, double t) {
   const auto& rows = simulation.trajectory;
   if (t <= rows.front().t) return rows.front().state;
   if (t >= rows.back().t) return rows.back().state;
   const auto it = std::upper_bound(rows.begin(), rows.end(), t,
-                                   [](double v, const TrajectorySample& s) { return v < s.t; });
-  const TrajectorySample& b = *it;
-  const TrajectorySample& a = *(it - 1);
+                                   [](double v, const TrajectorySampleOf<D>& s) { return v < s.t; });
+  const TrajectorySampleOf<D>& b = *it;
+  const TrajectorySampleOf<D>& a = *(it - 1);
   const double f = (t - a.t) / (b.t - a.t);
   return {a.state.pursuer + f * (b.state.pursuer - a.state.pursuer),
           a.state.evader + f * (b.state.evader - a.state.evader)};
 }
+
+template GameStateOf<2> state_at<2>(const SimulationResultOf<2>&, double);
+template GameStateOf<3> state_at<3>(const SimulationResultOf<3>&, double);
 
 }  // namespace tptdg::figures

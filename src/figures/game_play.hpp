@@ -50,7 +50,11 @@ std::vector<Vec2> dominance_oval_points(const GameSolution& solution, const Game
 /// end is drawn as point capture).
 SolveOptions later_solve_options(const GamePlay& g, const GameState& now);
 
-/// The state at time t of the simulation (interpolated between recorded steps; clamped).
-GameState state_at(const SimulationResult& simulation, double t);
+/// The state at time t of the simulation (interpolated between recorded steps; clamped), in
+/// the plane or in space.
+template <int D>
+GameStateOf<D> state_at(const SimulationResultOf<D>& simulation, double t);
+extern template GameStateOf<2> state_at<2>(const SimulationResultOf<2>&, double);
+extern template GameStateOf<3> state_at<3>(const SimulationResultOf<3>&, double);
 
 }  // namespace tptdg::figures

@@ -47,9 +47,12 @@ AttackPoint solve_attack_point(const Target& target, const Vec2& pursuer, const 
                                double gamma, AttackSolver solver);
 
 /// In 3-D: scans the surface (the support points of a fine sphere of normals, the target being
-/// convex and smooth), solves with Ipopt from every local minimum of f on that scan's mesh and
-/// returns the best that lies on the boundary and beats its start (or the scan's best, with
-/// converged false and why). Ipopt refines whichever solver is asked for (`solver` says ipopt).
+/// convex and smooth), refines every low local minimum of f on that scan's mesh and returns the
+/// best that lies on the boundary and beats its start (or the scan's best, with converged false
+/// and why). AttackSolver::ipopt refines with Ipopt; AttackSolver::newton with Newton's method on
+/// the optimality system (certified by the second-order condition on the tangent plane, about
+/// 30 times faster: the simulation's per-step solves), Ipopt where Newton's answer is not
+/// certified (`solver` then says ipopt). Not thread-safe when Ipopt runs (serialised).
 AttackPointOf<3> solve_attack_point(const TargetSet<3>& target, const Vec3& pursuer, const Vec3& evader,
                                     double gamma, AttackSolver solver);
 

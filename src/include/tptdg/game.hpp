@@ -118,6 +118,10 @@ GameSolution3 solve_game(const TargetSet<3>& target, const GameState3& state, co
 GameSolution solve_game(const Target& target, const GameState& state, const Speeds& speeds,
                         const SolveOptions& options, const DominanceContact& contact);
 
+/// The same in 3-D, given the state's dominance_contact() (the 3-D simulation's).
+GameSolution3 solve_game(const TargetSet<3>& target, const GameState3& state, const Speeds& speeds,
+                         const SolveOptions& options, const DominanceContactOf<3>& contact);
+
 /// The same with a capture radius options.capture_radius > 0, given the state's capture_contact().
 GameSolution solve_game(const Target& target, const GameState& state, const Speeds& speeds,
                         const SolveOptions& options, const CaptureContact& contact);
