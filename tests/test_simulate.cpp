@@ -5,9 +5,12 @@
 #include <numbers>
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "test_support.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/simulate.hpp"
+#include "tptdg/target3.hpp"
 
 using namespace tptdg;
 
@@ -486,5 +489,154 @@ TEST_SUITE("simulate") {
     REQUIRE(r.outcome == Outcome::capture);
     CHECK(r.t_final == doctest::Approx(g.terminal_time).epsilon(1e-9));
     CHECK((r.final_state.evader - g.point).norm() < 1e-8);
+  }
+
+  // The game in space (the same templates as in the plane).
+  TEST_CASE("simulate in 3-D: with every point in z = 0 and a sphere, the game plays as in the plane with the circle") {
+    const auto circle = make_circle_target({0.5, -0.25}, 1);
+    const auto sphere = make_sphere_target({0.5, -0.25, 0}, 1);
+    const auto lift = [](const Vec2& p) { return Vec3(p.x(), p.y(), 0.0); };
+    const auto lift_name = [](const std::string& name) {
+      return name.rfind("straight:", 0) == 0 ? name + ",0" : name;
+    };
+    struct Case {
+      GameState start;
+      const char* pursuer;
+      const char* evader;
+    };
+    const Case cases[] = {{{{0, 3}, {4, 0}}, "optimal", "optimal"},       // capture set
+                          {{{0, 4}, {2.5, 0}}, "optimal", "optimal"},     // attack set
+                          {{{-3, -2}, {3, 3}}, "pure-pursuit", "straight:0.8,0.6"},
+                          {{{0, 3}, {4, 0}}, "straight:2,2", "pure-evasion"},
+                          {{{0, 3}, {2.5, 0}}, "pure-pursuit", "optimal"}};
+    SimulationOptions o;
+    o.dt = 4e-3;
+    o.t_max = 30;
+    for (const Case& c : cases) {
+      CAPTURE(c.pursuer);
+      CAPTURE(c.evader);
+      CAPTURE(c.start.evader);
+      const SimulationResult plane = simulate(*circle, c.start, k_speeds, *make_strategy(Role::pursuer, c.pursuer),
+                                              *make_strategy(Role::evader, c.evader), o);
+      const SimulationResult3 space =
+          simulate(*sphere, {lift(c.start.pursuer), lift(c.start.evader)}, k_speeds,
+                   *make_strategy<3>(Role::pursuer, lift_name(c.pursuer)), *make_strategy<3>(Role::evader, lift_name(c.evader)), o);
+      CHECK(to_string(space.outcome) == std::string(to_string(plane.outcome)));
+      CHECK(space.t_final == doctest::Approx(plane.t_final).epsilon(1e-9));
+      CHECK(space.steps == plane.steps);
+      CHECK(space.capture_radius == doctest::Approx(plane.capture_radius).epsilon(1e-12));
+      CHECK(space.t_switch.has_value() == plane.t_switch.has_value());
+      if (space.t_switch && plane.t_switch) CHECK(*space.t_switch == doctest::Approx(*plane.t_switch).epsilon(1e-9));
+      CHECK((space.final_state.pursuer - lift(plane.final_state.pursuer)).norm() < 1e-9);
+      CHECK((space.final_state.evader - lift(plane.final_state.evader)).norm() < 1e-9);
+      REQUIRE(space.trajectory.size() == plane.trajectory.size());
+      double b = 0.0, z = 0.0;
+      for (std::size_t i = 0; i < space.trajectory.size(); ++i) {
+        b = std::max(b, std::abs(space.trajectory[i].barrier - plane.trajectory[i].barrier));
+        z = std::max({z, std::abs(space.trajectory[i].state.pursuer.z()), std::abs(space.trajectory[i].state.evader.z())});
+      }
+      CHECK(b < 1e-9);
+      CHECK(z < 1e-12);  // nothing leaves the plane
+    }
+  }
+
+  TEST_CASE("simulate in 3-D: saddle point on the ellipsoid, no sampled deviation improves the deviating player's payoff") {
+    // As in the plane: one player optimal, the other on straight runs in random directions of
+    // space or on its optimal heading turned about a random axis; the winner holds, and the
+    // deviating player's payoff is no better than the value beyond the discretisation.
+    const auto t = make_ellipsoid_target({0, 0, 0}, {2, 1, 0.7}, {30, 20, 10});
+    const auto payoff3 = [&](const SimulationResult3& r) {
+      if (r.outcome == Outcome::capture) return t->project(r.final_state.evader).distance;
+      return (r.final_state.evader - r.final_state.pursuer).norm();
+    };
+    // The optimal heading turned by `angle` about `axis` (Rodrigues).
+    class Turned final : public Strategy3 {
+     public:
+      Turned(Role role, Vec3 axis, double angle) : role_(role), k_(axis.normalized()), angle_(angle) {}
+      Vec3 control(const GameState3&, const DecisionContext3& context) const override {
+        const GameSolution3& g = context.solution();
+        const Vec3 u = role_ == Role::pursuer ? g.u_pursuer : g.u_evader;
+        return std::cos(angle_) * u + std::sin(angle_) * k_.cross(u) + (1.0 - std::cos(angle_)) * k_.dot(u) * k_;
+      }
+      std::string name() const override { return "turned optimal"; }
+      bool needs_solution() const override { return true; }
+
+     private:
+      Role role_;
+      Vec3 k_;
+      double angle_;
+    };
+    const double dt = 4e-3, slack = 2.0 * dt;
+    std::mt19937 rng(7);
+    std::normal_distribution<double> normal;
+    std::uniform_real_distribution<double> angle(-std::numbers::pi / 2, std::numbers::pi / 2);
+    const GameState3 states[] = {{{0.5, -2.5, 1}, {3, 1.5, 1}}, {{2.5, 0.5, 1.5}, {3.5, 2, -0.5}}};
+    for (const GameState3& s : states) {
+      CAPTURE(s.evader);
+      const GameSolution3 g = solve_game(*t, s, k_speeds, {AttackSolver::newton});
+      const bool capture = g.game == GameKind::capture;
+      CHECK(capture == (&s != &states[0]));  // the first state is in the attack set, the second in the capture set
+      SimulationOptions o;
+      o.dt = dt;
+      o.t_max = 20;  // point capture, the default radius standing in (a set one is 2-D only)
+      o.attack_solver = AttackSolver::newton;
+      const auto optimal_p = make_strategy<3>(Role::pursuer, "optimal");
+      const auto optimal_e = make_strategy<3>(Role::evader, "optimal");
+      const double j0 = payoff3(simulate(*t, s, k_speeds, *optimal_p, *optimal_e, o));
+      CHECK(j0 == doctest::Approx(g.value).epsilon(slack));
+      for (const Role deviator : {Role::pursuer, Role::evader}) {
+        for (int k = 0; k < 12; ++k) {
+          const Vec3 direction(normal(rng), normal(rng), normal(rng));
+          const double a = angle(rng);
+          if (k % k_sweep_stride != 0) continue;
+          std::unique_ptr<Strategy3> d;
+          if (k < 6) {
+            const Vec3 goal = (deviator == Role::pursuer ? s.pursuer : s.evader) + 10.0 * direction.normalized();
+            d = make_strategy<3>(deviator, "straight:" + std::to_string(goal.x()) + "," + std::to_string(goal.y()) + "," +
+                                               std::to_string(goal.z()));
+          } else {
+            d = std::make_unique<Turned>(deviator, direction, a);
+          }
+          const SimulationResult3 r = simulate(*t, s, k_speeds, deviator == Role::pursuer ? *d : *optimal_p,
+                                               deviator == Role::evader ? *d : *optimal_e, o);
+          const double j = payoff3(r);
+          CAPTURE(k);
+          CAPTURE(to_string(r.outcome));
+          CAPTURE(j);
+          if (capture && deviator == Role::evader) {  // evader minimises J_c and must not attack
+            CHECK(r.outcome == Outcome::capture);
+            CHECK(j >= g.value - slack);
+          } else if (capture) {                       // pursuer maximises J_c
+            if (r.outcome == Outcome::capture) CHECK(j <= g.value + slack);
+          } else if (deviator == Role::pursuer) {     // pursuer minimises J_a and cannot capture
+            CHECK(r.outcome == Outcome::attack);
+            CHECK(j >= g.value - slack);
+          } else {                                    // evader maximises J_a
+            if (r.outcome == Outcome::attack) CHECK(j <= g.value + slack);
+          }
+        }
+      }
+    }
+  }
+
+  TEST_CASE("simulate in 3-D: straight runs are exact, and a capture radius or a point of the plane is an error") {
+    const auto t = make_sphere_target({0, 0, 0}, 1);
+    const GameState3 s{{0, -2, 0.5}, {3, 2, 1}};
+    SimulationOptions o;
+    o.dt = 1e-2;
+    o.t_max = 50;
+    // The evader runs straight at the centre: it arrives at the sphere, located exactly in the step.
+    const SimulationResult3 r = simulate(*t, s, Speeds{1.0, 0.6}, *make_strategy<3>(Role::pursuer, "straight:0,-2,5"),
+                                         *make_strategy<3>(Role::evader, "straight:0,0,0"), o);
+    CHECK(r.outcome == Outcome::attack);
+    CHECK(r.final_state.evader.norm() == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(r.t_final == doctest::Approx((s.evader.norm() - 1.0) / 0.6).epsilon(1e-12));
+    CHECK((r.final_state.evader.normalized() - s.evader.normalized()).norm() < 1e-12);
+    o.capture_radius = 0.1;
+    CHECK_THROWS_WITH_AS(simulate(*t, s, k_speeds, *make_strategy<3>(Role::pursuer, "optimal"),
+                                  *make_strategy<3>(Role::evader, "optimal"), o),
+                         doctest::Contains("2-D only"), Error);
+    CHECK_THROWS_WITH_AS(make_strategy<3>(Role::evader, "straight:1,2"), doctest::Contains("use straight:X,Y,Z"), Error);
+    CHECK_THROWS_WITH_AS(make_strategy(Role::evader, "straight:1,2,3"), doctest::Contains("use straight:X,Y"), Error);
   }
 }
