@@ -92,6 +92,22 @@ double payoff(const Target& t, const SimulationResult& r) {
   return (r.final_state.evader - r.final_state.pursuer).norm();
 }
 
+// One sampled deviation of a saddle-point test: the deviating player's payoff j (and the
+// outcome) against the value, to `slack`.
+void check_deviation(bool capture, Role deviator, Outcome outcome, double j, double value, double slack) {
+  if (capture && deviator == Role::evader) {  // evader minimises J_c and must not attack
+    CHECK(outcome == Outcome::capture);
+    CHECK(j >= value - slack);
+  } else if (capture) {                       // pursuer maximises J_c
+    if (outcome == Outcome::capture) CHECK(j <= value + slack);
+  } else if (deviator == Role::pursuer) {     // pursuer minimises J_a and cannot capture
+    CHECK(outcome == Outcome::attack);
+    CHECK(j >= value - slack);
+  } else {                                    // evader maximises J_a
+    if (outcome == Outcome::attack) CHECK(j <= value + slack);
+  }
+}
+
 }  // namespace
 
 TEST_SUITE("simulate") {
@@ -298,17 +314,7 @@ TEST_SUITE("simulate") {
           CAPTURE(k);
           CAPTURE(to_string(r.outcome));
           CAPTURE(j);
-          if (capture && deviator == Role::evader) {  // evader minimises J_c and must not attack
-            CHECK(r.outcome == Outcome::capture);
-            CHECK(j >= g.value - slack);
-          } else if (capture) {                       // pursuer maximises J_c
-            if (r.outcome == Outcome::capture) CHECK(j <= g.value + slack);
-          } else if (deviator == Role::pursuer) {     // pursuer minimises J_a and cannot capture
-            CHECK(r.outcome == Outcome::attack);
-            CHECK(j >= g.value - slack);
-          } else {                                    // evader maximises J_a
-            if (r.outcome == Outcome::attack) CHECK(j <= g.value + slack);
-          }
+          check_deviation(capture, deviator, r.outcome, j, g.value, slack);
           const bool comparable = r.outcome == (capture ? Outcome::capture : Outcome::attack);
           if (comparable) closest = std::min(closest, std::abs(j - g.value));
         }
@@ -603,17 +609,7 @@ TEST_SUITE("simulate") {
           CAPTURE(k);
           CAPTURE(to_string(r.outcome));
           CAPTURE(j);
-          if (capture && deviator == Role::evader) {  // evader minimises J_c and must not attack
-            CHECK(r.outcome == Outcome::capture);
-            CHECK(j >= g.value - slack);
-          } else if (capture) {                       // pursuer maximises J_c
-            if (r.outcome == Outcome::capture) CHECK(j <= g.value + slack);
-          } else if (deviator == Role::pursuer) {     // pursuer minimises J_a and cannot capture
-            CHECK(r.outcome == Outcome::attack);
-            CHECK(j >= g.value - slack);
-          } else {                                    // evader maximises J_a
-            if (r.outcome == Outcome::attack) CHECK(j <= g.value + slack);
-          }
+          check_deviation(capture, deviator, r.outcome, j, g.value, slack);
         }
       }
     }
