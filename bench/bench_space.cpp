@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tptdg/game.hpp"
+#include "tptdg/simulate.hpp"
 #include "tptdg/surface_mesh.hpp"
 #include "tptdg/target3.hpp"
 
@@ -33,13 +34,28 @@ void barrier_ellipsoid(benchmark::State& state) {
 }
 BENCHMARK(barrier_ellipsoid);
 
-// The surface scan and Ipopt, at an attack-set state.
-void attack_point_ellipsoid(benchmark::State& state) {
+// The surface scan and Ipopt, or Newton on the optimality system, at an attack-set state.
+void attack_point_ellipsoid(benchmark::State& state, AttackSolver solver) {
   for (auto _ : state) {
-    benchmark::DoNotOptimize(solve_attack_point(ellipsoid(), {-4, -3, 2}, {2.2, 1, 0.4}, 0.7, AttackSolver::ipopt));
+    benchmark::DoNotOptimize(solve_attack_point(ellipsoid(), {-4, -3, 2}, {2.2, 1, 0.4}, 0.7, solver));
   }
 }
-BENCHMARK(attack_point_ellipsoid)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(attack_point_ellipsoid, ipopt, AttackSolver::ipopt)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(attack_point_ellipsoid, newton, AttackSolver::newton)->Unit(benchmark::kMillisecond);
+
+// The whole game of examples/ellipsoid-3d.yaml (attack set) and a capture-set state, dt = 1e-3,
+// both players optimal (the per-step solves on the Newton path, as the simulate command's).
+void simulate_game_3d(benchmark::State& state, GameState3 start) {
+  const auto pursuer = make_strategy<3>(Role::pursuer, "optimal");
+  const auto evader = make_strategy<3>(Role::evader, "optimal");
+  SimulationOptions o;
+  o.attack_solver = AttackSolver::newton;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(simulate(ellipsoid(), start, {1.0, 0.7}, *pursuer, *evader, o, [](const TrajectorySample3&) {}));
+  }
+}
+BENCHMARK_CAPTURE(simulate_game_3d, optimal_attack, GameState3{{0.5, -2.5, 1}, {3, 1.5, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(simulate_game_3d, optimal_capture, GameState3{{2.5, 0.5, 1.5}, {3.5, 2, -0.5}})->Unit(benchmark::kMillisecond);
 
 // 10 * 32^2 + 2 = 10242 vertices, 20480 triangles.
 void barrier_surface_20480_triangles(benchmark::State& state) {
