@@ -115,6 +115,13 @@ TEST_SUITE("game3") {
       CHECK(ap.objective == doctest::Approx(f(ap.point)).epsilon(1e-14));
       CHECK(ap.objective <= brute + 1e-12);
       CHECK(brute - ap.objective <= 2e-3);
+      // The Newton path (the simulation's per-step solve) certifies the same point.
+      const AttackPointOf<3> newton = solve_attack_point(*t, xp, xe, gamma, AttackSolver::newton);
+      CHECK(newton.converged);
+      CHECK(newton.solver == AttackSolver::newton);
+      CHECK(std::abs(t->h(newton.point)) <= 1e-9);
+      CHECK((newton.point - ap.point).norm() <= 1e-7);
+      CHECK(newton.objective <= ap.objective + 1e-10);
     }
     CHECK(solved >= 4);
   }
