@@ -26,11 +26,11 @@ double degrees(const cxxopts::ParseResult& args, const char* name) {
 // views' flags are errors, as are outputs that cannot hold its raster.
 int render_in_space(const cxxopts::ParseResult& args, const Scenario& scenario, const std::string& path,
                     render::OutputFormat format) {
-  for (const char* flag : {"view", "grid", "what", "legend", "bounds", "svg-text", "dt", "t-max"}) {
+  for (const char* flag : {"view", "grid", "what", "legend", "bounds", "svg-text"}) {
     if (!args.count(flag)) continue;
     const std::string given = std::string("--") + flag + (std::string(flag) == "view" ? " " + args["view"].as<std::string>() : "");
-    throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere, an ellipsoid or an h(x, y, z) target) is drawn in space "
-                        "under optimal play: leave it out");
+    throw Error(given + " applies to 2-D scenarios; a 3-D scenario (a sphere, an ellipsoid or an h(x, y, z) target) is drawn in space: "
+                        "leave it out");
   }
   figures::View3dOptions view3d = figures::game3d_view_defaults();
   if (args.count("azimuth")) view3d.azimuth_deg = degrees(args, "azimuth");
@@ -51,7 +51,7 @@ int render_command(int argc, char** argv, std::ostream& out) {
                            "(target, barrier curve, Apollonius circle, trajectories, the game's points), the "
                            "value landscape, or the barrier tube; a team scenario: the players with their names, each "
                            "evader's lens, the assignment, the team barrier B_all = 0 and the team play; a 3-D scenario "
-                           "in space (target, barrier surface, Apollonius sphere, optimal paths).");
+                           "in space (target, barrier surface, Apollonius sphere, the simulated paths).");
   add_scenario_options(options);
   add_simulation_options(options);
   add_figure_options(options);
