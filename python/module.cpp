@@ -61,7 +61,12 @@ struct PyTarget {
 
 Vec2 to_vec(const std::pair<double, double>& p) { return {p.first, p.second}; }
 Vec3 to_vec3(const std::array<double, 3>& p) { return {p[0], p[1], p[2]}; }
-py::tuple to_tuple(const Vec2& v) { return py::make_tuple(v.x(), v.y()); }
+template <int D>
+py::tuple to_tuple(const Vec<D>& v) {
+  py::tuple t(D);
+  for (int k = 0; k < D; ++k) t[static_cast<std::size_t>(k)] = v[k];
+  return t;
+}
 
 // A player's start from a point of the target's dimension (the Python side checked the length).
 void place(PlayerSpec& player, const std::vector<double>& point, const char* who) {
@@ -75,7 +80,7 @@ void place(PlayerSpec& player, const std::vector<double>& point, const char* who
 // A player's start as a tuple: (x, y), or (x, y, z) in a 3-D scenario.
 py::object start_tuple(const PlayerSpec& p) {
   if (!p.position) return py::none();
-  return p.z ? py::object(py::make_tuple(p.position->x(), p.position->y(), *p.z)) : py::object(to_tuple(*p.position));
+  return p.z ? py::object(py::make_tuple(p.position->x(), p.position->y(), *p.z)) : py::object(to_tuple<2>(*p.position));
 }
 
 // nlohmann's JSON as Python objects (non-finite numbers stay floats, unlike the CLI's null).
@@ -337,53 +342,61 @@ py::dict simulate_team_scenario(const Scenario& sc, int max_group, const std::st
   return d;
 }
 
-py::dict simulate_scenario(Scenario sc, int max_group, const std::string& reassign) {
-  if (sc.is_team()) return simulate_team_scenario(sc, max_group, reassign);
-  if (sc.dimension() == 3) {
-    throw Error("tptdg.simulate plays 2-D scenarios only for now; a 3-D one (sphere or ellipsoid target) has solve, "
-                "barrier, value, winner, barrier_surface, render and figure");
-  }
-  sc.require_complete();
-  sc.simulation.attack_solver = sc.attack_solver.value_or(AttackSolver::newton);
-  validate(sc.simulation);
-  const auto pursuer = make_strategy(Role::pursuer, sc.pursuer.strategy);
-  const auto evader = make_strategy(Role::evader, sc.evader.strategy);
-  const auto target = sc.target->build();
-  SimulationResult r;
+// simulate's JSON for a two-player game in D dimensions, its trajectory an array of rows
+// [t, xP (D), xE (D), B] and the headings (n, D) arrays. T: Target in the plane (which has the
+// capture-radius game), TargetSet<3> in space.
+template <int D, class T>
+py::dict simulate_pair(const Scenario& sc, const T& target, const GameStateOf<D>& start) {
+  const auto pursuer = make_strategy<D>(Role::pursuer, sc.pursuer.strategy);
+  const auto evader = make_strategy<D>(Role::evader, sc.evader.strategy);
+  validate_simulation<D>(start, sc.speeds(), sc.simulation);
+  SimulationResultOf<D> r;
   {
     py::gil_scoped_release release;
-    r = simulate(*target, sc.state(), sc.speeds(), *pursuer, *evader, sc.simulation);
+    r = simulate(target, start, sc.speeds(), *pursuer, *evader, sc.simulation);
   }
   const auto n = static_cast<py::ssize_t>(r.trajectory.size());
-  py::array_t<double> trajectory({n, py::ssize_t{6}});
-  py::array_t<double> u_pursuer({n, py::ssize_t{2}});
-  py::array_t<double> u_evader({n, py::ssize_t{2}});
+  constexpr py::ssize_t width = 2 * D + 2;
+  py::array_t<double> trajectory({n, width});
+  py::array_t<double> u_pursuer({n, py::ssize_t{D}});
+  py::array_t<double> u_evader({n, py::ssize_t{D}});
   auto tr = trajectory.mutable_unchecked<2>();
   auto up = u_pursuer.mutable_unchecked<2>();
   auto ue = u_evader.mutable_unchecked<2>();
   for (py::ssize_t i = 0; i < n; ++i) {
-    const TrajectorySample& s = r.trajectory[static_cast<std::size_t>(i)];
-    const double row[6] = {s.t, s.state.pursuer.x(), s.state.pursuer.y(), s.state.evader.x(), s.state.evader.y(), s.barrier};
-    for (int k = 0; k < 6; ++k) tr(i, k) = row[k];
-    for (int k = 0; k < 2; ++k) {
+    const TrajectorySampleOf<D>& s = r.trajectory[static_cast<std::size_t>(i)];
+    tr(i, 0) = s.t;
+    for (int k = 0; k < D; ++k) {
+      tr(i, 1 + k) = s.state.pursuer[k];
+      tr(i, 1 + D + k) = s.state.evader[k];
       up(i, k) = s.u_pursuer[k];
       ue(i, k) = s.u_evader[k];
     }
+    tr(i, width - 1) = s.barrier;
   }
   py::dict d;
   d["outcome"] = to_string(r.outcome);
   d["t_final"] = r.t_final;
   d["t_switch"] = r.t_switch ? py::object(py::float_(*r.t_switch)) : py::object(py::none());
-  d["final"] = py::dict(py::arg("pursuer") = to_tuple(r.final_state.pursuer),
-                        py::arg("evader") = to_tuple(r.final_state.evader));
+  d["final"] = py::dict(py::arg("pursuer") = to_tuple<D>(r.final_state.pursuer),
+                        py::arg("evader") = to_tuple<D>(r.final_state.evader));
   d["capture_radius"] = r.capture_radius;
   d["dt"] = sc.simulation.dt;
   d["strategies"] = py::dict(py::arg("pursuer") = pursuer->name(), py::arg("evader") = evader->name());
   d["trajectory"] = trajectory;
   d["u_pursuer"] = u_pursuer;
   d["u_evader"] = u_evader;
-  d["warnings"] = target->warnings();
+  d["warnings"] = target.warnings();
   return d;
+}
+
+py::dict simulate_scenario(Scenario sc, int max_group, const std::string& reassign) {
+  if (sc.is_team()) return simulate_team_scenario(sc, max_group, reassign);
+  sc.require_complete();
+  sc.simulation.attack_solver = sc.attack_solver.value_or(AttackSolver::newton);
+  validate(sc.simulation);
+  if (sc.dimension() == 3) return simulate_pair<3>(sc, *sc.target->build3(), sc.state3());
+  return simulate_pair<2>(sc, *sc.target->build(), sc.state());
 }
 
 // The figure `render` draws of a scenario (its plane view; a 3-D scenario in space): the

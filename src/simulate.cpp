@@ -55,9 +55,13 @@ std::optional<double> capture_time(const Step<D>& s, double dt, double r) {
   const double closest = (d0 + closest_tau * dv).norm();
   if (closest > r + k_capture_rounding * d0.norm()) return std::nullopt;
   if (closest >= r) return closest_tau;
-  // The smaller root, in the form that avoids cancellation (b < 0: the gap is closing).
+  // The smaller root, in the form that avoids cancellation (b < 0: the gap is closing). The
+  // discriminant b^2 - 4ac is 4a (r^2 - m^2), m the line's distance from the origin (the closest
+  // approach were the step unbounded), and is written so: as b^2 - 4ac, two nearly equal terms
+  // cancel on a head-on approach and leave the root (and the gap at capture) wrong by 1e-3 r.
   const double b = 2.0 * d0.dot(dv);
-  const double root = std::sqrt(std::max(b * b - 4.0 * a * c, 0.0));
+  const double m = (d0 - (d0.dot(dv) / a) * dv).norm();
+  const double root = 2.0 * std::sqrt(a * std::max(r - m, 0.0) * (r + m));
   const double tau = b < 0.0 ? 2.0 * c / (root - b) : (-b - root) / (2.0 * a);
   return std::clamp(tau, 0.0, closest_tau);
 }

@@ -213,7 +213,7 @@ TEST_SUITE("animate") {
     }
   }
 
-  TEST_CASE("animate --bounds: the frames show the rectangle; a bad one is an error before any frame") {
+  TEST_CASE("animate --bounds: the frames show the rectangle, a bad one is an error before any frame") {
     const fs::path dir = scratch("bounds");
     const auto frames = [&](const std::string& name, const std::vector<std::string>& extra) {
       std::vector<std::string> args = {"animate", k_capture, "-o", (dir / name).string() + "/", "--width", "320",

@@ -101,7 +101,7 @@ void check_pdf_xref(const std::string& pdf) {
 }  // namespace
 
 TEST_SUITE("cairo_canvas") {
-  TEST_CASE("format_from_path: by extension, any case; others throw naming both") {
+  TEST_CASE("format_from_path: by extension, any case, others throw naming both") {
     CHECK(format_from_path("a/b.png") == OutputFormat::png);
     CHECK(format_from_path("b.SVG") == OutputFormat::svg);
     CHECK(format_from_path("b.pdf") == OutputFormat::pdf);

@@ -74,7 +74,7 @@ double cells_to_curve(const Lattice& l, const Vec2& p, const std::vector<Vec2>& 
 }  // namespace
 
 TEST_SUITE("compare") {
-  TEST_CASE("compare_values: the exact barrier has no wrong node; flipped nodes are exactly those reported") {
+  TEST_CASE("compare_values: the exact barrier has no wrong node, flipped nodes are exactly those reported") {
     const auto b = exact_barrier(k_plane);
     const Comparison exact = compare(k_plane, b);
     CHECK(exact.nodes == k_plane.node_count());
@@ -104,7 +104,7 @@ TEST_SUITE("compare") {
     }
   }
 
-  TEST_CASE("compare_values: --sign evader-positive reads the negated array as the same; unnegated, every B != 0 is wrong") {
+  TEST_CASE("compare_values: --sign evader-positive reads the negated array as the same, unnegated, every B != 0 is wrong") {
     const auto b = exact_barrier(k_plane);
     const auto set = flipped_set(k_plane.node_count());
     auto negated = flipped(b, set);
@@ -152,7 +152,7 @@ TEST_SUITE("compare") {
     CHECK(cells_from_barrier(p, 0, 0.0) == 0.0);  // a node on the barrier
   }
 
-  TEST_CASE("compare_values: the zero level of the exact barrier is within a small part of a cell; a shift moves it") {
+  TEST_CASE("compare_values: the zero level of the exact barrier is within a small part of a cell, a shift moves it") {
     const auto b = exact_barrier(k_plane);
     const Comparison exact = compare(k_plane, b);
     REQUIRE(exact.zero_level);
@@ -209,7 +209,7 @@ TEST_SUITE("compare") {
 
   const std::string k_circle = std::string(TPTDG_SOURCE_DIR) + "/examples/circle.yaml";
 
-  TEST_CASE("compare command: JSON reports the flipped nodes of a file; -o draws them") {
+  TEST_CASE("compare command: JSON reports the flipped nodes of a file, -o draws them") {
     TempDir dir("compare-cli");
     const auto set = flipped_set(k_plane.node_count());
     const auto values = flipped(exact_barrier(k_plane), set);

@@ -260,7 +260,7 @@ TEST_SUITE("figures") {
     }
   }
 
-  TEST_CASE("build_figures: skips unchanged figures; --check passes unchanged, fails changed, names them") {
+  TEST_CASE("build_figures: skips unchanged figures, --check passes unchanged, fails changed, names them") {
     const fs::path dir = scratch("check");
     BuildOptions o;
     o.output_dir = dir.string();

@@ -110,7 +110,7 @@ TEST_SUITE("game3d") {
     CHECK_THROWS_WITH_AS(figures::compute_game3d(s), doctest::Contains("pure-evasion or straight:X,Y,Z"), Error);
   }
 
-  TEST_CASE("compute_game3d: any strategy plays; pure pursuit from the sphere's start is simulated, not drawn straight") {
+  TEST_CASE("compute_game3d: any strategy plays, pure pursuit from the sphere's start is simulated, not drawn straight") {
     Scenario s = load_scenario(k_examples + "sphere-3d.yaml");
     s.pursuer.strategy = "pure-pursuit";
     s.evader.strategy = "straight:0,0,0";  // at the target's centre

@@ -118,7 +118,7 @@ TEST_SUITE("grid") {
     }
   }
 
-  TEST_CASE("metadata: to_json and metadata_from_json round-trip; other JSON is refused") {
+  TEST_CASE("metadata: to_json and metadata_from_json round-trip, other JSON is refused") {
     GridMetadata m = metadata_of(state_lattice(), Quantity::winner);
     CHECK(metadata_from_json(to_json(m), "m") == m);
     const auto [first, end] = shard_range(m.lattice.node_count(), 1, 3);
@@ -162,7 +162,7 @@ TEST_SUITE("grid") {
     }
   }
 
-  TEST_CASE("writers: a shard is a 1-D array with its K/N; the CSV has one row per node") {
+  TEST_CASE("writers: a shard is a 1-D array with its K/N, the CSV has one row per node") {
     TempDir dir("grid-shard");
     GridMetadata m = metadata_of(evader_lattice());
     const auto [first, end] = shard_range(35, 1, 2);
@@ -279,7 +279,7 @@ TEST_SUITE("grid") {
     }
   }
 
-  TEST_CASE("compute_values: the barrier and winner of a circle are the closed form; the value is signed") {
+  TEST_CASE("compute_values: the barrier and winner of a circle are the closed form, the value is signed") {
     const auto target = make_circle_target({0.5, -0.25}, 1.0);
     const Lattice l = state_lattice();
     const double gamma = 0.6;
@@ -346,7 +346,7 @@ TEST_SUITE("grid") {
 TEST_SUITE("grid") {
   const std::string k_circle = std::string(TPTDG_SOURCE_DIR) + "/examples/circle.yaml";
 
-  TEST_CASE("grid command: the file holds compute_values' values and the lattice; help lists the flags") {
+  TEST_CASE("grid command: the file holds compute_values' values and the lattice, help lists the flags") {
     TempDir dir("grid-cli");
     const CliResult r = run_cli({"grid", k_circle, "--box", "-3,-2,3,2", "--shape", "9,7", "--quantity", "winner", "-o", dir / "w.h5"});
     REQUIRE(r.status == 0);

@@ -281,7 +281,7 @@ TEST_SUITE("limits") {
     CHECK(flag.err.find('\x1b') == std::string::npos);
   }
 
-  TEST_CASE("outputs: a path under a file says so; a failed write is exit 1 for every command") {
+  TEST_CASE("outputs: a path under a file says so, a failed write is exit 1 for every command") {
     check_bad_input({"render", k_examples + "circle.yaml", "-o", "/etc/passwd/x.png"},
                     "cannot write '/etc/passwd/x.png': '/etc/passwd' is a file, not a directory");
     check_bad_input({"animate", k_examples + "circle.yaml", "-o", "/etc/passwd/sub/x.mp4"}, "'/etc/passwd' is a file, not a directory");
@@ -289,7 +289,7 @@ TEST_SUITE("limits") {
     const fs::path dir = scratch_dir("limits", "full");
     const CliResult render = run_cli({"render", k_examples + "circle.yaml", "-o", (dir / "a.png").string()}, "", {}, 2000);
     CHECK(render.status == 1);
-    CHECK(render.err.find("failed: cannot write PNG '" + (dir / "a.png").string() + "'") != std::string::npos);
+    CHECK(render.err.find("failed: cannot write '" + (dir / "a.png").string() + "'") != std::string::npos);
     const CliResult animate = run_cli({"animate", k_examples + "circle.yaml", "-o", (dir / "a.gif").string(), "--quiet",
                                        "--width", "320", "--height", "180", "--duration", "2"}, "", {}, 20000);
     CHECK(animate.status == 1);
@@ -299,7 +299,7 @@ TEST_SUITE("limits") {
     CHECK(report.status == 1);
     CHECK(report.err.find("failed: ") != std::string::npos);
     CHECK(report.err.find(".tmp") == std::string::npos);
-    CHECK(report.err.find("tptdg-") == std::string::npos);
+    CHECK(report.err.rfind("tptdg-") == 0);  // the program's name only, no temporary folder's
     for (const auto& e : fs::recursive_directory_iterator(dir)) CHECK(e.is_directory());
   }
 }

@@ -196,7 +196,7 @@ TEST_SUITE("report") {
     }
   }
 
-  TEST_CASE("png_size: reads IHDR; check_mp4: wants an ftyp box") {
+  TEST_CASE("png_size: reads IHDR, check_mp4: wants an ftyp box") {
     const Bytes png = cairo_png(37, 21, 0.5, "x");
     const PixelSize size = png_size(as_chars(png), "p");
     CHECK(size.width == 37);
@@ -244,7 +244,7 @@ TEST_SUITE("report") {
     CHECK(html.find("Video 2.") != std::string::npos);
   }
 
-  TEST_CASE("render_report_html: one caption per figure and video; a PNG shown at pixels / pixel_ratio") {
+  TEST_CASE("render_report_html: one caption per figure and video, a PNG shown at pixels / pixel_ratio") {
     ReportModel model = two_section_model();
     model.sections[0].figures[2].pixel_ratio = 2.0;  // 480 x 300 px
     const std::string html = render_report_html(model, builtin_report_templates());
@@ -259,7 +259,7 @@ TEST_SUITE("report") {
     }
   }
 
-  TEST_CASE("report.css: table cells left-aligned; the video's controls below its frame") {
+  TEST_CASE("report.css: table cells left-aligned, the video's controls below its frame") {
     const std::string css = builtin_report_templates().files.at("report.css");
     // No cell is right-aligned or centred; the value and unit cells say left.
     CHECK(css.find("text-align: right") == std::string::npos);

@@ -142,7 +142,7 @@ TEST_SUITE("report_command") {
     CHECK(render::ink_fraction(render::read_png(check.screenshot_path)) > 0.02);
   }
 
-  TEST_CASE("report_section: one caption per figure, in the report; images at their physical size") {
+  TEST_CASE("report_section: one caption per figure, in the report, images at their physical size") {
     const figures::GamePlay g = figures::play(figures::paper_capture_scenario());
     figures::ReportSettings settings;
     settings.grid = 16;

@@ -88,7 +88,7 @@ figure: {anything: 1}
     CHECK(error_of(std::string(k_complete) + "attack_solver: cplex\n").find("use ipopt or newton") != std::string::npos);
   }
 
-  TEST_CASE("load_scenario: a polygon target reads its vertices; bad ones name the line") {
+  TEST_CASE("load_scenario: a polygon target reads its vertices, bad ones name the line") {
     const Scenario s = load_scenario(write_temp("polygon", "target:\n  polygon: {vertices: [[0, 0], [2, 0], [1, 1.5]]}\n"
                                                              "pursuer: {position: [0, -2], speed: 1}\n"
                                                              "evader: {position: [3, 2], speed: 0.5}\n"));

@@ -162,7 +162,7 @@ TEST_SUITE("simulate") {
     CHECK((r.final_state.evader - r.final_state.pursuer).norm() == doctest::Approx(ga.value).epsilon(1e-6));
   }
 
-  TEST_CASE("simulate: optimal play ends at the attack point; B stays <= 0") {
+  TEST_CASE("simulate: optimal play ends at the attack point, B stays <= 0") {
     const auto t = make_expression_target(k_paper);
     const GameState s{{1, -0.5}, {2.5, 1}};
     const GameSolution g = solve_game(*t, s, k_speeds);
@@ -430,7 +430,7 @@ TEST_SUITE("simulate") {
     }
   }
 
-  TEST_CASE("simulate: a capture radius below vP dt is met inside the step; pure pursuit closes monotonically") {
+  TEST_CASE("simulate: a capture radius below vP dt is met inside the step, pure pursuit closes monotonically") {
     // Pure pursuit of an evader on a straight line: vP r + vE xi falls at the constant rate
     // vP^2 - vE^2 (xi: the gap along the evader's heading), so capture at r -> 0 comes at
     // (vP d0 + vE xi0) / (vP^2 - vE^2); holding headings for dt moves that by O(dt).
@@ -459,7 +459,7 @@ TEST_SUITE("simulate") {
     }
   }
 
-  TEST_CASE("simulate: an optimal pursuer within a step of a deviating evader meets it; no chatter") {
+  TEST_CASE("simulate: an optimal pursuer within a step of a deviating evader meets it, no chatter") {
     // Capture-game states on the paper's target; the evader runs a fixed heading instead of its
     // optimal one. Once the pursuer is within a few steps the gap must fall at every step down to
     // the capture radius, far below vP dt.

@@ -71,7 +71,7 @@ bool marker_at(const render::Scene& scene, const render::Look& look, const Vec2&
 }  // namespace
 
 TEST_SUITE("team_figures") {
-  TEST_CASE("team_barrier_at: one pursuer gives the paper's B; at a pursuer, the limit of the shrinking lens") {
+  TEST_CASE("team_barrier_at: one pursuer gives the paper's B, at a pursuer, the limit of the shrinking lens") {
     const Scenario s = load_scenario(k_team);
     const auto target = s.target->build();
     const std::vector<team::Player> one{{"P", {1.5, -2.0}, 1.0}};
@@ -87,7 +87,7 @@ TEST_SUITE("team_figures") {
     }
   }
 
-  TEST_CASE("team_winning_region: every vertex has |B_all| <= 1e-9; a loop round the target; on the brute-force zeros") {
+  TEST_CASE("team_winning_region: every vertex has |B_all| <= 1e-9, a loop round the target, on the brute-force zeros") {
     const TeamGamePlay& g = team_3v2();
     const double v = 0.85;
     const team::WinningRegion r =
@@ -219,7 +219,7 @@ TEST_SUITE("team_figures") {
     }
   }
 
-  TEST_CASE("render of team-3v2: byte-identical twice; a pursuer's fill at its pixel, lens shading inside and not outside") {
+  TEST_CASE("render of team-3v2: byte-identical twice, a pursuer's fill at its pixel, lens shading inside and not outside") {
     const TeamGamePlay& g = team_3v2();
     FigureSettings settings;
     settings.layers = parse_layers("target,dominance");  // the lenses and the players alone
@@ -282,7 +282,7 @@ TEST_SUITE("team_figures") {
     CHECK(outside > 100);
   }
 
-  TEST_CASE("TeamAnimation: frames are byte-identical drawn twice; lenses and the assignment recomputed per frame") {
+  TEST_CASE("TeamAnimation: frames are byte-identical drawn twice, lenses and the assignment recomputed per frame") {
     auto g = std::make_shared<const TeamGamePlay>(team_3v2());
     const render::Style style = render::find_style("slides", game_roles());
     AnimationTiming timing;

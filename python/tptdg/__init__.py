@@ -10,8 +10,8 @@ broadcasts against the other argument, and return float64 arrays.
 The game in space: a ``Target.sphere`` or ``Target.ellipsoid`` (or a loaded scenario with such a
 target) is 3-D (``target.dimension == 3``); its positions are triples ``(x, y, z)``, the arrays of
 the vectorised functions ``(n, 3)``, ``solve`` gives the CLI's keys with 3-vectors,
-``barrier_surface`` the closed surface B = 0, and ``render``/``figure`` draw it in space.
-``simulate`` plays 2-D scenarios only for now.
+``barrier_surface`` the closed surface B = 0, ``simulate`` plays it (rows ``[t, xP, yP, zP, xE,
+yE, zE, B]``), and ``render``/``figure`` draw it in space.
 """
 
 import operator as _operator
@@ -212,7 +212,9 @@ def simulate(target, pursuer=None, evader=None, vp=None, ve=None, *, pursuer_str
     (name, ``final``), ``t_final``, ``capture_radius``, ``warnings``, and ``trajectory``, an
     ``(n, 1 + 2 P + 2 E)`` array of rows ``[t, xP_0, yP_0, ..., xE_0, yE_0, ...]``.
 
-    A 3-D scenario or target raises ``tptdg.Error``: the package does not play the game in space yet.
+    In 3-D (a 3-D target, positions ``(x, y, z)``) ``trajectory`` is ``(n, 8)``, rows ``[t, xP, yP,
+    zP, xE, yE, zE, B]``, and ``u_pursuer``, ``u_evader`` are ``(n, 3)``; ``straight:X,Y,Z``; a
+    capture radius is an error there (the capture-radius game is 2-D).
     """
     if isinstance(target, Scenario):
         if pursuer is not None or evader is not None or vp is not None or ve is not None:
