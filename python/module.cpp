@@ -444,23 +444,34 @@ PYBIND11_MODULE(_tptdg, m) {
   py::register_exception<Error>(m, "Error", PyExc_ValueError);
   m.attr("__version__") = std::string(version());
 
-  py::class_<PyTarget, std::shared_ptr<PyTarget>>(m, "Target", R"(A compact target set {h(x, y) <= 0}, built and checked once.
+  py::class_<PyTarget, std::shared_ptr<PyTarget>>(m, "Target", R"(A compact target set {h <= 0}, built and checked once.
 
 Target(expression, interior_point=None, strict=False): h as text ("x^2 + y^2 - 1"), as the
-CLI's --target takes it; the built-in shapes are Target.circle, Target.ellipse, Target.polygon
-and, in space (a 3-D game: points (x, y, z)), Target.sphere and Target.ellipsoid.
+CLI's --target takes it; a z in it ("x^2 + y^2 + z^2 - 1") makes a target in space. The built-in
+shapes are Target.circle, Target.ellipse, Target.polygon and, in space (a 3-D game: points
+(x, y, z)), Target.sphere and Target.ellipsoid.
 A non-convex or non-smooth target has warnings (errors with strict=True).)")
-      .def(py::init([](const std::string& expression, std::optional<std::pair<double, double>> interior_point,
+      .def(py::init([](const std::string& expression, std::optional<std::vector<double>> interior_point,
                        bool strict) {
              TargetSpec s;
              s.kind = TargetSpec::Kind::expression;
              s.expression = expression;
-             if (interior_point) s.interior_point = to_vec(*interior_point);
+             if (interior_point) {
+               const std::size_t n = interior_point->size();
+               if (n != static_cast<std::size_t>(s.dimension())) {
+                 throw Error("interior_point: " + std::to_string(n) + " coordinates but the target is " +
+                             std::to_string(s.dimension()) + "-D; pass " + (s.dimension() == 3 ? "(x, y, z)" : "(x, y)"));
+               }
+               const std::vector<double>& q = *interior_point;
+               if (n == 3) s.interior_point3 = Vec3(q[0], q[1], q[2]);
+               else s.interior_point = Vec2(q[0], q[1]);
+             }
              s.strict = strict;
              return std::make_shared<PyTarget>(s);
            }),
            py::arg("expression"), py::arg("interior_point") = py::none(), py::arg("strict") = false,
-           "A target from an expression h(x, y); interior_point: a point with h < 0 (else searched for).")
+           "A target from an expression h(x, y), or h(x, y, z) in space; interior_point: a point with h < 0 "
+           "of the same dimension (else searched for).")
       .def_static("circle", [](std::pair<double, double> center, double radius) {
              TargetSpec s;
              s.kind = TargetSpec::Kind::circle;

@@ -243,3 +243,22 @@ def test_simulate_in_3d_from_arguments_and_its_errors():
         assert "\n" not in str(error.value)
     with pytest.raises(tptdg.Error, match="3"):
         tptdg.simulate(SPHERE, (0, -3), (3, 2, 1), VP, VE)
+
+
+def test_an_expression_with_z_is_a_target_in_space():
+    # The same body as the built-in ellipsoid with semi-axes (1, 1, 2): the same B everywhere.
+    expression = tptdg.Target("x^2 + y^2 + (z/2)^2 - 1", interior_point=(0, 0, 0.5))
+    shape = tptdg.Target.ellipsoid((0, 0, 0), (1, 1, 2))
+    assert expression.dimension == 3
+    p, e = random_states(200, 7)
+    outside = (np.linalg.norm(e, axis=1) > 2.5) & (np.linalg.norm(p, axis=1) > 2.5)
+    p, e = p[outside], e[outside]
+    assert np.allclose(tptdg.barrier(expression, p, e, VP, VE), tptdg.barrier(shape, p, e, VP, VE), rtol=1e-9, atol=1e-9)
+    assert tptdg.simulate(expression, (0, -3, 0), (3, 2, 1), VP, VE)["trajectory"].shape[1] == 8
+    for text, point, message in (("x^2 + y^2 + z^2 - 1", (0, 0), r"2 coordinates but the target is 3-D; pass \(x, y, z\)"),
+                                 ("x^2 + y^2 + z^2 - 1", (0, 0, 0, 0), "4 coordinates but the target is 3-D"),
+                                 ("x^2 + y^2 - 1", (0, 0, 0), r"3 coordinates but the target is 2-D; pass \(x, y\)"),
+                                 ("x^2 + y^2 + z^2 - 1", (2, 0, 0), "not inside the target")):
+        with pytest.raises(tptdg.Error, match=message) as error:
+            tptdg.Target(text, interior_point=point)
+        assert "\n" not in str(error.value)
