@@ -407,14 +407,26 @@ struct SceneFigure {
   render::RenderOptions output;
 };
 
-SceneFigure scene_figure(const Scenario& sc, const std::optional<std::string>& style_name, render::OutputFormat format) {
+// The camera of a figure in space (render --azimuth, --elevation); unset: game3d_view_defaults().
+struct Camera {
+  std::optional<double> azimuth_deg, elevation_deg;
+};
+
+SceneFigure scene_figure(const Scenario& sc, const std::optional<std::string>& style_name, render::OutputFormat format,
+                         const Camera& camera) {
   if (sc.is_team()) sc.require_complete_team();
   else sc.require_complete();
   figures::FigureSettings settings = figures::read_figure_settings(sc);
   if (style_name) settings.style = *style_name;
   if (sc.dimension() == 3) {  // drawn in space, as `render` draws it (space_figure.hpp)
-    figures::SpaceFigure f = figures::space_figure(sc, settings, figures::game3d_view_defaults(), format);
+    figures::View3dOptions view = figures::game3d_view_defaults();
+    if (camera.azimuth_deg) view.azimuth_deg = *camera.azimuth_deg;
+    if (camera.elevation_deg) view.elevation_deg = *camera.elevation_deg;
+    figures::SpaceFigure f = figures::space_figure(sc, settings, view, format);
     return {std::move(f.figure.figure), std::move(f.style), f.figure.output};
+  }
+  if (camera.azimuth_deg || camera.elevation_deg) {
+    throw Error("azimuth and elevation turn the camera of a 3-D scenario's figure; this scenario is 2-D: leave them out");
   }
   render::Style style = render::find_style(settings.style, figures::game_roles());
   if (sc.is_team()) {  // as `render` draws it (team_panel.hpp)
@@ -590,19 +602,21 @@ turns it counter-clockwise about z as Target.ellipse's rotation_deg does in the 
         }, py::arg("target"), py::arg("pursuer"), py::arg("evader"), py::arg("vp"), py::arg("ve"),
         py::arg("pursuer_strategy"), py::arg("evader_strategy"), py::arg("dt"), py::arg("t_max"),
         py::arg("capture_radius"), py::arg("attack_solver"));
-  m.def("render", [](const Scenario& sc, const std::string& path, std::optional<std::string> style) {
-          const SceneFigure f = scene_figure(sc, style, render::format_from_path(path));
+  m.def("render", [](const Scenario& sc, const std::string& path, std::optional<std::string> style,
+                     std::optional<double> azimuth, std::optional<double> elevation) {
+          const SceneFigure f = scene_figure(sc, style, render::format_from_path(path), {azimuth, elevation});
           py::gil_scoped_release release;
           render::render_file(f.figure, f.style, path, f.output);
-        }, py::arg("scenario"), py::arg("path"), py::arg("style"));
-  m.def("render_bytes", [](const Scenario& sc, const std::string& format, std::optional<std::string> style) {
+        }, py::arg("scenario"), py::arg("path"), py::arg("style"), py::arg("azimuth"), py::arg("elevation"));
+  m.def("render_bytes", [](const Scenario& sc, const std::string& format, std::optional<std::string> style,
+                           std::optional<double> azimuth, std::optional<double> elevation) {
           const render::OutputFormat f = format_named(format);
-          const SceneFigure scene = scene_figure(sc, style, f);
+          const SceneFigure scene = scene_figure(sc, style, f, {azimuth, elevation});
           std::string bytes;
           {
             py::gil_scoped_release release;
             bytes = render::render_bytes(scene.figure, scene.style, f, scene.output);
           }
           return py::bytes(bytes);
-        }, py::arg("scenario"), py::arg("format"), py::arg("style"));
+        }, py::arg("scenario"), py::arg("format"), py::arg("style"), py::arg("azimuth"), py::arg("elevation"));
 }

@@ -228,26 +228,30 @@ def simulate(target, pursuer=None, evader=None, vp=None, ve=None, *, pursuer_str
                            capture_radius, attack_solver)
 
 
-def render(scenario, path, style=None):
+def render(scenario, path, style=None, *, azimuth=None, elevation=None):
     """Draws the scenario's plane figure to ``path`` (.png, .svg, .pdf, .pgf or .tikz) as
     ``tptdg-figure render SCENARIO -o PATH`` does; ``style`` overrides its ``figure: style``.
     A 3-D scenario is drawn in space as ``render`` draws it (target and barrier surfaces, the
-    Apollonius sphere, the optimal paths; camera azimuth -60, elevation 25): a raster, so .png, or
-    .svg and .pdf with it embedded under vector labels (not .pgf or .tikz)."""
-    _tptdg.render(scenario, str(path), style)
+    Apollonius sphere, the simulated paths; camera ``azimuth`` and ``elevation`` in degrees,
+    -60 and 25 unless given, as ``--azimuth``/``--elevation``): a raster, so .png, or .svg and .pdf
+    with it embedded under vector labels (not .pgf or .tikz). ``azimuth``/``elevation`` on a 2-D
+    scenario raise ``tptdg.Error``."""
+    _tptdg.render(scenario, str(path), style, azimuth, elevation)
 
 
 class Figure:
     """A scenario's figure, drawn on demand; shows itself in Jupyter (PNG and SVG). A 3-D
-    scenario's is its view in space (``render``)."""
+    scenario's is its view in space (``render``), from ``azimuth`` and ``elevation``."""
 
-    def __init__(self, scenario, style=None):
+    def __init__(self, scenario, style=None, *, azimuth=None, elevation=None):
         self.scenario = scenario
         self.style = style
+        self.azimuth = azimuth
+        self.elevation = elevation
 
     def to_bytes(self, format="png"):
         """The figure as ``png``, ``svg`` or ``pdf`` bytes."""
-        return _tptdg.render_bytes(self.scenario, format, self.style)
+        return _tptdg.render_bytes(self.scenario, format, self.style, self.azimuth, self.elevation)
 
     def _repr_png_(self):
         return self.to_bytes("png")
@@ -257,10 +261,10 @@ class Figure:
 
     def save(self, path):
         """Writes the figure to ``path`` (format by extension), as ``render`` does."""
-        render(self.scenario, path, self.style)
+        render(self.scenario, path, self.style, azimuth=self.azimuth, elevation=self.elevation)
 
 
-def figure(scenario, style=None):
+def figure(scenario, style=None, *, azimuth=None, elevation=None):
     """The scenario's figure as a ``Figure`` (``_repr_png_``, ``_repr_svg_``, ``to_bytes``): the plane
-    view, or the view in space of a 3-D scenario."""
-    return Figure(scenario, style)
+    view, or the view in space of a 3-D scenario (from ``azimuth`` and ``elevation``)."""
+    return Figure(scenario, style, azimuth=azimuth, elevation=elevation)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import tptdg
-from conftest import SPACE_EXAMPLES, as_cli_json, cli_json
+from conftest import SOURCE_DIR, SPACE_EXAMPLES, as_cli_json, cli_json, run_cli
 
 VP, VE = 1.0, 0.6
 SPHERE = tptdg.Target.sphere((0.3, -0.2, 0.1), 1.2)
@@ -262,3 +262,22 @@ def test_an_expression_with_z_is_a_target_in_space():
         with pytest.raises(tptdg.Error, match=message) as error:
             tptdg.Target(text, interior_point=point)
         assert "\n" not in str(error.value)
+
+
+def test_the_camera_of_a_3d_figure_is_the_cli_s_azimuth_and_elevation(tmp_path):
+    sphere = str(SOURCE_DIR / "examples" / "sphere-3d.yaml")
+    sc = tptdg.load_scenario(sphere)
+    tptdg.render(sc, tmp_path / "ours.png", azimuth=-30, elevation=35)
+    code, _, err = run_cli("render", sphere, "--azimuth", "-30", "--elevation", "35", "-o", tmp_path / "cli.png")
+    assert code == 0, err
+    turned = (tmp_path / "ours.png").read_bytes()
+    assert turned == (tmp_path / "cli.png").read_bytes()
+    assert tptdg.figure(sc, azimuth=-30, elevation=35)._repr_png_() == turned
+    assert tptdg.figure(sc)._repr_png_() != turned
+    with pytest.raises(tptdg.Error, match="elevation") as error:
+        tptdg.render(sc, tmp_path / "x.png", elevation=95)
+    assert "\n" not in str(error.value)
+    circle = tptdg.load_scenario(str(SOURCE_DIR / "examples" / "circle.yaml"))
+    with pytest.raises(tptdg.Error, match="this scenario is 2-D: leave them out"):
+        tptdg.figure(circle, azimuth=10).to_bytes("png")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cli.png", "ours.png"]
