@@ -349,7 +349,6 @@ template <int D, class T>
 py::dict simulate_pair(const Scenario& sc, const T& target, const GameStateOf<D>& start) {
   const auto pursuer = make_strategy<D>(Role::pursuer, sc.pursuer.strategy);
   const auto evader = make_strategy<D>(Role::evader, sc.evader.strategy);
-  validate_simulation<D>(start, sc.speeds(), sc.simulation);
   SimulationResultOf<D> r;
   {
     py::gil_scoped_release release;

@@ -3,30 +3,39 @@ import numpy as np
 import pytest
 
 import tptdg
-from conftest import SOURCE_DIR, TEAM_EXAMPLES, as_cli_json, cli_json
+from conftest import SOURCE_DIR, SPACE_EXAMPLES, TEAM_EXAMPLES, as_cli_json, cli_json
 
 CIRCLE = str(SOURCE_DIR / "examples" / "circle.yaml")
 
 
-def test_simulate_equals_the_cli_json():
-    expected = cli_json("simulate", CIRCLE)
-    got = tptdg.simulate(tptdg.load_scenario(CIRCLE))
-    assert got["trajectory"].shape == (len(expected["trajectory"]), 6)
+# The plane's circle and every 3-D example: rows [t, xP, xE, B] with D coordinates each.
+SCENARIOS = [CIRCLE, *SPACE_EXAMPLES]
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.rsplit("/", 1)[-1])
+def test_simulate_equals_the_cli_json(path):
+    expected = cli_json("simulate", path)
+    sc = tptdg.load_scenario(path)
+    got = tptdg.simulate(sc)
+    d = sc.dimension
+    assert got["trajectory"].shape == (len(expected["trajectory"]), 2 * d + 2)
     assert np.array_equal(got["trajectory"], np.array(expected["trajectory"]))
     for key in ("outcome", "t_final", "t_switch", "capture_radius", "dt", "strategies", "warnings"):
         assert got[key] == expected[key], key
     assert [list(got["final"][k]) for k in ("pursuer", "evader")] == [expected["final"][k] for k in ("pursuer", "evader")]
 
 
-def test_the_controls_move_the_players_along_the_trajectory():
-    sc = tptdg.load_scenario(CIRCLE)
+@pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.rsplit("/", 1)[-1])
+def test_the_controls_move_the_players_along_the_trajectory(path):
+    sc = tptdg.load_scenario(path)
+    d = sc.dimension
     r = tptdg.simulate(sc)
     tr, up, ue = r["trajectory"], r["u_pursuer"], r["u_evader"]
-    assert up.shape == ue.shape == (len(tr), 2)
+    assert up.shape == ue.shape == (len(tr), d)
     step = np.diff(tr[:, 0])[:, None]
     # Controls are held over each step, so the motion is exactly speed * control * dt.
-    assert np.allclose(np.diff(tr[:, 1:3], axis=0), sc.vp * up[:-1] * step, atol=1e-12)
-    assert np.allclose(np.diff(tr[:, 3:5], axis=0), sc.ve * ue[:-1] * step, atol=1e-12)
+    assert np.allclose(np.diff(tr[:, 1:1 + d], axis=0), sc.vp * up[:-1] * step, atol=1e-12)
+    assert np.allclose(np.diff(tr[:, 1 + d:1 + 2 * d], axis=0), sc.ve * ue[:-1] * step, atol=1e-12)
     assert np.all(np.linalg.norm(up, axis=1) <= 1 + 1e-12)
     assert not up[-1].any() and not ue[-1].any()
 

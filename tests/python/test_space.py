@@ -209,27 +209,6 @@ def test_figure_of_a_3d_scenario_shows_itself(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["same.png"]
 
 
-def test_simulate_of_a_3d_scenario_equals_the_cli_json(space_example):
-    expected = cli_json("simulate", space_example)
-    got = tptdg.simulate(tptdg.load_scenario(space_example))
-    assert got["trajectory"].shape == (len(expected["trajectory"]), 8)  # [t, xP, yP, zP, xE, yE, zE, B]
-    assert np.array_equal(got["trajectory"], np.array(expected["trajectory"]))
-    for key in ("outcome", "t_final", "t_switch", "capture_radius", "dt", "strategies", "warnings"):
-        assert got[key] == expected[key], key
-    assert [list(got["final"][k]) for k in ("pursuer", "evader")] == [expected["final"][k] for k in ("pursuer", "evader")]
-
-
-def test_the_3d_controls_move_the_players_along_the_trajectory(space_example):
-    sc = tptdg.load_scenario(space_example)
-    r = tptdg.simulate(sc)
-    tr, up, ue = r["trajectory"], r["u_pursuer"], r["u_evader"]
-    assert up.shape == ue.shape == (len(tr), 3)
-    step = np.diff(tr[:, 0])[:, None]
-    assert np.allclose(np.diff(tr[:, 1:4], axis=0), sc.vp * up[:-1] * step, atol=1e-12)
-    assert np.allclose(np.diff(tr[:, 4:7], axis=0), sc.ve * ue[:-1] * step, atol=1e-12)
-    assert not up[-1].any() and not ue[-1].any()
-
-
 def test_simulate_in_3d_from_arguments_and_its_errors():
     r = tptdg.simulate(SPHERE, (0, -3, 0), (3, 2, 1), VP, VE, pursuer_strategy="pure-pursuit",
                        evader_strategy="straight:0.3,-0.2,0.1", dt=0.01, t_max=30)
