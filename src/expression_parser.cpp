@@ -1,5 +1,6 @@
 #include "expression_parser.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <string_view>
@@ -56,9 +57,11 @@ REGISTER_FUNCTION(maximum, eval_func(maximum_eval).derivative_func(maximum_deriv
 
 const std::string k_allowed = std::string("use numbers, x, y, z (3-D), pi, + - * / ^, parentheses and ") + k_function_names;
 
-// Decimal order of magnitude log10 |q| of a non-zero rational: exact where q fits a double, else
-// from the bit lengths of numerator and denominator (within a third), without computing q.
+// Decimal order of magnitude log10 |q| of a non-zero real: for a rational exact where q fits a
+// double, else from the bit lengths of numerator and denominator (within a third), without
+// computing q; for a float (of any exponent, in CLN) from its logarithm.
 double decimal_magnitude(const GiNaC::numeric& q) {
+  if (!q.is_rational()) return GiNaC::log(GiNaC::abs(q)).to_double() / std::log(10.0);
   const int bits = q.numer().int_length() - q.denom().int_length();
   if (std::abs(bits) < 1000) return std::log10(std::abs(q.to_double()));
   return bits * std::log10(2.0);
@@ -103,7 +106,7 @@ class Parser {
   GiNaC::ex checked(GiNaC::ex e, std::size_t at) const {
     if (GiNaC::is_a<GiNaC::numeric>(e) && !e.is_zero()) {
       const auto& q = GiNaC::ex_to<GiNaC::numeric>(e);
-      if (q.is_rational()) check_magnitude(decimal_magnitude(q), at);
+      if (q.is_real()) check_magnitude(decimal_magnitude(q), at);
     }
     return e;
   }
@@ -171,10 +174,11 @@ class Parser {
     const std::size_t at = pos_;
     if (!accept('^')) return base;
     const GiNaC::ex exponent = unary();
-    if (GiNaC::is_a<GiNaC::numeric>(base) && GiNaC::is_a<GiNaC::numeric>(exponent)) {
-      check_power(GiNaC::ex_to<GiNaC::numeric>(base), GiNaC::ex_to<GiNaC::numeric>(exponent), at);
-    } else if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
-      check_exponent(GiNaC::ex_to<GiNaC::numeric>(exponent), at);
+    if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
+      const auto& p = GiNaC::ex_to<GiNaC::numeric>(exponent);
+      if (GiNaC::is_a<GiNaC::numeric>(base)) check_power(GiNaC::ex_to<GiNaC::numeric>(base), p, at);
+      else check_exponent(p, at);
+      if (exact_power_too_long(base, p)) base = in_floating_point(base, p);
     }
     return checked(GiNaC::pow(base, exponent), at);
   }
@@ -185,6 +189,33 @@ class Parser {
     if (!exponent.is_real() || std::abs(exponent.to_double()) <= k_max_exponent) return;
     fail_at(at, "the exponent " + format_number(exponent.to_double(), 6) + " is too large",
             "a power of a variable takes an exponent from -10000 to 10000");
+  }
+  // GiNaC raises the numbers in a base to an integer power exactly, and a number near 1 with many
+  // digits stays in range while its power grows without bound (0.999999999999999999^7939990000 has
+  // 10^11 digits, found by fuzzing; (c*x)^9999 raises c alike). Past a few thousand bits the base's
+  // numbers are taken in CLN's software floating point at GiNaC's 17 digits, deterministic on every
+  // machine, with the digits a double needs after the power: |p| times the base's relative error.
+  static bool exact_power_too_long(const GiNaC::ex& base, const GiNaC::numeric& exponent) {
+    constexpr double k_max_exact_bits = 16384;
+    if (!exponent.is_real()) return false;
+    long bits = 1;
+    for (auto node = base.preorder_begin(); node != base.preorder_end(); ++node) {
+      if (!GiNaC::is_a<GiNaC::numeric>(*node) || !GiNaC::ex_to<GiNaC::numeric>(*node).is_crational()) continue;
+      const auto& q = GiNaC::ex_to<GiNaC::numeric>(*node);
+      for (const GiNaC::numeric& part : {q.real(), q.imag()}) {
+        bits = std::max({bits, static_cast<long>(part.numer().int_length()), static_cast<long>(part.denom().int_length())});
+      }
+    }
+    return std::abs(exponent.to_double()) * static_cast<double>(bits) > k_max_exact_bits;
+  }
+  static GiNaC::ex in_floating_point(const GiNaC::ex& base, const GiNaC::numeric& exponent) {
+    struct Restore {
+      long digits = GiNaC::Digits;
+      ~Restore() { GiNaC::Digits = digits; }
+    } restore;
+    const double exponent_digits = std::log10(1 + std::abs(exponent.to_double()));
+    GiNaC::Digits = 20 + static_cast<long>(std::ceil(std::min(exponent_digits, 400.0)));
+    return base.evalf();
   }
   // A constant power, before GiNaC computes it: a pole (0^-1) or a result out of range (10^10^10).
   void check_power(const GiNaC::numeric& base, const GiNaC::numeric& exponent, std::size_t at) const {

@@ -208,6 +208,24 @@ TEST_SUITE("expression") {
     const auto e = tptdg::Expression::parse("x^10000 + y^2 - 1");
     CHECK(e.value({0.5, 0.5}) == doctest::Approx(-0.75));
   }
+  TEST_CASE("parse: a constant power too long to compute exactly is taken in floating point (found by fuzzing)") {
+    // 0.999999999999999999^7939990000 stays near 1 but has 10^11 exact digits: 2 GB in GiNaC.
+    const auto e = tptdg::Expression::parse("x^2 + y^2 - .999999999999999999^7939990000.5");
+    CHECK(e.value({0, 0}) == doctest::Approx(-std::exp(7939990000.5 * std::log1p(-1e-18))).epsilon(1e-15));
+    // Twice over, in a constant with a root and in a coefficient of a variable: each power is
+    // bounded, not just a number's.
+    const auto twice = tptdg::Expression::parse("x^2 + y^2 - (.99999999999999999999^9999)^9999");
+    CHECK(twice.value({0, 0}) == doctest::Approx(-std::exp(9999.0 * 9999.0 * std::log1p(-1e-20))).epsilon(1e-15));
+    const auto root = tptdg::Expression::parse("x^2 + y^2 - (sqrt(2)*.99999999999999999999^9999)^100/2^50");
+    CHECK(root.value({0, 0}) == doctest::Approx(-std::exp(999900.0 * std::log1p(-1e-20))).epsilon(1e-15));
+    // c = 0.99999999999999999999^200 is exact (13,400 bits); unguarded, (c*x)^9999 raised it to
+    // 1.3e8 bits and its power again to 1.3e12.
+    const auto coefficient = tptdg::Expression::parse("((.99999999999999999999^200*x)^9999*y)^9999 + x^2 + y^2 - 1");
+    CHECK(coefficient.value({1, 0.5}) == 0.25);
+    CHECK(coefficient.value({1, 1}) == doctest::Approx(1 + std::exp(200.0 * 9999 * 9999 * std::log1p(-1e-20))).epsilon(1e-15));
+    // Short exact powers stay exact rationals: 3^600/3^599 is 3, not a rounded quotient.
+    CHECK(tptdg::Expression::parse("x^2 + y^2 - 3^600/3^599").value({0, 0}) == -3.0);
+  }
   TEST_CASE("parse: h(x, y, z) in space, its exact gradient and Hessian match central differences") {
     const char* text = "x^4 + 2*y^2*z - sin(x*z) + hypot(y, z + 2) + max(x, z^2)";
     CHECK(tptdg::expression_dimension(text) == 3);
