@@ -1,6 +1,7 @@
 #pragma once
 // BGRA (ARGB32, opaque) to planar 4:2:0 Y'CbCr in BT.709 limited range, in integers: the same
-// bytes on every machine, and cheaper than libswscale's bit-exact path (BENCHMARKS.md).
+// bytes on every machine, and cheaper than libswscale's bit-exact path (BENCHMARKS.md): SSE2 on
+// x86-64, the same integer arithmetic in portable loops elsewhere.
 
 #include <cstdint>
 
@@ -22,5 +23,9 @@ struct Yuv420Planes {
 /// column or row repeated for odd sizes). Coefficients in 16-bit fixed point, rounded to nearest:
 /// within 1 of the exact formula (tests/test_frame_sink.cpp).
 void bt709_yuv420(const std::uint32_t* argb, int width, int height, const Yuv420Planes& out);
+
+/// The same bytes by the portable loops alone: what other processors run, and the reference the
+/// tests hold the SSE2 loop to.
+void bt709_yuv420_portable(const std::uint32_t* argb, int width, int height, const Yuv420Planes& out);
 
 }  // namespace tptdg::render::detail

@@ -58,13 +58,15 @@ REGISTER_FUNCTION(maximum, eval_func(maximum_eval).derivative_func(maximum_deriv
 const std::string k_allowed = std::string("use numbers, x, y, z (3-D), pi, + - * / ^, parentheses and ") + k_function_names;
 
 // Decimal order of magnitude log10 |q| of a non-zero real: for a rational exact where q fits a
-// double, else from the bit lengths of numerator and denominator (within a third), without
-// computing q; for a float (of any exponent, in CLN) from its logarithm.
+// double (near 1 from |q| - 1, which a double keeps: a power multiplies it), else from the bit
+// lengths of numerator and denominator (within a third), without computing q; for a float (of
+// any exponent, in CLN) from its logarithm.
 double decimal_magnitude(const GiNaC::numeric& q) {
   if (!q.is_rational()) return GiNaC::log(GiNaC::abs(q)).to_double() / std::log(10.0);
   const int bits = q.numer().int_length() - q.denom().int_length();
-  if (std::abs(bits) < 1000) return std::log10(std::abs(q.to_double()));
-  return bits * std::log10(2.0);
+  if (std::abs(bits) >= 1000) return bits * std::log10(2.0);
+  const double above_one = (GiNaC::abs(q) - 1).to_double();
+  return std::abs(above_one) < 0.5 ? std::log1p(above_one) / std::log(10.0) : std::log10(std::abs(q.to_double()));
 }
 
 // Recursive descent over the grammar
@@ -198,6 +200,7 @@ class Parser {
   static bool exact_power_too_long(const GiNaC::ex& base, const GiNaC::numeric& exponent) {
     constexpr double k_max_exact_bits = 16384;
     if (!exponent.is_real()) return false;
+    if (GiNaC::is_a<GiNaC::numeric>(base) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(base)).is_equal(1)) return false;
     long bits = 1;
     for (auto node = base.preorder_begin(); node != base.preorder_end(); ++node) {
       if (!GiNaC::is_a<GiNaC::numeric>(*node) || !GiNaC::ex_to<GiNaC::numeric>(*node).is_crational()) continue;

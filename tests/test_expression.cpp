@@ -223,6 +223,12 @@ TEST_SUITE("expression") {
     const auto coefficient = tptdg::Expression::parse("((.99999999999999999999^200*x)^9999*y)^9999 + x^2 + y^2 - 1");
     CHECK(coefficient.value({1, 0.5}) == 0.25);
     CHECK(coefficient.value({1, 1}) == doctest::Approx(1 + std::exp(200.0 * 9999 * 9999 * std::log1p(-1e-20))).epsilon(1e-15));
+    // A base near 1 to a power far out of range: refused from |q| - 1, not rounded to 1 first.
+    CHECK_THROWS_WITH_AS((void)tptdg::Expression::parse("x^2 + y^2 - .999999999999999999^7939990000.99999e99"),
+                         doctest::Contains("a constant of about 10^-3"), tptdg::Error);
+    CHECK_THROWS_WITH_AS((void)tptdg::Expression::parse("x^2 + y^2 - 1.000000000000000001^1e300"),
+                         doctest::Contains("over the limit constant_magnitude"), tptdg::Error);
+    CHECK(tptdg::Expression::parse("x^2 + y^2 - (-1)^(10^300)").value({0, 0}) == -1.0);
     // Short exact powers stay exact rationals: 3^600/3^599 is 3, not a rounded quotient.
     CHECK(tptdg::Expression::parse("x^2 + y^2 - 3^600/3^599").value({0, 0}) == -3.0);
   }

@@ -284,6 +284,35 @@ AnimationSpec valid_spec(const std::string& output) {
 }  // namespace
 
 TEST_SUITE("frame_sink") {
+  TEST_CASE("bt709_yuv420: the SSE2 loop gives the portable loops' bytes, at every width and any alpha") {
+    // Widths around the 16-pixel step, odd and even heights; alpha at random (it is ignored).
+    std::uint32_t state = 987654321u;
+    for (const int w : {1, 2, 15, 16, 17, 31, 32, 33, 47, 1280}) {
+      for (const int h : {1, 2, 5, 8}) {
+        CAPTURE(w);
+        CAPTURE(h);
+        Image image(w, h);
+        for (auto& p : image.pixels) {
+          state = state * 1664525u + 1013904223u;
+          p = state;
+        }
+        image.pixels[0] = 0xFFFFFFFFu;  // the largest sums
+        const int cw = (w + 1) / 2, ch = (h + 1) / 2;
+        // Strides wider than the rows, filled with a sentinel that must survive.
+        const int ys = w + 5, cs = cw + 3;
+        std::vector<std::uint8_t> y1(static_cast<std::size_t>(ys * h), 0xA5), y2 = y1;
+        std::vector<std::uint8_t> cb1(static_cast<std::size_t>(cs * ch), 0xA5), cb2 = cb1, cr1 = cb1, cr2 = cb1;
+        tptdg::render::detail::bt709_yuv420(image.pixels.data(), w, h, {y1.data(), ys, cb1.data(), cs, cr1.data(), cs});
+        tptdg::render::detail::bt709_yuv420_portable(image.pixels.data(), w, h,
+                                                     {y2.data(), ys, cb2.data(), cs, cr2.data(), cs});
+        CHECK(y1 == y2);
+        CHECK(cb1 == cb2);
+        CHECK(cr1 == cr2);
+        CHECK(y1[static_cast<std::size_t>(w)] == 0xA5);
+        CHECK(cb1[static_cast<std::size_t>(cw)] == 0xA5);
+      }
+    }
+  }
   TEST_CASE("bt709_yuv420: within 1 of the exact BT.709 limited-range formula, chroma from 2x2 means") {
     // The reference: the formula in doubles, rounded once.
     const double kr = 0.2126, kb = 0.0722, kg = 1.0 - kr - kb;
