@@ -8,6 +8,10 @@
 extern "C" const char* __lsan_default_suppressions() {
   return "leak:libcln.so\n"
          "leak:libginac.so\n"
+         // GiNaC's object a header template allocates (inlined into our code, so the entry above
+         // misses it) is lost when its own evaluation throws: 0^sqrt(-1)^2 divides by zero inside
+         // power::eval, found by fuzzing. Our code holds GiNaC objects only through its counted ex.
+         "leak:GiNaC::dynallocate\n"
          "leak:libfontconfig.so\n"
          "leak:libglib-2.0.so\n"
          "leak:libgobject-2.0.so\n"
