@@ -32,7 +32,7 @@ add_library(tptdg_render SHARED
   # 2-D: scene, styles, layout, the walk both 2-D canvases share, the Cairo canvas (all text
   # through Pango), the PGF/TikZ canvas (texts as LaTeX)
   scene.cpp style.cpp figure.cpp detail/figure_walk.cpp cairo_canvas.cpp frame_renderer.cpp detail/text_engine.cpp
-  pgf_canvas.cpp latex_text.cpp svg_text_canvas.cpp preset.cpp
+  pgf_canvas.cpp polyline.cpp latex_text.cpp svg_text_canvas.cpp preset.cpp
   # 3-D: OSMesa canvas
   gl_axes.cpp gl_camera.cpp gl_canvas.cpp gl_context.cpp gl_functions.cpp gl_mesh.cpp gl_scene.cpp gl_shaders.cpp
   # libraries loaded on first use

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "detail/figure_walk.hpp"
+#include "tptdg/render/polyline.hpp"
 #include "tptdg/error.hpp"
 
 namespace tptdg::render {
@@ -15,13 +16,6 @@ namespace {
 using detail::fixed_number;
 
 std::string pt(double v) { return fixed_number(v, 3); }
-
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + d * t)).norm();
-}
 
 // One sub-path in page points (y down).
 struct SubPath {
@@ -252,37 +246,6 @@ class PgfPen final : public detail::Pen {
 };
 
 }  // namespace
-
-std::vector<Vec2> thin_polyline(const std::vector<Vec2>& points, double tolerance) {
-  if (points.size() <= 2) return points;
-  std::vector<bool> keep(points.size(), false);
-  keep.front() = keep.back() = true;
-  // Iterative, so a 20,000-point curve cannot exhaust the stack.
-  std::vector<std::pair<std::size_t, std::size_t>> ranges{{0, points.size() - 1}};
-  while (!ranges.empty()) {
-    const auto [a, b] = ranges.back();
-    ranges.pop_back();
-    double worst = -1.0;
-    std::size_t at = a;
-    for (std::size_t i = a + 1; i < b; ++i) {
-      const double d = segment_distance(points[i], points[a], points[b]);
-      if (d > worst) {
-        worst = d;
-        at = i;
-      }
-    }
-    if (worst > tolerance) {
-      keep[at] = true;
-      ranges.push_back({a, at});
-      ranges.push_back({at, b});
-    }
-  }
-  std::vector<Vec2> out;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (keep[i]) out.push_back(points[i]);
-  }
-  return out;
-}
 
 std::string render_pgf(const Figure& figure, const Style& style, OutputFormat format, const RenderOptions& options) {
   if (format != OutputFormat::pgf && format != OutputFormat::tikz) {

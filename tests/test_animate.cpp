@@ -194,6 +194,79 @@ TEST_SUITE("animate") {
     }
   }
 
+  TEST_CASE("GameAnimation: frames draw the target thinned to a hundredth of a pixel, within a few levels of the full curve") {
+    // The paper's quartic keeps 2,080 reference samples; a 1280x720 frame redraws its target
+    // each frame (over the moving dominance disk), so it draws a thinned copy. The full curve and
+    // the thinned one, alone in the frame's plot, in two styles: every pixel within 4 levels (3
+    // at most when written, in a few hundred pixels of the stroke's edges).
+    Scenario s = figures::paper_capture_scenario();
+    s.pursuer.strategy = "pure-pursuit";
+    const auto play = std::make_shared<const figures::GamePlay>(figures::play(s));
+    const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {});
+    std::size_t full_points = 0;
+    std::vector<std::vector<Vec2>> full;
+    for (const auto& curve : play->target->boundary()) {
+      full.push_back(figures::boundary_points(*curve));
+      full_points += full.back().size();
+    }
+    for (const char* name : {"slides", "paper"}) {
+      CAPTURE(name);
+      const render::Style style = render::find_style(name, figures::game_roles());
+      const figures::GameAnimation animation(play, style, clock, figures::default_layers(), 1280, 720);
+      const render::Figure frame = animation.frame_figure(0);
+      std::size_t thin_points = 0;
+      render::Figure thin = frame, whole = frame;
+      thin.panels.front().scene = whole.panels.front().scene = render::Scene();
+      for (const auto& item : frame.panels.front().scene.items()) {
+        const auto* path = std::get_if<render::PathShape>(&item.shape);
+        if (path == nullptr || !(item.look == style.role("target"))) continue;
+        thin.panels.front().scene.add_path(path->points, true, item.look);
+        thin_points += path->points.size();
+      }
+      for (const auto& points : full) whole.panels.front().scene.add_path(points, true, style.role("target"));
+      CHECK(thin_points * 4 < full_points);
+      const render::Image a = render::render_image(thin, style, {1280, 720, std::nullopt});
+      const render::Image b = render::render_image(whole, style, {1280, 720, std::nullopt});
+      int worst = 0, differing = 0;
+      for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        differing += a.pixels[i] != b.pixels[i];
+        for (const int shift : {0, 8, 16}) {
+          worst = std::max(worst, std::abs(static_cast<int>((a.pixels[i] >> shift) & 0xFF) -
+                                           static_cast<int>((b.pixels[i] >> shift) & 0xFF)));
+        }
+      }
+      CHECK(differing > 0);  // (the curves do differ: the thinned one is not the full one)
+      CHECK(worst <= 4);
+    }
+  }
+
+  TEST_CASE("GameAnimation: a plot too short for the status texts' room still frames the play") {
+    // The paper style at 1280x720 sets its legend below the plot, which leaves the plot shorter
+    // than twice the room the status texts ask for: the room used to grow with every pass, and the
+    // frames showed 525 world units across for a game about 10 wide.
+    Scenario s = figures::paper_capture_scenario();
+    s.pursuer.strategy = "pure-pursuit";
+    const auto play = std::make_shared<const figures::GamePlay>(figures::play(s));
+    const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {});
+    const render::Style style = render::find_style("paper", figures::game_roles());
+    const figures::GameAnimation animation(play, style, clock, figures::default_layers(), 1280, 720);
+    const render::Figure frame = animation.frame_figure(0);
+    const auto layout = render::resolve_render(frame, style, {1280, 720, std::nullopt}).first;
+    REQUIRE(layout.panels.front().legend);  // below the plot
+    // What the frames frame: the paths and the barrier curve at the start (the largest).
+    render::Rect play_box;
+    for (const auto& row : play->simulation.trajectory) {
+      play_box.add(row.state.pursuer);
+      play_box.add(row.state.evader);
+    }
+    for (const auto& loop : barrier_curve(*play->target, play->start.pursuer, play->speeds.gamma(), 100).loops) {
+      for (const Vec2& p : loop) play_box.add(p);
+    }
+    const render::Rect world = layout.panels.front().world;
+    CHECK(world.contains(play_box));
+    CHECK(world.height() < 3.0 * std::max(play_box.width(), play_box.height()));
+  }
+
   TEST_CASE("GameAnimation: given bounds are what every frame shows, padded only to the frame's aspect") {
     const auto play = std::make_shared<const figures::GamePlay>(figures::play(figures::paper_capture_scenario()));
     const figures::FrameClock clock = figures::make_frame_clock(play->simulation, {});

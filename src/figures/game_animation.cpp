@@ -7,6 +7,7 @@
 #include "tptdg/limits.hpp"
 #include "tptdg/format.hpp"
 #include "tptdg/render/cairo_canvas.hpp"
+#include "tptdg/render/polyline.hpp"
 #include "tptdg/render/legible_text.hpp"
 
 namespace tptdg::figures {
@@ -74,11 +75,15 @@ render::Rect framed_bounds(const render::Rect& action, const render::Style& styl
                            const std::function<double(const render::Rect&)>& scale_at) {
   // The plot's scale (pt per world unit) is known only after a layout, and the room changes it
   // a little: a few passes settle it.
-  const double margin = 0.03 * std::max(action.width(), action.height());
+  const double extent = std::max(action.width(), action.height());
+  const double margin = 0.03 * extent;
   const double room_pt = k_text_room_fonts * style.page.font_size_pt + k_text_room_pt;
   render::Rect bounds = action.expanded(margin);
   for (int pass = 0; pass < 4; ++pass) {
-    const double room = room_pt / scale_at(bounds);
+    // A plot shorter than twice the texts' room has no fixed point (more room, smaller scale,
+    // more room: a paper-style frame with its legend below grew to 500 units for a game of 10):
+    // the room stops at half the action's extent, and the texts may then overlap the play.
+    const double room = std::min(room_pt / scale_at(bounds), 0.5 * extent);
     bounds = render::Rect::from_corners(action.min - Vec2(margin, margin + room), action.max + Vec2(margin, margin + room));
   }
   return bounds;
@@ -126,6 +131,7 @@ GameAnimation::GameAnimation(std::shared_ptr<const GamePlay> play, render::Style
                              bool caption)
     : play_(std::move(play)), style_(std::move(style)), clock_(clock), layers_(layers), width_(width), height_(height),
       caption_(caption), frames_(style_, {width_, height_, std::nullopt}) {
+  for (const auto& curve : play_->target->boundary()) target_points_.push_back(boundary_points(*curve));
   legend_rows_ = legend_rows();
   if (bounds) {
     bounds_ = *bounds;
@@ -139,7 +145,10 @@ GameAnimation::GameAnimation(std::shared_ptr<const GamePlay> play, render::Style
   }
   // The layout pads the bounds to the plot's aspect; pin what it shows, so labels anchored at the
   // corners of bounds_ sit at the corners of the plot.
-  bounds_ = layout(frame_figure(0)).panels.front().world;
+  const auto [pinned, size] = render::resolve_render(frame_figure(0), style_, {width_, height_, std::nullopt});
+  bounds_ = pinned.panels.front().world;
+  const double px_per_world = pinned.panels.front().scale * size.px_per_pt;
+  for (auto& points : target_points_) points = render::thin_polyline(points, k_frame_thinning_px / px_per_world);
 }
 
 render::FigureLayout GameAnimation::layout(const render::Figure& figure) const {
@@ -235,7 +244,7 @@ render::Figure GameAnimation::frame_figure(int index) const {
     else s.add_circle(sol.apollonius.center, sol.apollonius.radius, style_.role("dominance"), {"", -20});
   }
   if (has(layers_, Layer::target)) {
-    for (const auto& curve : g.target->boundary()) s.add_path(boundary_points(*curve), true, style_.role("target"), {"", 0, true});
+    for (const auto& points : target_points_) s.add_path(points, true, style_.role("target"), {"", 0, true});
   }
   if (has(layers_, Layer::barrier)) {
     const double l = g.solution.capture_radius;

@@ -53,6 +53,10 @@ inline constexpr double k_trail_seconds_of_video = 1.5;
 
 /// Points on each frame's barrier curve.
 inline constexpr int k_frame_barrier_points = 400;
+/// How far, in pixels, a frame's target curve may stray from the boundary's reference samples
+/// (two or more per pixel at 1280x720): thinned to this, it is drawn at a fraction of the cost
+/// with pixels within a level or two of the full curve's (tests/test_game_animation.cpp).
+inline constexpr double k_frame_thinning_px = 0.01;
 
 /// Draws frame after frame. The plot bounds and the legend are fixed for the whole animation, so
 /// nothing jumps between frames: the bounds frame the action (both paths, the target, the
@@ -97,6 +101,9 @@ class GameAnimation {
   mutable BarrierWarmStart barrier_warm_;
   render::Rect bounds_;
   std::vector<render::LegendEntry> legend_rows_;
+  // The target's boundary curves as frames draw them: thinned to k_frame_thinning_px once the
+  // frames' scale is known (a frame redraws them over a moving shaded region).
+  std::vector<std::vector<Vec2>> target_points_;
 
   render::FigureLayout layout(const render::Figure& figure) const;
   render::Rect action_box() const;

@@ -11,6 +11,7 @@
 
 #include "tptdg/render/cairo_canvas.hpp"
 #include "tptdg/render/figure.hpp"
+#include "tptdg/render/polyline.hpp"
 #include "tptdg/render/style.hpp"
 
 namespace tptdg::render {
@@ -19,11 +20,6 @@ namespace tptdg::render {
 /// point dropped lies within this distance of the polyline that is written. Coordinates are
 /// then rounded to 0.001 pt, adding at most 0.0008 pt more.
 inline constexpr double k_pgf_thinning_pt = 0.05;
-
-/// The points of `points` to keep so that every point lies within `tolerance` of the polyline
-/// through the kept ones (Ramer-Douglas-Peucker, distances to segments); the first and last
-/// points are always kept.
-std::vector<Vec2> thin_polyline(const std::vector<Vec2>& points, double tolerance);
 
 /// The figure as a pgfpicture (OutputFormat::pgf) or tikzpicture (OutputFormat::tikz), laid out
 /// at its physical size (or the aspect `options` gives). Throws tptdg::Error for a text with no
