@@ -40,11 +40,11 @@ class ExpressionTarget final : public Target {
     const InteriorSearch<2> start = interior_point_of<2>(e_, options.interior_point);
     const Vec2 origin = start.point;
     const double scale = start.scale;
-    auto main = std::make_unique<RadialCurve>(*this, origin, scale);
+    auto main = std::make_unique<RadialCurve>(*this, origin, scale, trace_budget_);
     // Rays from the centroid sample the part more evenly than rays from wherever h is smallest.
     const Vec2 c = centroid(main->reference());
     if (!options.interior_point && e_.value(c) < 0.0 && main->contains(c, -1e-3)) {
-      main = std::make_unique<RadialCurve>(*this, c, main->length() / 6.0);
+      main = std::make_unique<RadialCurve>(*this, c, main->length() / 6.0, trace_budget_);
     }
     interior_ = main->origin();
     boundary_.push_back(std::move(main));
@@ -140,15 +140,21 @@ class ExpressionTarget final : public Target {
         }
       }
       if (in_a_part(lowest)) continue;
+      // Each part is traced and then tested at every grid point: a few are a union of lobes,
+      // many are an expression that is no target (defined on scattered points or lines).
+      if (boundary_.size() > k_max_parts) {
+        throw Error("target has more than " + std::to_string(k_max_parts) + " separate parts of {h <= 0} (another near " +
+                    format_point(lowest, 3) + "); a target is one convex set: check the expression");
+      }
       add_part(deepen<2>(e_, lowest, step.norm()), step.norm());
     }
   }
 
   void add_part(const Vec2& seed, double grid_step) {
-    auto part = std::make_unique<RadialCurve>(*this, seed, grid_step);
+    auto part = std::make_unique<RadialCurve>(*this, seed, grid_step, trace_budget_);
     const Vec2 c = centroid(part->reference());
     if (e_.value(c) < 0.0 && part->contains(c, -1e-3)) {
-      part = std::make_unique<RadialCurve>(*this, c, part->length() / 6.0);
+      part = std::make_unique<RadialCurve>(*this, c, part->length() / 6.0, trace_budget_);
     }
     // Where the two parts come closest: a shared point means they touch.
     double gap = std::numeric_limits<double>::infinity();
@@ -240,7 +246,12 @@ class ExpressionTarget final : public Target {
     }
   }
 
+  static constexpr std::size_t k_max_parts = 16;  // besides the main one
+
   Expression e_;
+  // The march steps of every curve this target traces (RayStepBudget): about 40 times what the
+  // paper's quartic takes (under 150,000 for its curves together).
+  RayStepBudget trace_budget_{2'000'000};
   std::vector<Vec2> touching_points_;
 };
 

@@ -27,6 +27,10 @@ namespace tptdg {
 namespace {
 
 constexpr double k_max_radius = 1e7;  // as in the plane (RadialCurve)
+// The march steps of the table's rays, and of one query's ray (RayStepBudget): 35 times what the
+// superellipsoid example's table takes (450,000), 4 times a cube's (4.2 million, its edges).
+constexpr long k_table_steps = 16'000'000;
+constexpr long k_query_steps = 200'000;
 constexpr int k_table_frequency = 32;  // 10242 rays, about 1.1 degrees apart
 constexpr int k_block_frequency = 4;   // the table is read in 162 blocks
 // An edge of the table across which the normal turns by more than this is searched for a crease.
@@ -152,9 +156,10 @@ class ExpressionTarget3 final : public TargetSet<3> {
     gradient_norms_.resize(n);
     radii_.resize(n);
     double step = typical_radius / 32.0;
+    RayStepBudget budget{k_table_steps};
     for (int k = 0; k < n; ++k) {
       const Vec3& u = d.table.vertices[d.order[k]];
-      const std::optional<double> r = first_ray_crossing<3>(*this, origin, u, step, k_max_radius);
+      const std::optional<double> r = first_ray_crossing<3>(*this, origin, u, step, k_max_radius, budget);
       if (!r) {
         throw Error("target is unbounded: h stays <= 0 along the ray from " + format_point(origin, 3) +
                     " in direction " + format_point(u, 3) + " beyond distance " + format_number(k_max_radius) +
@@ -201,7 +206,8 @@ class ExpressionTarget3 final : public TargetSet<3> {
   bool in_main_part(const Vec3& q) const {
     const double d = (q - origin_).norm();
     if (d == 0.0) return true;
-    const std::optional<double> r = first_ray_crossing<3>(*this, origin_, Vec3((q - origin_) / d), d / 32.0, d);
+    RayStepBudget budget{k_query_steps};
+    const std::optional<double> r = first_ray_crossing<3>(*this, origin_, Vec3((q - origin_) / d), d / 32.0, d, budget);
     return !r || *r >= d * (1.0 - 1e-9);
   }
 
@@ -393,7 +399,8 @@ class ExpressionTarget3 final : public TargetSet<3> {
         break;
       }
     }
-    const std::optional<double> r = first_ray_crossing<3>(*this, origin_, u, hint / 32.0, k_max_radius);
+    RayStepBudget budget{k_query_steps};
+    const std::optional<double> r = first_ray_crossing<3>(*this, origin_, u, hint / 32.0, k_max_radius, budget);
     return origin_ + r.value_or(hint) * u;
   }
 

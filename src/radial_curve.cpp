@@ -7,7 +7,6 @@
 #include <numbers>
 #include <sstream>
 
-#include "ray_crossing.hpp"
 #include "tptdg/error.hpp"
 #include "tptdg/target.hpp"
 
@@ -20,14 +19,14 @@ Vec2 direction(double theta) { return {std::cos(theta), std::sin(theta)}; }
 
 }  // namespace
 
-RadialCurve::RadialCurve(const Target& target, const Vec2& origin, double typical_radius)
+RadialCurve::RadialCurve(const Target& target, const Vec2& origin, double typical_radius, RayStepBudget& budget)
     : target_(target), origin_(origin), typical_radius_(typical_radius) {
   constexpr int m = k_reference_samples;
   radii_.resize(m);
   double step = typical_radius / 32.0;
   for (int j = 0; j < m; ++j) {
     const double theta = k_two_pi * j / m;
-    const std::optional<double> r = first_crossing(direction(theta), step);
+    const std::optional<double> r = first_ray_crossing<2>(target_, origin_, direction(theta), step, k_max_radius, budget);
     if (!r) {
       std::ostringstream msg;
       const Vec2 u = direction(theta);
@@ -47,10 +46,6 @@ RadialCurve::RadialCurve(const Target& target, const Vec2& origin, double typica
     const double x = reference()[i].s * m;
     if (x == std::floor(x)) step_start_[static_cast<int>(x)] = i;
   }
-}
-
-std::optional<double> RadialCurve::first_crossing(const Vec2& u, double step) const {
-  return first_ray_crossing<2>(target_, origin_, u, step, k_max_radius);
 }
 
 double RadialCurve::refine(const Vec2& u, double lo, double hi, double guess, Vec2* gradient) const {

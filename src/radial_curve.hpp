@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "ray_crossing.hpp"
 #include "tptdg/boundary.hpp"
 
 namespace tptdg {
@@ -14,8 +15,9 @@ class Target;
 class RadialCurve final : public BoundaryCurve {
  public:
   /// Traces the boundary around `origin` (h(origin) < 0). `typical_radius` sets the first search
-  /// step. Throws tptdg::Error if some ray never leaves the set within k_max_radius.
-  RadialCurve(const Target& target, const Vec2& origin, double typical_radius);
+  /// step; the rays' march spends `budget`. Throws tptdg::Error if some ray never leaves the set
+  /// within k_max_radius, or the budget runs out.
+  RadialCurve(const Target& target, const Vec2& origin, double typical_radius, RayStepBudget& budget);
 
   BoundaryPoint at(double s) const override;
   const Vec2& origin() const { return origin_; }
@@ -28,7 +30,6 @@ class RadialCurve final : public BoundaryCurve {
   static constexpr double k_max_radius = 1e7;
 
  private:
-  std::optional<double> first_crossing(const Vec2& u, double step) const;
   // The crossing of the ray at s; *gradient receives grad h at the last Newton iterate.
   double crossing_near(double s, Vec2* gradient) const;
   double refine(const Vec2& u, double lo, double hi, double guess, Vec2* gradient) const;

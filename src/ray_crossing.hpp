@@ -6,9 +6,21 @@
 #include <cmath>
 #include <optional>
 
+#include "tptdg/error.hpp"
+#include "tptdg/format.hpp"
 #include "tptdg/target_set.hpp"
 
 namespace tptdg {
+
+/// The march steps that ray searches may still take, shared by the searches of one task (one
+/// boundary curve's rays, one table's, one query). Where h is undefined or not smooth along a
+/// ray, or a part of the set is too thin to leave, the march crawls at its shortest step
+/// (5^(x^y) - 2 + x is defined for x < 0 only on the lines y = n, found by fuzzing: hours of
+/// steps); past the budget the search stops with an error instead.
+struct RayStepBudget {
+  long total;
+  long left = total;
+};
 
 /// Safeguarded Newton on g(t) = h(o + t u) in a bracket g(lo) < 0 <= g(hi): a Newton step when
 /// it stays inside the bracket, bisection otherwise. *gradient (when given) receives grad h at
@@ -34,24 +46,32 @@ double refine_ray_crossing(const TargetSet<D>& target, const Vec<D>& o, const Ve
 /// The first root of g(t) = h(o + t u), or nothing when the ray stays inside up to max_radius.
 /// The march steps by half the first-order distance to the zero set, -h / |grad h| (sphere
 /// tracing), between 1e-4 and 1 times `step`, so it slows down near any part of the boundary
-/// and does not jump over a thin sliver of the outside.
+/// and does not jump over a thin sliver of the outside. Each step spends one of `budget`;
+/// throws tptdg::Error, naming the ray, when none is left.
 template <int D>
 std::optional<double> first_ray_crossing(const TargetSet<D>& target, const Vec<D>& o, const Vec<D>& u, double step,
-                                         double max_radius) {
+                                         double max_radius, RayStepBudget& budget) {
   const double min_step = 1e-4 * step * 32.0;
   double lo = 0.0;
   double t = 0.0;
   for (int k = 0;; ++k) {
+    if (--budget.left < 0) {
+      throw Error("target boundary not traced: its search along rays took over " + std::to_string(budget.total) +
+                  " steps, the last ray from " + format_point(o, 3) + " in direction " + format_point(u, 3) +
+                  " (h is undefined or not smooth along it, or a part of {h <= 0} is too thin to follow); "
+                  "check the expression, or give a target whose h is defined and smooth near its boundary");
+    }
     const FirstOrderJetOf<D> j = target.first_order_jet(o + t * u);
     // Where h is undefined (NaN: log or sqrt of a negative number) the point is not in the set.
     if (!(j.value < 0.0)) return refine_ray_crossing<D>(target, o, u, lo, t, 0.5 * (lo + t), nullptr);
     lo = t;
     double distance = -j.value / j.gradient.norm();
-    if (!std::isfinite(distance)) distance = 0.0;  // grad h is 0 or undefined here: a short step
+    // grad h undefined here: a short step; grad h = 0 (h flat: no boundary in sight, or an
+    // unbounded set along the ray) leaves distance infinite, the longest step.
+    if (std::isnan(distance)) distance = 0.0;
     const double max_step = k < 64 ? step : step * std::pow(1.25, k - 64);  // far out: speed up
     // At least 1e-5 of the way travelled: no change near the target (min_step is 1e-4 of the last
-    // radius), but a ray along which h never rises (an unbounded set, h constant along the ray)
-    // still reaches max_radius, in under a million steps.
+    // radius), but a ray along which h never rises (an unbounded set) still reaches max_radius.
     t += std::clamp(0.5 * distance, std::max(min_step, 1e-5 * t), std::max(max_step, 1e-5 * t));
     if (!(t <= max_radius)) return std::nullopt;
   }

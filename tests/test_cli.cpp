@@ -370,6 +370,7 @@ TEST_SUITE("cli") {
     check_bad_input(with({"solve", "--target", "x**2 + y^2 - 1"}, state), "use ^ for powers");
     check_bad_input(with({"solve", "--target", "x^2 + y^2 + 1"}, state), "target is empty");
     check_bad_input(with({"solve", "--target", "x - y"}, state), "target is unbounded");
+    check_bad_input(with({"solve", "--target", " 5^x ^y-2 +x"}, state), "target boundary not traced");
     check_bad_input(circle("solve", {"--ve", "2"}), "an evader no faster than the pursuer");
     check_bad_input(circle("barrier", {"--ve", "1.5"}), "an evader no faster than the pursuer");
     check_bad_input(circle("simulate", {"--ve", "1.5"}), "an evader no faster than the pursuer");
