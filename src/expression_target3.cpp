@@ -27,9 +27,10 @@ namespace tptdg {
 namespace {
 
 constexpr double k_max_radius = 1e7;  // as in the plane (RadialCurve)
-// The march steps of the table's rays, and of one query's ray (RayStepBudget): 35 times what the
-// superellipsoid example's table takes (450,000), 4 times a cube's (4.2 million, its edges).
-constexpr long k_table_steps = 16'000'000;
+// The march steps of the table's rays (ray_step_budget: for an h of up to 100 characters), and of
+// one query's ray: 25 times what the superellipsoid example's table takes (450,000), 3 times a
+// cube's (4.2 million, its edges).
+constexpr long k_table_steps = 12'000'000;
 constexpr long k_query_steps = 200'000;
 constexpr int k_table_frequency = 32;  // 10242 rays, about 1.1 degrees apart
 constexpr int k_block_frequency = 4;   // the table is read in 162 blocks
@@ -156,7 +157,7 @@ class ExpressionTarget3 final : public TargetSet<3> {
     gradient_norms_.resize(n);
     radii_.resize(n);
     double step = typical_radius / 32.0;
-    RayStepBudget budget{k_table_steps};
+    RayStepBudget budget = ray_step_budget(k_table_steps, e_.text().size());
     for (int k = 0; k < n; ++k) {
       const Vec3& u = d.table.vertices[d.order[k]];
       const std::optional<double> r = first_ray_crossing<3>(*this, origin, u, step, k_max_radius, budget);

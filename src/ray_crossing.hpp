@@ -22,6 +22,12 @@ struct RayStepBudget {
   long left = total;
 };
 
+/// `steps` for an h of up to 100 characters, proportionally fewer for a longer one, whose every
+/// step costs more: the budget bounds the time, about a second, not only the steps.
+inline RayStepBudget ray_step_budget(long steps, std::size_t expression_length) {
+  return {static_cast<long>(static_cast<double>(steps) * 100.0 / std::max(100.0, static_cast<double>(expression_length)))};
+}
+
 /// Safeguarded Newton on g(t) = h(o + t u) in a bracket g(lo) < 0 <= g(hi): a Newton step when
 /// it stays inside the bracket, bisection otherwise. *gradient (when given) receives grad h at
 /// the last iterate, within a step of the root.
@@ -54,6 +60,7 @@ std::optional<double> first_ray_crossing(const TargetSet<D>& target, const Vec<D
   const double min_step = 1e-4 * step * 32.0;
   double lo = 0.0;
   double t = 0.0;
+  int undefined = 0;  // steps in a row where grad h is undefined
   for (int k = 0;; ++k) {
     if (--budget.left < 0) {
       throw Error("target boundary not traced: its search along rays took over " + std::to_string(budget.total) +
@@ -66,9 +73,15 @@ std::optional<double> first_ray_crossing(const TargetSet<D>& target, const Vec<D
     if (!(j.value < 0.0)) return refine_ray_crossing<D>(target, o, u, lo, t, 0.5 * (lo + t), nullptr);
     lo = t;
     double distance = -j.value / j.gradient.norm();
-    // grad h undefined here: a short step; grad h = 0 (h flat: no boundary in sight, or an
-    // unbounded set along the ray) leaves distance infinite, the longest step.
-    if (std::isnan(distance)) distance = 0.0;
+    // grad h undefined here: no distance to go by, so the shortest step, and half as long again
+    // each time in a row (h may be defined only along a line, as 5^(x^y) for x < 0). grad h = 0
+    // (h flat: no boundary in sight, or an unbounded set along the ray) leaves distance
+    // infinite: the longest step.
+    if (std::isnan(distance)) {
+      distance = 2.0 * min_step * std::pow(1.5, std::min(undefined++, 100));
+    } else {
+      undefined = 0;
+    }
     const double max_step = k < 64 ? step : step * std::pow(1.25, k - 64);  // far out: speed up
     // At least 1e-5 of the way travelled: no change near the target (min_step is 1e-4 of the last
     // radius), but a ray along which h never rises (an unbounded set) still reaches max_radius.

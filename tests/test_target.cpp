@@ -193,21 +193,6 @@ TEST_SUITE("target") {
     CHECK(first_warning(*t).find("curves inward") != std::string::npos);
   }
 
-  TEST_CASE("make_expression_target: more than 16 parts besides the main one is an error") {
-    // 49 small discs 0.1 apart, the centre one the largest: each part is traced and then tested
-    // at every grid point, so hundreds of them (an expression defined on scattered points) would
-    // run for minutes.
-    std::string text = "min(";
-    for (int i = -3; i <= 3; ++i) {
-      for (int j = -3; j <= 3; ++j) {
-        text += (text.size() > 4 ? ", " : "") + std::string("(x - ") + std::to_string(0.1 * i) + ")^2 + (y - " +
-                std::to_string(0.1 * j) + ")^2 - " + (i == 0 && j == 0 ? "0.0009" : "0.0004");
-      }
-    }
-    CHECK_THROWS_WITH_AS(make_expression_target(text + ")"),
-                         doctest::Contains("target has more than 16 separate parts of {h <= 0}"), Error);
-  }
-
   TEST_CASE("make_expression_target: empty and unbounded targets are errors") {
     CHECK_THROWS_WITH_AS(make_expression_target("x^2 + y^2 + 1"), doctest::Contains("target is empty"), Error);
     CHECK_THROWS_WITH_AS(make_expression_target("x - y"), doctest::Contains("target is unbounded"), Error);
@@ -215,11 +200,20 @@ TEST_SUITE("target") {
     // h constant along some rays, and undefined (NaN) for x <= 0: an error, not an endless march.
     CHECK_THROWS_WITH_AS(make_expression_target("log(x)"), doctest::Contains("target is unbounded"), Error);
     // Defined for x < 0 only on the lines y = n: the march along them crawled for hours (found by
-    // fuzzing); the rays' step budget makes it an error naming a ray, at once.
-    for (const char* text : {"5^x^y - 2 + x", "x^2^y - 2 + x"}) {
-      CAPTURE(text);
+    // fuzzing); the rays' step budget makes it an error naming a ray, in about a second. So are
+    // thousands of islands beside a disc, and a long h with many parts (fewer steps, each dearer).
+    std::string discs = "min(";
+    for (int i = -5; i <= 5; ++i) {
+      for (int j = -5; j <= 5; ++j) {
+        discs += (discs.size() > 4 ? ", " : "") + std::string("(x - ") + std::to_string(0.03 * i) + ")^2 + (y - " +
+                 std::to_string(0.03 * j) + ")^2 - " + (i == 0 && j == 0 ? "0.000225" : "0.000064");
+      }
+    }
+    for (const std::string& text : {std::string("5^x^y - 2 + x"), std::string("min(x^2 + y^2 - 0.25, sin(40*x)*sin(40*y) + 0.99)"),
+                                    discs + ")"}) {
+      CAPTURE(text.substr(0, 60));
       const auto start = std::chrono::steady_clock::now();
-      CHECK_THROWS_WITH_AS(make_expression_target(text), doctest::Contains("search along rays took over 2000000 steps"),
+      CHECK_THROWS_WITH_AS(make_expression_target(text), doctest::Contains("target boundary not traced: its search along rays took over"),
                            Error);
       CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(60));  // a hang guard, not a speed test
     }
