@@ -1,5 +1,5 @@
 // The MP4 sink's colour conversion, 1280x720 BGRA to BT.709 limited-range yuv420p: its integer
-// loop (renderer/yuv420.cpp) against libswscale configured as the sink had it before (bicubic,
+// loop (renderer/yuv420.cpp; SSE2, and the portable loops) against libswscale configured as the sink had it before (bicubic,
 // accurate rounding, bit-exact), on the same frame in the same run.
 //
 //   cmake --build build --target benchmarks && build/bench/bench_colour
@@ -31,16 +31,22 @@ struct Planes {
   std::vector<std::uint8_t> cr = std::vector<std::uint8_t>(k_width * k_height / 4);
 };
 
-void colour_bt709_integer(benchmark::State& state) {
+template <auto convert>
+void colour_loop(benchmark::State& state) {
   const render::Image frame = pattern();
   Planes p;
   for (auto _ : state) {
-    render::detail::bt709_yuv420(frame.pixels.data(), k_width, k_height,
-                                 {p.y.data(), k_width, p.cb.data(), k_width / 2, p.cr.data(), k_width / 2});
+    convert(frame.pixels.data(), k_width, k_height,
+            {p.y.data(), k_width, p.cb.data(), k_width / 2, p.cr.data(), k_width / 2});
     benchmark::DoNotOptimize(p.y.data());
   }
 }
+
+// The sink's conversion (SSE2 on x86-64), and the same bytes by the portable loops alone.
+void colour_bt709_integer(benchmark::State& state) { colour_loop<render::detail::bt709_yuv420>(state); }
 BENCHMARK(colour_bt709_integer)->Unit(benchmark::kMillisecond);
+void colour_bt709_portable(benchmark::State& state) { colour_loop<render::detail::bt709_yuv420_portable>(state); }
+BENCHMARK(colour_bt709_portable)->Unit(benchmark::kMillisecond);
 
 void colour_swscale(benchmark::State& state) {
   const render::Image frame = pattern();
