@@ -140,13 +140,6 @@ class ExpressionTarget final : public Target {
         }
       }
       if (in_a_part(lowest)) continue;
-      // Each part is traced and then tested at every grid point: a few are a union of lobes or
-      // a thin curved body seen apart, hundreds an expression that is no target (defined on
-      // scattered points or lines).
-      if (boundary_.size() > k_max_parts) {
-        throw Error("target has more than " + std::to_string(k_max_parts) + " separate parts of {h <= 0} (another near " +
-                    format_point(lowest, 3) + "); a target is one convex set: check the expression");
-      }
       add_part(deepen<2>(e_, lowest, step.norm()), step.norm());
     }
   }
@@ -247,13 +240,11 @@ class ExpressionTarget final : public Target {
     }
   }
 
-  static constexpr std::size_t k_max_parts = 100000;  // besides the main one
-
   Expression e_;
   // The march steps of every curve this target traces (ray_step_budget: for an h of up to 100
   // characters): 50 times what the paper's quartic takes (190,000 for its curves together), 3
   // times a thin banana's (3.4 million for 10000 (y - 2 x^2)^2 + x^2 - 1, whose 52 parts the grid
-  // sees apart).
+  // sees apart). It also bounds the parts found: each is traced.
   RayStepBudget trace_budget_ = ray_step_budget(10'000'000, e_.text().size());
   std::vector<Vec2> touching_points_;
 };

@@ -55,7 +55,7 @@ inline constexpr double k_trail_seconds_of_video = 1.5;
 inline constexpr int k_frame_barrier_points = 400;
 /// How far, in pixels, a frame's target curve may stray from the boundary's reference samples
 /// (two or more per pixel at 1280x720): thinned to this, it is drawn at a fraction of the cost
-/// with pixels within a level or two of the full curve's (tests/test_game_animation.cpp).
+/// with pixels within 3 levels of the full curve's (tests/test_animate.cpp).
 inline constexpr double k_frame_thinning_px = 0.01;
 
 /// Draws frame after frame. The plot bounds and the legend are fixed for the whole animation, so
