@@ -195,8 +195,9 @@ class Parser {
   // GiNaC raises the numbers in a base to an integer power exactly, and a number near 1 with many
   // digits stays in range while its power grows without bound (0.999999999999999999^7939990000 has
   // 10^11 digits, found by fuzzing; (c*x)^9999 raises c alike). Past a few thousand bits the base's
-  // numbers are taken in CLN's software floating point at GiNaC's 17 digits, deterministic on every
-  // machine, with the digits a double needs after the power: |p| times the base's relative error.
+  // numbers are taken in CLN's software floating point, deterministic on every machine, with the
+  // digits a double needs after the power (20 + log10 |p|: the power multiplies the base's relative
+  // error by |p|).
   static bool exact_power_too_long(const GiNaC::ex& base, const GiNaC::numeric& exponent) {
     constexpr double k_max_exact_bits = 16384;
     if (!exponent.is_real()) return false;
